@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// The lip integrals of the friction model (paper eqs. 12-14, MODEL.md "Slip").
+///
+/// A twist xi = (vx, vy, omega) describes the part's incipient motion relative to the gripper:
+/// the velocity of the part at lip point P is v(P) = (vx - omega y, vy + omega x) = J(P) xi.
+/// For omega != 0 the part turns about K = (-vy/omega, vx/omega) with sense s = sign(omega)
+/// (+1 counter-clockwise seen from +Z); omega = 0 is a pure translation (K at infinity).
+/// Friction on the part at P is -f p(P) v/|v| dl (the paper's t(P) = s (P - K)^perp/|P - K|).
+///
+/// The dissipation D(xi) = \int p |v| dl is convex and positively homogeneous of degree one; its
+/// gradient G = \int p J^T v/|v| dl is the friction wrench per unit f, (F_x, F_y, T_z) of
+/// eqs. 12-14 with the opposite sign; equilibrium (eqs. 15, 16, 20) reads L = f G(xi).
+
+#include <Eigen/Core>
+
+#include "holdfast/geometry/lip.h"
+
+namespace holdfast {
+
+/// Line pressure along one piece, p(P) = c + g . P (N/m): k (p0 + a x + b y) with c = k p0 and
+/// g = k (a, b).
+struct AffineLinePressure {
+  double c = 0.0;                             ///< N/m
+  Eigen::Vector2d g = Eigen::Vector2d::Zero();  ///< N/m^2
+  [[nodiscard]] double At(const Eigen::Vector2d& p) const { return c + g.dot(p); }
+};
+
+/// D, its gradient and Hessian with respect to xi for one piece.
+struct TwistIntegrals {
+  double d = 0.0;                                    ///< \int p |v| dl, N m/s per unit xi
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();       ///< dD/dxi: (N, N, N m)
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();       ///< d2D/dxi2, regularised where v -> 0
+  TwistIntegrals& operator+=(const TwistIntegrals& o);
+};
+
+/// Integrals about a point K (segments, closed form), m and N.
+struct PointIntegrals {
+  double r = 0.0;                               ///< R = \int p |P - K| dl, N m
+  Eigen::Vector2d w = Eigen::Vector2d::Zero();  ///< W = \int p (P - K)/|P - K| dl, N
+  /// S = \int p (P - K)(P - K)^T / |P - K|^3 dl (N/m), with |P - K| bounded below by 1e-9 times
+  /// the piece length: S is log-infinite when K lies on the piece, and serves only Newton's
+  /// step direction.
+  Eigen::Matrix2d s = Eigen::Matrix2d::Zero();
+};
+
+/// Closed form of R, W, S on a straight piece: with P - K = s u + h n along the segment, the
+/// integrands reduce to s^k / r^m with r = sqrt(s^2 + h^2), integrated exactly.
+PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& segment, const AffineLinePressure& p,
+                                          const Eigen::Vector2d& k, bool with_s);
+
+/// The same integrals by composite Gauss-Legendre quadrature on any piece (for tests).
+PointIntegrals QuadratureIntegralsAboutPoint(const LipPiece& piece, const AffineLinePressure& p,
+                                             const Eigen::Vector2d& k, int panels, int order);
+
+/// D, G and (if `with_hessian`) H of one piece for the twist xi. Segments near K use the closed
+/// form above; segments far from K and arcs use Gauss quadrature, adaptive (Gauss-Kronrod 7-15)
+/// on arcs, with every panel accepted when its estimated error in D and G is at most `rel_tol`
+/// times the panel's \int |p| |v| dl and \int |p| dl (times the lever arm for the moment).
+TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& p,
+                              const Eigen::Vector3d& xi, bool with_hessian,
+                              double rel_tol = 1e-11);
+
+/// Convert integrals about K to the twist form for a twist with omega != 0 and rotation point K:
+/// D = |omega| R, G = s (-W_y, W_x, R + K . W), H = B S B^T / |omega|, B = [I; (-y_K, x_K)].
+TwistIntegrals TwistFromPoint(const PointIntegrals& pi, const Eigen::Vector2d& k, double omega);
+
+}  // namespace holdfast

@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// A gripper: cups on one rigid body sharing one load, and its normal model (MODEL.md
+/// "Normal pressure", the paper's eqs. 17-19 generalised to many cups).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "holdfast/geometry/lip_moments.h"
+#include "holdfast/model/cup.h"
+#include "holdfast/model/pressure_field.h"
+#include "holdfast/model/wrench.h"
+
+namespace holdfast {
+
+/// Cups with the stiffness-weighted lip moments and the factorised 3x3 normal system, ready to
+/// evaluate many load cases. One vacuum generator: every cup has the same level vl.
+class Gripper {
+ public:
+  /// Throws std::invalid_argument for no cups, a non-positive stiffness or p_atm, or lips whose
+  /// moments make the normal system singular (all lip points on one line).
+  Gripper(std::vector<Cup> cups, double p_atm);
+
+  [[nodiscard]] const std::vector<Cup>& cups() const { return cups_; }
+  [[nodiscard]] double p_atm() const { return p_atm_; }
+  /// Stiffness-weighted moments summed over the cups.
+  [[nodiscard]] const LipMoments& moments() const { return moments_; }
+
+  /// Vacuum force of cup i at level vl (fraction of p_atm): F_V,i = vl p_atm A_i, N, in +Z at
+  /// the area centroid of the cup.
+  [[nodiscard]] double VacuumForce(int cup, double vl) const;
+
+  /// The pressure field that balances `load` at vacuum level vl: the 3x3 system
+  ///   Fz + sum F_V,i - sum \int p dl = 0                (eq. 17 with eq. 2)
+  ///   Tx + sum F_V,i y_i - sum \int p y dl = 0          (eq. 18 with eq. 3)
+  ///   Ty - sum F_V,i x_i + sum \int p x dl = 0          (eq. 19 with eq. 4)
+  [[nodiscard]] PressureField Solve(const Wrench& load, double vl) const;
+  /// The part of the field due to the load alone (vl = 0).
+  [[nodiscard]] PressureField LoadField(const Wrench& load) const;
+  /// The part of the field due to a unit vacuum level (per unit vl, no load).
+  [[nodiscard]] const PressureField& VacuumField() const { return vacuum_field_; }
+
+  /// Largest distance from the lips' length centroid to any lip point, m (a length scale).
+  [[nodiscard]] double Extent() const { return extent_; }
+  /// Centroid of the stiffness-weighted lip length, m.
+  [[nodiscard]] const Eigen::Vector2d& LipCentroid() const { return lip_centroid_; }
+
+ private:
+  [[nodiscard]] PressureField SolveRhs(const Eigen::Vector3d& rhs) const;
+  std::vector<Cup> cups_;
+  double p_atm_;
+  LipMoments moments_;
+  Eigen::Matrix3d matrix_;
+  Eigen::Matrix3d inverse_;
+  std::vector<double> areas_;
+  std::vector<Eigen::Vector2d> centroids_;
+  PressureField vacuum_field_;
+  Eigen::Vector2d lip_centroid_;
+  double extent_ = 0.0;
+};
+
+}  // namespace holdfast

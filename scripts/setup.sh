@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package holdfast needs to build, test and benchmark.
+# Idempotent; run as root on a fresh Debian 12 machine.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev          # linear algebra for the model (3x3 normal solve, K Newton)
+  coinor-libipopt-dev    # Ipopt: local NLP solves (convex f_min check, layout optimiser)
+  libnlopt-cxx-dev       # NLopt: global phase and second local solver
+  libcgal-dev            # CGAL: part face polygons, offsets, convex decomposition
+  nlohmann-json3-dev     # instance and result JSON
+  libcli11-dev           # command line parsing
+  libgtest-dev           # unit tests
+  libbenchmark-dev       # Google Benchmark
+  libdxflib-dev          # DXF reading and writing
+  libcairo2-dev          # plots and pictures (PNG/SVG)
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -ne 0 ]; then echo "setup.sh: must run as root to install: ${missing[*]}" >&2; exit 1; fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+echo "setup.sh: all packages present"

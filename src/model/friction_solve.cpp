@@ -1,0 +1,205 @@
+#include "holdfast/model/friction_solve.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+
+#include "holdfast/model/detachment.h"
+
+namespace holdfast {
+
+bool FrictionOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* msg) {
+    if (why) *why = msg;
+    return false;
+  };
+  if (!(tolerance > 0 && tolerance < 1)) return fail("tolerance must be in (0, 1)");
+  if (!(accept_tolerance >= tolerance && accept_tolerance < 1))
+    return fail("accept_tolerance must be in [tolerance, 1)");
+  if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  if (!(quadrature_tolerance > 0 && quadrature_tolerance < 1e-3))
+    return fail("quadrature_tolerance must be in (0, 1e-3)");
+  return true;
+}
+
+std::string_view ToString(FrictionStatus s) {
+  switch (s) {
+    case FrictionStatus::kSolved: return "solved";
+    case FrictionStatus::kNoTangentialLoad: return "no_tangential_load";
+    case FrictionStatus::kLipsUnloaded: return "lips_unloaded";
+    case FrictionStatus::kNotConverged: return "not_converged";
+  }
+  return "?";
+}
+
+TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField& field,
+                                     const Eigen::Vector3d& xi, bool with_hessian,
+                                     double rel_tol) {
+  TwistIntegrals total;
+  for (const auto& cup : gripper.cups()) {
+    const double k = cup.stiffness;
+    AffineLinePressure pr;
+    pr.c = k * field.p0;
+    pr.g = k * Eigen::Vector2d(field.a, field.b);
+    for (const auto& piece : cup.lip.pieces()) total += IntegrateTwist(piece, pr, xi, with_hessian, rel_tol);
+  }
+  return total;
+}
+
+namespace {
+
+// The chart of the plane xi' . L' = 1: scaled, centred twist coordinates xi' with
+// xi_gripper = M xi', M = T Sc: Sc = diag(1, 1, 1/extent) makes the three components
+// commensurate, T moves the reference point of the translation part to the lip centroid c.
+struct Chart {
+  Eigen::Matrix3d m;
+  Eigen::Vector3d l;      // L' = M^T L
+  Eigen::Vector3d xi0;    // L' / |L'|^2
+  Eigen::Matrix<double, 3, 2> n;  // orthonormal basis of L'^perp
+};
+
+Chart MakeChart(const Gripper& gripper, const Wrench& load) {
+  Chart c;
+  const Eigen::Vector2d cen = gripper.LipCentroid();
+  const double ext = gripper.Extent();
+  Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
+  t(0, 2) = cen.y();
+  t(1, 2) = -cen.x();
+  c.m = t * Eigen::Vector3d(1.0, 1.0, 1.0 / ext).asDiagonal();
+  const Eigen::Vector3d lg(load.force.x(), load.force.y(), load.torque.z());
+  c.l = c.m.transpose() * lg;
+  c.xi0 = c.l / c.l.squaredNorm();
+  const Eigen::Vector3d lh = c.l.normalized();
+  // Complete lh to an orthonormal frame.
+  const Eigen::Vector3d trial = std::abs(lh.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d e1 = (trial - trial.dot(lh) * lh).normalized();
+  c.n.col(0) = e1;
+  c.n.col(1) = lh.cross(e1);
+  return c;
+}
+
+struct Eval {
+  Eigen::Vector3d xi_prime;
+  TwistIntegrals t;
+  double phi = 0;
+  Eigen::Vector2d grad = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d hess = Eigen::Matrix2d::Zero();
+  double residual = 0;
+};
+
+double TotalNormalLoad(const Gripper& gripper, const PressureField& f) {
+  const LipMoments& m = gripper.moments();
+  return f.p0 * m.m0 + f.a * m.mx + f.b * m.my;
+}
+
+}  // namespace
+
+double FrictionResidual(const Gripper& gripper, const PressureField& field, const Wrench& load,
+                        const FrictionSolution& s) {
+  const Eigen::Vector3d l(load.force.x(), load.force.y(), load.torque.z() / gripper.Extent());
+  if (s.status == FrictionStatus::kNoTangentialLoad) return l.norm();
+  const Eigen::Vector3d xi(s.twist.x(), s.twist.y(), s.twist.z() / gripper.Extent());
+  const TwistIntegrals t = GripperTwistIntegrals(gripper, field, xi, false);
+  const Eigen::Vector3d g(t.g.x(), t.g.y(), t.g.z() / gripper.Extent());
+  return (l - s.f_min * g).norm() / l.norm();
+}
+
+FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& field,
+                               const Wrench& load, const FrictionOptions& options) {
+  FrictionSolution sol;
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("FrictionOptions: " + why);
+  const double n_total = TotalNormalLoad(gripper, field);
+  const PressureMinimum pmin = MinimumPressure(gripper, field);
+  const double p_scale = std::abs(field.p0) + gripper.Extent() * std::hypot(field.a, field.b);
+  if (pmin.value < -1e-12 * p_scale || !(n_total > 0.0)) {
+    sol.status = FrictionStatus::kLipsUnloaded;
+    std::ostringstream os;
+    os << "the lip pressure is negative (" << pmin.value << " N/m at cup " << pmin.cup
+       << "): the cup detaches before it can slip";
+    sol.message = os.str();
+    return sol;
+  }
+  const Chart chart = MakeChart(gripper, load);
+  // No tangential load: |(Fx, Fy, Tz/extent)| negligible next to the normal line load.
+  if (!(chart.l.norm() > 1e-14 * n_total)) {
+    sol.status = FrictionStatus::kNoTangentialLoad;
+    sol.message = "no tangential load: f = 0";
+    return sol;
+  }
+  const double rel_tol = options.quadrature_tolerance;
+  auto evaluate = [&](const Eigen::Vector2d& z, bool with_h) {
+    Eval e;
+    e.xi_prime = chart.xi0 + chart.n * z;
+    e.t = GripperTwistIntegrals(gripper, field, chart.m * e.xi_prime, with_h, rel_tol);
+    e.phi = e.t.d;
+    const Eigen::Vector3d gp = chart.m.transpose() * e.t.g;
+    e.grad = chart.n.transpose() * gp;
+    if (with_h) e.hess = chart.n.transpose() * chart.m.transpose() * e.t.h * chart.m * chart.n;
+    // Eqs. 15, 16, 20 in the chart: L' = f G' with f = 1/D at the optimum.
+    e.residual = (chart.l - gp / e.phi).norm() / chart.l.norm();
+    return e;
+  };
+  Eigen::Vector2d z = Eigen::Vector2d::Zero();
+  Eval cur = evaluate(z, true);
+  int it = 0;
+  bool stalled = false;
+  for (; it < options.max_iterations && cur.residual > options.tolerance; ++it) {
+    Eigen::Vector2d d;
+    Eigen::LLT<Eigen::Matrix2d> llt(cur.hess);
+    if (llt.info() == Eigen::Success && cur.hess.allFinite()) d = -llt.solve(cur.grad);
+    if (!d.allFinite() || d.dot(cur.grad) >= 0.0) {
+      const double tr = cur.hess.trace();
+      d = -cur.grad / (tr > 0 && std::isfinite(tr) ? tr : 1.0);
+    }
+    // Armijo backtracking on D (convex, so a decrease always exists along a descent direction).
+    double step = 1.0;
+    Eval next;
+    bool accepted = false;
+    for (int ls = 0; ls < 60; ++ls, step *= 0.5) {
+      next = evaluate(z + step * d, false);
+      if (next.phi <= cur.phi + 1e-4 * step * cur.grad.dot(d)) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      stalled = true;  // no decrease representable in floating point
+      break;
+    }
+    z += step * d;
+    cur = evaluate(z, true);
+  }
+  sol.iterations = it;
+  sol.residual = cur.residual;
+  sol.f_min = 1.0 / cur.phi;
+  const Eigen::Vector3d xi = chart.m * cur.xi_prime;  // gripper frame
+  const double ext = gripper.Extent();
+  const Eigen::Vector3d scaled(xi.x(), xi.y(), xi.z() * ext);
+  sol.twist = scaled.normalized();
+  // Translation when the turning part of the velocity over the lips is below 1e-12 of the
+  // sliding part: K lies more than 1e12 extents away.
+  const Eigen::Vector2d cen = gripper.LipCentroid();
+  const Eigen::Vector2d v_at_c(xi.x() - xi.z() * cen.y(), xi.y() + xi.z() * cen.x());
+  if (std::abs(xi.z()) * ext <= 1e-12 * v_at_c.norm()) {
+    sol.translation = true;
+    sol.sense = 0;
+  } else {
+    sol.translation = false;
+    sol.k = Eigen::Vector2d(-xi.y() / xi.z(), xi.x() / xi.z());
+    sol.sense = xi.z() > 0 ? 1 : -1;
+  }
+  if (cur.residual <= options.tolerance || (stalled && cur.residual <= options.accept_tolerance)) {
+    sol.status = FrictionStatus::kSolved;
+    sol.message = sol.translation ? "pure translation (K at infinity)" : "rotation about K";
+  } else {
+    sol.status = FrictionStatus::kNotConverged;
+    std::ostringstream os;
+    os << "K solve did not converge: residual " << cur.residual << " after " << it
+       << " Newton iterations";
+    sol.message = os.str();
+  }
+  return sol;
+}
+
+}  // namespace holdfast
