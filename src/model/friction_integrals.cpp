@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -40,11 +41,15 @@ PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& seg, const AffineLineP
   const double wn = pa * h_f0 + pb * h * d_r;
   out.w = wu * u + wn * n;
   if (!with_s) return out;
+  // S is log-infinite only when the piece passes through K (s1 < 0 < s2, h = 0): there |h| is
+  // held at 1e-9 of the length. K on the line beyond the piece (h = 0, s1 s2 > 0) is finite.
   const double floor = 1e-9 * len;
-  const double he = std::abs(h) >= floor ? h : std::copysign(floor, h == 0.0 ? 1.0 : h);
+  const bool straddles = s1 < 0.0 && s2 > 0.0;
+  const double he = (straddles && std::abs(h) < floor) ? std::copysign(floor, h == 0.0 ? 1.0 : h) : h;
   const double ahe = std::abs(he);
   const double q1 = std::hypot(s1, he), q2 = std::hypot(s2, he);
-  const double f0 = std::asinh(s2 / ahe) - std::asinh(s1 / ahe);
+  const double f0 = ahe > 0.0 ? std::asinh(s2 / ahe) - std::asinh(s1 / ahe)
+                              : std::copysign(1.0, s1) * std::log(std::abs(s2) / std::abs(s1));
   const double d_s_r = s2 / q2 - s1 / q1, d_inv = 1.0 / q2 - 1.0 / q1;
   const double suu = pa * (f0 - d_s_r) + pb * ((q2 - q1) + he * he * d_inv);
   const double sun = -pa * he * d_inv + pb * he * (f0 - d_s_r);
@@ -203,8 +208,10 @@ TwistIntegrals AdaptiveArc(const LipPiece& arc, const AffineLinePressure& pr,
   while (!stack.empty()) {
     Panel pn = stack.back();
     stack.pop_back();
-    const double tol_d = rel_tol * pn.k15.abs_pv + 1e-300;
-    const double tol_f = rel_tol * pn.k15.abs_p + 1e-300;
+    // Below ~100 ulp the error estimate is rounding noise: never ask for more than that.
+    const double rel = std::max(rel_tol, 100.0 * std::numeric_limits<double>::epsilon());
+    const double tol_d = rel * pn.k15.abs_pv + 1e-300;
+    const double tol_f = rel * pn.k15.abs_p + 1e-300;
     const bool good = pn.err_d <= tol_d && pn.err_g[0] <= tol_f && pn.err_g[1] <= tol_f &&
                       pn.err_g[2] <= tol_f * lever;
     // A panel whose integrand is negligible next to the velocity scale is good as well.

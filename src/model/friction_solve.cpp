@@ -152,13 +152,26 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
       const double tr = cur.hess.trace();
       d = -cur.grad / (tr > 0 && std::isfinite(tr) ? tr : 1.0);
     }
-    // Armijo backtracking on D (convex, so a decrease always exists along a descent direction).
+    // Armijo backtracking on D (convex, so a decrease always exists along a descent
+    // direction). Once the predicted decrease is below the rounding of D itself, D can no
+    // longer judge a step: take the full Newton step if it lowers the residual of the
+    // equations instead (quadratic convergence has set in there).
+    const double predicted = -cur.grad.dot(d);
     double step = 1.0;
-    Eval next;
     bool accepted = false;
+    if (predicted <= 1e-13 * std::abs(cur.phi)) {
+      Eval next = evaluate(z + d, true);
+      if (next.residual < cur.residual) {
+        z += d;
+        cur = next;
+        continue;
+      }
+      stalled = true;
+      break;
+    }
     for (int ls = 0; ls < 60; ++ls, step *= 0.5) {
-      next = evaluate(z + step * d, false);
-      if (next.phi <= cur.phi + 1e-4 * step * cur.grad.dot(d)) {
+      const Eval next = evaluate(z + step * d, false);
+      if (next.phi <= cur.phi - 1e-4 * step * predicted) {
         accepted = true;
         break;
       }

@@ -1,0 +1,134 @@
+// The holdfast command line (INTERFACE.md): analyze, sweep.
+//
+// Exit status: 0 the design holds; 1 it does not (the report is still written); 2 bad input,
+// one line on stderr naming the file, the field and the problem; 3 internal or solver failure.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "holdfast/io/instance.h"
+#include "holdfast/io/report_table.h"
+#include "holdfast/io/result_json.h"
+#include "holdfast/io/sweep_output.h"
+#include "holdfast/model/evaluate.h"
+#include "holdfast/model/gripper.h"
+
+namespace {
+
+constexpr int kExitHolds = 0;
+constexpr int kExitDoesNotHold = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitFailure = 3;
+
+// Evaluates every load case of the instance.
+std::vector<holdfast::CaseResult> Evaluate(const holdfast::Instance& inst) {
+  const holdfast::Gripper gripper(inst.cups, inst.p_atm);
+  std::vector<holdfast::CaseResult> results;
+  results.reserve(inst.loads.size());
+  for (const auto& load : inst.loads)
+    results.push_back(holdfast::EvaluateCase(gripper, load, inst.hold));
+  return results;
+}
+
+// 3 when some K solve failed, else 1 when some case does not hold, else 0.
+int Verdict(const std::vector<holdfast::CaseResult>& results) {
+  bool holds = true;
+  for (const auto& r : results) {
+    if (!r.solved()) {
+      std::cerr << "holdfast: error: load case '" << r.name << "': " << r.friction.message << "\n";
+      return kExitFailure;
+    }
+    holds = holds && r.holds();
+  }
+  return holds ? kExitHolds : kExitDoesNotHold;
+}
+
+void PrintWarnings(const holdfast::Instance& inst) {
+  for (const auto& w : inst.warnings) std::cerr << "holdfast: warning: " << w << "\n";
+}
+
+holdfast::Instance LoadWithCups(const std::string& file) {
+  holdfast::Instance inst = holdfast::LoadInstance(file);
+  if (inst.cups.empty()) throw holdfast::InputError(file, "cups", "no cups to evaluate");
+  if (inst.loads.empty()) throw holdfast::InputError(file, "loads", "no load cases");
+  return inst;
+}
+
+int RunAnalyze(const std::string& file, bool json) {
+  const holdfast::Instance inst = LoadWithCups(file);
+  PrintWarnings(inst);
+  const auto results = Evaluate(inst);
+  if (json) {
+    std::cout << holdfast::AnalysisToJson(inst, results) << "\n";
+  } else {
+    std::cout << holdfast::AnalysisTable(inst, results);
+  }
+  return Verdict(results);
+}
+
+int RunSweep(const std::string& file, const std::string& out_dir) {
+  const holdfast::Instance inst = LoadWithCups(file);
+  PrintWarnings(inst);
+  const auto results = Evaluate(inst);
+  std::vector<std::filesystem::path> written;
+  try {
+    written = holdfast::WriteSweep(inst, results, out_dir);
+  } catch (const std::runtime_error& e) {
+    throw holdfast::InputError(out_dir, "--out", e.what());
+  }
+  std::cout << holdfast::AnalysisTable(inst, results);
+  for (const auto& p : written) std::cout << "wrote " << p.string() << "\n";
+  return Verdict(results);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"holdfast: vacuum gripper contact model (Mantriota 2007) and cup layout design"};
+  app.set_version_flag("--version", std::string("holdfast ") + HOLDFAST_VERSION);
+  app.require_subcommand(1);
+
+  std::string analyze_file;
+  bool analyze_json = false;
+  auto* analyze = app.add_subcommand("analyze", "Evaluate the cups of FILE for every load case");
+  analyze->add_option("FILE", analyze_file, "Instance file (JSON)")->required();
+  analyze->add_flag("--json", analyze_json, "Print exactly one JSON document");
+
+  std::string sweep_file, sweep_out;
+  auto* sweep = app.add_subcommand("sweep", "vl_min, f_min, p0, corner pressures and K against the sweep parameter");
+  sweep->add_option("FILE", sweep_file, "Instance file (JSON)")->required();
+  sweep->add_option("--out", sweep_out, "Output folder for sweep.csv and the plots")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    for (char& c : msg)
+      if (c == '\n') c = ' ';
+    std::cerr << "holdfast: error: command line: " << msg << " (see holdfast --help)\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (*analyze) return RunAnalyze(analyze_file, analyze_json);
+    if (*sweep) return RunSweep(sweep_file, sweep_out);
+  } catch (const holdfast::InputError& e) {
+    std::cerr << "holdfast: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "holdfast: internal error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitFailure;
+}

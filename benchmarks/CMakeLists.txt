@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(model_benchmark model_benchmark.cpp)
+target_compile_options(model_benchmark PRIVATE ${HOLDFAST_WARNINGS})
+target_link_libraries(model_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)

@@ -1,0 +1,54 @@
+#pragma once
+/// @file
+/// The instance file of INTERFACE.md: part, cups, vacuum, load cases, safety factors.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "holdfast/io/input_error.h"
+#include "holdfast/model/cup.h"
+#include "holdfast/model/evaluate.h"
+#include "holdfast/model/load_case.h"
+
+namespace holdfast {
+
+/// Everything `analyze` and `sweep` need, in SI units (lengths converted from `units.length`).
+struct Instance {
+  std::string name;               ///< "name", else the file stem
+  std::string source;             ///< the file it was read from, as given
+  double length_unit = 1.0;       ///< metres per unit of the file's lengths
+  double p_atm = 101325.0;        ///< environment.p_atm, Pa
+  double g = 9.81;                ///< environment.g, m/s^2
+  PartProperties part;            ///< mass (kg), com (m), inertia (kg m^2)
+  bool has_part = false;          ///< part.mass and part.com were given
+  std::vector<Cup> cups;          ///< placed in the gripper frame
+  HoldCriteria hold;              ///< vacuum.level, part.friction, safety factors
+  std::optional<double> vacuum_max;  ///< vacuum.max, the generator's best level
+  std::vector<LoadCase> loads;    ///< every load case, sweeps expanded, in file order
+  std::vector<std::string> warnings;  ///< unknown fields and other non-fatal remarks
+};
+
+/// Reads and validates an instance file. Throws InputError (file, field, problem) for an
+/// unreadable file, malformed JSON, a missing or mistyped field, a non-finite or out-of-range
+/// number, an unknown shape or load type, or a lip that is not a simple curve.
+///
+/// `field` is a JSON path ("cups[1].diameter", "loads[0].sweep.step_deg"), empty when the whole
+/// file is at fault (unreadable: "cannot read file: ..."; not JSON: "malformed JSON at line L,
+/// column C: ..."). Defaults: name = the file stem, units.length "m" (or "mm", "cm": scales cup
+/// sizes and centres, polygon lips, part.com and face coordinates; never masses, inertias,
+/// wrenches or accelerations), p_atm = 101325 Pa, g = 9.81 m/s^2, cup center [0, 0],
+/// angle_deg 0, stiffness 1, corner_radius min(size)/2, safety factors 1, load name "load<i>",
+/// pose axis "x". vacuum.level is required when there are cups; pose and sweep loads require
+/// part.mass and part.com. Numbers beyond any physical gripper (lengths over 1e6 m, masses over
+/// 1e9 kg, sweeps of more than 100000 steps, ...) are rejected rather than left to overflow.
+/// Unknown fields are not errors: each adds "FILE: unknown field 'path' ignored" to `warnings`.
+/// `part.face` and `optimize` are only checked for form here; the face itself is not kept.
+Instance LoadInstance(const std::filesystem::path& path);
+
+/// The same from text; `source` names it in errors; relative paths resolve against `base_dir`.
+Instance ParseInstance(const std::string& text, const std::string& source,
+                       const std::filesystem::path& base_dir = {});
+
+}  // namespace holdfast

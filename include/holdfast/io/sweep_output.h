@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// `holdfast sweep`: the paper's kind of study as CSV and plots.
+
+#include <filesystem>
+#include <vector>
+
+#include "holdfast/io/instance.h"
+#include "holdfast/model/evaluate.h"
+
+namespace holdfast {
+
+/// Writes into `out_dir` (created if missing):
+/// - `sweep.csv`: one row per load case: case, group, parameter, Fx..Tz, p0, a, b, p_min,
+///   vl_min, f_min, x_K, y_K, sense, holds, then one column per lip corner pressure;
+/// - `vl_min.svg|png` (Fig. 12), `pressure.svg|png` (p0 and corner pressures, Fig. 13),
+///   `k.svg|png` (x_K, y_K, Fig. 14), `f_min.svg|png` (Fig. 15), against the sweep parameter
+///   (the case index where cases carry no parameter).
+/// Returns the paths written. Throws std::runtime_error naming a path that cannot be written.
+std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
+                                              const std::vector<CaseResult>& results,
+                                              const std::filesystem::path& out_dir);
+
+}  // namespace holdfast

@@ -1,0 +1,779 @@
+#include "holdfast/io/instance.h"
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string_view>
+#include <system_error>
+#include <unordered_map>
+
+namespace holdfast {
+namespace {
+
+// Ordered, so that warnings about unknown fields come in the order of the file.
+using Json = nlohmann::ordered_json;
+
+// Bounds on the numbers of a sensible instance. Beyond them the model overflows or loses all
+// precision (1e308 m squared is infinite) long before any physical gripper is described, so they
+// are rejected as input errors rather than left to turn into NaN in a solve (exit 3).
+constexpr double kMaxLength = 1e6;         // m: sizes and coordinates
+constexpr double kMinSize = 1e-9;          // m: below this the lip moments underflow
+constexpr double kMaxMass = 1e9;           // kg
+constexpr double kMaxPressure = 1e9;       // Pa
+constexpr double kMaxAcceleration = 1e6;   // m/s^2: g and the load's acceleration
+constexpr double kMaxAngleDeg = 1e6;       // deg: beyond it sin/cos of the angle are noise
+constexpr double kMaxWrench = 1e12;        // N, N m
+constexpr double kMaxInertia = 1e12;       // kg m^2
+constexpr double kMaxFactor = 1e6;         // dimensionless: stiffness, friction, safety factors
+constexpr double kMinStiffness = 1e-6;     // relative; smaller makes the normal system singular
+constexpr double kMaxSweepSteps = 100000;  // per sweep
+constexpr std::size_t kMaxLoadCases = 1000000;  // over the whole file, sweeps expanded
+constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+
+constexpr const char* kValidShapes =
+    "circle, square, rectangle, rounded_rectangle, oval, slot, polygon";
+
+// Shortest text that reads back to the same double: 0.05 -> "0.05", 1e308 -> "1e+308"; whole
+// numbers of moderate size in full, 100000 rather than 1e+05.
+std::string Num(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  if (std::abs(v) < 1e7 && v == std::trunc(v)) {
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+  }
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string Field(const std::string& path, std::string_view key) {
+  return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string Item(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+
+// Error text of nlohmann is quoted back to the user: keep it on one printable line and short.
+std::string Printable(std::string_view s, std::size_t max_len = 160) {
+  std::string out;
+  for (const unsigned char c : s) {
+    if (out.size() >= max_len) {
+      out += "...";
+      break;
+    }
+    if (c < 0x20 || c >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+// Records where the parser gave up: nlohmann reports number overflow ("1e400") as an
+// out_of_range exception without a position, but hands the position to a SAX handler.
+class ErrorLocator : public nlohmann::json_sax<Json> {
+ public:
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override { return true; }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return true; }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) override {
+    found = true;
+    byte = position;
+    what = ex.what();
+    return false;
+  }
+
+  bool found = false;
+  std::size_t byte = 0;  // characters read, the offending one included (nlohmann's count)
+  std::string what;
+};
+
+// "syntax error while parsing value - unexpected end of input; ..." out of
+// "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ...".
+std::string ShortReason(std::string what) {
+  if (what.rfind("[json.exception.", 0) == 0) {
+    const auto close = what.find("] ");
+    if (close != std::string::npos) what.erase(0, close + 2);
+  }
+  if (what.rfind("parse error", 0) == 0) {
+    const auto colon = what.find(": ");
+    if (colon != std::string::npos) what.erase(0, colon + 2);
+  }
+  return Printable(what);
+}
+
+// The JSON document, or InputError "malformed JSON at line L, column C: reason".
+Json ParseJson(const std::string& text, const std::string& source) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(source, "",
+                     "malformed JSON at line 1, column 1: empty file (expected a JSON object)");
+  try {
+    return Json::parse(text);
+  } catch (const Json::exception& e) {
+    ErrorLocator locator;
+    Json::sax_parse(text, &locator);
+    const std::size_t byte = locator.found ? locator.byte : 0;
+    const std::string reason = ShortReason(locator.found ? locator.what : e.what());
+    // The offending character is the last one read; past the end for a truncated file.
+    const std::size_t idx = std::min(byte > 0 ? byte - 1 : 0, text.size());
+    const std::size_t line = 1 + std::count(text.begin(), text.begin() + idx, '\n');
+    const std::size_t nl = idx == 0 ? std::string::npos : text.rfind('\n', idx - 1);
+    const std::size_t column = nl == std::string::npos ? idx + 1 : idx - nl;
+    throw InputError(source, "",
+                     "malformed JSON at line " + std::to_string(line) + ", column " +
+                         std::to_string(column) + ": " + reason);
+  }
+}
+
+// Reads one instance document into an Instance. Every accessor checks the JSON type and the
+// range before it converts, so no nlohmann type error can escape; Parse still converts one as a
+// last resort, naming the field that was being read.
+class InstanceParser {
+ public:
+  InstanceParser(std::string source, std::filesystem::path base_dir)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+
+  Instance Parse(const Json& root) {
+    try {
+      return ParseRoot(root);
+    } catch (const Json::exception& e) {
+      Fail(current_, "unexpected JSON value: " + ShortReason(e.what()));
+    }
+  }
+
+ private:
+  [[noreturn]] void Fail(const std::string& field, const std::string& problem) const {
+    throw InputError(source_, field, problem);
+  }
+
+  void Warn(const std::string& message) { inst_.warnings.push_back(source_ + ": " + message); }
+
+  // Warns about every key of `obj` not in `known`: a typo must not pass silently, but a newer
+  // file with more fields still reads.
+  void WarnUnknown(const Json& obj, const std::string& path,
+                   std::initializer_list<std::string_view> known) {
+    for (const auto& [key, value] : obj.items()) {
+      if (std::find(known.begin(), known.end(), key) == known.end())
+        Warn("unknown field '" + Printable(Field(path, key)) + "' ignored");
+    }
+  }
+
+  static const Json* Find(const Json& obj, std::string_view key) {
+    const auto it = obj.find(std::string(key));
+    return it == obj.end() ? nullptr : &*it;
+  }
+
+  const Json& Require(const Json& obj, const std::string& path, std::string_view key,
+                      const std::string& hint = {}) {
+    const Json* v = Find(obj, key);
+    if (!v) Fail(Field(path, key), "is required" + hint);
+    return *v;
+  }
+
+  [[noreturn]] void TypeError(const Json& v, const std::string& path, std::string_view expected) {
+    Fail(path, "expected " + std::string(expected) + ", got " + v.type_name());
+  }
+
+  const Json& Object(const Json& v, const std::string& path) {
+    current_ = path;
+    if (!v.is_object()) TypeError(v, path, "an object");
+    return v;
+  }
+
+  const Json& Array(const Json& v, const std::string& path) {
+    current_ = path;
+    if (!v.is_array()) TypeError(v, path, "an array");
+    return v;
+  }
+
+  std::string String(const Json& v, const std::string& path) {
+    current_ = path;
+    if (!v.is_string()) TypeError(v, path, "a string");
+    return v.get<std::string>();
+  }
+
+  // A finite number with |v| <= max; `unit` names the bound's unit in the message.
+  double Number(const Json& v, const std::string& path, double max = kMaxFactor,
+                const std::string& unit = {}) {
+    current_ = path;
+    if (!v.is_number()) TypeError(v, path, "a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) Fail(path, "must be a finite number (got " + Num(x) + ")");
+    if (std::abs(x) > max)
+      Fail(path, "is too large: magnitude at most " + Num(max) + unit + " (got " + Num(x) + ")");
+    return x;
+  }
+
+  double Positive(const Json& v, const std::string& path, double max,
+                  const std::string& unit = {}) {
+    const double x = Number(v, path, std::numeric_limits<double>::max());
+    if (!(x > 0.0)) Fail(path, "must be a positive number (got " + Num(x) + ")");
+    if (x > max) Fail(path, "must be at most " + Num(max) + unit + " (got " + Num(x) + ")");
+    return x;
+  }
+
+  double InRange(const Json& v, const std::string& path, double lo, double hi) {
+    const double x = Number(v, path, std::numeric_limits<double>::max());
+    if (!(x >= lo && x <= hi))
+      Fail(path, "must be in [" + Num(lo) + ", " + Num(hi) + "] (got " + Num(x) + ")");
+    return x;
+  }
+
+  double AtLeast(const Json& v, const std::string& path, double lo, double max) {
+    const double x = Number(v, path, std::numeric_limits<double>::max());
+    if (!(x >= lo)) Fail(path, "must be a number >= " + Num(lo) + " (got " + Num(x) + ")");
+    if (x > max) Fail(path, "must be at most " + Num(max) + " (got " + Num(x) + ")");
+    return x;
+  }
+
+  // " m" or " mm": the unit of the file's lengths, for bounds quoted in file units.
+  std::string LengthUnitSuffix() const { return " " + unit_name_; }
+
+  // A coordinate in file units, returned in metres.
+  double Coordinate(const Json& v, const std::string& path) {
+    return unit_ * Number(v, path, kMaxLength / unit_, LengthUnitSuffix());
+  }
+
+  // A cup size (side, diameter, ...) in file units, returned in metres.
+  double Size(const Json& v, const std::string& path) {
+    const double x = Positive(v, path, kMaxLength / unit_, LengthUnitSuffix());
+    if (x * unit_ < kMinSize)
+      Fail(path, "is too small: at least " + Num(kMinSize / unit_) + LengthUnitSuffix() + " (got " +
+                     Num(x) + ")");
+    return unit_ * x;
+  }
+
+  // An array of exactly n elements; `form` shows the expected shape, e.g. "[x, y]".
+  const Json& Tuple(const Json& v, const std::string& path, std::size_t n, std::string_view form) {
+    current_ = path;
+    if (!v.is_array()) Fail(path, "expected " + std::string(form) + ", got " + v.type_name());
+    if (v.size() != n)
+      Fail(path, "expected " + std::string(form) + ", got an array of " + std::to_string(v.size()) +
+                     " element" + (v.size() == 1 ? "" : "s"));
+    return v;
+  }
+
+  Eigen::Vector2d Point2(const Json& v, const std::string& path) {
+    const Json& a = Tuple(v, path, 2, "[x, y]");
+    return {Coordinate(a[0], Item(path, 0)), Coordinate(a[1], Item(path, 1))};
+  }
+
+  Eigen::Vector3d Point3(const Json& v, const std::string& path) {
+    const Json& a = Tuple(v, path, 3, "[x, y, z]");
+    return {Coordinate(a[0], Item(path, 0)), Coordinate(a[1], Item(path, 1)),
+            Coordinate(a[2], Item(path, 2))};
+  }
+
+  // At least three [x, y] points, in metres.
+  std::vector<Eigen::Vector2d> Points(const Json& v, const std::string& path) {
+    const Json& a = Array(v, path);
+    std::vector<Eigen::Vector2d> pts;
+    pts.reserve(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) pts.push_back(Point2(a[i], Item(path, i)));
+    return pts;
+  }
+
+  double AngleDeg(const Json& v, const std::string& path) {
+    return Number(v, path, kMaxAngleDeg, " deg");
+  }
+
+  Instance ParseRoot(const Json& root) {
+    current_.clear();
+    if (!root.is_object())
+      Fail("", std::string("expected a JSON object at the top level, got ") + root.type_name());
+    WarnUnknown(root, "",
+                {"name", "description", "units", "environment", "part", "cups", "vacuum", "loads",
+                 "safety", "optimize"});
+    inst_.source = source_;
+    inst_.name = std::filesystem::path(source_).stem().string();
+    if (const Json* v = Find(root, "name")) {
+      inst_.name = String(*v, "name");
+      if (inst_.name.empty()) Fail("name", "must not be empty");
+    }
+    if (const Json* v = Find(root, "description")) String(*v, "description");
+    if (const Json* v = Find(root, "units")) ParseUnits(*v);
+    if (const Json* v = Find(root, "environment")) ParseEnvironment(*v);
+    if (const Json* v = Find(root, "part")) ParsePart(*v);
+    if (const Json* v = Find(root, "cups")) ParseCups(*v);
+    ParseVacuum(Find(root, "vacuum"));
+    if (const Json* v = Find(root, "safety")) ParseSafety(*v);
+    if (const Json* v = Find(root, "loads")) ParseLoads(*v);
+    // Validated by the optimiser (a later issue); only its form is checked here.
+    if (const Json* v = Find(root, "optimize")) Object(*v, "optimize");
+    std::string why;
+    if (!inst_.hold.IsValid(&why)) Fail("", why);  // unreachable: every field checked above
+    return std::move(inst_);
+  }
+
+  void ParseUnits(const Json& v) {
+    const Json& units = Object(v, "units");
+    WarnUnknown(units, "units", {"length"});
+    if (const Json* l = Find(units, "length")) {
+      const std::string name = String(*l, "units.length");
+      if (name == "m") {
+        unit_ = 1.0;
+      } else if (name == "cm") {
+        unit_ = 0.01;
+      } else if (name == "mm") {
+        unit_ = 0.001;
+      } else {
+        Fail("units.length", "unknown length unit '" + Printable(name) + "' (valid: m, mm, cm)");
+      }
+      unit_name_ = name;
+    }
+    inst_.length_unit = unit_;
+  }
+
+  void ParseEnvironment(const Json& v) {
+    const Json& env = Object(v, "environment");
+    WarnUnknown(env, "environment", {"p_atm", "g"});
+    if (const Json* p = Find(env, "p_atm"))
+      inst_.p_atm = Positive(*p, "environment.p_atm", kMaxPressure, " Pa");
+    if (const Json* g = Find(env, "g"))
+      inst_.g = Positive(*g, "environment.g", kMaxAcceleration, " m/s^2");
+  }
+
+  void ParsePart(const Json& v) {
+    const Json& part = Object(v, "part");
+    WarnUnknown(part, "part", {"mass", "com", "inertia", "friction", "face"});
+    const Json* mass = Find(part, "mass");
+    const Json* com = Find(part, "com");
+    if (mass) inst_.part.mass = Positive(*mass, "part.mass", kMaxMass, " kg");
+    if (com) inst_.part.com = Point3(*com, "part.com");
+    has_mass_ = mass != nullptr;
+    has_com_ = com != nullptr;
+    inst_.has_part = has_mass_ && has_com_;
+    if (const Json* in = Find(part, "inertia")) inst_.part.inertia = Inertia(*in, "part.inertia");
+    if (const Json* f = Find(part, "friction"))
+      inst_.hold.friction = AtLeast(*f, "part.friction", 0.0, kMaxFactor);
+    if (const Json* face = Find(part, "face")) ParseFace(*face, "part.face");
+  }
+
+  // kg m^2, never scaled by units.length; symmetric within 1e-9 of its largest entry.
+  Eigen::Matrix3d Inertia(const Json& v, const std::string& path) {
+    const Json& rows = Tuple(v, path, 3, "a 3x3 array [[Ixx, Ixy, Ixz], [...], [...]]");
+    Eigen::Matrix3d m;
+    for (int r = 0; r < 3; ++r) {
+      const std::string row_path = Item(path, r);
+      const Json& row = Tuple(rows[r], row_path, 3, "a row of 3 numbers");
+      for (int c = 0; c < 3; ++c)
+        m(r, c) = Number(row[c], Item(row_path, c), kMaxInertia, " kg m^2");
+    }
+    const double scale = m.cwiseAbs().maxCoeff();
+    for (int r = 0; r < 3; ++r)
+      for (int c = r + 1; c < 3; ++c)
+        if (std::abs(m(r, c) - m(c, r)) > 1e-9 * scale)
+          Fail(path, "must be symmetric: [" + std::to_string(r) + "][" + std::to_string(c) +
+                         "] = " + Num(m(r, c)) + " but [" + std::to_string(c) + "][" +
+                         std::to_string(r) + "] = " + Num(m(c, r)));
+    return 0.5 * (m + m.transpose());
+  }
+
+  // Only the form for now: the face polygon is validated (with CGAL) when the optimiser needs it.
+  void ParseFace(const Json& v, const std::string& path) {
+    const Json& face = Object(v, path);
+    WarnUnknown(face, path, {"outer", "holes", "dxf", "scale"});
+    const Json* outer = Find(face, "outer");
+    const Json* dxf = Find(face, "dxf");
+    if (outer && dxf) Fail(path, "give either 'outer' or 'dxf', not both");
+    if (!outer && !dxf) Fail(path, "needs 'outer' (a polygon [[x, y], ...]) or 'dxf' (a file)");
+    if (outer) {
+      FacePolygon(*outer, Field(path, "outer"));
+      if (const Json* holes = Find(face, "holes")) {
+        const std::string holes_path = Field(path, "holes");
+        const Json& list = Array(*holes, holes_path);
+        for (std::size_t i = 0; i < list.size(); ++i) FacePolygon(list[i], Item(holes_path, i));
+      }
+      if (Find(face, "scale")) Warn("field '" + Field(path, "scale") + "' applies only to 'dxf'");
+      return;
+    }
+    const std::string dxf_path = Field(path, "dxf");
+    const std::string file = String(*dxf, dxf_path);
+    if (file.empty()) Fail(dxf_path, "must name a file");
+    if (const Json* s = Find(face, "scale")) Positive(*s, Field(path, "scale"), kMaxLength, " m");
+    if (Find(face, "holes")) Warn("field '" + Field(path, "holes") + "' applies only to 'outer'");
+    std::filesystem::path p(file);
+    if (p.is_relative()) p = base_dir_ / p;
+    std::error_code ec;
+    const auto status = std::filesystem::status(p, ec);
+    if (ec || !std::filesystem::exists(status))
+      Fail(dxf_path, "cannot read file '" + p.string() +
+                         "': " + (ec ? ec.message() : std::string("no such file")));
+    if (std::filesystem::is_directory(status))
+      Fail(dxf_path, "cannot read file '" + p.string() + "': is a directory");
+  }
+
+  void FacePolygon(const Json& v, const std::string& path) {
+    const auto pts = Points(v, path);
+    if (pts.size() < 3)
+      Fail(path, "a polygon needs at least 3 points (got " + std::to_string(pts.size()) + ")");
+  }
+
+  void ParseCups(const Json& v) {
+    const Json& cups = Array(v, "cups");
+    inst_.cups.reserve(cups.size());
+    for (std::size_t i = 0; i < cups.size(); ++i)
+      inst_.cups.push_back(ParseCup(cups[i], Item("cups", i)));
+  }
+
+  Cup ParseCup(const Json& v, const std::string& path) {
+    const Json& obj = Object(v, path);
+    const Json& shape_json =
+        Require(obj, path, "shape", std::string(" (valid: ") + kValidShapes + ")");
+    const std::string shape_name = String(shape_json, Field(path, "shape"));
+    LipShape shape{};
+    try {
+      shape = LipShapeFromString(shape_name);
+    } catch (const std::invalid_argument&) {
+      Fail(Field(path, "shape"),
+           "unknown shape '" + Printable(shape_name) + "' (valid: " + kValidShapes + ")");
+    }
+    switch (shape) {
+      case LipShape::kCircle:
+        WarnUnknown(obj, path,
+                    {"shape", "center", "angle_deg", "stiffness", "name", "diameter", "radius"});
+        break;
+      case LipShape::kSquare:
+        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "side"});
+        break;
+      case LipShape::kRectangle:
+        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "size"});
+        break;
+      case LipShape::kRoundedRectangle:
+        WarnUnknown(obj, path,
+                    {"shape", "center", "angle_deg", "stiffness", "name", "size", "corner_radius"});
+        break;
+      case LipShape::kPolygon:
+        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "lip"});
+        break;
+    }
+
+    Eigen::Vector2d center = Eigen::Vector2d::Zero();
+    if (const Json* c = Find(obj, "center")) center = Point2(*c, Field(path, "center"));
+    double angle = 0.0;
+    if (const Json* a = Find(obj, "angle_deg"))
+      angle = AngleDeg(*a, Field(path, "angle_deg")) * std::numbers::pi / 180.0;
+    double stiffness = 1.0;
+    if (const Json* k = Find(obj, "stiffness")) {
+      const std::string k_path = Field(path, "stiffness");
+      stiffness = Positive(*k, k_path, kMaxFactor);
+      if (stiffness < kMinStiffness)
+        Fail(k_path,
+             "is too small: at least " + Num(kMinStiffness) + " (got " + Num(stiffness) + ")");
+    }
+    std::string name;
+    if (const Json* n = Find(obj, "name")) name = String(*n, Field(path, "name"));
+
+    // Lip errors on a polygon are about its vertex list; on the other shapes about the cup.
+    const std::string lip_path = shape == LipShape::kPolygon ? Field(path, "lip") : path;
+    try {
+      Cup cup{MakeLip(obj, path, shape, center, angle), stiffness, std::move(name)};
+      const double area = cup.lip.Area();
+      if (!(std::isfinite(area) && area > 0.0) || !(cup.lip.Radius() >= kMinSize))
+        Fail(lip_path, "lip is too small or degenerate (area " + Num(area) + " m^2)");
+      return cup;
+    } catch (const std::invalid_argument& e) {  // GeometryError
+      Fail(lip_path, e.what());
+    }
+  }
+
+  Lip MakeLip(const Json& obj, const std::string& path, LipShape shape,
+              const Eigen::Vector2d& center, double angle) {
+    switch (shape) {
+      case LipShape::kCircle: {
+        const Json* d = Find(obj, "diameter");
+        const Json* r = Find(obj, "radius");
+        if (d && r) Fail(path, "give either 'diameter' or 'radius' of a circle, not both");
+        if (!d && !r) Fail(Field(path, "diameter"), "is required for a circle (or 'radius')");
+        const double radius =
+            d ? 0.5 * Size(*d, Field(path, "diameter")) : Size(*r, Field(path, "radius"));
+        return Lip::Circle(radius, center);
+      }
+      case LipShape::kSquare:
+        return Lip::Square(Size(Require(obj, path, "side"), Field(path, "side")), center, angle);
+      case LipShape::kRectangle:
+        return Lip::Rectangle(RectSize(obj, path), center, angle);
+      case LipShape::kRoundedRectangle: {
+        const Eigen::Vector2d size = RectSize(obj, path);
+        const double half_min = 0.5 * size.minCoeff();
+        double r = half_min;  // an oval (slot cup) by default
+        if (const Json* c = Find(obj, "corner_radius")) {
+          const std::string c_path = Field(path, "corner_radius");
+          const double given = Number(*c, c_path, kMaxLength / unit_, LengthUnitSuffix());
+          r = given * unit_;
+          if (!(r >= 0.0 && r <= half_min * (1.0 + 1e-12)))
+            Fail(c_path, "must be in [0, min(size)/2] = [0, " + Num(half_min / unit_) + "] (got " +
+                             Num(given) + ")");
+          r = std::min(r, half_min);
+        }
+        return Lip::RoundedRectangle(size, r, center, angle);
+      }
+      case LipShape::kPolygon: {
+        const std::string lip_path = Field(path, "lip");
+        const auto pts =
+            Points(Require(obj, path, "lip", " for a polygon: [[x, y], ...]"), lip_path);
+        if (pts.size() < 3)
+          Fail(lip_path,
+               "a polygon lip needs at least 3 vertices (got " + std::to_string(pts.size()) + ")");
+        return Lip::Polygon(pts, center, angle);
+      }
+    }
+    Fail(path, "unhandled shape");  // unreachable: every LipShape is listed
+  }
+
+  Eigen::Vector2d RectSize(const Json& obj, const std::string& path) {
+    const std::string size_path = Field(path, "size");
+    const Json& a =
+        Tuple(Require(obj, path, "size", ": [width, height]"), size_path, 2, "[width, height]");
+    return {Size(a[0], Item(size_path, 0)), Size(a[1], Item(size_path, 1))};
+  }
+
+  void ParseVacuum(const Json* v) {
+    if (!v) {
+      if (!inst_.cups.empty()) Fail("vacuum", "is required when there are cups: {\"level\": ...}");
+      return;
+    }
+    const Json& vac = Object(*v, "vacuum");
+    WarnUnknown(vac, "vacuum", {"level", "max"});
+    const Json* level = Find(vac, "level");
+    if (!level && !inst_.cups.empty())
+      Fail("vacuum.level", "is required when there are cups (a fraction of p_atm in [0, 1])");
+    if (level) inst_.hold.vacuum_level = InRange(*level, "vacuum.level", 0.0, 1.0);
+    if (const Json* m = Find(vac, "max")) {
+      inst_.vacuum_max = InRange(*m, "vacuum.max", 0.0, 1.0);
+      if (level && inst_.hold.vacuum_level > *inst_.vacuum_max)
+        Warn("vacuum.level " + Num(inst_.hold.vacuum_level) + " is above vacuum.max " +
+             Num(*inst_.vacuum_max));
+    }
+  }
+
+  void ParseSafety(const Json& v) {
+    const Json& s = Object(v, "safety");
+    WarnUnknown(s, "safety", {"detach", "slip"});
+    if (const Json* d = Find(s, "detach"))
+      inst_.hold.safety_detach = AtLeast(*d, "safety.detach", 1.0, kMaxFactor);
+    if (const Json* d = Find(s, "slip"))
+      inst_.hold.safety_slip = AtLeast(*d, "safety.slip", 1.0, kMaxFactor);
+  }
+
+  void ParseLoads(const Json& v) {
+    const Json& loads = Array(v, "loads");
+    // Case name -> the load entry it came from: results and "worst" are reported by name.
+    std::unordered_map<std::string, std::string> used;
+    for (std::size_t i = 0; i < loads.size(); ++i) {
+      const std::string path = Item("loads", i);
+      const std::size_t first = inst_.loads.size();
+      ParseLoad(loads[i], path, i);
+      for (std::size_t k = first; k < inst_.loads.size(); ++k) {
+        const auto [it, fresh] = used.emplace(inst_.loads[k].name, path);
+        if (!fresh)
+          Fail(Field(path, "name"), "load case '" + Printable(inst_.loads[k].name) +
+                                        "' is already defined by " + it->second);
+      }
+    }
+  }
+
+  void ParseLoad(const Json& v, const std::string& path, std::size_t index) {
+    const Json& obj = Object(v, path);
+    const Json* wrench = Find(obj, "wrench");
+    const Json* pose = Find(obj, "pose");
+    const Json* sweep = Find(obj, "sweep");
+    std::vector<std::string> kinds;
+    if (wrench) kinds.emplace_back("'wrench'");
+    if (pose) kinds.emplace_back("'pose'");
+    if (sweep) kinds.emplace_back("'sweep'");
+    if (kinds.empty()) {
+      std::string others;
+      for (const auto& [key, value] : obj.items())
+        if (key != "name" && key != "acceleration")
+          others += (others.empty() ? "" : ", ") + ("'" + Printable(key) + "'");
+      Fail(path, "unknown load type: expected exactly one of 'wrench', 'pose' or 'sweep'" +
+                     (others.empty() ? std::string() : " (got " + others + ")"));
+    }
+    if (kinds.size() > 1) {
+      std::string list = kinds[0];
+      for (std::size_t k = 1; k < kinds.size(); ++k) list += " and " + kinds[k];
+      Fail(path, "has " + list + ": give exactly one of 'wrench', 'pose' or 'sweep'");
+    }
+    WarnUnknown(obj, path, {"name", "wrench", "pose", "sweep", "acceleration"});
+
+    std::string name = "load" + std::to_string(index);
+    if (const Json* n = Find(obj, "name")) {
+      name = String(*n, Field(path, "name"));
+      if (name.empty()) Fail(Field(path, "name"), "must not be empty");
+    }
+    const Json* accel = Find(obj, "acceleration");
+
+    if (wrench) {
+      if (accel) Fail(Field(path, "acceleration"), "applies only to a 'pose' or a 'sweep' load");
+      const std::string w_path = Field(path, "wrench");
+      const Json& a = Tuple(*wrench, w_path, 6, "[Fx, Fy, Fz, Tx, Ty, Tz]");
+      std::array<double, 6> w{};
+      // N and N m: never scaled by units.length.
+      for (std::size_t k = 0; k < 6; ++k)
+        w[k] = Number(a[k], Item(w_path, k), kMaxWrench, k < 3 ? " N" : " N m");
+      LoadCase c;
+      c.name = name;
+      c.wrench = Wrench::FromArray(w);
+      AddCases({std::move(c)});
+      return;
+    }
+
+    const bool is_pose = pose != nullptr;
+    const std::string kind_path = Field(path, is_pose ? "pose" : "sweep");
+    const Json& spec = Object(is_pose ? *pose : *sweep, kind_path);
+    if (is_pose) {
+      WarnUnknown(spec, kind_path, {"axis", "angle_deg", "acceleration"});
+    } else {
+      WarnUnknown(spec, kind_path, {"axis", "from_deg", "to_deg", "step_deg", "acceleration"});
+    }
+    if (!inst_.has_part) {
+      std::string missing = !has_mass_ && !has_com_ ? "part.mass and part.com"
+                            : !has_mass_            ? "part.mass"
+                                                    : "part.com";
+      Fail(kind_path, std::string("a ") + (is_pose ? "pose" : "sweep") +
+                          " load needs part.mass and part.com (missing: " + missing + ")");
+    }
+
+    PoseSpec base;
+    if (const Json* ax = Find(spec, "axis")) base.axis = Axis(*ax, Field(kind_path, "axis"));
+    const Json* inner_accel = Find(spec, "acceleration");
+    if (accel && inner_accel)
+      Fail(Field(path, "acceleration"),
+           "is given twice: both here and in " + Field(kind_path, "acceleration"));
+    if (accel || inner_accel) {
+      const std::string a_path =
+          accel ? Field(path, "acceleration") : Field(kind_path, "acceleration");
+      const Json& a = Tuple(accel ? *accel : *inner_accel, a_path, 3, "[ax, ay, az]");
+      // m/s^2 in the world frame: not a length of the part, so never scaled by units.length.
+      for (int k = 0; k < 3; ++k)
+        base.acceleration[k] = Number(a[k], Item(a_path, k), kMaxAcceleration, " m/s^2");
+    }
+
+    if (is_pose) {
+      base.angle_deg =
+          AngleDeg(Require(spec, kind_path, "angle_deg"), Field(kind_path, "angle_deg"));
+      LoadCase c = MakePoseCase(name, inst_.part, base, inst_.g);
+      AddCases({std::move(c)});
+      return;
+    }
+
+    const double from =
+        AngleDeg(Require(spec, kind_path, "from_deg"), Field(kind_path, "from_deg"));
+    const double to = AngleDeg(Require(spec, kind_path, "to_deg"), Field(kind_path, "to_deg"));
+    const std::string step_path = Field(kind_path, "step_deg");
+    const double step =
+        Positive(Require(spec, kind_path, "step_deg"), step_path, kMaxAngleDeg, " deg");
+    const double steps = std::abs(to - from) / step;
+    if (steps > kMaxSweepSteps * (1.0 + 1e-12)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.0f", std::floor(steps));
+      Fail(step_path, "gives " + std::string(buf) + " steps from " + Num(from) + " to " + Num(to) +
+                          " deg (at most " + Num(kMaxSweepSteps) + ")");
+    }
+    try {
+      AddCases(ExpandSweep(name, inst_.part, base, from, to, step, inst_.g));
+    } catch (const std::invalid_argument& e) {  // unreachable: the bounds are checked above
+      Fail(kind_path, e.what());
+    }
+  }
+
+  // "x", "y", "z" or a nonzero [ax, ay, az], returned as a unit vector.
+  Eigen::Vector3d Axis(const Json& v, const std::string& path) {
+    current_ = path;
+    if (v.is_string()) {
+      const std::string s = v.get<std::string>();
+      if (s == "x") return Eigen::Vector3d::UnitX();
+      if (s == "y") return Eigen::Vector3d::UnitY();
+      if (s == "z") return Eigen::Vector3d::UnitZ();
+      Fail(path,
+           "unknown axis '" + Printable(s) + "' (valid: \"x\", \"y\", \"z\" or [ax, ay, az])");
+    }
+    if (!v.is_array()) TypeError(v, path, "\"x\", \"y\", \"z\" or [ax, ay, az]");
+    const Json& a = Tuple(v, path, 3, "\"x\", \"y\", \"z\" or [ax, ay, az]");
+    Eigen::Vector3d axis;
+    for (int k = 0; k < 3; ++k) axis[k] = Number(a[k], Item(path, k), kMaxLength);
+    // stableNorm: [1e-200, 1e-200, 0] is a direction, not zero.
+    const double norm = axis.stableNorm();
+    if (!(norm > 0.0)) Fail(path, "must be a nonzero vector (got [0, 0, 0])");
+    return axis / norm;
+  }
+
+  void AddCases(std::vector<LoadCase> cases) {
+    if (inst_.loads.size() + cases.size() > kMaxLoadCases)
+      Fail("loads", "has more than " + std::to_string(kMaxLoadCases) +
+                        " load cases with the sweeps expanded");
+    for (auto& c : cases) inst_.loads.push_back(std::move(c));
+  }
+
+  std::string source_;
+  std::filesystem::path base_dir_;
+  Instance inst_;
+  double unit_ = 1.0;  // metres per file length unit
+  std::string unit_name_ = "m";
+  bool has_mass_ = false;
+  bool has_com_ = false;
+  std::string current_;  // the field being read, for the last-resort error
+};
+
+}  // namespace
+
+Instance ParseInstance(const std::string& text, const std::string& source,
+                       const std::filesystem::path& base_dir) {
+  const Json root = ParseJson(text, source);
+  return InstanceParser(source, base_dir).Parse(root);
+}
+
+Instance LoadInstance(const std::filesystem::path& path) {
+  const std::string source = path.string();
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec) throw InputError(source, "", "cannot read file: " + ec.message());
+  if (!std::filesystem::exists(status))
+    throw InputError(source, "", "cannot read file: no such file");
+  if (std::filesystem::is_directory(status))
+    throw InputError(source, "", "cannot read file: is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(source, "", std::string("cannot read file: ") + std::strerror(errno));
+  // Read in chunks with a cap rather than trusting the size: a device or a pipe has none.
+  std::string text;
+  char buf[1 << 16];
+  while (in) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes)
+      throw InputError(
+          source, "",
+          "cannot read file: larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB");
+  }
+  if (in.bad())
+    throw InputError(source, "", std::string("cannot read file: ") + std::strerror(errno));
+  return ParseInstance(text, source, path.parent_path());
+}
+
+}  // namespace holdfast

@@ -1,0 +1,283 @@
+// The `holdfast` command against INTERFACE.md's contract: exit codes, the one-line error on bad
+// input (tests/bad_input/MANIFEST), and the `analyze --json` document of the paper's example
+// checked against MODEL.md's "Reproducing the paper" numbers.
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::filesystem::path kSourceDir = HOLDFAST_SOURCE_DIR;
+const std::filesystem::path kBinary = HOLDFAST_BINARY;
+const std::filesystem::path kBadInputDir = kSourceDir / "tests" / "bad_input";
+
+struct RunResult {
+  int exit_code = -1;  // 128 + signal when the process was killed (a crash)
+  std::string out, err;
+};
+
+// Runs the binary with `args`, capturing stdout and stderr separately. Both pipes are drained
+// together with poll(): the JSON document is larger than a pipe buffer, and reading one pipe to
+// the end first would deadlock against a child blocked writing the other.
+RunResult RunHoldfast(const std::vector<std::string>& args) {
+  RunResult r;
+  int out_pipe[2], err_pipe[2];
+  if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) {
+    ADD_FAILURE() << "pipe: " << std::strerror(errno);
+    return r;
+  }
+  const pid_t pid = fork();
+  if (pid < 0) {
+    ADD_FAILURE() << "fork: " << std::strerror(errno);
+    return r;
+  }
+  if (pid == 0) {
+    dup2(out_pipe[1], STDOUT_FILENO);
+    dup2(err_pipe[1], STDERR_FILENO);
+    close(out_pipe[0]);
+    close(out_pipe[1]);
+    close(err_pipe[0]);
+    close(err_pipe[1]);
+    std::vector<char*> argv;
+    std::string program = kBinary.string();
+    argv.push_back(program.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(program.c_str(), argv.data());
+    _exit(127);
+  }
+  close(out_pipe[1]);
+  close(err_pipe[1]);
+  pollfd fds[2] = {{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}};
+  std::string* sinks[2] = {&r.out, &r.err};
+  int open_fds = 2;
+  while (open_fds > 0) {
+    if (poll(fds, 2, -1) < 0) {
+      if (errno == EINTR) continue;
+      ADD_FAILURE() << "poll: " << std::strerror(errno);
+      break;
+    }
+    for (int i = 0; i < 2; ++i) {
+      if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char buf[65536];
+      const ssize_t n = read(fds[i].fd, buf, sizeof buf);
+      if (n > 0) {
+        sinks[i]->append(buf, static_cast<std::size_t>(n));
+      } else if (n == 0 || errno != EINTR) {
+        close(fds[i].fd);
+        fds[i].fd = -1;
+        --open_fds;
+      }
+    }
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.exit_code = 128 + WTERMSIG(status);
+  return r;
+}
+
+// INTERFACE.md: bad input gives exactly one line on stderr.
+void ExpectOneLine(const std::string& err) {
+  EXPECT_FALSE(err.empty());
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_TRUE(!err.empty() && err.back() == '\n') << err;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(std::filesystem::is_regular_file(kBinary))
+        << kBinary << " is not built (build the holdfast_cli target first)";
+  }
+};
+
+struct ManifestLine {
+  std::string file;
+  int exit_code;
+  std::string field;  // "-": the whole file is at fault
+  std::string substring;
+};
+
+std::vector<ManifestLine> ReadManifest() {
+  std::ifstream in(kBadInputDir / "MANIFEST");
+  EXPECT_TRUE(in) << "cannot open " << kBadInputDir / "MANIFEST";
+  std::vector<ManifestLine> lines;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cols;
+    std::stringstream ss(line);
+    for (std::string col; std::getline(ss, col, '\t');) cols.push_back(col);
+    if (cols.size() != 4) {
+      ADD_FAILURE() << "MANIFEST line " << number << " has " << cols.size()
+                    << " tab-separated columns, not 4: " << line;
+      continue;
+    }
+    lines.push_back({cols[0], std::stoi(cols[1]), cols[2], cols[3]});
+  }
+  return lines;
+}
+
+TEST_F(CliTest, BadInputCorpusGivesOneLineNamingFileAndField) {
+  const auto manifest = ReadManifest();
+  EXPECT_GE(manifest.size(), 25u);
+  // Every file of the corpus is listed, every listed file exists.
+  std::set<std::string> listed;
+  for (const auto& m : manifest) EXPECT_TRUE(listed.insert(m.file).second) << m.file << " twice";
+  for (const auto& entry : std::filesystem::directory_iterator(kBadInputDir)) {
+    const std::string name = entry.path().filename().string();
+    if (name != "MANIFEST") {
+      EXPECT_TRUE(listed.count(name)) << name << " is not in MANIFEST";
+    }
+  }
+  for (const auto& m : manifest) {
+    SCOPED_TRACE(m.file);
+    const std::string path = (kBadInputDir / m.file).string();
+    ASSERT_TRUE(std::filesystem::exists(path));
+    const RunResult r = RunHoldfast({"analyze", path});
+    EXPECT_EQ(r.exit_code, m.exit_code) << r.err;
+    EXPECT_EQ(r.out, "");
+    ExpectOneLine(r.err);
+    EXPECT_NE(r.err.find(path), std::string::npos) << "does not name the file: " << r.err;
+    if (m.field == "-") {
+      EXPECT_EQ(r.err.find("field '"), std::string::npos) << r.err;
+    } else {
+      EXPECT_NE(r.err.find("field '" + m.field + "'"), std::string::npos)
+          << "does not name field '" << m.field << "': " << r.err;
+    }
+    EXPECT_NE(r.err.find(m.substring), std::string::npos)
+        << "lacks '" << m.substring << "': " << r.err;
+  }
+}
+
+TEST_F(CliTest, MissingFileExits2) {
+  const std::string path = (kBadInputDir / "no_such_file.json").string();
+  const RunResult r = RunHoldfast({"analyze", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  ExpectOneLine(r.err);
+  EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot read file"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, DirectoryExits2) {
+  const std::string path = kBadInputDir.string();
+  const RunResult r = RunHoldfast({"analyze", path});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  ExpectOneLine(r.err);
+  EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot read file"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, HelpAndVersionExit0) {
+  const RunResult help = RunHoldfast({"--help"});
+  EXPECT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_NE(help.out.find("analyze"), std::string::npos) << help.out;
+  const RunResult version = RunHoldfast({"--version"});
+  EXPECT_EQ(version.exit_code, 0) << version.err;
+  EXPECT_NE(version.out.find(HOLDFAST_VERSION), std::string::npos) << version.out;
+  const RunResult analyze_help = RunHoldfast({"analyze", "--help"});
+  EXPECT_EQ(analyze_help.exit_code, 0) << analyze_help.err;
+}
+
+TEST_F(CliTest, CommandLineErrorsExit2WithOneLine) {
+  const std::string file = (kSourceDir / "instances" / "paper_example.json").string();
+  const std::vector<std::vector<std::string>> cases = {
+      {"frobnicate"}, {"--frobnicate"}, {"analyze", file, "--frobnicate"}, {}, {"analyze"}};
+  for (const auto& args : cases) {
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    SCOPED_TRACE(joined);
+    const RunResult r = RunHoldfast(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    ExpectOneLine(r.err);
+  }
+}
+
+// The case named `name` in the document's load_cases.
+const nlohmann::json* FindCase(const nlohmann::json& doc, const std::string& name) {
+  for (const auto& c : doc["load_cases"])
+    if (c.value("name", "") == name) return &c;
+  return nullptr;
+}
+
+TEST_F(CliTest, PaperExampleJsonMatchesModelNumbers) {
+  const RunResult r = RunHoldfast(
+      {"analyze", (kSourceDir / "instances" / "paper_example.json").string(), "--json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  // Exactly one document: parse() rejects anything but whitespace after it.
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(r.out);
+  } catch (const nlohmann::json::exception& e) {
+    FAIL() << "stdout is not one JSON document: " << e.what() << "\n" << r.out.substr(0, 500);
+  }
+  ASSERT_TRUE(doc.is_object());
+  EXPECT_EQ(doc.value("instance", ""), "paper-example");
+  ASSERT_TRUE(doc.contains("load_cases") && doc["load_cases"].is_array());
+  ASSERT_EQ(doc["load_cases"].size(), 91u);
+  for (const auto& c : doc["load_cases"])
+    for (const char* key :
+         {"name", "wrench", "p0", "a", "b", "p_min", "vl_min", "f_min", "K", "holds"})
+      EXPECT_TRUE(c.contains(key)) << c.value("name", "?") << " lacks '" << key << "'";
+
+  // MODEL.md "Reproducing the paper", beta = 90 deg at vl = 0.64: p0 = 3120 N/m,
+  // b = -26 474 N/m^2, lower corner pressure 473 N/m; f = 0.290 and K = (-0.080, -0.072) m from
+  // both the K solve and the convex check. Tolerances: the digits MODEL.md quotes.
+  const nlohmann::json* c90 = FindCase(doc, "tilt@90");
+  ASSERT_NE(c90, nullptr);
+  const auto& t90 = *c90;
+  ASSERT_TRUE(t90["wrench"].is_array() && t90["wrench"].size() == 6u);
+  const double wrench90[6] = {0, -333, 0, -141.192, 0, -53.946};  // Mg (0, -1, 0, z_G, 0, -x_G)
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(t90["wrench"][k].get<double>(), wrench90[k], 1e-6);
+  EXPECT_NEAR(t90["p0"].get<double>(), 3120.0, 1.0);
+  EXPECT_NEAR(t90["a"].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(t90["b"].get<double>(), -26474.0, 0.002 * 26474.0);
+  EXPECT_NEAR(t90["p_min"].get<double>(), 473.0, 0.005 * 473.0);
+  ASSERT_TRUE(t90["f_min"].is_number()) << t90["f_min"];
+  EXPECT_NEAR(t90["f_min"].get<double>(), 0.290, 0.001);
+  ASSERT_TRUE(t90["K"].is_array() && t90["K"].size() == 2u) << t90["K"];
+  EXPECT_NEAR(t90["K"][0].get<double>(), -0.080, 0.001);
+  EXPECT_NEAR(t90["K"][1].get<double>(), -0.072, 0.001);
+  EXPECT_NEAR(t90["vl_min"].get<double>(), 0.543, 0.001);  // INTERFACE.md's example
+  EXPECT_EQ(t90["holds"], true);
+
+  // beta = 0: the weight only pulls off, no tangential load: f = 0 and no K (MODEL.md).
+  const nlohmann::json* c0 = FindCase(doc, "tilt@0");
+  ASSERT_NE(c0, nullptr);
+  ASSERT_TRUE((*c0)["f_min"].is_number()) << (*c0)["f_min"];
+  EXPECT_EQ((*c0)["f_min"].get<double>(), 0.0);
+  EXPECT_TRUE((*c0)["K"].is_null()) << (*c0)["K"];
+  EXPECT_NEAR((*c0)["p0"].get<double>(), 2704.0, 1.0);  // MODEL.md: 2704 N/m (paper: 2710)
+
+  // vl_min (eq. 33) peaks at 61.6 % near beta = 61.7 deg: tilt@62 on the 1 deg grid.
+  ASSERT_TRUE(doc.contains("worst") && doc["worst"].is_object());
+  const auto& worst = doc["worst"];
+  EXPECT_NEAR(worst["vl_min"].get<double>(), 0.616, 0.001);
+  EXPECT_EQ(worst.value("vl_min_case", ""), "tilt@62");
+  EXPECT_TRUE(worst.contains("f_min"));
+  EXPECT_TRUE(worst.contains("f_min_case"));
+}
+
+}  // namespace

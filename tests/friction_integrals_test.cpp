@@ -1,0 +1,141 @@
+// The friction integrals: the closed form on segments against quadrature, the adaptive arc
+// quadrature against a dense fixed rule, and G and H against finite differences of D and G.
+#include "holdfast/model/friction_integrals.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "holdfast/geometry/lip.h"
+
+namespace holdfast {
+namespace {
+
+LipPiece Segment(Eigen::Vector2d a, Eigen::Vector2d b) {
+  LipPiece p;
+  p.kind = LipPiece::Kind::kSegment;
+  p.start = a;
+  p.end = b;
+  return p;
+}
+
+TEST(FrictionIntegralsTest, SegmentClosedFormMatchesQuadrature) {
+  // Independent method: composite Gauss-Legendre with 400 panels of order 8 (the integrands of
+  // R and W are smooth off the segment, so this is exact to rounding for K away from it).
+  const LipPiece seg = Segment({-0.03, 0.01}, {0.05, 0.04});
+  const AffineLinePressure pr{1500.0, {-8000.0, 12000.0}};
+  const std::vector<Eigen::Vector2d> ks = {{0.0, 0.0},   {0.01, 0.03},  {0.2, -0.1},
+                                           {-0.5, 0.7},  {0.01, 0.0226}, {0.09, 0.055}};
+  for (const auto& k : ks) {
+    const PointIntegrals cf = SegmentIntegralsAboutPoint(seg, pr, k, true);
+    const PointIntegrals qd = QuadratureIntegralsAboutPoint(seg, pr, k, 400, 8);
+    const double scale = std::abs(cf.r) + 1e-3;
+    EXPECT_NEAR(cf.r, qd.r, 1e-12 * scale) << k.transpose();
+    EXPECT_NEAR((cf.w - qd.w).norm(), 0.0, 1e-11 * cf.w.norm()) << k.transpose();
+    EXPECT_NEAR((cf.s - qd.s).norm(), 0.0, 1e-9 * cf.s.norm()) << k.transpose();
+  }
+}
+
+TEST(FrictionIntegralsTest, SegmentThroughK) {
+  // K on the segment: R and W stay finite and continuous; compare with K just off the line
+  // (the integrands are bounded, so the integrals are continuous in K). W's normal part is
+  // h int p / r ds ~ 2 p h ln(1/h): about 2.5e-10 at h = 1e-14 with p ~ 1150 N/m.
+  const LipPiece seg = Segment({0.0, 0.0}, {0.1, 0.0});
+  const AffineLinePressure pr{1000.0, {5000.0, 0.0}};
+  const PointIntegrals on = SegmentIntegralsAboutPoint(seg, pr, {0.03, 0.0}, false);
+  const PointIntegrals off = SegmentIntegralsAboutPoint(seg, pr, {0.03, 1e-14}, false);
+  EXPECT_NEAR(on.r, off.r, 1e-12);
+  EXPECT_NEAR((on.w - off.w).norm(), 0.0, 1e-9);
+  // And the closed form just off the line against its own asymptote h (asinh(b/h) + asinh(a/h)).
+  const double h = 1e-10;
+  const PointIntegrals near = SegmentIntegralsAboutPoint(seg, pr, {0.03, h}, false);
+  // With p = p_K + p' s along the piece (p_K = 1150 N/m, p' = 5000 N/m^2, s from -0.03 to 0.07):
+  // W_n = h int (p_K + p' s) / r ds, exactly -(h p_K (asinh(0.07/h) + asinh(0.03/h)) + h p' (r2 - r1))
+  // (n points to -y here, so h = -1e-10 along n).
+  const double wn = -h * (1150.0 * (std::asinh(0.07 / h) + std::asinh(0.03 / h)) +
+                          5000.0 * (std::hypot(0.07, h) - std::hypot(0.03, h)));
+  EXPECT_NEAR(near.w.y(), wn, 1e-9 * std::abs(wn));
+  // Closed form on the line: R = int p |x - 0.03| dx, W_x = int p sign(x - 0.03) dx.
+  auto p = [](double x) { return 1000.0 + 5000.0 * x; };
+  auto P = [](double x) { return 1000.0 * x + 2500.0 * x * x; };               // int p
+  auto Q = [](double x) { return 1000.0 * x * x / 2 + 5000.0 * x * x * x / 3; };  // int p x
+  (void)p;
+  const double k = 0.03;
+  const double r = (k * (P(k) - P(0)) - (Q(k) - Q(0))) + ((Q(0.1) - Q(k)) - k * (P(0.1) - P(k)));
+  const double wx = (P(0.1) - P(k)) - (P(k) - P(0));
+  EXPECT_NEAR(on.r, r, 1e-12);
+  EXPECT_NEAR(on.w.x(), wx, 1e-10);
+  EXPECT_NEAR(on.w.y(), 0.0, 1e-12);
+}
+
+// Dense fixed quadrature of D and G for a twist, straight from the definitions.
+TwistIntegrals DenseTwist(const LipPiece& piece, const AffineLinePressure& pr, const Eigen::Vector3d& xi) {
+  TwistIntegrals t;
+  std::vector<double> x, w;
+  GaussLegendre01(8, &x, &w);
+  const int panels = 20000;
+  const double len = piece.Length();
+  for (int j = 0; j < panels; ++j)
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector2d p = piece.PointAt((j + x[i]) / panels);
+      const double dl = w[i] * len / panels * pr.At(p);
+      const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
+      const double n = v.norm();
+      t.d += dl * n;
+      if (n > 0) t.g += dl * Eigen::Vector3d(v.x() / n, v.y() / n, (p.x() * v.y() - p.y() * v.x()) / n);
+    }
+  return t;
+}
+
+TEST(FrictionIntegralsTest, AdaptiveArcMatchesDenseQuadrature) {
+  // Arcs: the adaptive Gauss-Kronrod result against 160 000 fixed Gauss points, for K inside,
+  // near, on and far from the arc, and for a translation.
+  const Lip circle = Lip::Circle(0.05, {0.01, -0.02});
+  const LipPiece& arc = circle.pieces()[0];
+  const AffineLinePressure pr{2000.0, {-9000.0, 4000.0}};
+  const std::vector<Eigen::Vector3d> xis = {
+      {0.0, 0.0, 1.0},                       // K = origin (inside)
+      {-0.02, 0.04, 1.0},                    // K = (-0.04, -0.02): on the circle
+      {0.02, -0.041, -1.0},                  // K = (-0.041, -0.02): 1 mm outside
+      {1.0, 0.3, 0.0},                       // translation
+      {0.5, 0.2, 1e-3},                      // K far away
+  };
+  for (const auto& xi : xis) {
+    const TwistIntegrals a = IntegrateTwist(arc, pr, xi, false, 1e-12);
+    const TwistIntegrals d = DenseTwist(arc, pr, xi);
+    EXPECT_NEAR(a.d, d.d, 1e-10 * std::abs(d.d)) << xi.transpose();
+    EXPECT_NEAR((a.g - d.g).norm(), 0.0, 1e-9 * d.g.norm()) << xi.transpose();
+  }
+}
+
+TEST(FrictionIntegralsTest, GradientAndHessianMatchFiniteDifferences) {
+  // G = dD/dxi and H = dG/dxi by central differences (step 1e-6 relative), on a square made of
+  // segments (closed form) and on an arc (quadrature).
+  std::vector<LipPiece> pieces = Lip::Square(0.1, {0.02, 0.0}, 0.3).pieces();
+  pieces.push_back(Lip::Circle(0.04, {0.2, 0.05}).pieces()[0]);
+  const AffineLinePressure pr{1500.0, {3000.0, -2000.0}};
+  std::mt19937 rng(3);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Vector3d xi(n(rng), n(rng), 10.0 * n(rng));
+    auto total = [&](const Eigen::Vector3d& x, bool h) {
+      TwistIntegrals t;
+      for (const auto& p : pieces) t += IntegrateTwist(p, pr, x, h, 1e-13);
+      return t;
+    };
+    const TwistIntegrals t = total(xi, true);
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Vector3d e = Eigen::Vector3d::Zero();
+      e(c) = 1e-6 * xi.norm();
+      const TwistIntegrals tp = total(xi + e, false), tm = total(xi - e, false);
+      const double dd = (tp.d - tm.d) / (2 * e(c));
+      EXPECT_NEAR(t.g(c), dd, 1e-5 * t.g.norm()) << trial << " " << c;
+      const Eigen::Vector3d dg = (tp.g - tm.g) / (2 * e(c));
+      EXPECT_NEAR((t.h.col(c) - dg).norm(), 0.0, 1e-4 * t.h.norm()) << trial << " " << c;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace holdfast

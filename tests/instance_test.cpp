@@ -1,0 +1,444 @@
+// The instance file of INTERFACE.md: values read back, unit scaling, sweep expansion, and one
+// InputError with the right field for each class of bad input.
+#include "holdfast/io/instance.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+namespace holdfast {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+const std::filesystem::path kSourceDir = HOLDFAST_SOURCE_DIR;
+
+// A minimal valid instance with `extra` spliced into the top-level object.
+std::string Minimal(const std::string& extra = {}) {
+  return R"({"cups": [{"shape": "square", "side": 0.2}], "vacuum": {"level": 0.64},
+            "part": {"mass": 10, "com": [0, 0, -0.1]},
+            "loads": [{"name": "w", "wrench": [0, 0, -10, 0, 0, 0]}])" +
+         (extra.empty() ? std::string() : ", " + extra) + "}";
+}
+
+// Expects ParseInstance(text) to throw InputError naming `field` exactly, with `substring` in
+// the problem.
+void ExpectInputError(const std::string& text, const std::string& field,
+                      const std::string& substring) {
+  SCOPED_TRACE(text);
+  try {
+    ParseInstance(text, "test.json");
+    ADD_FAILURE() << "no InputError; expected field '" << field << "'";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "test.json");
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(e.problem().find(substring), std::string::npos)
+        << "problem '" << e.problem() << "' lacks '" << substring << "'";
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    // The process id keeps concurrent runs (other build trees, ctest -j) apart.
+    path_ = std::filesystem::temp_directory_path() /
+            ("holdfast_instance_test_" + std::to_string(getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path Write(const std::string& name, const std::string& text) const {
+    const auto p = path_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+TEST(InstanceTest, PaperExampleValues) {
+  // The numbers of instances/paper_example.json (MODEL.md "Reproducing the paper").
+  const Instance inst = LoadInstance(kSourceDir / "instances" / "paper_example.json");
+  EXPECT_EQ(inst.name, "paper-example");
+  EXPECT_DOUBLE_EQ(inst.length_unit, 1.0);
+  EXPECT_DOUBLE_EQ(inst.p_atm, 97500.0);
+  EXPECT_DOUBLE_EQ(inst.g, 9.81);
+  ASSERT_TRUE(inst.has_part);
+  EXPECT_NEAR(inst.part.mass * inst.g, 333.0, 1e-12);  // Mg = 333 N
+  EXPECT_EQ(inst.part.com, Eigen::Vector3d(0.162, 0.0, -0.424));
+  EXPECT_TRUE(inst.part.inertia.isZero());  // "inertia neglected"
+  ASSERT_TRUE(inst.hold.friction.has_value());
+  EXPECT_DOUBLE_EQ(*inst.hold.friction, 0.5);
+  EXPECT_DOUBLE_EQ(inst.hold.vacuum_level, 0.64);
+  ASSERT_TRUE(inst.vacuum_max.has_value());
+  EXPECT_DOUBLE_EQ(*inst.vacuum_max, 0.8);
+  EXPECT_DOUBLE_EQ(inst.hold.safety_detach, 1.0);
+  EXPECT_DOUBLE_EQ(inst.hold.safety_slip, 1.0);
+  ASSERT_EQ(inst.cups.size(), 1u);
+  EXPECT_EQ(inst.cups[0].lip.shape(), LipShape::kSquare);
+  EXPECT_NEAR(inst.cups[0].lip.Area(), 0.04, 1e-15);
+  EXPECT_NEAR(inst.cups[0].lip.Length(), 0.8, 1e-15);
+  EXPECT_DOUBLE_EQ(inst.cups[0].stiffness, 1.0);
+  EXPECT_TRUE(inst.warnings.empty());
+
+  ASSERT_EQ(inst.loads.size(), 91u);
+  // beta = 90: F = (0, -Mg, 0), T = (Mg z_G, 0, -Mg x_G) (MODEL.md; INTERFACE.md's example).
+  const LoadCase& last = inst.loads.back();
+  EXPECT_EQ(last.name, "tilt@90");
+  EXPECT_NEAR(last.wrench.force.x(), 0.0, 1e-12);
+  EXPECT_NEAR(last.wrench.force.y(), -333.0, 1e-9);
+  EXPECT_NEAR(last.wrench.force.z(), 0.0, 1e-9);
+  EXPECT_NEAR(last.wrench.torque.x(), 333.0 * -0.424, 1e-9);
+  EXPECT_NEAR(last.wrench.torque.y(), 0.0, 1e-9);
+  EXPECT_NEAR(last.wrench.torque.z(), -333.0 * 0.162, 1e-9);
+  // beta = 0: the weight pulls straight off, F = (0, 0, -Mg), T = (0, Mg x_G, 0).
+  const LoadCase& first = inst.loads.front();
+  EXPECT_NEAR(first.wrench.force.z(), -333.0, 1e-9);
+  EXPECT_NEAR(first.wrench.torque.y(), 333.0 * 0.162, 1e-9);
+}
+
+TEST(InstanceTest, SweepNamesTiltAt0To90) {
+  const Instance inst = LoadInstance(kSourceDir / "instances" / "paper_example.json");
+  ASSERT_EQ(inst.loads.size(), 91u);
+  for (int i = 0; i <= 90; ++i) {
+    EXPECT_EQ(inst.loads[i].name, "tilt@" + std::to_string(i));
+    EXPECT_EQ(inst.loads[i].group, "tilt");
+    ASSERT_TRUE(inst.loads[i].parameter.has_value());
+    EXPECT_DOUBLE_EQ(*inst.loads[i].parameter, i);
+  }
+}
+
+TEST(InstanceTest, MillimetresScaleLengthsOnly) {
+  const std::string text = R"({
+    "units": {"length": "mm"},
+    "part": {"mass": 2.5, "com": [10, 20, -30], "inertia": [[1, 0, 0], [0, 2, 0], [0, 0, 3]]},
+    "cups": [
+      {"shape": "circle", "diameter": 50, "center": [100, -40]},
+      {"shape": "square", "side": 20, "center": [0, 0], "angle_deg": 30},
+      {"shape": "rectangle", "size": [60, 30], "center": [-200, 100], "stiffness": 2},
+      {"shape": "oval", "size": [40, 20]},
+      {"shape": "rounded_rectangle", "size": [40, 20], "corner_radius": 5},
+      {"shape": "polygon", "lip": [[0, 0], [40, 0], [20, 30]], "center": [0, -100]}
+    ],
+    "vacuum": {"level": 0.5},
+    "loads": [{"name": "given", "wrench": [1, 2, 3, 4, 5, 6]},
+              {"name": "up", "pose": {"axis": "x", "angle_deg": 0}}]
+  })";
+  const Instance inst = ParseInstance(text, "mm.json");
+  EXPECT_DOUBLE_EQ(inst.length_unit, 0.001);
+  EXPECT_EQ(inst.name, "mm");
+  // Mass (kg) and inertia (kg m^2) are never scaled.
+  EXPECT_DOUBLE_EQ(inst.part.mass, 2.5);
+  EXPECT_NEAR((inst.part.com - Eigen::Vector3d(0.010, 0.020, -0.030)).norm(), 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(inst.part.inertia(2, 2), 3.0);
+  ASSERT_EQ(inst.cups.size(), 6u);
+  const auto& c = inst.cups;
+  EXPECT_NEAR(c[0].lip.Area(), kPi * 0.025 * 0.025, 1e-15);
+  EXPECT_NEAR((c[0].lip.center() - Eigen::Vector2d(0.1, -0.04)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(c[1].lip.Area(), 0.02 * 0.02, 1e-15);
+  // The square turned by 30 deg: its first corner (-L/2, -L/2) rotated.
+  const Eigen::Vector2d corner =
+      Eigen::Rotation2Dd(kPi / 6).toRotationMatrix() * Eigen::Vector2d(-0.01, -0.01);
+  bool found = false;
+  for (const auto& v : c[1].lip.Vertices()) found = found || (v - corner).norm() < 1e-15;
+  EXPECT_TRUE(found);
+  EXPECT_NEAR(c[2].lip.Area(), 0.06 * 0.03, 1e-15);
+  EXPECT_DOUBLE_EQ(c[2].stiffness, 2.0);
+  EXPECT_NEAR((c[2].lip.AreaCentroid() - Eigen::Vector2d(-0.2, 0.1)).norm(), 0.0, 1e-15);
+  // Oval: the default corner radius min(size)/2 = 10 mm; area w h - (4 - pi) r^2.
+  EXPECT_EQ(c[3].lip.shape(), LipShape::kRoundedRectangle);
+  EXPECT_NEAR(c[3].lip.Area(), 0.04 * 0.02 - (4 - kPi) * 0.01 * 0.01, 1e-15);
+  EXPECT_NEAR(c[4].lip.Area(), 0.04 * 0.02 - (4 - kPi) * 0.005 * 0.005, 1e-15);
+  // Polygon given relative to its centre: triangle of base 40 mm and height 30 mm.
+  EXPECT_NEAR(c[5].lip.Area(), 0.5 * 0.04 * 0.03, 1e-15);
+  EXPECT_NEAR((c[5].lip.AreaCentroid() - Eigen::Vector2d(0.02, -0.09)).norm(), 0.0, 1e-15);
+  // Wrenches are in N and N m: not scaled.
+  ASSERT_EQ(inst.loads.size(), 2u);
+  EXPECT_EQ(inst.loads[0].wrench.ToArray(), (std::array<double, 6>{1, 2, 3, 4, 5, 6}));
+  // The pose's torque uses the scaled com: T = r_G x (0, 0, -m g).
+  const double w = 2.5 * 9.81;
+  EXPECT_NEAR(inst.loads[1].wrench.torque.x(), -0.020 * w, 1e-12);
+  EXPECT_NEAR(inst.loads[1].wrench.torque.y(), 0.010 * w, 1e-12);
+}
+
+TEST(InstanceTest, CentimetresAndRadius) {
+  const Instance inst = ParseInstance(
+      R"({"units": {"length": "cm"}, "cups": [{"shape": "circle", "radius": 2.5}],
+          "vacuum": {"level": 0.5}})",
+      "cm.json");
+  ASSERT_EQ(inst.cups.size(), 1u);
+  EXPECT_NEAR(inst.cups[0].lip.Area(), kPi * 0.025 * 0.025, 1e-15);
+  EXPECT_TRUE(inst.loads.empty());  // allowed here; the command reports it
+}
+
+TEST(InstanceTest, DefaultsAndOptionalSections) {
+  const Instance inst =
+      ParseInstance(R"({"loads": [{"wrench": [0, 0, -1, 0, 0, 0]}]})", "some/dir/defaults.json");
+  EXPECT_EQ(inst.name, "defaults");
+  EXPECT_EQ(inst.source, "some/dir/defaults.json");
+  EXPECT_DOUBLE_EQ(inst.p_atm, 101325.0);
+  EXPECT_DOUBLE_EQ(inst.g, 9.81);
+  EXPECT_FALSE(inst.has_part);
+  EXPECT_FALSE(inst.hold.friction.has_value());
+  EXPECT_FALSE(inst.vacuum_max.has_value());
+  EXPECT_TRUE(inst.cups.empty());
+  ASSERT_EQ(inst.loads.size(), 1u);
+  EXPECT_EQ(inst.loads[0].name, "load0");
+  EXPECT_TRUE(inst.loads[0].group.empty());
+  EXPECT_FALSE(inst.loads[0].parameter.has_value());
+}
+
+TEST(InstanceTest, PoseWithAccelerationAndVectorAxis) {
+  // At angle 0 the gripper's Z is up: F = m (g_world - a) = (0, 0, -m (g + a_z)).
+  const Instance inst = ParseInstance(Minimal(R"("safety": {"detach": 1.5, "slip": 2})"), "t.json");
+  EXPECT_DOUBLE_EQ(inst.hold.safety_detach, 1.5);
+  EXPECT_DOUBLE_EQ(inst.hold.safety_slip, 2.0);
+  const Instance lift = ParseInstance(
+      R"({"part": {"mass": 2, "com": [0, 0, 0]}, "environment": {"g": 10},
+          "loads": [{"name": "lift", "pose": {"axis": "x", "angle_deg": 0},
+                     "acceleration": [0, 0, 5]},
+                    {"name": "side", "pose": {"axis": [0, 2, 0], "angle_deg": 90}},
+                    {"name": "inner", "pose": {"angle_deg": 0, "acceleration": [0, 0, -10]}}]})",
+      "t.json");
+  ASSERT_EQ(lift.loads.size(), 3u);
+  EXPECT_NEAR(lift.loads[0].wrench.force.z(), -2 * 15.0, 1e-12);
+  // Turned 90 deg about Y: gravity (0, 0, -g) seen in the gripper frame is along +X.
+  EXPECT_NEAR(std::abs(lift.loads[1].wrench.force.x()), 20.0, 1e-12);
+  EXPECT_NEAR(lift.loads[1].wrench.force.z(), 0.0, 1e-12);
+  // Free fall: no load.
+  EXPECT_NEAR(lift.loads[2].wrench.force.norm(), 0.0, 1e-12);
+}
+
+TEST(InstanceTest, SweepDownwardsAndFractionalStep) {
+  const Instance inst = ParseInstance(
+      R"({"part": {"mass": 1, "com": [0, 0, 0]},
+          "loads": [{"name": "b", "sweep": {"axis": "y", "from_deg": 1, "to_deg": 0,
+                                             "step_deg": 0.25}}]})",
+      "t.json");
+  ASSERT_EQ(inst.loads.size(), 5u);
+  EXPECT_EQ(inst.loads[0].name, "b@1");
+  EXPECT_EQ(inst.loads[1].name, "b@0.75");
+  EXPECT_EQ(inst.loads[4].name, "b@0");
+}
+
+TEST(InstanceTest, UnknownFieldsWarn) {
+  const Instance inst = ParseInstance(
+      R"({"colour": "red", "cups": [{"shape": "circle", "diameter": 0.05, "side": 1}],
+          "vacuum": {"level": 0.9, "max": 0.8}, "part": {"face": {"outer": [[0, 0], [1, 0], [0, 1]],
+          "texture": 1}}, "optimize": {"anything": [1, 2]}})",
+      "w.json");
+  const std::vector<std::string> expected = {
+      "w.json: unknown field 'colour' ignored",
+      "w.json: unknown field 'part.face.texture' ignored",
+      "w.json: unknown field 'cups[0].side' ignored",
+      "w.json: vacuum.level 0.9 is above vacuum.max 0.8",
+  };
+  EXPECT_EQ(inst.warnings, expected);
+}
+
+TEST(InstanceTest, FaceDxfResolvesAgainstBaseDir) {
+  TempDir dir;
+  dir.Write("face.dxf", "0\nEOF\n");
+  const std::string text =
+      R"({"part": {"face": {"dxf": "face.dxf", "scale": 0.001}}, "loads": []})";
+  const auto file = dir.Write("with_dxf.json", text);
+  EXPECT_NO_THROW(LoadInstance(file));
+  const auto missing =
+      dir.Write("missing_dxf.json", R"({"part": {"face": {"dxf": "nowhere.dxf"}}})");
+  try {
+    LoadInstance(missing);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "part.face.dxf");
+    EXPECT_NE(e.problem().find("cannot read file"), std::string::npos);
+  }
+}
+
+TEST(InstanceTest, UnreadableFiles) {
+  TempDir dir;
+  for (const auto& p : {dir.path() / "absent.json", dir.path()}) {
+    try {
+      LoadInstance(p);
+      ADD_FAILURE() << "no InputError for " << p;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), p.string());
+      EXPECT_EQ(e.field(), "");
+      EXPECT_EQ(e.problem().rfind("cannot read file: ", 0), 0u) << e.problem();
+    }
+  }
+}
+
+TEST(InstanceTest, MalformedJsonGivesLineAndColumn) {
+  ExpectInputError("{\n  \"name\": \"x\",\n  \"cups\": [1, 2,,]\n}", "",
+                   "malformed JSON at line 3, column 17");
+  // Truncated: the position is the end of the text.
+  ExpectInputError("{\"cups\": [\n", "", "malformed JSON at line 2, column 1");
+  ExpectInputError("", "", "malformed JSON at line 1, column 1: empty file");
+  // Overflowing numbers are not representable: nlohmann reports them without a position.
+  ExpectInputError("{\n\"part\": {\"mass\": 1e400}}", "", "malformed JSON at line 2, column ");
+  ExpectInputError("{\"a\": NaN}", "", "malformed JSON at line 1, column 7");
+  ExpectInputError(std::string("\x89PNG\r\n\x1a\n\0\0", 10), "", "malformed JSON at line 1");
+  ExpectInputError("[1, 2]", "", "expected a JSON object at the top level, got array");
+}
+
+struct BadCase {
+  const char* what;
+  std::string text;
+  const char* field;
+  const char* substring;
+};
+
+class InstanceErrorTest : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(InstanceErrorTest, NamesTheField) {
+  ExpectInputError(GetParam().text, GetParam().field, GetParam().substring);
+}
+
+const std::string kPart = R"("part": {"mass": 10, "com": [0, 0, -0.1]})";
+const std::string kVac = R"("vacuum": {"level": 0.64})";
+
+std::string Cups(const std::string& cup) {
+  return "{" + kVac + R"(, "cups": [{"shape": "square", "side": 0.1}, )" + cup + "]}";
+}
+std::string Loads(const std::string& load, const std::string& part = kPart) {
+  return "{" + part + R"(, "loads": [{"name": "ok", "wrench": [0, 0, 0, 0, 0, 0]}, )" + load + "]}";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Classes, InstanceErrorTest,
+    ::testing::Values(
+        BadCase{"name type", R"({"name": 3})", "name", "expected a string, got number"},
+        BadCase{"unit", R"({"units": {"length": "ft"}})", "units.length",
+                "unknown length unit 'ft' (valid: m, mm, cm)"},
+        BadCase{"p_atm", R"({"environment": {"p_atm": 0}})", "environment.p_atm",
+                "must be a positive number (got 0)"},
+        BadCase{"g type", R"({"environment": {"g": "9.81"}})", "environment.g",
+                "expected a number, got string"},
+        BadCase{"mass", R"({"part": {"mass": -1}})", "part.mass",
+                "must be a positive number (got -1)"},
+        BadCase{"mass huge", R"({"part": {"mass": 1e308}})", "part.mass", "must be at most"},
+        BadCase{"com size", R"({"part": {"com": [0, 0]}})", "part.com",
+                "expected [x, y, z], got an array of 2 elements"},
+        BadCase{"com type", R"({"part": {"com": [0, "a", 0]}})", "part.com[1]",
+                "expected a number, got string"},
+        BadCase{"inertia", R"({"part": {"inertia": [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]}})",
+                "part.inertia", "must be symmetric"},
+        BadCase{"inertia rows", R"({"part": {"inertia": [[1, 0, 0], [0, 1], [0, 0, 1]]}})",
+                "part.inertia[1]", "got an array of 2 elements"},
+        BadCase{"friction", R"({"part": {"friction": -0.1}})", "part.friction", ">= 0"},
+        BadCase{"face", R"({"part": {"face": {"outer": [[0, 0], [1, 0]]}}})", "part.face.outer",
+                "at least 3 points"},
+        BadCase{"face neither", R"({"part": {"face": {}}})", "part.face", "'outer'"},
+        BadCase{"cups type", R"({"cups": {"shape": "circle"}})", "cups",
+                "expected an array, got object"},
+        BadCase{"cup type", Cups("7"), "cups[1]", "expected an object, got number"},
+        BadCase{"shape missing", Cups(R"({"side": 1})"), "cups[1].shape", "is required"},
+        BadCase{"shape unknown", Cups(R"({"shape": "hexagon"})"), "cups[1].shape",
+                "unknown shape 'hexagon' (valid: circle, square"},
+        BadCase{"diameter", Cups(R"({"shape": "circle", "diameter": -0.05})"), "cups[1].diameter",
+                "must be a positive number (got -0.05)"},
+        BadCase{"diameter missing", Cups(R"({"shape": "circle"})"), "cups[1].diameter",
+                "is required"},
+        BadCase{"both", Cups(R"({"shape": "circle", "diameter": 1, "radius": 1})"), "cups[1]",
+                "not both"},
+        BadCase{"side huge", Cups(R"({"shape": "square", "side": 1e300})"), "cups[1].side",
+                "must be at most 1000000 m"},
+        BadCase{"side tiny", Cups(R"({"shape": "square", "side": 1e-300})"), "cups[1].side",
+                "too small"},
+        BadCase{"size", Cups(R"({"shape": "rectangle", "size": [0.1, 0]})"), "cups[1].size[1]",
+                "must be a positive number (got 0)"},
+        BadCase{"corner", Cups(R"({"shape": "slot", "size": [0.1, 0.04], "corner_radius": 0.03})"),
+                "cups[1].corner_radius", "must be in [0, min(size)/2] = [0, 0.02] (got 0.03)"},
+        BadCase{"center", Cups(R"({"shape": "square", "side": 1, "center": [0, 1e300]})"),
+                "cups[1].center[1]", "too large"},
+        BadCase{"angle", Cups(R"({"shape": "square", "side": 1, "angle_deg": true})"),
+                "cups[1].angle_deg", "expected a number, got boolean"},
+        BadCase{"stiffness", Cups(R"({"shape": "square", "side": 1, "stiffness": -1})"),
+                "cups[1].stiffness", "must be a positive number (got -1)"},
+        BadCase{"polygon 2", Cups(R"({"shape": "polygon", "lip": [[0, 0], [1, 0]]})"),
+                "cups[1].lip", "at least 3 vertices"},
+        BadCase{"polygon repeated",
+                Cups(R"({"shape": "polygon", "lip": [[0, 0], [1, 0], [1, 0], [0, 1]]})"),
+                "cups[1].lip", "repeated vertices"},
+        BadCase{"polygon zero area",
+                Cups(R"({"shape": "polygon", "lip": [[0, 0], [1, 0], [2, 0]]})"), "cups[1].lip",
+                "zero area"},
+        BadCase{"polygon bowtie",
+                Cups(R"({"shape": "polygon", "lip": [[0, 0], [2, 2], [2, 0], [0, 1]]})"),
+                "cups[1].lip", "self-intersecting"},
+        BadCase{"polygon vertex", Cups(R"({"shape": "polygon", "lip": [[0, 0], [1, 0], [1]]})"),
+                "cups[1].lip[2]", "expected [x, y]"},
+        BadCase{"vacuum missing", R"({"cups": [{"shape": "square", "side": 0.1}]})", "vacuum",
+                "is required"},
+        BadCase{"level missing",
+                R"({"cups": [{"shape": "square", "side": 0.1}], "vacuum": {"max": 0.8}})",
+                "vacuum.level", "is required"},
+        BadCase{"level range", R"({"vacuum": {"level": 1.2}})", "vacuum.level",
+                "must be in [0, 1] (got 1.2)"},
+        BadCase{"max range", R"({"vacuum": {"level": 0.5, "max": -0.1}})", "vacuum.max",
+                "must be in [0, 1]"},
+        BadCase{"safety", R"({"safety": {"slip": 0.5}})", "safety.slip", ">= 1 (got 0.5)"},
+        BadCase{"loads type", R"({"loads": 3})", "loads", "expected an array, got number"},
+        BadCase{"load type unknown", Loads(R"({"trajectory": []})"), "loads[1]",
+                "unknown load type"},
+        BadCase{"load two types",
+                Loads(R"({"wrench": [0, 0, 0, 0, 0, 0], "pose": {"angle_deg": 0}})"), "loads[1]",
+                "has 'wrench' and 'pose'"},
+        BadCase{"wrench size", Loads(R"({"wrench": [0, 0, 0]})"), "loads[1].wrench",
+                "expected [Fx, Fy, Fz, Tx, Ty, Tz], got an array of 3 elements"},
+        BadCase{"wrench value", Loads(R"({"wrench": [0, 0, 0, null, 0, 0]})"), "loads[1].wrench[3]",
+                "expected a number, got null"},
+        BadCase{"load name", Loads(R"({"name": 1, "wrench": [0, 0, 0, 0, 0, 0]})"), "loads[1].name",
+                "expected a string"},
+        BadCase{"duplicate", Loads(R"({"name": "ok", "wrench": [0, 0, 0, 0, 0, 0]})"),
+                "loads[1].name", "already defined by loads[0]"},
+        BadCase{"pose no part", Loads(R"({"pose": {"axis": "x", "angle_deg": 0}})", R"("x": 0)"),
+                "loads[1].pose", "missing: part.mass and part.com"},
+        BadCase{"sweep no mass",
+                Loads(R"({"sweep": {"from_deg": 0, "to_deg": 1, "step_deg": 1}})",
+                      R"("part": {"com": [0, 0, 0]})"),
+                "loads[1].sweep", "missing: part.mass"},
+        BadCase{"axis", Loads(R"({"pose": {"axis": "w", "angle_deg": 0}})"), "loads[1].pose.axis",
+                "unknown axis 'w'"},
+        BadCase{"axis zero", Loads(R"({"pose": {"axis": [0, 0, 0], "angle_deg": 0}})"),
+                "loads[1].pose.axis", "nonzero"},
+        BadCase{"angle missing", Loads(R"({"pose": {"axis": "x"}})"), "loads[1].pose.angle_deg",
+                "is required"},
+        BadCase{"step 0", Loads(R"({"sweep": {"from_deg": 0, "to_deg": 90, "step_deg": 0}})"),
+                "loads[1].sweep.step_deg", "must be a positive number (got 0)"},
+        BadCase{"step many",
+                Loads(R"({"sweep": {"from_deg": 0, "to_deg": 1000000, "step_deg": 0.001}})"),
+                "loads[1].sweep.step_deg", "at most 100000"},
+        BadCase{"to missing", Loads(R"({"sweep": {"from_deg": 0, "step_deg": 1}})"),
+                "loads[1].sweep.to_deg", "is required"},
+        BadCase{"acceleration on wrench",
+                Loads(R"({"wrench": [0, 0, 0, 0, 0, 0], "acceleration": [0, 0, 1]})"),
+                "loads[1].acceleration", "only to a 'pose' or a 'sweep'"},
+        BadCase{"acceleration size", Loads(R"({"pose": {"angle_deg": 0}, "acceleration": [0, 1]})"),
+                "loads[1].acceleration", "expected [ax, ay, az]"},
+        BadCase{"optimize type", R"({"optimize": []})", "optimize",
+                "expected an object, got array"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      std::string name = info.param.what;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+}  // namespace
+}  // namespace holdfast
