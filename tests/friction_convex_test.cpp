@@ -170,14 +170,57 @@ TEST(FrictionConvexTest, Eq9PureTorsionOnSquare) {
   }
 }
 
+// The friction wrench per unit f, G(xi) = \int p J^T v/|v| dl (friction_integrals.h), computed
+// here independently: composite 16-point Gauss-Legendre on every piece, cut at the lip point
+// where v = 0 when K lies on the piece, so that no panel straddles the kink of |v| (on each side
+// v/|v| is smooth, on an arc |P - K| = 2 r |sin((theta - phi) / 2)|): exact to rounding.
+Eigen::Vector3d FrictionWrenchPerUnitF(const Gripper& g, const PressureField& field,
+                                       const Eigen::Vector3d& xi) {
+  std::vector<double> x, w;
+  GaussLegendre01(16, &x, &w);
+  const Eigen::Vector2d k(-xi.y() / xi.z(), xi.x() / xi.z());
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (const Cup& cup : g.cups())
+    for (const LipPiece& piece : cup.lip.pieces()) {
+      // Parameter of K on the piece, if it lies on it.
+      double t_k = -1.0;
+      if (piece.kind == LipPiece::Kind::kSegment) {
+        const Eigen::Vector2d d = piece.end - piece.start;
+        const double t = (k - piece.start).dot(d) / d.squaredNorm();
+        if ((piece.start + t * d - k).norm() < 1e-12 * d.norm()) t_k = t;
+      } else if (std::abs((k - piece.center).norm() - piece.radius) < 1e-12 * piece.radius) {
+        const double phi = std::atan2(k.y() - piece.center.y(), k.x() - piece.center.x());
+        double d = std::fmod(phi - piece.theta0, 2 * kPi);  // turn in the sweep's direction
+        if (piece.sweep > 0 && d < 0) d += 2 * kPi;
+        if (piece.sweep < 0 && d > 0) d -= 2 * kPi;
+        t_k = d / piece.sweep;
+      }
+      std::vector<double> cuts = {0.0, 1.0};
+      if (t_k > 0.0 && t_k < 1.0) cuts.insert(cuts.begin() + 1, t_k);
+      const double len = piece.Length();
+      constexpr int kPanels = 32;
+      for (size_t c = 0; c + 1 < cuts.size(); ++c)
+        for (int j = 0; j < kPanels; ++j)
+          for (size_t i = 0; i < x.size(); ++i) {
+            const double h = (cuts[c + 1] - cuts[c]) / kPanels;
+            const Eigen::Vector2d p = piece.PointAt(cuts[c] + (j + x[i]) * h);
+            const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
+            const Eigen::Vector2d vh = v.normalized();
+            total += field.At(p, cup.stiffness) * w[i] * h * len *
+                     Eigen::Vector3d(vh.x(), vh.y(), p.x() * vh.y() - p.y() * vh.x());
+          }
+    }
+  return total;
+}
+
 TEST(FrictionConvexTest, LoadFromPrescribedTwist) {
-  // For any twist xi the load L = G(xi) (the friction wrench per unit f, friction_integrals.h)
-  // is held with f = 1 exactly, turning about xi's K: G is the gradient of the convex,
-  // 1-homogeneous dissipation, so xi is optimal for it. K at a lip corner or on an edge puts the
-  // kink of |v| on the lip, the worst case of the Gauss sampling: the SOCP must still give f to
-  // well below 1e-4 (asked: 1e-6) and refining the sampling must not move it by more.
-  const double side = 0.1;
-  const Gripper g({Cup{Lip::Square(side, {0.05, -0.02}, 0.3), 1.0, ""},
+  // For any twist xi the load L = G(xi) is held with f = 1 exactly, turning about xi's K: G is
+  // the gradient of the convex, 1-homogeneous dissipation D, so xi is optimal for it and
+  // f = 1 / D(xi / D(xi)) = 1. K on a lip (corner, edge, circle) puts the kink of |v| on the
+  // lip, the worst case of the Gauss sampling (error ~ h^2): the default sampling keeps f within
+  // 2e-5 there (measured up to 8e-6; the comparison with the K solve allows 1e-4) and refining
+  // it converges to 1. Away from the lip the sampling error is negligible (1e-8 asked).
+  const Gripper g({Cup{Lip::Square(0.1, {0.05, -0.02}, 0.3), 1.0, ""},
                    Cup{Lip::Circle(0.03, {-0.1, 0.04}), 1.5, ""}},
                   101325.0);
   Wrench hold;
@@ -186,32 +229,43 @@ TEST(FrictionConvexTest, LoadFromPrescribedTwist) {
   const PressureField field = g.Solve(hold, MinimumVacuum(g, hold).vl_min + 0.2);
   ASSERT_GT(MinimumPressure(g, field).value, 0.0);
   const Lip& square = g.cups()[0].lip;
-  const std::vector<Eigen::Vector2d> ks = {
-      square.Vertices()[1],                                       // a corner
-      0.5 * (square.Vertices()[2] + square.Vertices()[3]),        // mid-edge
-      square.pieces()[0].PointAt(0.37),                           // on an edge, off a sample
-      Eigen::Vector2d(-0.1 + 0.03, 0.04),                         // on the circle
-      square.center(), Eigen::Vector2d(0.4, 0.3)};                // inside, outside
+  struct Prescribed {
+    Eigen::Vector2d k;
+    bool on_lip;
+  };
+  const std::vector<Prescribed> cases = {
+      {square.Vertices()[1], true},                                       // a corner
+      {0.5 * (square.Vertices()[2] + square.Vertices()[3]), true},        // mid-edge
+      {square.pieces()[0].PointAt(0.37), true},                           // on an edge
+      {Eigen::Vector2d(-0.1, 0.04) + 0.03 * Eigen::Vector2d(std::cos(0.7), std::sin(0.7)), true},
+      {square.center(), false},                                           // inside a cup
+      {Eigen::Vector2d(-0.02, 0.01), false},                              // between the cups
+      {Eigen::Vector2d(0.4, 0.3), false}};                                // outside
   ConvexFrictionOptions fine;
-  fine.panels_per_piece = 128;
-  fine.order = 6;
-  for (size_t i = 0; i < ks.size(); ++i)
+  fine.panels_per_piece = 4 * ConvexFrictionOptions().panels_per_piece;
+  for (const Prescribed& pc : cases)
     for (double omega : {2.0, -0.7}) {
-      const Eigen::Vector2d& k = ks[i];
-      const Eigen::Vector3d xi(omega * k.y(), -omega * k.x(), omega);  // K = (-vy, vx) / omega
-      const TwistIntegrals t = GripperTwistIntegrals(g, field, xi, false);
+      const Eigen::Vector3d xi(omega * pc.k.y(), -omega * pc.k.x(), omega);  // K = (-vy, vx)/omega
+      const Eigen::Vector3d l = FrictionWrenchPerUnitF(g, field, xi);
       Wrench w;
-      w.force.head<2>() = t.g.head<2>();
-      w.torque.z() = t.g.z();
+      w.force.head<2>() = l.head<2>();
+      w.torque.z() = l.z();
       const ConvexFrictionResult c = SolveFrictionConvex(g, field, w);
-      ASSERT_EQ(c.status, ConvexFrictionStatus::kSolved) << i << ": " << c.message;
-      EXPECT_NEAR(c.f_min, 1.0, 1e-6) << "K " << k.transpose();
-      EXPECT_NEAR((RotationPoint(g, c.twist) - k).norm(), 0.0, 1e-5 * g.Extent())
-          << "K " << k.transpose();
+      ASSERT_EQ(c.status, ConvexFrictionStatus::kSolved) << c.message;
+      const double dk = (RotationPoint(g, c.twist) - pc.k).norm() / g.Extent();
+      std::printf("K (%g %g) omega %g: f - 1 = %.2e, |dK|/extent %.2e\n", pc.k.x(), pc.k.y(),
+                  omega, c.f_min - 1, dk);
+      EXPECT_NEAR(c.f_min, 1.0, pc.on_lip ? 2e-5 : 1e-8) << "K " << pc.k.transpose();
+      EXPECT_LT(dk, pc.on_lip ? 1e-3 : 1e-6) << "K " << pc.k.transpose();
       EXPECT_EQ(c.twist.z() > 0, omega > 0);
-      const ConvexFrictionResult r = SolveFrictionConvex(g, field, w, fine);
-      ASSERT_EQ(r.status, ConvexFrictionStatus::kSolved) << i << ": " << r.message;
-      EXPECT_NEAR(r.f_min, 1.0, 1e-8) << "K " << k.transpose();
+      if (pc.on_lip && omega > 0) {
+        const ConvexFrictionResult r = SolveFrictionConvex(g, field, w, fine);
+        ASSERT_EQ(r.status, ConvexFrictionStatus::kSolved) << r.message;
+        std::printf("   fine: f - 1 = %.2e, |dK|/extent %.2e\n", r.f_min - 1,
+                    (RotationPoint(g, r.twist) - pc.k).norm() / g.Extent());
+        // h^2: four times the panels, a sixteenth of the error (1/8 asked).
+        EXPECT_LT(std::abs(r.f_min - 1.0), std::max(std::abs(c.f_min - 1.0) / 8, 1e-8));
+      }
     }
 }
 

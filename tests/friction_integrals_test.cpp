@@ -102,7 +102,7 @@ TEST(FrictionIntegralsTest, AdaptiveArcMatchesDenseQuadrature) {
       {0.5, 0.2, 1e-3},                      // K far away
   };
   for (const auto& xi : xis) {
-    const TwistIntegrals a = IntegrateTwist(arc, pr, xi, false, 1e-12);
+    const TwistIntegrals a = IntegrateTwist(arc, pr, xi, false);
     const TwistIntegrals d = DenseTwist(arc, pr, xi);
     EXPECT_NEAR(a.d, d.d, 1e-10 * std::abs(d.d)) << xi.transpose();
     EXPECT_NEAR((a.g - d.g).norm(), 0.0, 1e-9 * d.g.norm()) << xi.transpose();
@@ -121,7 +121,7 @@ TEST(FrictionIntegralsTest, GradientAndHessianMatchFiniteDifferences) {
     const Eigen::Vector3d xi(n(rng), n(rng), 10.0 * n(rng));
     auto total = [&](const Eigen::Vector3d& x, bool h) {
       TwistIntegrals t;
-      for (const auto& p : pieces) t += IntegrateTwist(p, pr, x, h, 1e-13);
+      for (const auto& p : pieces) t += IntegrateTwist(p, pr, x, h);
       return t;
     };
     const TwistIntegrals t = total(xi, true);
@@ -135,6 +135,77 @@ TEST(FrictionIntegralsTest, GradientAndHessianMatchFiniteDifferences) {
       EXPECT_NEAR((t.h.col(c) - dg).norm(), 0.0, 1e-4 * t.h.norm()) << trial << " " << c;
     }
   }
+}
+
+}  // namespace
+}  // namespace holdfast
+
+namespace holdfast {
+namespace {
+
+// Reference for arcs near K: 16-point Gauss on a mesh graded geometrically (ratio 1/2, down to
+// 2^-50 of the interval) towards the arc point nearest K, where the integrand has its kink or
+// near-kink. Independent of the library's sinh transformation.
+TwistIntegrals GradedArcReference(const LipPiece& arc, const AffineLinePressure& pr,
+                                  const Eigen::Vector3d& xi) {
+  std::vector<double> x, w;
+  GaussLegendre01(16, &x, &w);
+  double lo = arc.sweep >= 0 ? arc.theta0 : arc.theta0 + arc.sweep;
+  const double span = std::abs(arc.sweep);
+  const Eigen::Vector2d k(-xi.y() / xi.z(), xi.x() / xi.z());
+  double th_k = std::atan2(k.y() - arc.center.y(), k.x() - arc.center.x());
+  while (th_k < lo) th_k += 2 * std::numbers::pi;
+  while (th_k > lo + span) th_k -= 2 * std::numbers::pi;
+  std::vector<std::pair<double, double>> sides;  // (singular end, other end)
+  if (th_k >= lo && th_k <= lo + span) {
+    sides = {{th_k, lo}, {th_k, lo + span}};
+  } else {
+    sides = {{lo, lo + span}};
+  }
+  TwistIntegrals t;
+  auto panel = [&](double a, double b) {
+    for (int i = 0; i < 16; ++i) {
+      const double th = a + (b - a) * x[i];
+      const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
+      const double dl = arc.radius * std::abs(b - a) * w[i] * pr.At(p);
+      const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
+      const double n = v.norm();
+      t.d += dl * n;
+      if (n > 0) t.g += dl * Eigen::Vector3d(v.x() / n, v.y() / n, (p.x() * v.y() - p.y() * v.x()) / n);
+    }
+  };
+  for (const auto& [a, b] : sides) {
+    if (a == b) continue;
+    for (int j = 0; j < 50; ++j) {
+      const double u0 = std::ldexp(1.0, -j - 1), u1 = std::ldexp(1.0, -j);
+      const int sub = j == 0 ? 16 : 1;
+      for (int q = 0; q < sub; ++q)
+        panel(a + (b - a) * (u0 + (u1 - u0) * q / sub), a + (b - a) * (u0 + (u1 - u0) * (q + 1) / sub));
+    }
+  }
+  return t;
+}
+
+TEST(FrictionIntegralsTest, ArcRulesMatchGradedReference) {
+  // The a-priori arc rules (plain and sinh-transformed Gauss) against the graded reference, for
+  // K swept from the centre through the lip (on it exactly, and 1e-4 r off it) to far outside,
+  // on full circles and on the quarter arcs of a slot cup.
+  const AffineLinePressure pr{2500.0, {-12000.0, 7000.0}};
+  std::vector<LipPiece> arcs = {Lip::Circle(0.04, {0.01, 0.02}).pieces()[0]};
+  const Lip slot = Lip::RoundedRectangle({0.1, 0.05}, 0.02, {0.0, 0.0}, 0.4);
+  for (const auto& p : slot.pieces())
+    if (p.kind == LipPiece::Kind::kArc) arcs.push_back(p);
+  for (const auto& arc : arcs)
+    for (double rel : {0.05, 0.3, 0.6, 0.9, 0.95, 0.999, 1.0, 1.0001, 1.05, 1.2, 1.7, 3.0, 20.0})
+      for (double ang : {0.3, 2.0, 4.4}) {
+        const Eigen::Vector2d k = arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(ang), std::sin(ang));
+        const double omega = 1.3;
+        const Eigen::Vector3d xi(omega * k.y(), -omega * k.x(), omega);  // rotation about k
+        const TwistIntegrals a = IntegrateTwist(arc, pr, xi, false);
+        const TwistIntegrals b = GradedArcReference(arc, pr, xi);
+        EXPECT_NEAR(a.d, b.d, 1e-12 * std::abs(b.d)) << rel << " " << ang;
+        EXPECT_NEAR((a.g - b.g).norm(), 0.0, 1e-11 * b.g.norm()) << rel << " " << ang;
+      }
 }
 
 }  // namespace

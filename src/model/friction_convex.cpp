@@ -380,7 +380,14 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
   opts.SetStringValue("hessian_approximation", "exact");
   // The equilibrium rows are linear: their Jacobian is evaluated once.
   opts.SetStringValue("jac_c_constant", "yes");
-  Ipopt::ApplicationReturnStatus app_status = app->Initialize();
+  // The KKT matrix has four dense rows (s and the three equilibrium rows touch every sample).
+  // QAMD detects them and orders them last, so the factor stays O(n); MUMPS's automatic choice
+  // switches to another ordering above a few thousand samples and then fills in densely (a
+  // 2560-sample square took 266 s instead of 0.6 s).
+  opts.SetStringValue("linear_solver", "mumps");
+  opts.SetIntegerValue("mumps_pivot_order", 6);
+  // "" skips reading an ipopt.opt from the working directory: the check must not depend on it.
+  Ipopt::ApplicationReturnStatus app_status = app->Initialize("");
   if (app_status == Ipopt::Solve_Succeeded)
     app_status = app->OptimizeTNLP(nlp);
   const auto& outcome = adapter->outcome();

@@ -93,22 +93,6 @@ TwistIntegrals TwistFromPoint(const PointIntegrals& pi, const Eigen::Vector2d& k
 
 namespace {
 
-// Gauss-Kronrod 7-15 on [-1, 1] (QUADPACK qk15): Kronrod nodes, Kronrod weights, and the
-// Gauss weights of the odd-indexed nodes.
-constexpr std::array<double, 8> kXgk = {
-    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-    0.207784955007898467600689403773245, 0.000000000000000000000000000000000};
-constexpr std::array<double, 8> kWgk = {
-    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-constexpr std::array<double, 4> kWg = {
-    0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-    0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
-
 // The integrand of D, G, H at point P (per unit length), plus the magnitudes used to scale the
 // error test: |p| |v| and |p|.
 struct Sample {
@@ -150,88 +134,132 @@ TwistIntegrals FixedGauss(const LipPiece& piece, const AffineLinePressure& pr,
   return acc.t;
 }
 
-// One Gauss-Kronrod panel on an arc, theta in [a, b]: the K15 result and its error estimate.
-struct Panel {
-  double a, b;
-  Sample k15;
-  double err_d, err_g[3];
-};
-
-Panel ArcPanel(const LipPiece& arc, double a, double b, const AffineLinePressure& pr,
-               const Eigen::Vector3d& xi, bool with_h, double eps2) {
-  Panel pn{a, b, {}, 0, {0, 0, 0}};
-  Sample g7;
-  const double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-  const double dl_scale = arc.radius * half;
-  for (int i = 0; i < 15; ++i) {
-    const int j = i < 8 ? i : 14 - i;
-    const double x = i < 8 ? -kXgk[j] : kXgk[j];
-    const double th = mid + half * x;
-    const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
-    Accumulate(p, kWgk[j] * dl_scale, pr, xi, with_h, eps2, &pn.k15);
-    if (j % 2 == 1) Accumulate(p, kWg[j / 2] * dl_scale, pr, xi, false, eps2, &g7);
-  }
-  pn.err_d = std::abs(pn.k15.t.d - g7.t.d);
-  for (int c = 0; c < 3; ++c) pn.err_g[c] = std::abs(pn.k15.t.g(c) - g7.t.g(c));
-  return pn;
+// Composite 16-point Gauss-Legendre on an arc with panels sized from the analytic error bound,
+// or -1 panels when K is too close to the arc for that (then the adaptive rule is used).
+// |v(theta)| = |omega| sqrt(rho^2 + r^2 - 2 rho r cos(theta - phi)) (rho, phi: K about the arc
+// centre) is analytic in a strip |Im theta| < a = |ln(rho / r)|. A panel of half-width hw has
+// its Bernstein ellipse parameter >= a/hw + sqrt((a/hw)^2 + 1), and 16-point Gauss-Legendre
+// errs by about that to the power -32: with hw <= a / 1.2 this is below 1e-14 relative.
+int ArcPanelsFromBound(const LipPiece& arc, const Eigen::Vector3d& xi) {
+  const double span = std::abs(arc.sweep);
+  const double quarter = 0.5 * std::numbers::pi;
+  int panels = std::max(1, static_cast<int>(std::ceil(span / quarter - 1e-9)));
+  const double omega = xi.z();
+  if (omega == 0.0) return panels;  // translation: v is constant along the lip
+  const Eigen::Vector2d k(-xi.y() / omega, xi.x() / omega);
+  const double rho = (k - arc.center).norm();
+  if (!(rho > 0.0)) return panels;  // K at the centre: |v| constant on the arc
+  const double a = std::abs(std::log(rho / arc.radius));
+  const double hw = std::min(0.5 * quarter, a / 1.2);
+  const double n = std::ceil(span / (2.0 * hw) - 1e-9);  // +inf when K is on the circle
+  return !(n <= 32.0) ? -1 : std::max(panels, static_cast<int>(n));
 }
 
-TwistIntegrals AdaptiveArc(const LipPiece& arc, const AffineLinePressure& pr,
-                           const Eigen::Vector3d& xi, bool with_h, double rel_tol) {
-  double lo = arc.sweep >= 0 ? arc.theta0 : arc.theta0 + arc.sweep;
-  const double span = std::abs(arc.sweep);
-  // Initial cuts: quarter turns, and the arc point nearest K (where |v| is smallest and the
-  // integrand has its kink or its steepest part).
-  std::vector<double> cuts = {lo, lo + span};
-  const int quarters = std::max(1, static_cast<int>(std::ceil(span / (0.5 * std::numbers::pi) - 1e-9)));
-  for (int q = 1; q < quarters; ++q) cuts.push_back(lo + span * q / quarters);
+TwistIntegrals GaussArc(const LipPiece& arc, const AffineLinePressure& pr,
+                        const Eigen::Vector3d& xi, bool with_h, int panels) {
+  static thread_local std::vector<double> x, w;
+  if (x.size() != 16) GaussLegendre01(16, &x, &w);
+  Sample acc;
+  const double dth = arc.sweep / panels, dl = arc.radius * std::abs(dth);
+  const double eps2 = std::pow(1e-9 * std::abs(xi.z()) * arc.radius + 1e-300, 2);
+  for (int j = 0; j < panels; ++j)
+    for (size_t i = 0; i < x.size(); ++i) {
+      const double th = arc.theta0 + (j + x[i]) * dth;
+      const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
+      Accumulate(p, w[i] * dl, pr, xi, with_h, eps2, &acc);
+    }
+  return acc.t;
+}
+
+// Near K: the sinh transformation (Johnston and Elliott 2005). With rho, phi the polar
+// coordinates of K about the arc centre, |P - K|^2 = 4 rho r (eps^2 + sin^2 psi) with
+// psi = (theta - phi) / 2 and eps = |rho - r| / (2 sqrt(rho r)). Substituting psi = eps sinh(tau)
+// turns the near-kink sqrt(eps^2 + psi^2) into eps cosh(tau): the integrand is analytic in the
+// strip |Im tau| < asin(asinh(eps) / eps) (>= 1.08 for eps <= 1), whatever eps, so 16-point
+// Gauss-Legendre panels of half-width strip / 1.2 err below about 1e-14 relative and the
+// point count grows only like ln(1/eps). Returns the panel count, or -1 when eps > 1.
+struct SinhMap {
+  double phi, eps, tau1, tau2, width;
+  int panels, panels_neg, panels_pos;
+};
+
+SinhMap MakeSinhMap(const LipPiece& arc, const Eigen::Vector3d& xi) {
+  SinhMap m{0, 0, 0, 0, 0, -1, 0, 0};
   const double omega = xi.z();
-  const double vscale = std::hypot(xi.x(), xi.y()) + std::abs(omega) * (arc.center.norm() + arc.radius);
-  if (omega != 0.0) {
-    const Eigen::Vector2d k(-xi.y() / omega, xi.x() / omega);
-    const Eigen::Vector2d dk = k - arc.center;
-    if (dk.norm() > 0.0) {
-      double th = std::atan2(dk.y(), dk.x());
-      while (th < lo) th += 2 * std::numbers::pi;
-      while (th > lo + span) th -= 2 * std::numbers::pi;
-      if (th > lo && th < lo + span) cuts.push_back(th);
-    }
+  if (omega == 0.0) return m;
+  const Eigen::Vector2d k(-xi.y() / omega, xi.x() / omega);
+  const Eigen::Vector2d dk = k - arc.center;
+  const double rho = dk.norm(), r = arc.radius;
+  if (!(rho > 0.0)) return m;
+  m.eps = std::max(std::abs(rho - r) / (2.0 * std::sqrt(rho * r)), 1e-10);
+  if (m.eps > 1.0) return m;
+  const double lo = arc.sweep >= 0 ? arc.theta0 : arc.theta0 + arc.sweep;
+  const double span = std::abs(arc.sweep);
+  const double two_pi = 2.0 * std::numbers::pi;
+  double phi = std::atan2(dk.y(), dk.x());
+  double th1, th2;
+  if (span >= two_pi * (1 - 1e-12)) {
+    // A full turn may start anywhere: centre it on K so that the one near-kink is at psi = 0.
+    th1 = phi - std::numbers::pi;
+    th2 = phi + std::numbers::pi;
+  } else {
+    // Use the image of phi nearest the arc's middle (|psi| < 5 pi / 8 < pi: one near-kink).
+    const double mid = lo + 0.5 * span;
+    phi += two_pi * std::round((mid - phi) / two_pi);
+    th1 = lo;
+    th2 = lo + span;
   }
-  std::sort(cuts.begin(), cuts.end());
-  const double eps2 = std::pow(1e-9 * std::abs(omega) * arc.radius + 1e-300, 2);
-  const double lever = arc.center.norm() + arc.radius;
-  TwistIntegrals total;
-  std::vector<Panel> stack;
-  for (size_t i = 0; i + 1 < cuts.size(); ++i)
-    if (cuts[i + 1] > cuts[i]) stack.push_back(ArcPanel(arc, cuts[i], cuts[i + 1], pr, xi, with_h, eps2));
-  const double min_width = 1e-13 * span;
-  while (!stack.empty()) {
-    Panel pn = stack.back();
-    stack.pop_back();
-    // Below ~100 ulp the error estimate is rounding noise: never ask for more than that.
-    const double rel = std::max(rel_tol, 100.0 * std::numeric_limits<double>::epsilon());
-    const double tol_d = rel * pn.k15.abs_pv + 1e-300;
-    const double tol_f = rel * pn.k15.abs_p + 1e-300;
-    const bool good = pn.err_d <= tol_d && pn.err_g[0] <= tol_f && pn.err_g[1] <= tol_f &&
-                      pn.err_g[2] <= tol_f * lever;
-    // A panel whose integrand is negligible next to the velocity scale is good as well.
-    const bool tiny = pn.k15.abs_pv <= 1e-300 * vscale;
-    if (good || tiny || (pn.b - pn.a) < min_width) {
-      total += pn.k15.t;
-      continue;
+  m.phi = phi;
+  m.tau1 = std::asinh(0.5 * (th1 - phi) / m.eps);
+  m.tau2 = std::asinh(0.5 * (th2 - phi) / m.eps);
+  const double strip = std::asin(std::min(1.0, std::asinh(m.eps) / m.eps));
+  m.width = 2.0 * strip / 1.2;
+  // Panels end at tau = 0, the arc point nearest K: when K lies on the lip (eps below its
+  // floor) the integrand has a true kink there, which no panel may straddle.
+  auto count = [&](double span) {
+    return span > 0 ? std::max(1, static_cast<int>(std::ceil(span / m.width - 1e-9))) : 0;
+  };
+  m.panels_neg = count(std::min(m.tau2, 0.0) - m.tau1);
+  m.panels_pos = count(m.tau2 - std::max(m.tau1, 0.0));
+  m.panels = m.panels_neg + m.panels_pos;
+  return m;
+}
+
+TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr,
+                       const Eigen::Vector3d& xi, bool with_h, const SinhMap& m) {
+  static thread_local std::vector<double> x, w;
+  if (x.size() != 16) GaussLegendre01(16, &x, &w);
+  Sample acc;
+  const double eps2 = std::pow(1e-9 * std::abs(xi.z()) * arc.radius + 1e-300, 2);
+  const double split = std::clamp(0.0, m.tau1, m.tau2);
+  for (int j = 0; j < m.panels; ++j)
+    for (size_t i = 0; i < x.size(); ++i) {
+      const bool neg = j < m.panels_neg;
+      const double a = neg ? m.tau1 : split;
+      const double dtau = neg ? (split - m.tau1) / m.panels_neg : (m.tau2 - split) / m.panels_pos;
+      const double tau = a + ((neg ? j : j - m.panels_neg) + x[i]) * dtau;
+      const double th = m.phi + 2.0 * m.eps * std::sinh(tau);
+      const double dth = 2.0 * m.eps * std::cosh(tau) * dtau * w[i];
+      const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
+      Accumulate(p, arc.radius * dth, pr, xi, with_h, eps2, &acc);
     }
-    const double m = 0.5 * (pn.a + pn.b);
-    stack.push_back(ArcPanel(arc, pn.a, m, pr, xi, with_h, eps2));
-    stack.push_back(ArcPanel(arc, m, pn.b, pr, xi, with_h, eps2));
-  }
-  return total;
+  return acc.t;
 }
 
 }  // namespace
 
 TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& pr,
-                              const Eigen::Vector3d& xi, bool with_hessian, double rel_tol) {
-  if (piece.kind == LipPiece::Kind::kArc) return AdaptiveArc(piece, pr, xi, with_hessian, rel_tol);
+                              const Eigen::Vector3d& xi, bool with_hessian) {
+  if (piece.kind == LipPiece::Kind::kArc) {
+    // Whichever of the two a-priori rules needs fewer points; both err below ~1e-14. One of
+    // them always applies: the plain rule fails only for K within 6 % of the radius from the
+    // arc (eps < 0.03), where the sinh rule is at its best.
+    const int plain = ArcPanelsFromBound(piece, xi);
+    const SinhMap map = MakeSinhMap(piece, xi);
+    if (map.panels > 0 && (plain < 0 || map.panels < plain))
+      return SinhArc(piece, pr, xi, with_hessian, map);
+    return GaussArc(piece, pr, xi, with_hessian, plain);
+  }
   const double omega = xi.z();
   const double len = piece.Length();
   if (omega != 0.0) {

@@ -17,8 +17,6 @@ bool FrictionOptions::IsValid(std::string* why) const {
   if (!(accept_tolerance >= tolerance && accept_tolerance < 1))
     return fail("accept_tolerance must be in [tolerance, 1)");
   if (max_iterations < 1) return fail("max_iterations must be at least 1");
-  if (!(quadrature_tolerance > 0 && quadrature_tolerance < 1e-3))
-    return fail("quadrature_tolerance must be in (0, 1e-3)");
   return true;
 }
 
@@ -33,15 +31,14 @@ std::string_view ToString(FrictionStatus s) {
 }
 
 TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField& field,
-                                     const Eigen::Vector3d& xi, bool with_hessian,
-                                     double rel_tol) {
+                                     const Eigen::Vector3d& xi, bool with_hessian) {
   TwistIntegrals total;
   for (const auto& cup : gripper.cups()) {
     const double k = cup.stiffness;
     AffineLinePressure pr;
     pr.c = k * field.p0;
     pr.g = k * Eigen::Vector2d(field.a, field.b);
-    for (const auto& piece : cup.lip.pieces()) total += IntegrateTwist(piece, pr, xi, with_hessian, rel_tol);
+    for (const auto& piece : cup.lip.pieces()) total += IntegrateTwist(piece, pr, xi, with_hessian);
   }
   return total;
 }
@@ -127,11 +124,10 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
     sol.message = "no tangential load: f = 0";
     return sol;
   }
-  const double rel_tol = options.quadrature_tolerance;
   auto evaluate = [&](const Eigen::Vector2d& z, bool with_h) {
     Eval e;
     e.xi_prime = chart.xi0 + chart.n * z;
-    e.t = GripperTwistIntegrals(gripper, field, chart.m * e.xi_prime, with_h, rel_tol);
+    e.t = GripperTwistIntegrals(gripper, field, chart.m * e.xi_prime, with_h);
     e.phi = e.t.d;
     const Eigen::Vector3d gp = chart.m.transpose() * e.t.g;
     e.grad = chart.n.transpose() * gp;
@@ -169,7 +165,16 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
       stalled = true;
       break;
     }
-    for (int ls = 0; ls < 60; ++ls, step *= 0.5) {
+    // The full step is tried with the Hessian: near the optimum it is accepted and serves as
+    // the next iterate without a second evaluation.
+    Eval full = evaluate(z + d, true);
+    if (full.phi <= cur.phi - 1e-4 * predicted) {
+      z += d;
+      cur = full;
+      continue;
+    }
+    for (int ls = 1; ls < 60; ++ls) {
+      step *= 0.5;
       const Eval next = evaluate(z + step * d, false);
       if (next.phi <= cur.phi - 1e-4 * step * predicted) {
         accepted = true;

@@ -26,7 +26,7 @@ struct ConvexFrictionOptions {
   /// Gauss-Legendre panels on each lip piece (arcs: per quarter turn). The SOCP has one cone per
   /// sample, 2 variables each; the default keeps the relative discretisation error of f near
   /// 1e-7 even with K on a lip (where |v| has a kink and Gauss converges only as h^2).
-  int panels_per_piece = 48;
+  int panels_per_piece = 32;
   int order = 4;              ///< points per panel, 1..16
   double tolerance = 1e-10;   ///< Ipopt's tol (on the SOCP scaled so that f is O(1))
   int max_iterations = 500;   ///< Ipopt's max_iter

@@ -54,12 +54,12 @@ PointIntegrals QuadratureIntegralsAboutPoint(const LipPiece& piece, const Affine
                                              const Eigen::Vector2d& k, int panels, int order);
 
 /// D, G and (if `with_hessian`) H of one piece for the twist xi. Segments near K use the closed
-/// form above; segments far from K and arcs use Gauss quadrature, adaptive (Gauss-Kronrod 7-15)
-/// on arcs, with every panel accepted when its estimated error in D and G is at most `rel_tol`
-/// times the panel's \int |p| |v| dl and \int |p| dl (times the lever arm for the moment).
+/// form above; segments far from K use 8-point Gauss. Arcs use composite 16-point Gauss-Legendre
+/// with panels sized from the analytic error bound (below about 1e-14 relative): in the angle
+/// for K far from the arc, and after the sinh transformation psi = eps sinh(tau) of the angle
+/// about the arc point nearest K when K is near or on the arc (Johnston and Elliott 2005).
 TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& p,
-                              const Eigen::Vector3d& xi, bool with_hessian,
-                              double rel_tol = 1e-11);
+                              const Eigen::Vector3d& xi, bool with_hessian);
 
 /// Convert integrals about K to the twist form for a twist with omega != 0 and rotation point K:
 /// D = |omega| R, G = s (-W_y, W_x, R + K . W), H = B S B^T / |omega|, B = [I; (-y_K, x_K)].

@@ -31,8 +31,6 @@ struct FrictionOptions {
   /// Newton stalls at the limit of floating point.
   double accept_tolerance = 1e-8;
   int max_iterations = 100;
-  /// Relative error bound per panel of the adaptive quadrature on arcs.
-  double quadrature_tolerance = 1e-12;
   /// Says which field is wrong and why.
   bool IsValid(std::string* why) const;
 };
@@ -82,7 +80,6 @@ double FrictionResidual(const Gripper& gripper, const PressureField& field, cons
 /// The dissipation D, its gradient and Hessian summed over all lips for twist xi (gripper
 /// frame): the building block of the solver, exposed for tests.
 TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField& field,
-                                     const Eigen::Vector3d& xi, bool with_hessian,
-                                     double rel_tol = 1e-12);
+                                     const Eigen::Vector3d& xi, bool with_hessian);
 
 }  // namespace holdfast
