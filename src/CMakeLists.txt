@@ -11,6 +11,7 @@ add_library(holdfast
   model/friction_solve.cpp
   model/friction_convex.cpp
   model/evaluate.cpp
+  io/atomic_file.cpp
   io/input_error.cpp
   io/instance.cpp
   io/result_json.cpp

@@ -1,5 +1,7 @@
 #include "holdfast/io/plot.h"
 
+#include "holdfast/io/atomic_file.h"
+
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <unistd.h>
@@ -46,32 +48,6 @@ cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned
 
 [[noreturn]] void ThrowWriteError(const fs::path& file, const std::string& why) {
   throw std::runtime_error("cannot write plot '" + file.string() + "': " + why);
-}
-
-// Writes to a temporary name in the same folder and renames it over `file`, so a reader never
-// sees half a picture and a failed write leaves any old file in place.
-void WriteFileAtomically(const fs::path& file, const std::string& bytes) {
-  static std::atomic<unsigned> counter{0};
-  fs::path tmp = file;
-  tmp += ".tmp" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) ThrowWriteError(file, std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      ThrowWriteError(file, "write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    ThrowWriteError(file, ec.message());
-  }
 }
 
 /// An axis range [lo, hi] with its tick values.

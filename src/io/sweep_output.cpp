@@ -1,5 +1,7 @@
 #include "holdfast/io/sweep_output.h"
 
+#include "holdfast/io/atomic_file.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -46,35 +48,6 @@ std::string CsvCell(const std::string& s) {
   }
   out += '"';
   return out;
-}
-
-// Same scheme as the plots: a temporary in the same folder, renamed over the target, so an
-// interrupted run never leaves a truncated CSV for a script to read.
-void WriteFileAtomically(const fs::path& file, const std::string& bytes) {
-  static std::atomic<unsigned> counter{0};
-  auto fail = [&](const std::string& why) {
-    throw std::runtime_error("cannot write '" + file.string() + "': " + why);
-  };
-  fs::path tmp = file;
-  tmp += ".tmp" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) fail(std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      fail("write failed");
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    fail(ec.message());
-  }
 }
 
 /// What the CSV and the plots know about one result beyond CaseResult: its load case's group
