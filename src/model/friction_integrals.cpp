@@ -93,11 +93,9 @@ TwistIntegrals TwistFromPoint(const PointIntegrals& pi, const Eigen::Vector2d& k
 
 namespace {
 
-// The integrand of D, G, H at point P (per unit length), plus the magnitudes used to scale the
-// error test: |p| |v| and |p|.
+// Running sums of the quadrature of D, G, H.
 struct Sample {
   TwistIntegrals t;
-  double abs_pv = 0.0, abs_p = 0.0;
 };
 
 void Accumulate(const Eigen::Vector2d& p, double dl, const AffineLinePressure& pr,
@@ -106,8 +104,6 @@ void Accumulate(const Eigen::Vector2d& p, double dl, const AffineLinePressure& p
   const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
   const double nv = v.norm();
   acc->t.d += pp * nv;
-  acc->abs_pv += std::abs(pp) * nv;
-  acc->abs_p += std::abs(pp);
   if (nv > 0.0) {
     const Eigen::Vector2d vh = v / nv;
     acc->t.g += pp * Eigen::Vector3d(vh.x(), vh.y(), p.x() * vh.y() - p.y() * vh.x());
@@ -238,8 +234,9 @@ TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr,
       const double a = neg ? m.tau1 : split;
       const double dtau = neg ? (split - m.tau1) / m.panels_neg : (m.tau2 - split) / m.panels_pos;
       const double tau = a + ((neg ? j : j - m.panels_neg) + x[i]) * dtau;
-      const double th = m.phi + 2.0 * m.eps * std::sinh(tau);
-      const double dth = 2.0 * m.eps * std::cosh(tau) * dtau * w[i];
+      const double e = std::exp(tau), ie = 1.0 / e;  // sinh and cosh from one exponential
+      const double th = m.phi + m.eps * (e - ie);
+      const double dth = m.eps * (e + ie) * dtau * w[i];
       const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
       Accumulate(p, arc.radius * dth, pr, xi, with_h, eps2, &acc);
     }
