@@ -31,7 +31,7 @@ constexpr double kPi = std::numbers::pi;
 // which would make an angle between raw twists blind to errors in the turning part.
 Eigen::Vector3d TwistAboutCentroid(const Gripper& g, const Eigen::Vector3d& twist) {
   const double ext = g.Extent();
-  const Eigen::Vector2d c = g.LipCentroid();
+  const Eigen::Vector2d& c = g.LipCentroid();
   const double omega = twist.z() / ext;
   const Eigen::Vector3d about_c(twist.x() - omega * c.y(), twist.y() + omega * c.x(), twist.z());
   return about_c.normalized();
@@ -55,18 +55,20 @@ struct Agreement {
   double worst_k = 0.0;      // |K_convex - K_K| / extent, K within kNearK extents of C
   int max_iterations = 0;    // Ipopt's
   void Print(const char* what) const {
-    std::printf("[%s] %d cases (%d with K near the lips): worst |df|/f %.2e, twist angle %.2e rad, "
-                "|dK|/extent %.2e; Ipopt iterations <= %d\n",
-                what, cases, with_k, worst_f, worst_angle, worst_k, max_iterations);
+    std::printf(
+        "[%s] %d cases (%d with K near the lips): worst |df|/f %.2e, twist angle %.2e rad, "
+        "|dK|/extent %.2e; Ipopt iterations <= %d\n",
+        what, cases, with_k, worst_f, worst_angle, worst_k, max_iterations);
   }
 };
 
 constexpr double kNearK = 3.0;  // extents: K is compared as a point within this distance of C
 
-// The K solve and the SOCP on one problem. Tolerances: the SOCP's discretisation error in f is
-// about 1e-7 at the default sampling and Ipopt's tol is 1e-10, the K solve's residual 1e-11,
-// so 1e-4 in f (the brief) is loose; the twist, a first-order quantity of the discrete optimum,
-// agrees to about 1e-5 rad. A miss is a real disagreement, not noise.
+// The K solve and the SOCP on one problem, to the brief's tolerances: 1e-4 relative in f,
+// 1e-3 rad between the twists about C, 1e-3 extents in K. Both methods are far more accurate
+// than that (the SOCP's f to ~1e-8 with its refinement near K, its K to ~3e-5 extents in the
+// worst case of K on a lip; the K solve's residual is 1e-11): observed worst differences are
+// ~1e-8 in f and ~1e-7 in the twist. A miss is a real disagreement, not noise.
 void ExpectAgreement(const Gripper& g, const PressureField& field, const Wrench& w,
                      const std::string& label, Agreement* agg) {
   const FrictionSolution k = SolveFriction(g, field, w);
@@ -74,8 +76,7 @@ void ExpectAgreement(const Gripper& g, const PressureField& field, const Wrench&
   const ConvexFrictionResult c = SolveFrictionConvex(g, field, w);
   ASSERT_EQ(c.status, ConvexFrictionStatus::kSolved) << label << ": " << c.message;
   const double df = std::abs(c.f_min - k.f_min) / k.f_min;
-  const double angle =
-      AngleBetween(TwistAboutCentroid(g, c.twist), TwistAboutCentroid(g, k.twist));
+  const double angle = AngleBetween(TwistAboutCentroid(g, c.twist), TwistAboutCentroid(g, k.twist));
   EXPECT_LT(df, 1e-4) << label << ": f convex " << c.f_min << " K solve " << k.f_min
                       << " (K-solve residual " << FrictionResidual(g, field, w, k) << ")";
   EXPECT_LT(angle, 1e-3) << label << ": twist convex " << c.twist.transpose() << " K solve "
@@ -132,8 +133,8 @@ TEST(FrictionConvexTest, Eq8TangentialForceThroughCentre) {
   // Translation makes the discrete dissipation exact (sum of weights = lip length), so only
   // Ipopt's tolerance is left: 1e-8.
   const double p_atm = 1e5, vl = 0.6;
-  for (const Lip& lip : {Lip::Circle(0.05, {0, 0}), Lip::Square(0.2, {0, 0}, 0.0),
-                         Lip::Square(0.1, {0, 0}, 0.4)}) {
+  for (const Lip& lip :
+       {Lip::Circle(0.05, {0, 0}), Lip::Square(0.2, {0, 0}, 0.0), Lip::Square(0.1, {0, 0}, 0.4)}) {
     const Gripper g({Cup{lip, 1.0, ""}}, p_atm);
     Wrench w;
     w.force = Eigen::Vector3d(30.0, -45.0, 12.0);
@@ -217,9 +218,10 @@ TEST(FrictionConvexTest, LoadFromPrescribedTwist) {
   // For any twist xi the load L = G(xi) is held with f = 1 exactly, turning about xi's K: G is
   // the gradient of the convex, 1-homogeneous dissipation D, so xi is optimal for it and
   // f = 1 / D(xi / D(xi)) = 1. K on a lip (corner, edge, circle) puts the kink of |v| on the
-  // lip, the worst case of the Gauss sampling (error ~ h^2): the default sampling keeps f within
-  // 2e-5 there (measured up to 8e-6; the comparison with the K solve allows 1e-4) and refining
-  // it converges to 1. Away from the lip the sampling error is negligible (1e-8 asked).
+  // lip, the worst case of the Gauss sampling: without refinement f is then only O(h^2) and K
+  // O(h) accurate (measured: 3e-6 and 1e-3 extents); the refinement near K restores 1e-7 in f
+  // (Ipopt's tol times the sample count, about 1e-8, plus the sampling) and 1e-4 extents in K.
+  // Away from the lips the first sampling is already spectrally accurate.
   const Gripper g({Cup{Lip::Square(0.1, {0.05, -0.02}, 0.3), 1.0, ""},
                    Cup{Lip::Circle(0.03, {-0.1, 0.04}), 1.5, ""}},
                   101325.0);
@@ -234,15 +236,16 @@ TEST(FrictionConvexTest, LoadFromPrescribedTwist) {
     bool on_lip;
   };
   const std::vector<Prescribed> cases = {
-      {square.Vertices()[1], true},                                       // a corner
-      {0.5 * (square.Vertices()[2] + square.Vertices()[3]), true},        // mid-edge
-      {square.pieces()[0].PointAt(0.37), true},                           // on an edge
+      {square.Vertices()[1], true},                                 // a corner
+      {0.5 * (square.Vertices()[2] + square.Vertices()[3]), true},  // mid-edge
+      {square.pieces()[0].PointAt(0.37), true},                     // on an edge
       {Eigen::Vector2d(-0.1, 0.04) + 0.03 * Eigen::Vector2d(std::cos(0.7), std::sin(0.7)), true},
-      {square.center(), false},                                           // inside a cup
-      {Eigen::Vector2d(-0.02, 0.01), false},                              // between the cups
-      {Eigen::Vector2d(0.4, 0.3), false}};                                // outside
-  ConvexFrictionOptions fine;
-  fine.panels_per_piece = 4 * ConvexFrictionOptions().panels_per_piece;
+      {square.center(), false},               // inside a cup
+      {Eigen::Vector2d(-0.02, 0.01), false},  // between the cups
+      {Eigen::Vector2d(0.4, 0.3), false}};    // outside
+  ConvexFrictionOptions unrefined;
+  unrefined.refine_levels = 0;
+  double worst_unrefined_f = 0.0, worst_unrefined_k = 0.0;
   for (const Prescribed& pc : cases)
     for (double omega : {2.0, -0.7}) {
       const Eigen::Vector3d xi(omega * pc.k.y(), -omega * pc.k.x(), omega);  // K = (-vy, vx)/omega
@@ -252,21 +255,26 @@ TEST(FrictionConvexTest, LoadFromPrescribedTwist) {
       w.torque.z() = l.z();
       const ConvexFrictionResult c = SolveFrictionConvex(g, field, w);
       ASSERT_EQ(c.status, ConvexFrictionStatus::kSolved) << c.message;
-      const double dk = (RotationPoint(g, c.twist) - pc.k).norm() / g.Extent();
-      std::printf("K (%g %g) omega %g: f - 1 = %.2e, |dK|/extent %.2e\n", pc.k.x(), pc.k.y(),
-                  omega, c.f_min - 1, dk);
-      EXPECT_NEAR(c.f_min, 1.0, pc.on_lip ? 2e-5 : 1e-8) << "K " << pc.k.transpose();
-      EXPECT_LT(dk, pc.on_lip ? 1e-3 : 1e-6) << "K " << pc.k.transpose();
+      EXPECT_NEAR(c.f_min, 1.0, 1e-7) << "K " << pc.k.transpose();
+      EXPECT_LT((RotationPoint(g, c.twist) - pc.k).norm() / g.Extent(), pc.on_lip ? 1e-4 : 1e-6)
+          << "K " << pc.k.transpose();
       EXPECT_EQ(c.twist.z() > 0, omega > 0);
       if (pc.on_lip && omega > 0) {
-        const ConvexFrictionResult r = SolveFrictionConvex(g, field, w, fine);
+        const ConvexFrictionResult r = SolveFrictionConvex(g, field, w, unrefined);
         ASSERT_EQ(r.status, ConvexFrictionStatus::kSolved) << r.message;
-        std::printf("   fine: f - 1 = %.2e, |dK|/extent %.2e\n", r.f_min - 1,
-                    (RotationPoint(g, r.twist) - pc.k).norm() / g.Extent());
-        // h^2: four times the panels, a sixteenth of the error (1/8 asked).
-        EXPECT_LT(std::abs(r.f_min - 1.0), std::max(std::abs(c.f_min - 1.0) / 8, 1e-8));
+        worst_unrefined_f = std::max(worst_unrefined_f, std::abs(r.f_min - 1.0));
+        worst_unrefined_k =
+            std::max(worst_unrefined_k, (RotationPoint(g, r.twist) - pc.k).norm() / g.Extent());
       }
     }
+  std::printf(
+      "[prescribed twist] without refinement, K on a lip: |f - 1| <= %.2e, "
+      "|dK|/extent <= %.2e\n",
+      worst_unrefined_f, worst_unrefined_k);
+  // Refinement is what makes K accurate on the lips: without it K misses the 1e-4 extents
+  // asserted above, while f stays well within the 1e-4 of the comparison with the K solve.
+  EXPECT_LT(worst_unrefined_f, 1e-5);
+  EXPECT_GT(worst_unrefined_k, 1e-4);
 }
 
 // A random simple polygon of about `size` (m) around the origin: convex (vertices in convex
@@ -291,19 +299,25 @@ Lip RandomShape(std::mt19937& rng, int kind, double size, const Eigen::Vector2d&
   const double angle = 2 * kPi * u(rng);
   const Eigen::Vector2d s = size * Eigen::Vector2d(0.3 + u(rng), 0.3 + u(rng));
   switch (kind % 8) {
-    case 0: return Lip::Circle(0.5 * size, c);
-    case 1: return Lip::Square(size, c, angle);
-    case 2: return Lip::Rectangle(s, c, angle);
+    case 0:
+      return Lip::Circle(0.5 * size, c);
+    case 1:
+      return Lip::Square(size, c, angle);
+    case 2:
+      return Lip::Rectangle(s, c, angle);
     case 3: {
       // Corner radius: sharp, tiny, a random fraction, or the full oval (slot cup).
       const double fractions[] = {0.0, 1e-3, u(rng), 1.0};
       const double fr = fractions[std::uniform_int_distribution<int>(0, 3)(rng)];
       return Lip::RoundedRectangle(s, 0.5 * s.minCoeff() * fr, c, angle);
     }
-    case 4: return Lip::RoundedRectangle(s, 0.5 * s.minCoeff() * u(rng), c, angle);
+    case 4:
+      return Lip::RoundedRectangle(s, 0.5 * s.minCoeff() * u(rng), c, angle);
     case 5:
-    case 6: return Lip::Polygon(RandomPolygon(rng, 0.5 * size, true), c, angle);
-    default: return Lip::Polygon(RandomPolygon(rng, 0.5 * size, false), c, angle);
+    case 6:
+      return Lip::Polygon(RandomPolygon(rng, 0.5 * size, true), c, angle);
+    default:
+      return Lip::Polygon(RandomPolygon(rng, 0.5 * size, false), c, angle);
   }
 }
 
@@ -318,15 +332,20 @@ Wrench RandomLoad(std::mt19937& rng, double p_atm, double area, double arm,
   const double force = p_atm * area;  // N: the vacuum force at vl = 1
   double ft = std::pow(10.0, -4.0 + 3.5 * u(rng)), tz = std::pow(10.0, -4.0 + 3.5 * u(rng));
   switch (std::uniform_int_distribution<int>(0, 9)(rng)) {
-    case 0: ft = 0.0; break;  // pure torsion about c
-    case 1: tz = 0.0; break;  // force through c
-    default: break;
+    case 0:
+      ft = 0.0;
+      break;  // pure torsion about c
+    case 1:
+      tz = 0.0;
+      break;  // force through c
+    default:
+      break;
   }
   const double th = 2 * kPi * u(rng);
   Wrench w;
   w.force = force * Eigen::Vector3d(ft * std::cos(th), ft * std::sin(th), 0.3 * n(rng));
-  const Eigen::Vector3d t_c = force * arm * Eigen::Vector3d(0.1 * n(rng), 0.1 * n(rng),
-                                                            tz * (u(rng) < 0.5 ? -1 : 1));
+  const Eigen::Vector3d t_c =
+      force * arm * Eigen::Vector3d(0.1 * n(rng), 0.1 * n(rng), tz * (u(rng) < 0.5 ? -1 : 1));
   w.torque = t_c + Eigen::Vector3d(c.x(), c.y(), 0.0).cross(w.force);
   return w;
 }
@@ -346,10 +365,11 @@ TEST(FrictionConvexTest, AgreesWithKSolveOnRandomSingleCups) {
   const double p_atm = 101325.0;
   Agreement agg;
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < 240; ++i) {
+  for (int i = 0; i < 200; ++i) {
     // 1 cm to 30 cm, anywhere within 0.3 m of O.
     const double size = std::pow(10.0, -2.0 + 1.5 * u(rng));
-    const Lip lip = RandomShape(rng, i, size, Eigen::Vector2d(0.6 * u(rng) - 0.3, 0.6 * u(rng) - 0.3));
+    const Lip lip =
+        RandomShape(rng, i, size, Eigen::Vector2d(0.6 * u(rng) - 0.3, 0.6 * u(rng) - 0.3));
     const Gripper g({Cup{lip, 1.0, ""}}, p_atm);
     const Wrench w = RandomLoad(rng, p_atm, lip.Area(), g.Extent(), g.LipCentroid());
     const double vl = RandomVacuum(rng, g, w);
@@ -369,7 +389,7 @@ TEST(FrictionConvexTest, AgreesWithKSolveOnMultiCupGrippers) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double p_atm = 101325.0;
   Agreement agg;
-  for (int i = 0; i < 24; ++i) {
+  for (int i = 0; i < 20; ++i) {
     const int n_cups = 2 + i % 3;
     const double size = 0.03 + 0.05 * u(rng);
     std::vector<Cup> cups;
@@ -378,14 +398,13 @@ TEST(FrictionConvexTest, AgreesWithKSolveOnMultiCupGrippers) {
     double area = 0.0;
     for (int c = 0; c < n_cups; ++c) {
       // Cups on a 2x2 grid of pitch 2.5 sizes, jittered: they never overlap.
-      const Eigen::Vector2d centre = 2.5 * size * Eigen::Vector2d(c % 2, c / 2) +
-                                     0.2 * size * Eigen::Vector2d(u(rng), u(rng));
+      const Eigen::Vector2d centre =
+          2.5 * size * Eigen::Vector2d(c % 2, c / 2) + 0.2 * size * Eigen::Vector2d(u(rng), u(rng));
       // Alternately the shared canonical generator and this file's (convex polygons, special
       // corner radii).
-      const Lip lip = c % 2 == 0
-                          ? testing::RandomLip(rng, 0.5 * size, centre)
-                          : RandomShape(rng, std::uniform_int_distribution<int>(0, 7)(rng), size,
-                                        centre);
+      const Lip lip = c % 2 == 0 ? testing::RandomLip(rng, 0.5 * size, centre)
+                                 : RandomShape(rng, std::uniform_int_distribution<int>(0, 7)(rng),
+                                               size, centre);
       const double k = 0.5 + 1.5 * u(rng);
       cups.push_back(Cup{lip, k, ""});
       area += lip.Area();

@@ -1,11 +1,13 @@
 #include "holdfast/model/friction_convex.h"
 
-#include <coin/IpIpoptApplication.hpp>
-#include <coin/IpTNLP.hpp>
-
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpTNLP.hpp>
 #include <exception>
+#include <limits>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -26,15 +28,20 @@ bool ConvexFrictionOptions::IsValid(std::string* why) const {
   if (order < 1 || order > 16) return fail("order must be in [1, 16] (Gauss-Legendre table)");
   if (!(tolerance > 0 && tolerance < 1)) return fail("tolerance must be in (0, 1)");
   if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  if (refine_levels < 0 || refine_levels > 3) return fail("refine_levels must be in [0, 3]");
   return true;
 }
 
 std::string_view ToString(ConvexFrictionStatus s) {
   switch (s) {
-    case ConvexFrictionStatus::kSolved: return "solved";
-    case ConvexFrictionStatus::kNoTangentialLoad: return "no_tangential_load";
-    case ConvexFrictionStatus::kLipsUnloaded: return "lips_unloaded";
-    case ConvexFrictionStatus::kFailed: return "failed";
+    case ConvexFrictionStatus::kSolved:
+      return "solved";
+    case ConvexFrictionStatus::kNoTangentialLoad:
+      return "no_tangential_load";
+    case ConvexFrictionStatus::kLipsUnloaded:
+      return "lips_unloaded";
+    case ConvexFrictionStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -180,10 +187,10 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
       for (Index j = 0; j < Samples(); ++j) {
         const double c = data_->load[j];
         const Eigen::Vector2d& r = data_->arm[j];
-        values[k++] = c;             // row 0 by u_x
-        values[k++] = -c * r.y();    // row 2 by u_x: d(r x u)/du_x = -r_y
-        values[k++] = c;             // row 1 by u_y
-        values[k++] = c * r.x();     // row 2 by u_y
+        values[k++] = c;           // row 0 by u_x
+        values[k++] = -c * r.y();  // row 2 by u_x: d(r x u)/du_x = -r_y
+        values[k++] = c;           // row 1 by u_y
+        values[k++] = c * r.x();   // row 2 by u_y
         values[k++] = 2.0 * x[1 + 2 * j];
         values[k++] = 2.0 * x[2 + 2 * j];
         values[k++] = -2.0 * s;
@@ -194,9 +201,9 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
   // Exact Hessian of the Lagrangian: the objective and the equilibrium rows are linear, each
   // cone row contributes diag(2, 2) on its u_j and -2 on s. Lower triangle: (s, s) first, then
   // (u_jx, u_jx), (u_jy, u_jy).
-  bool eval_h(Index /*n*/, const Number* /*x*/, bool /*new_x*/, Number /*obj_factor*/,
-              Index /*m*/, const Number* lambda, bool /*new_lambda*/, Index nele_hess,
-              Index* i_row, Index* j_col, Number* values) override {
+  bool eval_h(Index /*n*/, const Number* /*x*/, bool /*new_x*/, Number /*obj_factor*/, Index /*m*/,
+              const Number* lambda, bool /*new_lambda*/, Index nele_hess, Index* i_row,
+              Index* j_col, Number* values) override {
     assert(nele_hess == 1 + 2 * Samples());
     (void)nele_hess;
     return Guarded([&] {
@@ -220,13 +227,13 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
   }
 
   bool intermediate_callback(Ipopt::AlgorithmMode /*mode*/, Index iter, Number /*obj_value*/,
-                             Number /*inf_pr*/, Number /*inf_du*/, Number /*mu*/,
-                             Number /*d_norm*/, Number /*regularization_size*/,
-                             Number /*alpha_du*/, Number /*alpha_pr*/, Index /*ls_trials*/,
+                             Number /*inf_pr*/, Number /*inf_du*/, Number /*mu*/, Number /*d_norm*/,
+                             Number /*regularization_size*/, Number /*alpha_du*/,
+                             Number /*alpha_pr*/, Index /*ls_trials*/,
                              const Ipopt::IpoptData* /*ip_data*/,
                              Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     outcome_.iterations = iter;
-    return callback_error_.empty();  // false stops Ipopt (USER_REQUESTED_STOP)
+    return !callback_failed_;  // false stops Ipopt (USER_REQUESTED_STOP)
   }
 
   // The one place where Ipopt's outcome becomes a ConvexFrictionStatus.
@@ -241,7 +248,7 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
       outcome_.u.resize(Samples());
       for (Index j = 0; j < Samples(); ++j) outcome_.u[j] = {x[1 + 2 * j], x[2 + 2 * j]};
       outcome_.lambda = Eigen::Vector3d(lambda[0], lambda[1], lambda[2]);
-      if (status == Ipopt::SUCCESS && callback_error_.empty()) {
+      if (status == Ipopt::SUCCESS && !callback_failed_) {
         outcome_.status = ConvexFrictionStatus::kSolved;
         outcome_.message = "SOCP solved by Ipopt";
       } else {
@@ -250,9 +257,9 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
         // be worse than none.
         outcome_.status = ConvexFrictionStatus::kFailed;
         std::ostringstream os;
-        os << "Ipopt stopped with " << SolverReturnName(status) << " after "
-           << outcome_.iterations << " iterations";
-        if (!callback_error_.empty()) os << " (callback error: " << callback_error_ << ")";
+        os << "Ipopt stopped with " << SolverReturnName(status) << " after " << outcome_.iterations
+           << " iterations";
+        if (callback_failed_) os << " (callback error: " << callback_error_ << ")";
         outcome_.message = os.str();
       }
     } catch (...) {
@@ -269,74 +276,153 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
   // Run a callback body, turning any exception into a recorded error and a false return, so
   // that nothing crosses into Ipopt's C++ frames.
   template <typename Body>
-  bool Guarded(Body&& body) {
+  bool Guarded(Body&& body) noexcept {
     try {
       body();
       return true;
     } catch (const std::exception& e) {
-      if (callback_error_.empty()) callback_error_ = e.what();
+      Record(e.what());
     } catch (...) {
-      if (callback_error_.empty()) callback_error_ = "unknown exception";
+      Record("unknown exception");
     }
     return false;
   }
 
+  // Keeps the first error; copying its text may itself fail, the flag may not.
+  void Record(const char* what) noexcept {
+    callback_failed_ = true;
+    try {
+      if (callback_error_.empty()) callback_error_ = what;
+    } catch (...) {
+    }
+  }
+
   static const char* SolverReturnName(Ipopt::SolverReturn s) {
     switch (s) {
-      case Ipopt::SUCCESS: return "SUCCESS";
-      case Ipopt::MAXITER_EXCEEDED: return "MAXITER_EXCEEDED";
-      case Ipopt::CPUTIME_EXCEEDED: return "CPUTIME_EXCEEDED";
-      case Ipopt::STOP_AT_TINY_STEP: return "STOP_AT_TINY_STEP";
-      case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "STOP_AT_ACCEPTABLE_POINT";
-      case Ipopt::LOCAL_INFEASIBILITY: return "LOCAL_INFEASIBILITY";
-      case Ipopt::USER_REQUESTED_STOP: return "USER_REQUESTED_STOP";
-      case Ipopt::FEASIBLE_POINT_FOUND: return "FEASIBLE_POINT_FOUND";
-      case Ipopt::DIVERGING_ITERATES: return "DIVERGING_ITERATES";
-      case Ipopt::RESTORATION_FAILURE: return "RESTORATION_FAILURE";
-      case Ipopt::ERROR_IN_STEP_COMPUTATION: return "ERROR_IN_STEP_COMPUTATION";
-      case Ipopt::INVALID_NUMBER_DETECTED: return "INVALID_NUMBER_DETECTED";
-      case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "TOO_FEW_DEGREES_OF_FREEDOM";
-      case Ipopt::INVALID_OPTION: return "INVALID_OPTION";
-      case Ipopt::OUT_OF_MEMORY: return "OUT_OF_MEMORY";
-      case Ipopt::INTERNAL_ERROR: return "INTERNAL_ERROR";
-      case Ipopt::UNASSIGNED: return "UNASSIGNED";
+      case Ipopt::SUCCESS:
+        return "SUCCESS";
+      case Ipopt::MAXITER_EXCEEDED:
+        return "MAXITER_EXCEEDED";
+      case Ipopt::CPUTIME_EXCEEDED:
+        return "CPUTIME_EXCEEDED";
+      case Ipopt::STOP_AT_TINY_STEP:
+        return "STOP_AT_TINY_STEP";
+      case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+        return "STOP_AT_ACCEPTABLE_POINT";
+      case Ipopt::LOCAL_INFEASIBILITY:
+        return "LOCAL_INFEASIBILITY";
+      case Ipopt::USER_REQUESTED_STOP:
+        return "USER_REQUESTED_STOP";
+      case Ipopt::FEASIBLE_POINT_FOUND:
+        return "FEASIBLE_POINT_FOUND";
+      case Ipopt::DIVERGING_ITERATES:
+        return "DIVERGING_ITERATES";
+      case Ipopt::RESTORATION_FAILURE:
+        return "RESTORATION_FAILURE";
+      case Ipopt::ERROR_IN_STEP_COMPUTATION:
+        return "ERROR_IN_STEP_COMPUTATION";
+      case Ipopt::INVALID_NUMBER_DETECTED:
+        return "INVALID_NUMBER_DETECTED";
+      case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM:
+        return "TOO_FEW_DEGREES_OF_FREEDOM";
+      case Ipopt::INVALID_OPTION:
+        return "INVALID_OPTION";
+      case Ipopt::OUT_OF_MEMORY:
+        return "OUT_OF_MEMORY";
+      case Ipopt::INTERNAL_ERROR:
+        return "INTERNAL_ERROR";
+      case Ipopt::UNASSIGNED:
+        return "UNASSIGNED";
     }
     return "unknown SolverReturn";
   }
 
   const SocpData* data_;
   double s_start_;
+  bool callback_failed_ = false;
   std::string callback_error_;
   Outcome outcome_;
+};
+
+// The lips sampled by SampleLip at successively finer levels: level l has
+// panels_per_piece * kRefineFactor^l Gauss-Legendre panels on every piece (arcs: per quarter
+// turn), so panel k of a piece at level l is exactly the union of its panels
+// kRefineFactor k ... kRefineFactor (k + 1) - 1 at level l + 1, with the same weights.
+// Refinement near K picks panels from finer levels without changing the rule elsewhere.
+constexpr int kRefineFactor = 8;
+
+class LevelSampling {
+ public:
+  LevelSampling(const Lip* lip, int panels_per_piece, int order)
+      : lip_(lip), panels_per_piece_(panels_per_piece), order_(order) {
+    // SampleLip's panel count per piece: one per piece, arcs one per started quarter turn.
+    int first = 0;
+    for (const LipPiece& piece : lip->pieces()) {
+      int n = 1;
+      if (piece.kind == LipPiece::Kind::kArc)
+        n = std::max(1, static_cast<int>(
+                            std::ceil(std::abs(piece.sweep) / (0.5 * std::numbers::pi) - 1e-9)));
+      first_.push_back(first);
+      count_.push_back(n);
+      first += n;
+    }
+    total_ = first;
+  }
+
+  [[nodiscard]] int pieces() const { return static_cast<int>(count_.size()); }
+  /// Panels of `piece` at `level`.
+  [[nodiscard]] int Panels(int level, int piece) const {
+    return count_[piece] * panels_per_piece_ * Factor(level);
+  }
+  /// The `order` samples of one panel.
+  [[nodiscard]] const LipSample* Panel(int level, int piece, int index) {
+    while (static_cast<int>(levels_.size()) <= level) {
+      const int l = static_cast<int>(levels_.size());
+      levels_.push_back(SampleLip(*lip_, panels_per_piece_ * Factor(l), order_));
+      if (static_cast<long>(levels_.back().size()) !=
+          static_cast<long>(total_) * panels_per_piece_ * Factor(l) * order_)
+        throw std::logic_error(
+            "SampleLip's panel layout is not the one SolveFrictionConvex assumes");
+    }
+    const long offset =
+        (static_cast<long>(first_[piece]) * panels_per_piece_ * Factor(level) + index) * order_;
+    return levels_[level].data() + offset;
+  }
+
+ private:
+  static int Factor(int level) {
+    int f = 1;
+    for (int l = 0; l < level; ++l) f *= kRefineFactor;
+    return f;
+  }
+  const Lip* lip_;
+  int panels_per_piece_, order_;
+  std::vector<int> first_, count_;  // level-0 panels: index of a piece's first, and how many
+  int total_ = 0;
+  std::vector<std::vector<LipSample>> levels_;
+};
+
+struct PanelId {
+  int cup, piece, level, index;
 };
 
 }  // namespace
 }  // namespace detail
 
 ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureField& field,
-                                         const Wrench& load,
-                                         const ConvexFrictionOptions& options) {
+                                         const Wrench& load, const ConvexFrictionOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("ConvexFrictionOptions: " + why);
   ConvexFrictionResult result;
-
-  const Eigen::Vector2d cen = gripper.LipCentroid();
+  const Eigen::Vector2d& cen = gripper.LipCentroid();
   const double ext = gripper.Extent();
-  detail::SocpData data;
-  std::vector<Eigen::Vector2d> points;  // P_j, m, kept for the twist's sign
-  std::vector<double> line_load;        // c_j = p_j w_j, N
-  double n_total = 0.0;                 // N = sum_j c_j, N
-  for (const auto& cup : gripper.cups())
-    for (const LipSample& sample : SampleLip(cup.lip, options.panels_per_piece, options.order)) {
-      const double c = field.At(sample.point, cup.stiffness) * sample.weight;
-      if (!(c > 0.0)) continue;
-      points.push_back(sample.point);
-      line_load.push_back(c);
-      n_total += c;
-    }
+  const auto& cups = gripper.cups();
 
   // The cone |tau| <= f p requires p >= 0 (MODEL.md "Detachment"): with a lip point lifted
-  // there is no friction problem to solve. Same threshold as SolveFriction.
+  // there is no friction problem to solve. Same threshold as SolveFriction. N is exact from the
+  // stiffness-weighted lip moments (eq. 17's \int p dl).
+  const LipMoments& mom = gripper.moments();
+  const double n_total = field.p0 * mom.m0 + field.a * mom.mx + field.b * mom.my;  // N
   const PressureMinimum pmin = MinimumPressure(gripper, field);
   const double p_scale = std::abs(field.p0) + ext * std::hypot(field.a, field.b);
   if (pmin.value < -1e-12 * p_scale || !(n_total > 0.0)) {
@@ -359,18 +445,6 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
   // |sum tau| <= f N and |sum (P - C) x tau| <= f N extent, so f >= f_ref.
   const double f_ref = std::max(l_c.head<2>().norm(), std::abs(l_c.z())) / n_total;
 
-  data.load.reserve(points.size());
-  data.arm.reserve(points.size());
-  for (size_t j = 0; j < points.size(); ++j) {
-    data.load.push_back(line_load[j] / n_total);
-    data.arm.push_back((points[j] - cen) / ext);
-  }
-  data.rhs = -l_c / (n_total * f_ref);
-
-  // s = 2 is strictly inside every cone at u = 0 and within a small factor of the optimum.
-  // The SmartPtr owns the adapter; `adapter` only reads its outcome while `nlp` is alive.
-  auto* adapter = new detail::ConvexFrictionNlp(&data, 2.0);
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = adapter;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& opts = *app->Options();
   opts.SetIntegerValue("print_level", 0);
@@ -387,38 +461,106 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
   opts.SetStringValue("linear_solver", "mumps");
   opts.SetIntegerValue("mumps_pivot_order", 6);
   // "" skips reading an ipopt.opt from the working directory: the check must not depend on it.
-  Ipopt::ApplicationReturnStatus app_status = app->Initialize("");
-  if (app_status == Ipopt::Solve_Succeeded)
-    app_status = app->OptimizeTNLP(nlp);
-  const auto& outcome = adapter->outcome();
-  result.iterations = outcome.iterations;
-  if (!outcome.finalized) {
-    result.status = ConvexFrictionStatus::kFailed;
-    result.message = "Ipopt did not run (ApplicationReturnStatus " +
-                     std::to_string(static_cast<int>(app_status)) + ")";
-    return result;
+  const Ipopt::ApplicationReturnStatus init = app->Initialize("");
+  if (init != Ipopt::Solve_Succeeded) {
+    result.message = "Ipopt did not initialise (ApplicationReturnStatus " +
+                     std::to_string(static_cast<int>(init)) + ")";
+    return result;  // kFailed
   }
-  result.status = outcome.status;
-  result.message = outcome.message;
-  result.f_min = f_ref * outcome.s;
 
-  // The multipliers of rows 0-2 are the twist about C in the chart: u_j is antiparallel to
-  // (l_x - l_m r_jy, l_y + l_m r_jx) = v(P_j) with v(C) = (l_x, l_y), omega = l_m / extent.
-  const Eigen::Vector3d& lam = outcome.lambda;
-  const double omega = lam.z() / ext;
-  // v(P) = (vx - omega y, vy + omega x) in the gripper frame must equal v(C) at P = C.
-  Eigen::Vector3d xi(lam.x() + omega * cen.y(), lam.y() - omega * cen.x(), omega);
-  // The overall sign of the multipliers depends on the solver's Lagrangian convention: choose
-  // it so that friction dissipates, sum_j tau_j . v(P_j) < 0.
-  double power = 0.0;
-  for (size_t j = 0; j < points.size(); ++j) {
-    const Eigen::Vector2d v(xi.x() - xi.z() * points[j].y(), xi.y() + xi.z() * points[j].x());
-    power += line_load[j] * outcome.u[j].dot(v);
+  std::vector<detail::LevelSampling> sampling;
+  std::vector<detail::PanelId> panels;
+  for (int c = 0; c < static_cast<int>(cups.size()); ++c) {
+    sampling.emplace_back(&cups[c].lip, options.panels_per_piece, options.order);
+    for (int i = 0; i < sampling[c].pieces(); ++i)
+      for (int k = 0; k < sampling[c].Panels(0, i); ++k) panels.push_back({c, i, 0, k});
   }
-  if (power > 0.0) xi = -xi;
-  const Eigen::Vector3d scaled(xi.x(), xi.y(), xi.z() * ext);
-  if (scaled.norm() > 0.0) result.twist = scaled.normalized();
-  return result;
+
+  for (int round = 0;; ++round) {
+    detail::SocpData data;
+    std::vector<Eigen::Vector2d> points;  // P_j, m, kept for the twist's sign
+    std::vector<double> line_load;        // c_j = p_j w_j, N
+    for (const detail::PanelId& id : panels) {
+      const LipSample* s = sampling[id.cup].Panel(id.level, id.piece, id.index);
+      for (int i = 0; i < options.order; ++i) {
+        const double c = field.At(s[i].point, cups[id.cup].stiffness) * s[i].weight;
+        if (!(c > 0.0)) continue;  // no normal load, no friction: tau_j = 0
+        points.push_back(s[i].point);
+        line_load.push_back(c);
+        data.load.push_back(c / n_total);
+        data.arm.push_back((s[i].point - cen) / ext);
+      }
+    }
+    data.rhs = -l_c / (n_total * f_ref);
+
+    // s = 2 is strictly inside every cone at u = 0 and within a small factor of the optimum.
+    // The SmartPtr owns the adapter; `adapter` only reads its outcome while `nlp` is alive.
+    auto* adapter = new detail::ConvexFrictionNlp(&data, 2.0);
+    Ipopt::SmartPtr<Ipopt::TNLP> nlp = adapter;
+    const Ipopt::ApplicationReturnStatus app_status = app->OptimizeTNLP(nlp);
+    const auto& outcome = adapter->outcome();
+    result.iterations += outcome.iterations;
+    if (!outcome.finalized) {
+      result.status = ConvexFrictionStatus::kFailed;
+      result.message = "Ipopt did not run (ApplicationReturnStatus " +
+                       std::to_string(static_cast<int>(app_status)) + ")";
+      return result;
+    }
+    result.status = outcome.status;
+    result.f_min = f_ref * outcome.s;
+    {
+      std::ostringstream os;
+      os << outcome.message << " (" << points.size() << " samples, " << round
+         << " refinement rounds)";
+      result.message = os.str();
+    }
+
+    // The multipliers of rows 0-2 are the twist about C in the chart: u_j is antiparallel to
+    // (l_x - l_m r_jy, l_y + l_m r_jx) = v(P_j) with v(C) = (l_x, l_y), omega = l_m / extent.
+    const Eigen::Vector3d& lam = outcome.lambda;
+    const double omega = lam.z() / ext;
+    // v(P) = (vx - omega y, vy + omega x) in the gripper frame must equal v(C) at P = C.
+    Eigen::Vector3d xi(lam.x() + omega * cen.y(), lam.y() - omega * cen.x(), omega);
+    // The overall sign of the multipliers depends on the solver's Lagrangian convention: choose
+    // it so that friction dissipates, sum_j tau_j . v(P_j) < 0.
+    double power = 0.0;
+    for (size_t j = 0; j < points.size(); ++j) {
+      const Eigen::Vector2d v(xi.x() - xi.z() * points[j].y(), xi.y() + xi.z() * points[j].x());
+      power += line_load[j] * outcome.u[j].dot(v);
+    }
+    if (power > 0.0) xi = -xi;
+    const Eigen::Vector3d scaled(xi.x(), xi.y(), xi.z() * ext);
+    result.twist =
+        scaled.norm() > 0.0 ? Eigen::Vector3d(scaled.normalized()) : Eigen::Vector3d::Zero();
+    if (result.status != ConvexFrictionStatus::kSolved || round >= options.refine_levels ||
+        xi.z() == 0.0)
+      return result;
+
+    // With K on or next to a lip, |v| has a kink (or nearly) between samples: the sampled
+    // dissipation is then only O(h^2) accurate in f and O(h) in K, where it is spectrally
+    // accurate elsewhere. Split every panel that lies within 1.5 of its lengths of K (this K,
+    // from the coarser sampling, is off by a fraction of a sample spacing).
+    const Eigen::Vector2d k(-xi.y() / xi.z(), xi.x() / xi.z());
+    std::vector<detail::PanelId> next;
+    bool refined = false;
+    for (const detail::PanelId& id : panels) {
+      const LipSample* s = sampling[id.cup].Panel(id.level, id.piece, id.index);
+      double length = 0.0, dist = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < options.order; ++i) {
+        length += s[i].weight;
+        dist = std::min(dist, (s[i].point - k).norm());
+      }
+      if (id.level < options.refine_levels && dist < 1.5 * length) {
+        for (int m = 0; m < detail::kRefineFactor; ++m)
+          next.push_back({id.cup, id.piece, id.level + 1, id.index * detail::kRefineFactor + m});
+        refined = true;
+      } else {
+        next.push_back(id);
+      }
+    }
+    if (!refined) return result;
+    panels = std::move(next);
+  }
 }
 
 }  // namespace holdfast

@@ -7,8 +7,9 @@
 /// with tau_j the tangential force on the part at sample P_j (N), p_j = k_i (p0 + a x + b y) the
 /// line pressure there (N/m) and w_j its quadrature weight (m): the friction forces on the part
 /// balance the external load L = (Fx, Fy, Tz), as in SolveFriction's L = f G. The samples are
-/// SampleLip's composite Gauss-Legendre points, so the discrete optimum is f = 1 / min D_h over
-/// xi . L = 1, with D_h the quadrature of the dissipation of friction_integrals.h.
+/// SampleLip's composite Gauss-Legendre points, refined around K (ConvexFrictionOptions::
+/// refine_levels), so the discrete optimum is f = 1 / min D_h over xi . L = 1, with D_h the
+/// quadrature of the dissipation of friction_integrals.h.
 ///
 /// Nothing is shared with friction_solve.h but the lip sampling: a different formulation (the
 /// primal), a different solver and a different discretisation. The twist comes from the
@@ -23,13 +24,21 @@
 namespace holdfast {
 
 struct ConvexFrictionOptions {
-  /// Gauss-Legendre panels on each lip piece (arcs: per quarter turn). The SOCP has one cone per
-  /// sample, 2 variables each; the default keeps the relative discretisation error of f near
-  /// 1e-7 even with K on a lip (where |v| has a kink and Gauss converges only as h^2).
-  int panels_per_piece = 32;
-  int order = 4;              ///< points per panel, 1..16
-  double tolerance = 1e-10;   ///< Ipopt's tol (on the SOCP scaled so that f is O(1))
-  int max_iterations = 500;   ///< Ipopt's max_iter
+  /// Gauss-Legendre panels on each lip piece (arcs: per quarter turn) in the first solve. The
+  /// SOCP has one cone per sample, two variables each.
+  int panels_per_piece = 16;
+  int order = 4;  ///< points per panel, 1..16
+  /// Rounds of local refinement: after each solve, every panel within 1.5 of its lengths of the
+  /// rotation point K is split into 8 and the SOCP solved again. With K on a lip |v| has a kink
+  /// between samples, where the sampled f is only O(h^2) and K only O(h) accurate (h the sample
+  /// spacing): at the defaults, relative errors up to ~3e-5 in f and ~1e-3 lip extents in K
+  /// without refinement, ~1e-8 and ~3e-5 with two rounds (measured, friction_convex_test). Away
+  /// from the lips the first sampling is spectrally accurate and no round is added.
+  int refine_levels = 2;
+  /// Ipopt's tol, on the SOCP scaled so that f is O(1). The duality gap left, and so the error
+  /// in f, is about tol times the number of samples.
+  double tolerance = 1e-10;
+  int max_iterations = 500;  ///< Ipopt's max_iter, per solve
   /// Says which field is wrong and why.
   bool IsValid(std::string* why) const;
 };
@@ -53,7 +62,7 @@ struct ConvexFrictionResult {
   /// that friction dissipates and normalised like FrictionSolution::twist ((vx, vy, omega *
   /// Gripper::Extent()) of unit length). K = (-vy / omega, vx / omega) when omega != 0.
   Eigen::Vector3d twist = Eigen::Vector3d::Zero();
-  int iterations = 0;  ///< Ipopt iterations
+  int iterations = 0;  ///< Ipopt iterations, summed over the refinement rounds
   [[nodiscard]] bool ok() const {
     return status == ConvexFrictionStatus::kSolved ||
            status == ConvexFrictionStatus::kNoTangentialLoad;
