@@ -18,6 +18,12 @@ std::string Percent(double vl) {
   return Fmt("%.2f", 100.0 * vl);
 }
 
+// Rounds to the printed tenth so that a rounding residue such as -1e-13 prints as 0.0, not -0.0.
+double Tenth(double v) {
+  const double r = std::round(v * 10.0) / 10.0;
+  return r == 0.0 ? 0.0 : r;
+}
+
 }  // namespace
 
 std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& results) {
@@ -49,8 +55,8 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     else if (r.slips) note = "slips";
     if (!r.solved()) note = r.friction.message;
     std::snprintf(line, sizeof line, "%-16s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
-                  r.name.c_str(), Percent(r.detachment.vl_min).c_str(), r.field.p0, r.field.a,
-                  r.field.b, r.p_min.value, f.c_str(), xk.c_str(), yk.c_str(),
+                  r.name.c_str(), Percent(r.detachment.vl_min).c_str(), Tenth(r.field.p0),
+                  Tenth(r.field.a), Tenth(r.field.b), Tenth(r.p_min.value), f.c_str(), xk.c_str(), yk.c_str(),
                   r.holds() ? "yes" : "NO", note.c_str());
     os << line;
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace holdfast {
 namespace {
@@ -69,6 +70,16 @@ PressureMinimum MinimumPressure(const Gripper& gripper, const PressureField& fie
     }
   }
   return best;
+}
+
+std::string LipsUnloadedReason(const Gripper& gripper, const PressureField& field) {
+  const PressureMinimum pmin = MinimumPressure(gripper, field);
+  const double p_scale = std::abs(field.p0) + gripper.Extent() * std::hypot(field.a, field.b);
+  if (pmin.value >= -1e-12 * p_scale && gripper.TotalLineLoad(field) > 0.0) return {};
+  std::ostringstream os;
+  os << "the lip pressure is negative (" << pmin.value << " N/m at cup " << pmin.cup
+     << "): the cup detaches before it can slip";
+  return os.str();
 }
 
 namespace {

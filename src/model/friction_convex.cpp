@@ -421,16 +421,10 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
   // The cone |tau| <= f p requires p >= 0 (MODEL.md "Detachment"): with a lip point lifted
   // there is no friction problem to solve. Same threshold as SolveFriction. N is exact from the
   // stiffness-weighted lip moments (eq. 17's \int p dl).
-  const LipMoments& mom = gripper.moments();
-  const double n_total = field.p0 * mom.m0 + field.a * mom.mx + field.b * mom.my;  // N
-  const PressureMinimum pmin = MinimumPressure(gripper, field);
-  const double p_scale = std::abs(field.p0) + ext * std::hypot(field.a, field.b);
-  if (pmin.value < -1e-12 * p_scale || !(n_total > 0.0)) {
+  const double n_total = gripper.TotalLineLoad(field);  // N
+  if (std::string reason = LipsUnloadedReason(gripper, field); !reason.empty()) {
     result.status = ConvexFrictionStatus::kLipsUnloaded;
-    std::ostringstream os;
-    os << "the lip pressure is negative (" << pmin.value << " N/m at cup " << pmin.cup
-       << "): the cup detaches before it can slip";
-    result.message = os.str();
+    result.message = std::move(reason);
     return result;
   }
 

@@ -84,10 +84,6 @@ struct Eval {
   double residual = 0;
 };
 
-double TotalNormalLoad(const Gripper& gripper, const PressureField& f) {
-  const LipMoments& m = gripper.moments();
-  return f.p0 * m.m0 + f.a * m.mx + f.b * m.my;
-}
 
 }  // namespace
 
@@ -106,15 +102,10 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
   FrictionSolution sol;
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("FrictionOptions: " + why);
-  const double n_total = TotalNormalLoad(gripper, field);
-  const PressureMinimum pmin = MinimumPressure(gripper, field);
-  const double p_scale = std::abs(field.p0) + gripper.Extent() * std::hypot(field.a, field.b);
-  if (pmin.value < -1e-12 * p_scale || !(n_total > 0.0)) {
+  const double n_total = gripper.TotalLineLoad(field);
+  if (std::string reason = LipsUnloadedReason(gripper, field); !reason.empty()) {
     sol.status = FrictionStatus::kLipsUnloaded;
-    std::ostringstream os;
-    os << "the lip pressure is negative (" << pmin.value << " N/m at cup " << pmin.cup
-       << "): the cup detaches before it can slip";
-    sol.message = os.str();
+    sol.message = std::move(reason);
     return sol;
   }
   const Chart chart = MakeChart(gripper, load);

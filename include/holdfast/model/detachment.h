@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <string>
 
 #include "holdfast/model/gripper.h"
 
@@ -20,6 +21,11 @@ struct PressureMinimum {
 /// Exact minimum of k (p0 + a x + b y) over every lip: at a vertex of a straight piece, or at
 /// the arc point facing -(a, b) (k (p0 + a c_x + b c_y - r sqrt(a^2 + b^2)) on a full circle).
 PressureMinimum MinimumPressure(const Gripper& gripper, const PressureField& field);
+
+/// The reason, in a sentence, why there is no friction problem to solve under `field`: some lip
+/// pressure is negative (beyond rounding, 1e-12 of the pressure scale) or the lips carry no
+/// normal load. Empty when every lip is pressed.
+std::string LipsUnloadedReason(const Gripper& gripper, const PressureField& field);
 
 /// The smallest vacuum level that keeps p >= 0 on every lip under `load`.
 struct Detachment {

@@ -35,6 +35,10 @@ class Gripper {
   ///   Tx + sum F_V,i y_i - sum \int p y dl = 0          (eq. 18 with eq. 3)
   ///   Ty - sum F_V,i x_i + sum \int p x dl = 0          (eq. 19 with eq. 4)
   [[nodiscard]] PressureField Solve(const Wrench& load, double vl) const;
+  /// Total normal line load sum_i \int p dl of a field, N (eq. 2 summed over the cups).
+  [[nodiscard]] double TotalLineLoad(const PressureField& f) const {
+    return f.p0 * moments_.m0 + f.a * moments_.mx + f.b * moments_.my;
+  }
   /// The part of the field due to the load alone (vl = 0).
   [[nodiscard]] PressureField LoadField(const Wrench& load) const;
   /// The part of the field due to a unit vacuum level (per unit vl, no load).
