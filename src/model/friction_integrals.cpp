@@ -100,20 +100,40 @@ struct Sample {
 
 void Accumulate(const Eigen::Vector2d& p, double dl, const AffineLinePressure& pr,
                 const Eigen::Vector3d& xi, bool with_h, double eps2, Sample* acc) {
-  const double pp = pr.At(p) * dl;
-  const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
-  const double nv = v.norm();
-  acc->t.d += pp * nv;
+  // Written out by components: this is the inner loop of every arc evaluation.
+  const double px = p.x(), py = p.y();
+  const double pp = (pr.c + pr.g.x() * px + pr.g.y() * py) * dl;
+  const double vx = xi.x() - xi.z() * py, vy = xi.y() + xi.z() * px;
+  const double n2 = vx * vx + vy * vy;
+  const double nv = std::sqrt(n2);
+  TwistIntegrals& t = acc->t;
+  t.d += pp * nv;
   if (nv > 0.0) {
-    const Eigen::Vector2d vh = v / nv;
-    acc->t.g += pp * Eigen::Vector3d(vh.x(), vh.y(), p.x() * vh.y() - p.y() * vh.x());
+    const double c = pp / nv;
+    t.g.x() += c * vx;
+    t.g.y() += c * vy;
+    t.g.z() += c * (px * vy - py * vx);
   }
   if (with_h) {
-    const Eigen::Vector2d up(v.y(), -v.x());
-    const Eigen::Vector3d ju(up.x(), up.y(), p.x() * up.y() - p.y() * up.x());
-    const double q = nv * nv + eps2;
-    acc->t.h += (pp / (q * std::sqrt(q))) * ju * ju.transpose();
+    // J^T v_perp with v_perp = (vy, -vx).
+    const double j0 = vy, j1 = -vx, j2 = -(px * vx + py * vy);
+    const double q = n2 + eps2;
+    const double c = pp / (q * std::sqrt(q));
+    t.h(0, 0) += c * j0 * j0;
+    t.h(0, 1) += c * j0 * j1;
+    t.h(0, 2) += c * j0 * j2;
+    t.h(1, 1) += c * j1 * j1;
+    t.h(1, 2) += c * j1 * j2;
+    t.h(2, 2) += c * j2 * j2;
   }
+}
+
+// Accumulate fills the upper triangle of H only.
+TwistIntegrals Symmetrised(TwistIntegrals t) {
+  t.h(1, 0) = t.h(0, 1);
+  t.h(2, 0) = t.h(0, 2);
+  t.h(2, 1) = t.h(1, 2);
+  return t;
 }
 
 // Gauss-Legendre of fixed order over a whole piece (the far case: v varies little along it).
@@ -127,7 +147,7 @@ TwistIntegrals FixedGauss(const LipPiece& piece, const AffineLinePressure& pr,
     for (size_t i = 0; i < x.size(); ++i)
       Accumulate(piece.PointAt((j + x[i]) / panels), w[i] * len / panels, pr, xi, with_h, 0.0,
                  &acc);
-  return acc.t;
+  return Symmetrised(acc.t);
 }
 
 // Composite 16-point Gauss-Legendre on an arc with panels sized from the analytic error bound,
@@ -164,7 +184,7 @@ TwistIntegrals GaussArc(const LipPiece& arc, const AffineLinePressure& pr,
       const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
       Accumulate(p, w[i] * dl, pr, xi, with_h, eps2, &acc);
     }
-  return acc.t;
+  return Symmetrised(acc.t);
 }
 
 // Near K: the sinh transformation (Johnston and Elliott 2005). With rho, phi the polar
@@ -240,7 +260,7 @@ TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr,
       const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
       Accumulate(p, arc.radius * dth, pr, xi, with_h, eps2, &acc);
     }
-  return acc.t;
+  return Symmetrised(acc.t);
 }
 
 }  // namespace
