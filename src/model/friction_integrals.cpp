@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -191,16 +192,62 @@ TwistIntegrals GaussArc(const LipPiece& arc, const AffineLinePressure& pr,
 // coordinates of K about the arc centre, |P - K|^2 = 4 rho r (eps^2 + sin^2 psi) with
 // psi = (theta - phi) / 2 and eps = |rho - r| / (2 sqrt(rho r)). Substituting psi = eps sinh(tau)
 // turns the near-kink sqrt(eps^2 + psi^2) into eps cosh(tau): the integrand is analytic in the
-// strip |Im tau| < asin(asinh(eps) / eps) (>= 1.08 for eps <= 1), whatever eps, so 16-point
-// Gauss-Legendre panels of half-width strip / 1.2 err below about 1e-14 relative and the
-// point count grows only like ln(1/eps). Returns the panel count, or -1 when eps > 1.
+// strip |Im tau| < asin(asinh(eps) / eps) (>= 1.08 for eps <= 1) with its only singularities
+// at Re tau = 0, whatever eps. Each side of tau = 0 gets Gauss-Legendre panels whose order
+// follows from the Bernstein-ellipse bound (below 1e-15), so the point count grows only like
+// ln(1/eps).
+struct SinhSide {
+  double a = 0, b = 0;  // tau interval
+  int panels = 0, order = 0;
+};
 struct SinhMap {
-  double phi, eps, tau1, tau2, width;
-  int panels, panels_neg, panels_pos;
+  double phi = 0, eps = 0;
+  SinhSide side[2];
+  int points = -1;  // Gauss points in all; -1 when the map does not apply (eps > 1)
 };
 
+// Panels and Gauss-Legendre order for the tau interval [a, b] so that the Bernstein-ellipse
+// bound rho^(-2n) of the worst panel is below 1e-15; panels are added until it needs at most
+// 64 points.
+SinhSide SizeSide(double a, double b, double eps) {
+  SinhSide sd;
+  sd.a = a;
+  sd.b = b;
+  if (!(b > a)) return sd;
+  // The zeros of eps^2 + sin^2(psi) nearest the range, psi = j pi +- i asinh(eps) for j = 0
+  // and j = +-1, mapped by tau = asinh(psi / eps) (the conjugates give the same ellipses).
+  const double im = std::asinh(eps);
+  std::complex<double> zs[3];
+  for (int j = -1; j <= 1; ++j)
+    zs[j + 1] = std::asinh(std::complex<double>(j * std::numbers::pi, im) / eps);
+  auto bernstein = [&](double lo, double hi) {
+    double rho = std::numeric_limits<double>::infinity();
+    for (const auto& z : zs) {
+      const std::complex<double> w = (2.0 * z - lo - hi) / (hi - lo);
+      const std::complex<double> r = std::sqrt(w * w - 1.0);
+      rho = std::min(rho, std::max(std::abs(w + r), std::abs(w - r)));
+    }
+    return rho;
+  };
+  for (int k = 1; k <= 64; ++k) {
+    const double h = (b - a) / k;
+    // The singularities lie at Re tau = 0 and beyond the ends of the range, so the first or
+    // the last panel is the worst.
+    const double worst = std::min(bernstein(a, a + h), bernstein(b - h, b));
+    const int n = static_cast<int>(std::ceil(17.27 / std::log(worst)));
+    if (n <= 64) {
+      sd.panels = k;
+      sd.order = std::max(n, 4);
+      return sd;
+    }
+  }
+  sd.panels = 64;
+  sd.order = 64;
+  return sd;
+}
+
 SinhMap MakeSinhMap(const LipPiece& arc, const Eigen::Vector3d& xi) {
-  SinhMap m{0, 0, 0, 0, 0, -1, 0, 0};
+  SinhMap m;
   const double omega = xi.z();
   if (omega == 0.0) return m;
   const Eigen::Vector2d k(-xi.y() / omega, xi.x() / omega);
@@ -226,40 +273,45 @@ SinhMap MakeSinhMap(const LipPiece& arc, const Eigen::Vector3d& xi) {
     th2 = lo + span;
   }
   m.phi = phi;
-  m.tau1 = std::asinh(0.5 * (th1 - phi) / m.eps);
-  m.tau2 = std::asinh(0.5 * (th2 - phi) / m.eps);
-  const double strip = std::asin(std::min(1.0, std::asinh(m.eps) / m.eps));
-  m.width = 2.0 * strip / 1.2;
-  // Panels end at tau = 0, the arc point nearest K: when K lies on the lip (eps below its
+  const double tau1 = std::asinh(0.5 * (th1 - phi) / m.eps);
+  const double tau2 = std::asinh(0.5 * (th2 - phi) / m.eps);
+  // The two sides of tau = 0, the arc point nearest K: when K lies on the lip (eps at its
   // floor) the integrand has a true kink there, which no panel may straddle.
-  auto count = [&](double span) {
-    return span > 0 ? std::max(1, static_cast<int>(std::ceil(span / m.width - 1e-9))) : 0;
-  };
-  m.panels_neg = count(std::min(m.tau2, 0.0) - m.tau1);
-  m.panels_pos = count(m.tau2 - std::max(m.tau1, 0.0));
-  m.panels = m.panels_neg + m.panels_pos;
+  const double split = std::clamp(0.0, tau1, tau2);
+  m.side[0] = SizeSide(tau1, split, m.eps);
+  m.side[1] = SizeSide(split, tau2, m.eps);
+  m.points = m.side[0].panels * m.side[0].order + m.side[1].panels * m.side[1].order;
   return m;
+}
+
+// Gauss-Legendre nodes and weights on [0, 1] of every order up to 64, computed once per thread.
+const std::vector<double>& CachedGauss(int order, const std::vector<double>** weights) {
+  static thread_local std::vector<double> nodes[65], wts[65];
+  if (nodes[order].empty()) GaussLegendre01(order, &nodes[order], &wts[order]);
+  *weights = &wts[order];
+  return nodes[order];
 }
 
 TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr,
                        const Eigen::Vector3d& xi, bool with_h, const SinhMap& m) {
-  static thread_local std::vector<double> x, w;
-  if (x.size() != 16) GaussLegendre01(16, &x, &w);
   Sample acc;
   const double eps2 = std::pow(1e-9 * std::abs(xi.z()) * arc.radius + 1e-300, 2);
-  const double split = std::clamp(0.0, m.tau1, m.tau2);
-  for (int j = 0; j < m.panels; ++j)
-    for (size_t i = 0; i < x.size(); ++i) {
-      const bool neg = j < m.panels_neg;
-      const double a = neg ? m.tau1 : split;
-      const double dtau = neg ? (split - m.tau1) / m.panels_neg : (m.tau2 - split) / m.panels_pos;
-      const double tau = a + ((neg ? j : j - m.panels_neg) + x[i]) * dtau;
-      const double e = std::exp(tau), ie = 1.0 / e;  // sinh and cosh from one exponential
-      const double th = m.phi + m.eps * (e - ie);
-      const double dth = m.eps * (e + ie) * dtau * w[i];
-      const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
-      Accumulate(p, arc.radius * dth, pr, xi, with_h, eps2, &acc);
-    }
+  for (const SinhSide& sd : m.side) {
+    if (sd.panels == 0) continue;
+    const std::vector<double>* w = nullptr;
+    const std::vector<double>& x = CachedGauss(sd.order, &w);
+    const double dtau = (sd.b - sd.a) / sd.panels;
+    for (int j = 0; j < sd.panels; ++j)
+      for (int i = 0; i < sd.order; ++i) {
+        const double tau = sd.a + (j + x[i]) * dtau;
+        const double e = std::exp(tau), ie = 1.0 / e;  // sinh and cosh from one exponential
+        const double th = m.phi + m.eps * (e - ie);
+        const double dth = m.eps * (e + ie) * dtau * (*w)[i];
+        const Eigen::Vector2d p =
+            arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
+        Accumulate(p, arc.radius * dth, pr, xi, with_h, eps2, &acc);
+      }
+  }
   return Symmetrised(acc.t);
 }
 
@@ -273,7 +325,7 @@ TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& p
     // arc (eps < 0.03), where the sinh rule is at its best.
     const int plain = ArcPanelsFromBound(piece, xi);
     const SinhMap map = MakeSinhMap(piece, xi);
-    if (map.panels > 0 && (plain < 0 || map.panels < plain))
+    if (map.points > 0 && (plain < 0 || map.points < 16 * plain))
       return SinhArc(piece, pr, xi, with_hessian, map);
     return GaussArc(piece, pr, xi, with_hessian, plain);
   }
