@@ -54,10 +54,11 @@ PointIntegrals QuadratureIntegralsAboutPoint(const LipPiece& piece, const Affine
                                              const Eigen::Vector2d& k, int panels, int order);
 
 /// D, G and (if `with_hessian`) H of one piece for the twist xi. Segments near K use the closed
-/// form above; segments far from K use 8-point Gauss. Arcs use composite 16-point Gauss-Legendre
-/// with panels sized from the analytic error bound (below about 1e-14 relative): in the angle
-/// for K far from the arc, and after the sinh transformation psi = eps sinh(tau) of the angle
-/// about the arc point nearest K when K is near or on the arc (Johnston and Elliott 2005).
+/// form above; segments far from K use 8-point Gauss. Arcs use composite Gauss-Legendre rules
+/// sized from the analytic (Bernstein-ellipse) error bound, below about 1e-14 relative: 16-point
+/// panels in the angle for K far from the arc, and, when K is near or on the arc, panels of
+/// bounded order on each side of the arc point nearest K after the sinh transformation
+/// psi = eps sinh(tau) of the half-angle (Johnston and Elliott 2005).
 TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& p,
                               const Eigen::Vector3d& xi, bool with_hessian);
 
