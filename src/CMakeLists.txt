@@ -5,7 +5,7 @@ add_library(holdfast
   geometry/lip_moments.cpp
   model/wrench.cpp
   model/load_case.cpp
-  model/normal_solve.cpp
+  model/gripper.cpp
   model/detachment.cpp
   model/friction_integrals.cpp
   model/friction_solve.cpp
