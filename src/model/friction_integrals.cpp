@@ -30,7 +30,8 @@ PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& seg, const AffineLineP
   // p = pa + pb s along the piece.
   const double pb = pr.g.dot(u);
   const double pa = pr.At(seg.start) - pb * e;
-  const double r1 = std::hypot(s1, h), r2 = std::hypot(s2, h);
+  // sqrt rather than hypot: no overflow at lip scales, and hypot is several times slower.
+  const double r1 = std::sqrt(s1 * s1 + h * h), r2 = std::sqrt(s2 * s2 + h * h);
   // h [asinh(s/|h|)] and h^2 [asinh(s/|h|)]: both vanish as h -> 0 even when the piece passes
   // through K, so h = 0 contributes nothing.
   const double ah = std::abs(h);
@@ -48,7 +49,7 @@ PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& seg, const AffineLineP
   const bool straddles = s1 < 0.0 && s2 > 0.0;
   const double he = (straddles && std::abs(h) < floor) ? std::copysign(floor, h == 0.0 ? 1.0 : h) : h;
   const double ahe = std::abs(he);
-  const double q1 = std::hypot(s1, he), q2 = std::hypot(s2, he);
+  const double q1 = std::sqrt(s1 * s1 + he * he), q2 = std::sqrt(s2 * s2 + he * he);
   const double f0 = ahe > 0.0 ? std::asinh(s2 / ahe) - std::asinh(s1 / ahe)
                               : std::copysign(1.0, s1) * std::log(std::abs(s2) / std::abs(s1));
   const double d_s_r = s2 / q2 - s1 / q1, d_inv = 1.0 / q2 - 1.0 / q1;
@@ -206,34 +207,51 @@ struct SinhMap {
   int points = -1;  // Gauss points in all; -1 when the map does not apply (eps > 1)
 };
 
+// The zeros of eps^2 + sin^2(psi) nearest the range, psi = j pi +- i asinh(eps) for j = 0 and
+// j = +-1, mapped by tau = asinh(psi / eps); the conjugates give the same ellipses, and asinh
+// is odd, so one complex asinh gives all three.
+struct SinhSingularities {
+  Eigen::Vector2d z[3];  // (Re, Im) of tau
+};
+
+SinhSingularities FindSingularities(double eps) {
+  SinhSingularities s;
+  const double im = std::asinh(eps) / eps;  // <= 1
+  s.z[0] = Eigen::Vector2d(0.0, std::asin(std::min(1.0, im)));  // asinh(i y) = i asin(y)
+  const std::complex<double> zp = std::asinh(std::complex<double>(std::numbers::pi / eps, im));
+  s.z[1] = Eigen::Vector2d(zp.real(), zp.imag());
+  s.z[2] = Eigen::Vector2d(-zp.real(), zp.imag());
+  return s;
+}
+
+// Bernstein-ellipse parameter of the interval [lo, hi] through the point z: the ellipse with
+// foci lo and hi through z has semi-major axis A = (|z - lo| + |z - hi|) / 2, and
+// rho = (A + sqrt(A^2 - c^2)) / c with c = (hi - lo) / 2.
+double Bernstein(double lo, double hi, const Eigen::Vector2d& z) {
+  const double c = 0.5 * (hi - lo);
+  const double big_a = 0.5 * ((z - Eigen::Vector2d(lo, 0.0)).norm() + (z - Eigen::Vector2d(hi, 0.0)).norm());
+  const double q = big_a / c;
+  return q + std::sqrt(std::max(0.0, q * q - 1.0));
+}
+
 // Panels and Gauss-Legendre order for the tau interval [a, b] so that the Bernstein-ellipse
 // bound rho^(-2n) of the worst panel is below 1e-15; panels are added until it needs at most
 // 64 points.
-SinhSide SizeSide(double a, double b, double eps) {
+SinhSide SizeSide(double a, double b, const SinhSingularities& sing) {
   SinhSide sd;
   sd.a = a;
   sd.b = b;
   if (!(b > a)) return sd;
-  // The zeros of eps^2 + sin^2(psi) nearest the range, psi = j pi +- i asinh(eps) for j = 0
-  // and j = +-1, mapped by tau = asinh(psi / eps) (the conjugates give the same ellipses).
-  const double im = std::asinh(eps);
-  std::complex<double> zs[3];
-  for (int j = -1; j <= 1; ++j)
-    zs[j + 1] = std::asinh(std::complex<double>(j * std::numbers::pi, im) / eps);
-  auto bernstein = [&](double lo, double hi) {
+  auto worst_of = [&](double lo, double hi) {
     double rho = std::numeric_limits<double>::infinity();
-    for (const auto& z : zs) {
-      const std::complex<double> w = (2.0 * z - lo - hi) / (hi - lo);
-      const std::complex<double> r = std::sqrt(w * w - 1.0);
-      rho = std::min(rho, std::max(std::abs(w + r), std::abs(w - r)));
-    }
+    for (const auto& z : sing.z) rho = std::min(rho, Bernstein(lo, hi, z));
     return rho;
   };
   for (int k = 1; k <= 64; ++k) {
     const double h = (b - a) / k;
     // The singularities lie at Re tau = 0 and beyond the ends of the range, so the first or
     // the last panel is the worst.
-    const double worst = std::min(bernstein(a, a + h), bernstein(b - h, b));
+    const double worst = k == 1 ? worst_of(a, b) : std::min(worst_of(a, a + h), worst_of(b - h, b));
     const int n = static_cast<int>(std::ceil(17.27 / std::log(worst)));
     if (n <= 64) {
       sd.panels = k;
@@ -278,8 +296,9 @@ SinhMap MakeSinhMap(const LipPiece& arc, const Eigen::Vector3d& xi) {
   // The two sides of tau = 0, the arc point nearest K: when K lies on the lip (eps at its
   // floor) the integrand has a true kink there, which no panel may straddle.
   const double split = std::clamp(0.0, tau1, tau2);
-  m.side[0] = SizeSide(tau1, split, m.eps);
-  m.side[1] = SizeSide(split, tau2, m.eps);
+  const SinhSingularities sing = FindSingularities(m.eps);
+  m.side[0] = SizeSide(tau1, split, sing);
+  m.side[1] = SizeSide(split, tau2, sing);
   m.points = m.side[0].panels * m.side[0].order + m.side[1].panels * m.side[1].order;
   return m;
 }
