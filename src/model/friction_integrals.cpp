@@ -95,20 +95,28 @@ TwistIntegrals TwistFromPoint(const PointIntegrals& pi, const Eigen::Vector2d& k
 
 namespace {
 
-// Running sums of the quadrature of D, G, H.
-struct Sample {
-  TwistIntegrals t;
-};
+// Gauss-Legendre nodes and weights on [0, 1] of every order up to 64, computed once per thread.
+const std::vector<double>& CachedGauss(int order, const std::vector<double>** weights) {
+  static thread_local std::vector<double> nodes[65], wts[65];
+  if (nodes[order].empty()) GaussLegendre01(order, &nodes[order], &wts[order]);
+  *weights = &wts[order];
+  return nodes[order];
+}
+
+// The regularisation of |v|^3 in H on an arc: 1e-9 of the arc's velocity scale, squared.
+double ArcEps2(const LipPiece& arc, const Eigen::Vector3d& xi) {
+  return std::pow(1e-9 * std::abs(xi.z()) * arc.radius + 1e-300, 2);
+}
 
 void Accumulate(const Eigen::Vector2d& p, double dl, const AffineLinePressure& pr,
-                const Eigen::Vector3d& xi, bool with_h, double eps2, Sample* acc) {
+                const Eigen::Vector3d& xi, bool with_h, double eps2, TwistIntegrals* acc) {
   // Written out by components: this is the inner loop of every arc evaluation.
   const double px = p.x(), py = p.y();
   const double pp = (pr.c + pr.g.x() * px + pr.g.y() * py) * dl;
   const double vx = xi.x() - xi.z() * py, vy = xi.y() + xi.z() * px;
   const double n2 = vx * vx + vy * vy;
   const double nv = std::sqrt(n2);
-  TwistIntegrals& t = acc->t;
+  TwistIntegrals& t = *acc;
   t.d += pp * nv;
   if (nv > 0.0) {
     const double c = pp / nv;
@@ -140,20 +148,18 @@ TwistIntegrals Symmetrised(TwistIntegrals t) {
 
 // Gauss-Legendre of fixed order over a whole piece (the far case: v varies little along it).
 TwistIntegrals FixedGauss(const LipPiece& piece, const AffineLinePressure& pr,
-                          const Eigen::Vector3d& xi, bool with_h, int panels) {
-  static thread_local std::vector<double> x, w;
-  if (x.size() != 8) GaussLegendre01(8, &x, &w);
-  Sample acc;
+                          const Eigen::Vector3d& xi, bool with_h) {
+  const std::vector<double>* w = nullptr;
+  const std::vector<double>& x = CachedGauss(8, &w);
+  TwistIntegrals acc;
   const double len = piece.Length();
-  for (int j = 0; j < panels; ++j)
-    for (size_t i = 0; i < x.size(); ++i)
-      Accumulate(piece.PointAt((j + x[i]) / panels), w[i] * len / panels, pr, xi, with_h, 0.0,
-                 &acc);
-  return Symmetrised(acc.t);
+  for (size_t i = 0; i < x.size(); ++i)
+    Accumulate(piece.PointAt(x[i]), (*w)[i] * len, pr, xi, with_h, 0.0, &acc);
+  return Symmetrised(acc);
 }
 
 // Composite 16-point Gauss-Legendre on an arc with panels sized from the analytic error bound,
-// or -1 panels when K is too close to the arc for that (then the adaptive rule is used).
+// or -1 panels when K is too close to the arc for that (then the sinh rule below is used).
 // |v(theta)| = |omega| sqrt(rho^2 + r^2 - 2 rho r cos(theta - phi)) (rho, phi: K about the arc
 // centre) is analytic in a strip |Im theta| < a = |ln(rho / r)|. A panel of half-width hw has
 // its Bernstein ellipse parameter >= a/hw + sqrt((a/hw)^2 + 1), and 16-point Gauss-Legendre
@@ -175,18 +181,18 @@ int ArcPanelsFromBound(const LipPiece& arc, const Eigen::Vector3d& xi) {
 
 TwistIntegrals GaussArc(const LipPiece& arc, const AffineLinePressure& pr,
                         const Eigen::Vector3d& xi, bool with_h, int panels) {
-  static thread_local std::vector<double> x, w;
-  if (x.size() != 16) GaussLegendre01(16, &x, &w);
-  Sample acc;
+  const std::vector<double>* w = nullptr;
+  const std::vector<double>& x = CachedGauss(16, &w);
+  TwistIntegrals acc;
   const double dth = arc.sweep / panels, dl = arc.radius * std::abs(dth);
-  const double eps2 = std::pow(1e-9 * std::abs(xi.z()) * arc.radius + 1e-300, 2);
+  const double eps2 = ArcEps2(arc, xi);
   for (int j = 0; j < panels; ++j)
     for (size_t i = 0; i < x.size(); ++i) {
       const double th = arc.theta0 + (j + x[i]) * dth;
       const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
-      Accumulate(p, w[i] * dl, pr, xi, with_h, eps2, &acc);
+      Accumulate(p, (*w)[i] * dl, pr, xi, with_h, eps2, &acc);
     }
-  return Symmetrised(acc.t);
+  return Symmetrised(acc);
 }
 
 // Near K: the sinh transformation (Johnston and Elliott 2005). With rho, phi the polar
@@ -303,18 +309,10 @@ SinhMap MakeSinhMap(const LipPiece& arc, const Eigen::Vector3d& xi) {
   return m;
 }
 
-// Gauss-Legendre nodes and weights on [0, 1] of every order up to 64, computed once per thread.
-const std::vector<double>& CachedGauss(int order, const std::vector<double>** weights) {
-  static thread_local std::vector<double> nodes[65], wts[65];
-  if (nodes[order].empty()) GaussLegendre01(order, &nodes[order], &wts[order]);
-  *weights = &wts[order];
-  return nodes[order];
-}
-
 TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr,
                        const Eigen::Vector3d& xi, bool with_h, const SinhMap& m) {
-  Sample acc;
-  const double eps2 = std::pow(1e-9 * std::abs(xi.z()) * arc.radius + 1e-300, 2);
+  TwistIntegrals acc;
+  const double eps2 = ArcEps2(arc, xi);
   for (const SinhSide& sd : m.side) {
     if (sd.panels == 0) continue;
     const std::vector<double>* w = nullptr;
@@ -331,7 +329,7 @@ TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr,
         Accumulate(p, arc.radius * dth, pr, xi, with_h, eps2, &acc);
       }
   }
-  return Symmetrised(acc.t);
+  return Symmetrised(acc);
 }
 
 }  // namespace
@@ -359,7 +357,7 @@ TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& p
     if ((k - mid).norm() < 20.0 * len)
       return TwistFromPoint(SegmentIntegralsAboutPoint(piece, pr, k, with_hessian), k, omega);
   }
-  return FixedGauss(piece, pr, xi, with_hessian, 1);
+  return FixedGauss(piece, pr, xi, with_hessian);
 }
 
 }  // namespace holdfast
