@@ -144,26 +144,22 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
     // longer judge a step: take the full Newton step if it lowers the residual of the
     // equations instead (quadratic convergence has set in there).
     const double predicted = -cur.grad.dot(d);
-    double step = 1.0;
-    bool accepted = false;
-    if (predicted <= 1e-13 * std::abs(cur.phi)) {
-      Eval next = evaluate(z + d, true);
-      if (next.residual < cur.residual) {
-        z += d;
-        cur = next;
-        continue;
-      }
-      stalled = true;
-      break;
-    }
+    const bool below_rounding = predicted <= 1e-13 * std::abs(cur.phi);
     // The full step is tried with the Hessian: near the optimum it is accepted and serves as
     // the next iterate without a second evaluation.
     Eval full = evaluate(z + d, true);
-    if (full.phi <= cur.phi - 1e-4 * predicted) {
+    if (below_rounding ? full.residual < cur.residual
+                       : full.phi <= cur.phi - 1e-4 * predicted) {
       z += d;
       cur = full;
       continue;
     }
+    if (below_rounding) {
+      stalled = true;
+      break;
+    }
+    double step = 1.0;
+    bool accepted = false;
     for (int ls = 1; ls < 60; ++ls) {
       step *= 0.5;
       const Eval next = evaluate(z + step * d, false);
