@@ -168,8 +168,8 @@ TEST_F(CliTest, BadInputCorpusGivesOneLineNamingFileAndField) {
   }
 }
 
-TEST_F(CliTest, MissingFileExits2) {
-  const std::string path = (kBadInputDir / "no_such_file.json").string();
+// `holdfast analyze PATH` on something that is not a readable file: exit 2, one line naming it.
+void ExpectCannotRead(const std::string& path) {
   const RunResult r = RunHoldfast({"analyze", path});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
@@ -178,15 +178,9 @@ TEST_F(CliTest, MissingFileExits2) {
   EXPECT_NE(r.err.find("cannot read file"), std::string::npos) << r.err;
 }
 
-TEST_F(CliTest, DirectoryExits2) {
-  const std::string path = kBadInputDir.string();
-  const RunResult r = RunHoldfast({"analyze", path});
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.out, "");
-  ExpectOneLine(r.err);
-  EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("cannot read file"), std::string::npos) << r.err;
-}
+TEST_F(CliTest, MissingFileExits2) { ExpectCannotRead((kBadInputDir / "no_such_file.json").string()); }
+
+TEST_F(CliTest, DirectoryExits2) { ExpectCannotRead(kBadInputDir.string()); }
 
 TEST_F(CliTest, HelpAndVersionExit0) {
   const RunResult help = RunHoldfast({"--help"});
