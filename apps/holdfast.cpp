@@ -25,14 +25,12 @@ constexpr int kExitDoesNotHold = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 3;
 
-// Evaluates every load case of the instance.
-std::vector<holdfast::CaseResult> Evaluate(const holdfast::Instance& inst) {
+// Evaluates every load case of the instance on `threads` threads.
+std::vector<holdfast::CaseResult> Evaluate(const holdfast::Instance& inst, int threads) {
   const holdfast::Gripper gripper(inst.cups, inst.p_atm);
-  std::vector<holdfast::CaseResult> results;
-  results.reserve(inst.loads.size());
-  for (const auto& load : inst.loads)
-    results.push_back(holdfast::EvaluateCase(gripper, load, inst.hold));
-  return results;
+  holdfast::EvaluateOptions options;
+  options.threads = threads;
+  return holdfast::EvaluateCases(gripper, inst.loads, inst.hold, options);
 }
 
 // 3 when some K solve failed, else 1 when some case does not hold, else 0.
@@ -40,7 +38,7 @@ int Verdict(const std::vector<holdfast::CaseResult>& results) {
   bool holds = true;
   for (const auto& r : results) {
     if (!r.solved()) {
-      std::cerr << "holdfast: error: load case '" << r.name << "': " << r.friction.message << "\n";
+      std::cerr << "holdfast: error: load case '" << r.name << "': " << r.failure() << "\n";
       return kExitFailure;
     }
     holds = holds && r.holds();
@@ -59,10 +57,10 @@ holdfast::Instance LoadWithCups(const std::string& file) {
   return inst;
 }
 
-int RunAnalyze(const std::string& file, bool json) {
+int RunAnalyze(const std::string& file, bool json, int threads) {
   const holdfast::Instance inst = LoadWithCups(file);
   PrintWarnings(inst);
-  const auto results = Evaluate(inst);
+  const auto results = Evaluate(inst, threads);
   if (json) {
     std::cout << holdfast::AnalysisToJson(inst, results) << "\n";
   } else {
@@ -71,10 +69,10 @@ int RunAnalyze(const std::string& file, bool json) {
   return Verdict(results);
 }
 
-int RunSweep(const std::string& file, const std::string& out_dir) {
+int RunSweep(const std::string& file, const std::string& out_dir, int threads) {
   const holdfast::Instance inst = LoadWithCups(file);
   PrintWarnings(inst);
-  const auto results = Evaluate(inst);
+  const auto results = Evaluate(inst, threads);
   std::vector<std::filesystem::path> written;
   try {
     written = holdfast::WriteSweep(inst, results, out_dir);
@@ -98,11 +96,16 @@ int main(int argc, char** argv) {
   auto* analyze = app.add_subcommand("analyze", "Evaluate the cups of FILE for every load case");
   analyze->add_option("FILE", analyze_file, "Instance file (JSON)")->required();
   analyze->add_flag("--json", analyze_json, "Print exactly one JSON document");
+  int threads = 1;
+  analyze->add_option("--threads", threads, "Threads over the load cases (results do not depend on it)")
+      ->check(CLI::Range(1, 1024));
 
   std::string sweep_file, sweep_out;
   auto* sweep = app.add_subcommand("sweep", "vl_min, f_min, p0, corner pressures and K against the sweep parameter");
   sweep->add_option("FILE", sweep_file, "Instance file (JSON)")->required();
   sweep->add_option("--out", sweep_out, "Output folder for sweep.csv and the plots")->required();
+  sweep->add_option("--threads", threads, "Threads over the load cases (results do not depend on it)")
+      ->check(CLI::Range(1, 1024));
 
   try {
     app.parse(argc, argv);
@@ -121,8 +124,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*analyze) return RunAnalyze(analyze_file, analyze_json);
-    if (*sweep) return RunSweep(sweep_file, sweep_out);
+    if (*analyze) return RunAnalyze(analyze_file, analyze_json, threads);
+    if (*sweep) return RunSweep(sweep_file, sweep_out, threads);
   } catch (const holdfast::InputError& e) {
     std::cerr << "holdfast: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -5,12 +5,14 @@ add_library(holdfast
   geometry/lip_moments.cpp
   model/wrench.cpp
   model/load_case.cpp
+  model/motion.cpp
   model/gripper.cpp
   model/detachment.cpp
   model/friction_integrals.cpp
   model/friction_solve.cpp
   model/friction_convex.cpp
   model/evaluate.cpp
+  model/vacuum_needed.cpp
   io/atomic_file.cpp
   io/input_error.cpp
   io/instance.cpp

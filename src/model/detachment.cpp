@@ -51,23 +51,31 @@ Eigen::Vector2d ArcPoint(const LipPiece& arc, double th) {
 
 }  // namespace
 
+PressureMinimum MinimumPressureOnCup(const Gripper& gripper, int cup, const PressureField& field) {
+  PressureMinimum best;
+  const Cup& c = gripper.cups().at(cup);
+  const double k = c.stiffness;
+  for (const auto& piece : c.lip.pieces()) {
+    Consider(field.At(piece.start, k), cup, piece.start, &best);
+    Consider(field.At(piece.end, k), cup, piece.end, &best);
+    if (piece.kind != LipPiece::Kind::kArc) continue;
+    // Interior minimum where the lip faces -(a, b).
+    if (field.a == 0.0 && field.b == 0.0) continue;
+    double lo, span;
+    ArcInterval(piece, &lo, &span);
+    std::vector<double> ths;
+    AppendAnglesIn(std::atan2(-field.b, -field.a), lo, span, &ths);
+    for (double th : ths)
+      Consider(field.At(ArcPoint(piece, th), k), cup, ArcPoint(piece, th), &best);
+  }
+  return best;
+}
+
 PressureMinimum MinimumPressure(const Gripper& gripper, const PressureField& field) {
   PressureMinimum best;
-  const auto& cups = gripper.cups();
-  for (int i = 0; i < static_cast<int>(cups.size()); ++i) {
-    const double k = cups[i].stiffness;
-    for (const auto& piece : cups[i].lip.pieces()) {
-      Consider(field.At(piece.start, k), i, piece.start, &best);
-      Consider(field.At(piece.end, k), i, piece.end, &best);
-      if (piece.kind != LipPiece::Kind::kArc) continue;
-      // Interior minimum where the lip faces -(a, b).
-      if (field.a == 0.0 && field.b == 0.0) continue;
-      double lo, span;
-      ArcInterval(piece, &lo, &span);
-      std::vector<double> ths;
-      AppendAnglesIn(std::atan2(-field.b, -field.a), lo, span, &ths);
-      for (double th : ths) Consider(field.At(ArcPoint(piece, th), k), i, ArcPoint(piece, th), &best);
-    }
+  for (int i = 0; i < static_cast<int>(gripper.cups().size()); ++i) {
+    const PressureMinimum m = MinimumPressureOnCup(gripper, i, field);
+    Consider(m.value, m.cup, m.point, &best);
   }
   return best;
 }

@@ -15,7 +15,12 @@ Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), 
     const double k = cups_[i].stiffness;
     if (!(std::isfinite(k) && k > 0.0))
       throw std::invalid_argument("cup " + std::to_string(i) + ": stiffness must be positive");
-    moments_ += ComputeMoments(cups_[i].lip).Scaled(k);
+    const double ratio = cups_[i].vacuum_ratio;
+    if (!(std::isfinite(ratio) && ratio >= 0.0))
+      throw std::invalid_argument("cup " + std::to_string(i) +
+                                  ": vacuum ratio must be a non-negative number");
+    cup_moments_.push_back(ComputeMoments(cups_[i].lip).Scaled(k));
+    moments_ += cup_moments_.back();
     areas_.push_back(cups_[i].lip.Area());
     centroids_.push_back(cups_[i].lip.AreaCentroid());
   }
@@ -40,13 +45,26 @@ Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), 
     }
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < cups_.size(); ++i) {
-    const double fv = p_atm_ * areas_[i];
+    const double fv = p_atm_ * areas_[i] * cups_[i].vacuum_ratio;
     rhs += Eigen::Vector3d(fv, fv * centroids_[i].y(), fv * centroids_[i].x());
   }
   vacuum_field_ = SolveRhs(rhs);
 }
 
-double Gripper::VacuumForce(int cup, double vl) const { return vl * p_atm_ * areas_.at(cup); }
+double Gripper::VacuumForce(int cup, double vl) const {
+  return vl * cups_.at(cup).vacuum_ratio * p_atm_ * areas_.at(cup);
+}
+
+double Gripper::TotalVacuumForce(double vl) const {
+  double sum = 0.0;
+  for (int i = 0; i < static_cast<int>(cups_.size()); ++i) sum += VacuumForce(i, vl);
+  return sum;
+}
+
+double Gripper::CupLineLoad(int cup, const PressureField& f) const {
+  const LipMoments& m = cup_moments_.at(cup);
+  return f.p0 * m.m0 + f.a * m.mx + f.b * m.my;
+}
 
 PressureField Gripper::SolveRhs(const Eigen::Vector3d& rhs) const {
   const Eigen::Vector3d x = inverse_ * rhs;

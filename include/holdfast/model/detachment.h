@@ -21,6 +21,8 @@ struct PressureMinimum {
 /// Exact minimum of k (p0 + a x + b y) over every lip: at a vertex of a straight piece, or at
 /// the arc point facing -(a, b) (k (p0 + a c_x + b c_y - r sqrt(a^2 + b^2)) on a full circle).
 PressureMinimum MinimumPressure(const Gripper& gripper, const PressureField& field);
+/// The same over the lip of cup `cup` alone.
+PressureMinimum MinimumPressureOnCup(const Gripper& gripper, int cup, const PressureField& field);
 
 /// The reason, in a sentence, why there is no friction problem to solve under `field`: some lip
 /// pressure is negative (beyond rounding, 1e-12 of the pressure scale) or the lips carry no

@@ -14,7 +14,8 @@
 namespace holdfast {
 
 /// Cups with the stiffness-weighted lip moments and the factorised 3x3 normal system, ready to
-/// evaluate many load cases. One vacuum generator: every cup has the same level vl.
+/// evaluate many load cases. Cup i sees the vacuum level vl_i = Cup::vacuum_ratio vl (1 for one
+/// shared generator).
 class Gripper {
  public:
   /// Throws std::invalid_argument for no cups, a non-positive stiffness or p_atm, or lips whose
@@ -26,9 +27,14 @@ class Gripper {
   /// Stiffness-weighted moments summed over the cups.
   [[nodiscard]] const LipMoments& moments() const { return moments_; }
 
-  /// Vacuum force of cup i at level vl (fraction of p_atm): F_V,i = vl p_atm A_i, N, in +Z at
-  /// the area centroid of the cup.
+  /// Vacuum force of cup i at operating level vl (fraction of p_atm):
+  /// F_V,i = vl_i p_atm A_i with vl_i = vacuum_ratio_i vl, N, in +Z at the area centroid of the cup.
   [[nodiscard]] double VacuumForce(int cup, double vl) const;
+  /// Sum of the vacuum forces of all cups at operating level vl, N.
+  [[nodiscard]] double TotalVacuumForce(double vl) const;
+  /// Normal line load of cup i, k_i \int (p0 + a x + b y) dl, N (eq. 2 for one cup): the share
+  /// of the load and vacuum this cup's lip carries.
+  [[nodiscard]] double CupLineLoad(int cup, const PressureField& f) const;
 
   /// The pressure field that balances `load` at vacuum level vl: the 3x3 system
   ///   Fz + sum F_V,i - sum \int p dl = 0                (eq. 17 with eq. 2)
@@ -57,6 +63,7 @@ class Gripper {
   Eigen::Matrix3d matrix_;
   Eigen::Matrix3d inverse_;
   std::vector<double> areas_;
+  std::vector<LipMoments> cup_moments_;  // stiffness-weighted, per cup
   std::vector<Eigen::Vector2d> centroids_;
   PressureField vacuum_field_;
   Eigen::Vector2d lip_centroid_;
