@@ -1,6 +1,7 @@
 #include "holdfast/io/plot.h"
 
 #include "holdfast/io/atomic_file.h"
+#include "io/cairo_util.h"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -25,47 +27,17 @@
 #include <vector>
 
 namespace holdfast {
-namespace {
 
 namespace fs = std::filesystem;
 
-// cairo's image surfaces are limited to 32767 pixels a side; the same bound keeps SVGs sane.
-constexpr int kMaxSidePx = 32767;
+namespace {
 
-struct CairoDeleter {
-  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-using CairoPtr = std::unique_ptr<cairo_t, CairoDeleter>;
-using SurfacePtr = std::unique_ptr<cairo_surface_t, CairoDeleter>;
-
-// Rendering goes to memory first so that the file is written in one place, atomically, with
-// one error path for both formats.
-cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-[[noreturn]] void ThrowWriteError(const fs::path& file, const std::string& why) {
-  throw std::runtime_error("cannot write plot '" + file.string() + "': " + why);
-}
-
-/// An axis range [lo, hi] with its tick values.
-struct Axis {
-  double lo = 0.0;
-  double hi = 1.0;
-  std::vector<double> ticks;
-  double step = 0.0;  ///< tick spacing; 0 when the ticks are not on a uniform grid
-};
-
-// 1, 2 or 5 times a power of ten: the step that gives about `target` intervals over `span`.
-double NiceStep(double span, int target) {
-  const double raw = span / std::max(target, 1);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double m = raw / mag;
-  const double nice = m < 1.5 ? 1.0 : (m < 3.5 ? 2.0 : (m < 7.5 ? 5.0 : 10.0));
-  return nice * mag;
-}
+using detail::Axis;
+using detail::DrawText;
+using detail::FormatTick;
+using detail::kMaxSidePx;
+using detail::NiceStep;
+using detail::TextWidth;
 
 // The range of the finite values, widened where it is degenerate. A loose axis (y) gets a
 // little headroom and is rounded out to whole ticks, so it ends on a labelled value and no
@@ -124,26 +96,6 @@ double Fraction(const Axis& axis, double v) {
   return (0.5 * v - 0.5 * axis.lo) / (0.5 * axis.hi - 0.5 * axis.lo);
 }
 
-// Tick label with just the decimals the step needs (0.25 steps never occur: steps are 1, 2, 5
-// times a power of ten, so -log10(step) decimals suffice).
-std::string FormatTick(double v, const Axis& axis) {
-  char buf[64];
-  const double mag = std::max(std::abs(axis.lo), std::abs(axis.hi));
-  if (axis.step > 0.0) {
-    if (std::abs(v) < 1e-9 * axis.step) v = 0.0;  // no "-0" or "1e-17" at the origin
-    const int k = static_cast<int>(std::floor(std::log10(axis.step) + 1e-9));
-    if (mag < 1e6 && k >= -6) {
-      std::snprintf(buf, sizeof buf, "%.*f", std::max(0, -k), v);
-      return buf;
-    }
-    const int digits = std::clamp(static_cast<int>(std::floor(std::log10(mag))) - k + 1, 1, 17);
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
-  }
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
 struct Rgb {
   double r, g, b;
 };
@@ -191,25 +143,6 @@ struct Box {
   [[nodiscard]] double width() const { return x1 - x0; }
   [[nodiscard]] double height() const { return y1 - y0; }
 };
-
-double TextWidth(cairo_t* cr, const std::string& s) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  return e.x_advance;
-}
-
-// Draws `s` with its anchor at (x, y): h_align 0 left, 0.5 centre, 1 right; the baseline is
-// placed so that the text's cap height is centred on y when v_centre is set.
-void DrawText(cairo_t* cr, const std::string& s, double x, double y, double h_align,
-              bool v_centre) {
-  const double w = TextWidth(cr, s);
-  // Cap height ~ 0.72 em of the sans faces; the font ascent includes accents and is too tall.
-  cairo_matrix_t font;
-  cairo_get_font_matrix(cr, &font);
-  const double baseline = v_centre ? y + 0.36 * font.yy : y;
-  cairo_move_to(cr, x - h_align * w, baseline);
-  cairo_show_text(cr, s.c_str());
-}
 
 // The sampled pixels of every drawn curve, to find a legend place that hides none of them.
 std::vector<std::array<double, 2>> CurvePixels(const PlotSpec& spec, const Axis& ax, const Axis& ay,
@@ -511,6 +444,18 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
   }
 }
 
+}  // namespace
+
+namespace detail {
+namespace {
+
+// Rendering goes to memory first so that the file is written in one place, atomically, with
+// one error path for both formats.
+cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
 std::string Lowercase(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -518,12 +463,113 @@ std::string Lowercase(std::string s) {
 
 }  // namespace
 
-void WritePlot(const PlotSpec& spec, const std::filesystem::path& file) {
+// 1, 2 or 5 times a power of ten: the step that gives about `target` intervals over `span`.
+double NiceStep(double span, int target) {
+  const double raw = span / std::max(target, 1);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double m = raw / mag;
+  const double nice = m < 1.5 ? 1.0 : (m < 3.5 ? 2.0 : (m < 7.5 ? 5.0 : 10.0));
+  return nice * mag;
+}
+
+// Tick label with just the decimals the step needs (0.25 steps never occur: steps are 1, 2, 5
+// times a power of ten, so -log10(step) decimals suffice).
+std::string FormatTick(double v, const Axis& axis) {
+  char buf[64];
+  const double mag = std::max(std::abs(axis.lo), std::abs(axis.hi));
+  if (axis.step > 0.0) {
+    if (std::abs(v) < 1e-9 * axis.step) v = 0.0;  // no "-0" or "1e-17" at the origin
+    const int k = static_cast<int>(std::floor(std::log10(axis.step) + 1e-9));
+    if (mag < 1e6 && k >= -6) {
+      std::snprintf(buf, sizeof buf, "%.*f", std::max(0, -k), v);
+      return buf;
+    }
+    const int digits = std::clamp(static_cast<int>(std::floor(std::log10(mag))) - k + 1, 1, 17);
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+  }
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+double TextWidth(cairo_t* cr, const std::string& s) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return e.x_advance;
+}
+
+// Draws `s` with its anchor at (x, y): h_align 0 left, 0.5 centre, 1 right; the baseline is
+// placed so that the text's cap height is centred on y when v_centre is set.
+void DrawText(cairo_t* cr, const std::string& s, double x, double y, double h_align,
+              bool v_centre) {
+  const double w = TextWidth(cr, s);
+  // Cap height ~ 0.72 em of the sans faces; the font ascent includes accents and is too tall.
+  cairo_matrix_t font;
+  cairo_get_font_matrix(cr, &font);
+  const double baseline = v_centre ? y + 0.36 * font.yy : y;
+  cairo_move_to(cr, x - h_align * w, baseline);
+  cairo_show_text(cr, s.c_str());
+}
+
+ImageFormat ImageFormatOf(const fs::path& file, std::string_view what) {
   const std::string ext = Lowercase(file.extension().string());
-  if (ext != ".svg" && ext != ".png")
-    throw std::invalid_argument("plot file '" + file.string() +
-                                "' must end in .svg or .png (got '" + file.extension().string() +
-                                "')");
+  if (ext == ".svg") return ImageFormat::kSvg;
+  if (ext == ".png") return ImageFormat::kPng;
+  throw std::invalid_argument(std::string(what) + " file '" + file.string() +
+                              "' must end in .svg or .png (got '" + file.extension().string() +
+                              "')");
+}
+
+void WriteCairoImage(const fs::path& file, ImageFormat format, int width_px, int height_px,
+                     std::string_view what,
+                     const std::function<void(cairo_t*, double, double)>& render) {
+  auto fail = [&](const std::string& why) {
+    throw std::runtime_error("cannot write " + std::string(what) + " '" + file.string() +
+                             "': " + why);
+  };
+  const double w = width_px, h = height_px;
+  std::string bytes;
+  if (format == ImageFormat::kSvg) {
+    SurfacePtr surface(cairo_svg_surface_create_for_stream(AppendToString, &bytes, w, h));
+    // cairo 1.16 labels the size in pt by default, which a browser shows 4/3 larger than the
+    // PNG; px matches width_px x height_px.
+    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
+    {
+      CairoPtr cr(cairo_create(surface.get()));
+      render(cr.get(), w, h);
+      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
+        fail(cairo_status_to_string(cairo_status(cr.get())));
+    }
+    // The SVG is only complete once the surface is finished; errors surface here.
+    cairo_surface_finish(surface.get());
+    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
+      fail(cairo_status_to_string(st));
+  } else {
+    SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, height_px));
+    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
+      fail(cairo_status_to_string(st));
+    {
+      CairoPtr cr(cairo_create(surface.get()));
+      render(cr.get(), w, h);
+      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
+        fail(cairo_status_to_string(cairo_status(cr.get())));
+    }
+    cairo_surface_flush(surface.get());
+    if (const cairo_status_t st =
+            cairo_surface_write_to_png_stream(surface.get(), AppendToString, &bytes);
+        st != CAIRO_STATUS_SUCCESS)
+      fail(cairo_status_to_string(st));
+    cairo_surface_finish(surface.get());
+    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
+      fail(cairo_status_to_string(st));
+  }
+  WriteFileAtomically(file, bytes);
+}
+
+}  // namespace detail
+
+void WritePlot(const PlotSpec& spec, const std::filesystem::path& file) {
+  const detail::ImageFormat format = detail::ImageFormatOf(file, "plot");
   if (spec.width_px < 1 || spec.width_px > kMaxSidePx || spec.height_px < 1 ||
       spec.height_px > kMaxSidePx)
     throw std::invalid_argument("plot size must be 1 to " + std::to_string(kMaxSidePx) +
@@ -534,45 +580,8 @@ void WritePlot(const PlotSpec& spec, const std::filesystem::path& file) {
       throw std::invalid_argument("plot series '" + s.label + "' has " +
                                   std::to_string(s.x.size()) + " x values but " +
                                   std::to_string(s.y.size()) + " y values");
-
-  const double w = spec.width_px, h = spec.height_px;
-  std::string bytes;
-  if (ext == ".svg") {
-    SurfacePtr surface(cairo_svg_surface_create_for_stream(AppendToString, &bytes, w, h));
-    // cairo 1.16 labels the size in pt by default, which a browser shows 4/3 larger than the
-    // PNG; px matches width_px x height_px.
-    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
-    {
-      CairoPtr cr(cairo_create(surface.get()));
-      Render(cr.get(), spec, w, h);
-      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
-        ThrowWriteError(file, cairo_status_to_string(cairo_status(cr.get())));
-    }
-    // The SVG is only complete once the surface is finished; errors surface here.
-    cairo_surface_finish(surface.get());
-    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
-      ThrowWriteError(file, cairo_status_to_string(st));
-  } else {
-    SurfacePtr surface(
-        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, spec.width_px, spec.height_px));
-    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
-      ThrowWriteError(file, cairo_status_to_string(st));
-    {
-      CairoPtr cr(cairo_create(surface.get()));
-      Render(cr.get(), spec, w, h);
-      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
-        ThrowWriteError(file, cairo_status_to_string(cairo_status(cr.get())));
-    }
-    cairo_surface_flush(surface.get());
-    if (const cairo_status_t st =
-            cairo_surface_write_to_png_stream(surface.get(), AppendToString, &bytes);
-        st != CAIRO_STATUS_SUCCESS)
-      ThrowWriteError(file, cairo_status_to_string(st));
-    cairo_surface_finish(surface.get());
-    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
-      ThrowWriteError(file, cairo_status_to_string(st));
-  }
-  WriteFileAtomically(file, bytes);
+  detail::WriteCairoImage(file, format, spec.width_px, spec.height_px, "plot",
+                          [&](cairo_t* cr, double w, double h) { Render(cr, spec, w, h); });
 }
 
 }  // namespace holdfast
