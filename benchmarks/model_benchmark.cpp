@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "holdfast/model/evaluate.h"
 
@@ -22,23 +23,27 @@ holdfast::LoadCase PaperCase() {
   return holdfast::MakePoseCase("tilt@90", part, pose, 9.81);
 }
 
-void RunFullEvaluation(benchmark::State& state, const Lip& lip) {
-  const Gripper gripper({Cup{lip, 1.0, ""}}, 97500.0);
+void RunFullEvaluation(benchmark::State& state, const Gripper& gripper) {
   const holdfast::LoadCase load = PaperCase();
   holdfast::HoldCriteria hold;
   hold.vacuum_level = 0.64;
-  int iterations = 0;
+  holdfast::FrictionSolution fr;
   for (auto _ : state) {
     const auto field = gripper.Solve(load.wrench, hold.vacuum_level);
     const auto pmin = holdfast::MinimumPressure(gripper, field);
     const auto det = holdfast::MinimumVacuum(gripper, load.wrench);
-    const auto fr = holdfast::SolveFriction(gripper, field, load.wrench);
+    fr = holdfast::SolveFriction(gripper, field, load.wrench);
     benchmark::DoNotOptimize(pmin);
     benchmark::DoNotOptimize(det);
     benchmark::DoNotOptimize(fr);
-    iterations = fr.iterations;
   }
-  state.counters["newton_iterations"] = iterations;
+  // A case that detaches or fails to converge would time the wrong path.
+  if (fr.status != holdfast::FrictionStatus::kSolved) state.SkipWithError(fr.message.c_str());
+  state.counters["newton_iterations"] = fr.iterations;
+}
+
+void RunFullEvaluation(benchmark::State& state, const Lip& lip) {
+  RunFullEvaluation(state, Gripper({Cup{lip, 1.0, ""}}, 97500.0));
 }
 
 void BM_SquareCup(benchmark::State& state) {
@@ -51,6 +56,18 @@ void BM_CircleCup(benchmark::State& state) {
   RunFullEvaluation(state, Lip::Circle(0.125, {0, 0}));
 }
 BENCHMARK(BM_CircleCup)->Unit(benchmark::kMicrosecond);
+
+// Eight circular cups of d = 0.08 m on a ring of radius 0.15 m (lip area 0.040 m^2, as the
+// square's): the K solve integrates over the union of the eight lips.
+void BM_EightCircleCups(benchmark::State& state) {
+  std::vector<Cup> cups;
+  for (int i = 0; i < 8; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / 8;
+    cups.emplace_back(Lip::Circle(0.04, {0.15 * std::cos(t), 0.15 * std::sin(t)}), 1.0, "");
+  }
+  RunFullEvaluation(state, Gripper(cups, 97500.0));
+}
+BENCHMARK(BM_EightCircleCups)->Unit(benchmark::kMicrosecond);
 
 void BM_SlotCup(benchmark::State& state) {
   RunFullEvaluation(state, Lip::RoundedRectangle({0.3, 0.2}, 0.1, {0, 0}, 0.0));

@@ -1,5 +1,6 @@
-// The friction integrals: the closed form on segments against quadrature, the adaptive arc
-// quadrature against a dense fixed rule, and G and H against finite differences of D and G.
+// The friction integrals: the closed forms on segments and full circles against quadrature, the
+// arc rules against a dense fixed rule and a graded one, and G and H against finite differences
+// of D and G.
 #include "holdfast/model/friction_integrals.h"
 
 #include <gtest/gtest.h>
@@ -88,9 +89,9 @@ TwistIntegrals DenseTwist(const LipPiece& piece, const AffineLinePressure& pr, c
   return t;
 }
 
-TEST(FrictionIntegralsTest, AdaptiveArcMatchesDenseQuadrature) {
-  // Arcs: the adaptive Gauss-Kronrod result against 160 000 fixed Gauss points, for K inside,
-  // near, on and far from the arc, and for a translation.
+TEST(FrictionIntegralsTest, CircleMatchesDenseQuadrature) {
+  // A full circle (closed form or periodic trapezoidal rule) against 160 000 fixed Gauss points,
+  // for K inside, near, on and far from the lip, and for a translation.
   const Lip circle = Lip::Circle(0.05, {0.01, -0.02});
   const LipPiece& arc = circle.pieces()[0];
   const AffineLinePressure pr{2000.0, {-9000.0, 4000.0}};
@@ -144,59 +145,133 @@ namespace holdfast {
 namespace {
 
 // Reference for arcs near K: 16-point Gauss on a mesh graded geometrically (ratio 1/2, down to
-// 2^-50 of the interval) towards the arc point nearest K, where the integrand has its kink or
-// near-kink. Independent of the library's sinh transformation.
-TwistIntegrals GradedArcReference(const LipPiece& arc, const AffineLinePressure& pr,
-                                  const Eigen::Vector3d& xi) {
+// 2^-50 of the interval, and one panel on the rest) towards the arc point nearest K, where the
+// integrand has its kink or near-kink. Independent of the library's sinh transformation and
+// closed forms.
+struct GradedNode {
+  double th;      // angle on the arc, rad
+  double t;       // th minus the angle th_k of K about the centre, formed without cancellation
+  double weight;  // m of lip length
+};
+
+std::vector<GradedNode> GradedArcNodes(const LipPiece& arc, const Eigen::Vector2d& k) {
   std::vector<double> x, w;
   GaussLegendre01(16, &x, &w);
   double lo = arc.sweep >= 0 ? arc.theta0 : arc.theta0 + arc.sweep;
   const double span = std::abs(arc.sweep);
-  const Eigen::Vector2d k(-xi.y() / xi.z(), xi.x() / xi.z());
   double th_k = std::atan2(k.y() - arc.center.y(), k.x() - arc.center.x());
   while (th_k < lo) th_k += 2 * std::numbers::pi;
   while (th_k > lo + span) th_k -= 2 * std::numbers::pi;
   std::vector<std::pair<double, double>> sides;  // (singular end, other end)
-  if (th_k >= lo && th_k <= lo + span) {
+  if (span >= 2 * std::numbers::pi) {
+    sides = {{th_k, th_k - std::numbers::pi}, {th_k, th_k + std::numbers::pi}};  // periodic
+  } else if (th_k >= lo && th_k <= lo + span) {
     sides = {{th_k, lo}, {th_k, lo + span}};
   } else {
     sides = {{lo, lo + span}};
   }
-  TwistIntegrals t;
-  auto panel = [&](double a, double b) {
-    for (int i = 0; i < 16; ++i) {
-      const double th = a + (b - a) * x[i];
-      const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
-      const double dl = arc.radius * std::abs(b - a) * w[i] * pr.At(p);
-      const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
-      const double n = v.norm();
-      t.d += dl * n;
-      if (n > 0) t.g += dl * Eigen::Vector3d(v.x() / n, v.y() / n, (p.x() * v.y() - p.y() * v.x()) / n);
-    }
-  };
+  std::vector<GradedNode> nodes;
   for (const auto& [a, b] : sides) {
     if (a == b) continue;
-    for (int j = 0; j < 50; ++j) {
-      const double u0 = std::ldexp(1.0, -j - 1), u1 = std::ldexp(1.0, -j);
+    // The panel [v0, v1] in units of the side, from its singular end a.
+    auto panel = [&](double v0, double v1) {
+      for (int i = 0; i < 16; ++i) {
+        const double off = (b - a) * (v0 + (v1 - v0) * x[i]);
+        nodes.push_back({a + off, (a - th_k) + off, arc.radius * std::abs(b - a) * (v1 - v0) * w[i]});
+      }
+    };
+    for (int j = 0; j <= 50; ++j) {
+      const double u0 = j == 50 ? 0.0 : std::ldexp(1.0, -j - 1), u1 = std::ldexp(1.0, -j);
       const int sub = j == 0 ? 16 : 1;
-      for (int q = 0; q < sub; ++q)
-        panel(a + (b - a) * (u0 + (u1 - u0) * q / sub), a + (b - a) * (u0 + (u1 - u0) * (q + 1) / sub));
+      for (int q = 0; q < sub; ++q) panel(u0 + (u1 - u0) * q / sub, u0 + (u1 - u0) * (q + 1) / sub);
     }
+  }
+  return nodes;
+}
+
+// D and G of a rotation about a finite point by the graded rule.
+TwistIntegrals GradedArcReference(const LipPiece& arc, const AffineLinePressure& pr,
+                                  const Eigen::Vector3d& xi) {
+  const Eigen::Vector2d k(-xi.y() / xi.z(), xi.x() / xi.z());
+  TwistIntegrals t;
+  for (const GradedNode& node : GradedArcNodes(arc, k)) {
+    const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(node.th), std::sin(node.th));
+    const double dl = node.weight * pr.At(p);
+    const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
+    const double n = v.norm();
+    t.d += dl * n;
+    if (n > 0) t.g += dl * Eigen::Vector3d(v.x() / n, v.y() / n, (p.x() * v.y() - p.y() * v.x()) / n);
   }
   return t;
 }
 
+// R, W and S about K by the graded rule, from their definitions. P - K is formed in polar
+// coordinates about the centre (rho, e: K), as ((r - rho) - 2 r sin^2(t/2)) e + r sin t n, so
+// that it keeps its digits 1e-6 r from K, where S takes much of its value.
+PointIntegrals GradedPointReference(const LipPiece& arc, const AffineLinePressure& pr,
+                                    const Eigen::Vector2d& k) {
+  const Eigen::Vector2d dc = k - arc.center;
+  const double rho = dc.norm();
+  const Eigen::Vector2d e = dc / rho, n(-e.y(), e.x());
+  PointIntegrals out;
+  for (const GradedNode& node : GradedArcNodes(arc, k)) {
+    const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(node.th), std::sin(node.th));
+    const double dl = node.weight * pr.At(p);
+    const double half = std::sin(0.5 * node.t);
+    const Eigen::Vector2d dk =
+        ((arc.radius - rho) - 2 * arc.radius * half * half) * e + arc.radius * std::sin(node.t) * n;
+    const double r = dk.norm();
+    out.r += dl * r;
+    if (r > 0) {
+      out.w += dl * dk / r;
+      out.s += dl * dk * dk.transpose() / (r * r * r);
+    }
+  }
+  return out;
+}
+
+TEST(FrictionIntegralsTest, CircleClosedFormMatchesGradedReference) {
+  // The elliptic-integral closed form of R, W, S on a full circle against the graded
+  // quadrature above, over the range where IntegrateTwist uses it (0.2 r to 100 r from the
+  // centre), through the lip and 1e-6 r from it, with a pressure that varies by +-25 % round
+  // the lip. Scales: |W| <= \int p dl and |S| <= trace S = \int p / |P - K| dl (p > 0 here).
+  // Tolerances: the worst errors seen are 4e-15 at 0.2 r and 100 r, where the closed form
+  // loses digits to its division by B^3, and 1.3e-14 on the lip, where E comes from K ~ 21 and
+  // the mean's sum; the reference sums 3 000 terms rounded at 1e-16. S is log-infinite on the
+  // lip (the closed form bounds it there): it is compared off it.
+  const Lip circle = Lip::Circle(0.04, {0.01, 0.02});
+  const LipPiece& arc = circle.pieces()[0];
+  const AffineLinePressure pr{2500.0, {-12000.0, 7000.0}};
+  const double load = 2.0 * std::numbers::pi * arc.radius * pr.At(arc.center);  // \int p dl
+  for (double rel : {0.2, 0.35, 0.6, 0.9, 0.99, 0.999999, 1.0, 1.000001, 1.01, 1.2, 2.0, 7.0, 30.0, 100.0})
+    for (double ang : {0.0, 1.1, 2.5, 4.0, 5.9}) {
+      const Eigen::Vector2d k = arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(ang), std::sin(ang));
+      const PointIntegrals cf = CircleIntegralsAboutPoint(arc, pr, k, true);
+      const PointIntegrals ref = GradedPointReference(arc, pr, k);
+      EXPECT_NEAR(cf.r, ref.r, 1e-13 * ref.r) << rel << " " << ang;
+      EXPECT_NEAR((cf.w - ref.w).norm(), 0.0, 1e-13 * load) << rel << " " << ang;
+      if (rel != 1.0) {
+        EXPECT_NEAR((cf.s - ref.s).norm(), 0.0, 1e-12 * ref.s.trace()) << rel << " " << ang;
+      }
+    }
+}
+
 TEST(FrictionIntegralsTest, ArcRulesMatchGradedReference) {
-  // The a-priori arc rules (plain and sinh-transformed Gauss) against the graded reference, for
-  // K swept from the centre through the lip (on it exactly, and 1e-4 r off it) to far outside,
-  // on full circles and on the quarter arcs of a slot cup.
+  // The arc rules against the graded reference, for K swept from the centre through the lip (on
+  // it exactly, and 1e-4 r off it) to far outside: on a full circle (closed form or periodic
+  // trapezoidal rule), on the quarter arcs of a slot cup and on a clockwise three-quarter arc
+  // (plain and sinh-transformed Gauss).
   const AffineLinePressure pr{2500.0, {-12000.0, 7000.0}};
   std::vector<LipPiece> arcs = {Lip::Circle(0.04, {0.01, 0.02}).pieces()[0]};
+  LipPiece three_quarters = arcs[0];
+  three_quarters.theta0 = 0.7;
+  three_quarters.sweep = -1.5 * std::numbers::pi;
+  arcs.push_back(three_quarters);
   const Lip slot = Lip::RoundedRectangle({0.1, 0.05}, 0.02, {0.0, 0.0}, 0.4);
   for (const auto& p : slot.pieces())
     if (p.kind == LipPiece::Kind::kArc) arcs.push_back(p);
   for (const auto& arc : arcs)
-    for (double rel : {0.05, 0.3, 0.6, 0.9, 0.95, 0.999, 1.0, 1.0001, 1.05, 1.2, 1.7, 3.0, 20.0})
+    for (double rel : {0.0, 0.05, 0.3, 0.6, 0.9, 0.95, 0.999, 1.0, 1.0001, 1.05, 1.2, 1.7, 3.0, 20.0, 150.0, 1000.0})
       for (double ang : {0.3, 2.0, 4.4}) {
         const Eigen::Vector2d k = arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(ang), std::sin(ang));
         const double omega = 1.3;

@@ -6,6 +6,7 @@
 #include <complex>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 namespace holdfast {
@@ -57,6 +58,74 @@ PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& seg, const AffineLineP
   const double sun = -pa * he * d_inv + pb * he * (f0 - d_s_r);
   const double snn = pa * d_s_r - pb * he * he * d_inv;
   out.s = suu * u * u.transpose() + sun * (u * n.transpose() + n * u.transpose()) +
+          snn * n * n.transpose();
+  return out;
+}
+
+namespace {
+
+// Complete elliptic integrals of the first and second kind, K(k) and E(k).
+struct CompleteElliptic {
+  double k = 0.0, e = 0.0;
+};
+
+// From the complementary modulus kc = sqrt(1 - k^2) by the arithmetic-geometric mean:
+// K = pi / (2 M(1, kc)) and E = K (1 - sum_n 2^(n-1) c_n^2) with c_0 = k (Abramowitz and Stegun
+// 17.6.3-4), c_(n+1) = c_n^2 / (4 a_(n+1)) written without the cancelling difference
+// (a_n - b_n) / 2. Quadratic convergence: 4 to 6 steps for kc >= 0.01, 9 at kc = 1e-9.
+CompleteElliptic CompleteEllipticFromComplement(double kc) {
+  double a = 1.0, b = kc;
+  double c2 = (1.0 - kc) * (1.0 + kc);  // c_0^2 = k^2
+  double weight = 0.5, sum = weight * c2;
+  do {
+    const double next = 0.5 * (a + b);
+    b = std::sqrt(a * b);
+    c2 = c2 * c2 / (16.0 * next * next);
+    a = next;
+    weight *= 2.0;
+    sum += weight * c2;
+  } while (c2 > 1e-16 * a * a);  // then c_(n+1) < 3e-17 a: a is M to rounding
+  CompleteElliptic out;
+  out.k = 0.5 * std::numbers::pi / a;
+  out.e = out.k * (1.0 - sum);
+  return out;
+}
+
+}  // namespace
+
+PointIntegrals CircleIntegralsAboutPoint(const LipPiece& circle, const AffineLinePressure& pr,
+                                         const Eigen::Vector2d& k, bool with_s) {
+  const double r = circle.radius;
+  const Eigen::Vector2d d = k - circle.center;
+  const double rho = d.norm();
+  if (!(rho > 0.0)) throw std::invalid_argument("CircleIntegralsAboutPoint: K at the centre");
+  // Axes at the centre: e towards K, n = e turned by +90 degrees; t is measured from e, so that
+  // P - K = (r cos t - rho) e + r sin t n and p = pc + pe cos t + pn sin t along the circle.
+  const Eigen::Vector2d e = d / rho, n(-e.y(), e.x());
+  const double pc = pr.At(circle.center), pe = r * pr.g.dot(e), pn = r * pr.g.dot(n);
+  const double big_a = r * r + rho * rho, ib = 1.0 / (2.0 * r * rho);  // A, 1 / B
+  const double dm = r - rho, sg = r + rho, delta = dm * sg;           // Delta = r^2 - rho^2
+  const CompleteElliptic ke = CompleteEllipticFromComplement(std::max(std::abs(dm) / sg, 1e-9));
+  // \int_0^{2 pi} q^m dt for m = 1, -1, 3 without their common factor 4 (header).
+  const double q1 = sg * ke.e, qm1 = ke.k / sg;
+  const double q3 = sg * (4.0 * big_a * ke.e - dm * dm * ke.k) / 3.0;
+  // r cos t - rho = r (Delta - q^2) / B and sin^2 t = (q^2 - (r - rho)^2) ((r + rho)^2 - q^2) / B^2
+  // reduce each integrand to these moments; Delta^2 \int q^-3 dt = q1 (times 4).
+  PointIntegrals out;
+  out.r = 4.0 * r * (pc * q1 + pe * (big_a * q1 - q3) * ib);
+  const double we = 4.0 * r * r * ib *
+                    (pc * (delta * qm1 - q1) + pe * (big_a * delta * qm1 - 2.0 * r * r * q1 + q3) * ib);
+  const double wn = 4.0 * r * r * pn * (2.0 * big_a * q1 - q3 - delta * delta * qm1) * ib * ib;
+  out.w = we * e + wn * n;
+  if (!with_s) return out;
+  const double t3 = q3 - 4.0 * r * r * q1 + delta * (3.0 * r * r + rho * rho) * qm1;
+  const double c3 = 4.0 * r * r * r * ib * ib;
+  const double see = c3 * (2.0 * pc * (q1 - delta * qm1) - pe * t3 * ib);
+  const double sen = c3 * pn * t3 * ib;
+  const double snn =
+      c3 * (2.0 * pc * (big_a * qm1 - q1) +
+            pe * (q3 - 4.0 * big_a * q1 + (2.0 * big_a * big_a + delta * delta) * qm1) * ib);
+  out.s = see * e * e.transpose() + sen * (e * n.transpose() + n * e.transpose()) +
           snn * n * n.transpose();
   return out;
 }
@@ -179,6 +248,46 @@ int ArcPanelsFromBound(const LipPiece& arc, const Eigen::Vector3d& xi) {
   return !(n <= 32.0) ? -1 : std::max(panels, static_cast<int>(n));
 }
 
+// The nodes of the periodic trapezoidal rule on a full circle: cos and sin of 2 pi j / n for
+// j < n, computed once per thread for each n up to 28.
+const std::vector<Eigen::Vector2d>& TrapezoidNodes(int n) {
+  static thread_local std::vector<Eigen::Vector2d> table[29];
+  std::vector<Eigen::Vector2d>& nodes = table[n];
+  if (nodes.empty())
+    for (int j = 0; j < n; ++j) {
+      const double th = 2.0 * std::numbers::pi * j / n;
+      nodes.emplace_back(std::cos(th), std::sin(th));
+    }
+  return nodes;
+}
+
+// Full circle: the closed form where it keeps its digits, else the periodic trapezoidal rule.
+// The integrand is analytic and 2 pi periodic in the angle within |Im theta| < a = |ln(rho / r)|,
+// so n equal steps err like e^(-a n) times the degree 3 in cos and sin that the pressure and the
+// lever arms add: against a 40-digit reference (mpmath) the relative error of R, W and S for
+// rho / r from 0.01 to 0.3 and 50 to 1000 was at most e^(-a (n - 3)), below 1e-16 for
+// n >= 3 + 37 / a. n = 8 is exact for a translation or K at the centre, where every integrand
+// is a trigonometric polynomial of degree 3.
+TwistIntegrals CircleTwist(const LipPiece& circle, const AffineLinePressure& pr,
+                           const Eigen::Vector3d& xi, bool with_h) {
+  const double omega = xi.z();
+  double a = std::numeric_limits<double>::infinity();
+  if (omega != 0.0) {
+    const Eigen::Vector2d k(-xi.y() / omega, xi.x() / omega);
+    const double x = (k - circle.center).norm() / circle.radius;
+    if (x >= 0.2 && x <= 100.0)
+      return TwistFromPoint(CircleIntegralsAboutPoint(circle, pr, k, with_h), k, omega);
+    a = std::abs(std::log(x));
+  }
+  const int n = std::max(8, 4 * static_cast<int>(std::ceil((3.0 + 37.0 / a) / 4.0)));
+  const std::vector<Eigen::Vector2d>& nodes = TrapezoidNodes(n);
+  const double dl = 2.0 * std::numbers::pi * circle.radius / n, eps2 = ArcEps2(circle, xi);
+  TwistIntegrals acc;
+  for (const Eigen::Vector2d& u : nodes)
+    Accumulate(circle.center + circle.radius * u, dl, pr, xi, with_h, eps2, &acc);
+  return Symmetrised(acc);
+}
+
 TwistIntegrals GaussArc(const LipPiece& arc, const AffineLinePressure& pr,
                         const Eigen::Vector3d& xi, bool with_h, int panels) {
   const std::vector<double>* w = nullptr;
@@ -283,19 +392,12 @@ SinhMap MakeSinhMap(const LipPiece& arc, const Eigen::Vector3d& xi) {
   const double lo = arc.sweep >= 0 ? arc.theta0 : arc.theta0 + arc.sweep;
   const double span = std::abs(arc.sweep);
   const double two_pi = 2.0 * std::numbers::pi;
+  // Use the image of phi nearest the arc's middle (|psi| < 5 pi / 8 < pi for a quarter arc:
+  // one near-kink).
   double phi = std::atan2(dk.y(), dk.x());
-  double th1, th2;
-  if (span >= two_pi * (1 - 1e-12)) {
-    // A full turn may start anywhere: centre it on K so that the one near-kink is at psi = 0.
-    th1 = phi - std::numbers::pi;
-    th2 = phi + std::numbers::pi;
-  } else {
-    // Use the image of phi nearest the arc's middle (|psi| < 5 pi / 8 < pi: one near-kink).
-    const double mid = lo + 0.5 * span;
-    phi += two_pi * std::round((mid - phi) / two_pi);
-    th1 = lo;
-    th2 = lo + span;
-  }
+  const double mid = lo + 0.5 * span;
+  phi += two_pi * std::round((mid - phi) / two_pi);
+  const double th1 = lo, th2 = lo + span;
   m.phi = phi;
   const double tau1 = std::asinh(0.5 * (th1 - phi) / m.eps);
   const double tau2 = std::asinh(0.5 * (th2 - phi) / m.eps);
@@ -337,6 +439,8 @@ TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr,
 TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& pr,
                               const Eigen::Vector3d& xi, bool with_hessian) {
   if (piece.kind == LipPiece::Kind::kArc) {
+    if (std::abs(piece.sweep) >= 2.0 * std::numbers::pi * (1 - 1e-12))
+      return CircleTwist(piece, pr, xi, with_hessian);
     // Whichever of the two a-priori rules needs fewer points; both err below ~1e-14. One of
     // them always applies: the plain rule fails only for K within 6 % of the radius from the
     // arc (eps < 0.03), where the sinh rule is at its best.

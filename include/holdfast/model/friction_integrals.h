@@ -49,13 +49,32 @@ struct PointIntegrals {
 PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& segment, const AffineLinePressure& p,
                                           const Eigen::Vector2d& k, bool with_s);
 
+/// Closed form of R, W, S on a full circle (`circle.sweep` = +-2 pi) about a point K off its
+/// centre. With t the angle at the centre from the direction of K, rho = |K - c| and
+/// q = |P - K|, q^2 = A - B cos t with A = r^2 + rho^2, B = 2 r rho; cos t = (A - q^2) / B turns
+/// every even integrand into a polynomial in q^2 over q^m (the odd ones vanish on the full
+/// turn), and with t = 2u, q^2 = (r + rho)^2 (1 - k^2 cos^2 u), k = 2 sqrt(r rho) / (r + rho):
+///   \int_0^{2 pi} q dt = 4 (r + rho) E(k),   \int_0^{2 pi} dt / q = 4 K(k) / (r + rho),
+///   \int_0^{2 pi} q^3 dt = 4/3 (r + rho) (4 A E(k) - (r - rho)^2 K(k)),
+///   \int_0^{2 pi} (r - rho)^2 dt / q^3 = 4 E(k) / (r + rho),
+/// the complete elliptic integrals of the first and second kind by the arithmetic-geometric
+/// mean. The division by B^3 costs digits away from the lip: rounding level (below 1e-14
+/// relative) for 0.2 r <= rho <= 100 r, which is where IntegrateTwist uses it. S is
+/// log-infinite when K lies on the circle; K(k) is taken at k' = sqrt(1 - k^2) >= 1e-9 there,
+/// which bounds S like the floor of the segments and changes R and W by below 1e-16.
+PointIntegrals CircleIntegralsAboutPoint(const LipPiece& circle, const AffineLinePressure& p,
+                                         const Eigen::Vector2d& k, bool with_s);
+
 /// The same integrals by composite Gauss-Legendre quadrature on any piece (for tests).
 PointIntegrals QuadratureIntegralsAboutPoint(const LipPiece& piece, const AffineLinePressure& p,
                                              const Eigen::Vector2d& k, int panels, int order);
 
 /// D, G and (if `with_hessian`) H of one piece for the twist xi. Segments near K use the closed
-/// form above; segments far from K use 8-point Gauss. Arcs use composite Gauss-Legendre rules
-/// sized from the analytic (Bernstein-ellipse) error bound, below about 1e-14 relative: 16-point
+/// form above; segments far from K use 8-point Gauss. Full circles use their closed form for
+/// 0.2 r <= |K - c| <= 100 r and otherwise the periodic trapezoidal rule, whose error falls
+/// like (rho / r)^n or (r / rho)^n with n points (n <= 28 there; 8 points are exact for a
+/// translation and for K at the centre). Other arcs use composite Gauss-Legendre rules sized
+/// from the analytic (Bernstein-ellipse) error bound, below about 1e-14 relative: 16-point
 /// panels in the angle for K far from the arc, and, when K is near or on the arc, panels of
 /// bounded order on each side of the arc point nearest K after the sinh transformation
 /// psi = eps sinh(tau) of the half-angle (Johnston and Elliott 2005).
