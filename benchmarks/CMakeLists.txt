@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(model_benchmark model_benchmark.cpp)
 target_compile_options(model_benchmark PRIVATE ${HOLDFAST_WARNINGS})
 target_link_libraries(model_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)
+
+add_executable(gripper_benchmark gripper_benchmark.cpp)
+target_compile_options(gripper_benchmark PRIVATE ${HOLDFAST_WARNINGS})
+target_link_libraries(gripper_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)

@@ -6,6 +6,7 @@ add_library(holdfast
   model/wrench.cpp
   model/load_case.cpp
   model/motion.cpp
+  model/motion.cpp
   model/gripper.cpp
   model/detachment.cpp
   model/friction_integrals.cpp

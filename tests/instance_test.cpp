@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -394,7 +395,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "must be in [0, 1]"},
         BadCase{"safety", R"({"safety": {"slip": 0.5}})", "safety.slip", ">= 1 (got 0.5)"},
         BadCase{"loads type", R"({"loads": 3})", "loads", "expected an array, got number"},
-        BadCase{"load type unknown", Loads(R"({"trajectory": []})"), "loads[1]",
+        BadCase{"load type unknown", Loads(R"({"spline": []})"), "loads[1]",
                 "unknown load type"},
         BadCase{"load two types",
                 Loads(R"({"wrench": [0, 0, 0, 0, 0, 0], "pose": {"angle_deg": 0}})"), "loads[1]",
@@ -439,6 +440,213 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return name;
     });
+
+
+// Issue 3, item 2: load cases from motion. The wrenches are checked against the model's own
+// functions only where the parser's job is to pass the fields on; motion_test.cpp checks the
+// model against hand computations.
+
+// `loads` spliced into an instance with a part that has an inertia (kg m^2).
+std::string MotionInstance(const std::string& loads, const std::string& units = "m") {
+  return R"({"units": {"length": ")" + units + R"("},
+            "part": {"mass": 2, "com": [0, 0, -0.1],
+                     "inertia": [[2, 0.3, -0.2], [0.3, 3, 0.1], [-0.2, 0.1, 4]]},
+            "environment": {"g": 10}, "loads": )" +
+         loads + "}";
+}
+
+TEST(InstanceTest, ThreeOrientationFormsGiveOneLoad) {
+  // Rz(90) Rx(90) is the cyclic permutation x -> y -> z, 120 deg about (1, 1, 1).
+  const Instance inst = ParseInstance(MotionInstance(R"([
+      {"name": "rpy", "pose": {"rpy_deg": [90, 0, 90]}},
+      {"name": "matrix", "pose": {"matrix": [[0, 0, 1], [1, 0, 0], [0, 1, 0]]}},
+      {"name": "axis", "pose": {"axis": [1, 1, 1], "angle_deg": 120}}])"),
+                                      "t.json");
+  ASSERT_EQ(inst.loads.size(), 3u);
+  // R^T (0, 0, -g) = -g (third row of R) = (0, -10, 0) per kg.
+  for (const LoadCase& c : inst.loads) {
+    SCOPED_TRACE(c.name);
+    EXPECT_NEAR(c.wrench.force.x(), 0.0, 1e-12);
+    EXPECT_NEAR(c.wrench.force.y(), -20.0, 1e-12);
+    EXPECT_NEAR(c.wrench.force.z(), 0.0, 1e-12);
+  }
+}
+
+TEST(InstanceTest, MotionFieldsReachTheModel) {
+  // The spin of motion_test.cpp (G on the cup axis, omega = (0, 0, 2), alpha = (0, 0, 3)):
+  // T = (1.0, 0.5, -12) N m; given in the pose, at the load's level, or in gripper axes.
+  const Instance inst = ParseInstance(MotionInstance(R"([
+      {"name": "in", "pose": {"angle_deg": 0, "omega": [0, 0, 2], "alpha": [0, 0, 3]}},
+      {"name": "out", "pose": {"angle_deg": 0}, "omega": [0, 0, 2], "alpha": [0, 0, 3]},
+      {"name": "turned", "pose": {"axis": "x", "angle_deg": 90, "omega": [0, 0, 2],
+                                  "alpha": [0, 0, 3], "angular_frame": "gripper"}},
+      {"name": "up", "pose": {"axis": "x", "angle_deg": 90, "acceleration": [0, 0, 5],
+                              "acceleration_frame": "gripper"}},
+      {"name": "pivot", "pose": {"angle_deg": 0, "omega": [0, 0, 2],
+                                 "rotation_center": [-100, 0, -100]}}])",
+                                                     "mm"),
+                                      "t.json");
+  ASSERT_EQ(inst.loads.size(), 5u);
+  for (int i = 0; i < 3; ++i) {
+    SCOPED_TRACE(inst.loads[i].name);
+    const Wrench& w = inst.loads[i].wrench;
+    const Eigen::Vector3d euler = w.torque - inst.part.com.cross(w.force);
+    EXPECT_NEAR(euler.x(), 1.0, 1e-12);
+    EXPECT_NEAR(euler.y(), 0.5, 1e-12);
+    EXPECT_NEAR(euler.z(), -12.0, 1e-12);
+  }
+  // Gripper axes: (0, 0, 5) is along the gripper's Z whatever the pose: F_z = -2 * 5.
+  EXPECT_NEAR(inst.loads[3].wrench.force.z(), -10.0, 1e-12);
+  EXPECT_NEAR(inst.loads[3].wrench.force.y(), -20.0, 1e-12);
+  // A pivot 0.1 m from G along X (mm scaled): a_G = -omega^2 (0.1, 0, 0) = (-0.4, 0, 0).
+  EXPECT_NEAR(inst.loads[4].wrench.force.x(), 0.8, 1e-12);
+}
+
+TEST(InstanceTest, SweepOfAnyParameter) {
+  const Instance inst = ParseInstance(MotionInstance(R"([
+      {"name": "lift", "sweep": {"parameter": "acceleration.z", "from": 0, "to": 10,
+                                 "step": 5}},
+      {"name": "roll", "sweep": {"parameter": "roll", "rpy_deg": [0, 0, 30], "from_deg": 0,
+                                 "to_deg": 90, "step_deg": 90}},
+      {"name": "spin", "sweep": {"parameter": "omega.z", "from": 0, "to": 2, "step": 2}},
+      {"name": "tilt", "sweep": {"axis": "y", "from": 0, "to": 90, "step": 90}}])"),
+                                      "t.json");
+  ASSERT_EQ(inst.loads.size(), 9u);
+  EXPECT_EQ(inst.loads[2].name, "lift@10");
+  EXPECT_EQ(inst.loads[2].group, "lift");
+  EXPECT_EQ(inst.loads[2].parameter, 10.0);
+  EXPECT_EQ(inst.loads[2].parameter_name, "acceleration.z");
+  EXPECT_EQ(inst.loads[2].parameter_unit, "m/s^2");
+  EXPECT_NEAR(inst.loads[2].wrench.force.z(), -2.0 * 20.0, 1e-12);
+  // Roll 90 with yaw 30 kept: R = Rz(30) Rx(90); R^T (0, 0, -g) = -g (third row) = (0, -g, 0).
+  EXPECT_EQ(inst.loads[4].name, "roll@90");
+  EXPECT_EQ(inst.loads[4].parameter_unit, "deg");
+  EXPECT_NEAR(inst.loads[4].wrench.force.y(), -20.0, 1e-12);
+  // omega.z = 2: the gyroscopic term omega x I omega = (-0.4, -0.8, 0) is subtracted.
+  EXPECT_EQ(inst.loads[6].parameter_unit, "rad/s");
+  EXPECT_NEAR(inst.loads[6].wrench.torque.x(), 0.4, 1e-12);
+  EXPECT_NEAR(inst.loads[6].wrench.torque.y(), 0.8, 1e-12);
+  // The angle sweep also takes plain from/to/step, and keeps its name and unit.
+  EXPECT_EQ(inst.loads[8].name, "tilt@90");
+  EXPECT_EQ(inst.loads[8].parameter_name, "angle");
+  EXPECT_EQ(inst.loads[8].parameter_unit, "deg");
+}
+
+TEST(InstanceTest, TrajectoryWaypointsAndStraightMove) {
+  const Instance inst = ParseInstance(MotionInstance(R"([
+      {"name": "cycle", "trajectory": [
+          {"name": "pick", "acceleration": [0, 0, 5]},
+          {"axis": "x", "angle_deg": 90, "velocity": [0.5, 0, 0]}]},
+      {"name": "cycle2", "trajectory": {"waypoints": [{"rpy_deg": [0, 0, 0]}]}},
+      {"name": "move", "trajectory": {"straight": {"from": [0, 0, 0], "to": [0, 0, 1000],
+                                                   "v_max": 0.5, "a_max": 1}}}])",
+                                                     "mm"),
+                                      "t.json");
+  ASSERT_EQ(inst.loads.size(), 3u + 11u);
+  EXPECT_EQ(inst.loads[0].name, "cycle@pick");
+  EXPECT_NEAR(inst.loads[0].wrench.force.z(), -2.0 * 15.0, 1e-12);
+  EXPECT_EQ(inst.loads[1].name, "cycle@1");
+  EXPECT_EQ(inst.loads[1].parameter_name, "waypoint");
+  EXPECT_NEAR(inst.loads[1].wrench.force.y(), -20.0, 1e-12);
+  EXPECT_EQ(inst.loads[2].name, "cycle2@0");
+  // 1000 mm = 1 m: the 2.5 s profile of motion_test.cpp, sampled 11 times by default.
+  EXPECT_EQ(inst.loads[3].name, "move@t=0");
+  EXPECT_EQ(inst.loads[13].name, "move@t=2.5");
+  EXPECT_EQ(inst.loads[13].parameter_unit, "s");
+  EXPECT_NEAR(inst.loads[3].wrench.force.z(), -2.0 * 11.0, 1e-12);   // accelerating up
+  EXPECT_NEAR(inst.loads[8].wrench.force.z(), -2.0 * 10.0, 1e-12);   // cruising
+  EXPECT_NEAR(inst.loads[13].wrench.force.z(), -2.0 * 9.0, 1e-12);   // braking
+}
+
+TEST(InstanceTest, HandlingCycleInstance) {
+  // instances/handling_cycle.json: the paper's square cup and part, picked, tilted and moved.
+  const Instance inst = LoadInstance(kSourceDir / "instances" / "handling_cycle.json");
+  EXPECT_TRUE(inst.warnings.empty());
+  ASSERT_FALSE(inst.loads.empty());
+  std::set<std::string> groups;
+  for (const LoadCase& c : inst.loads) groups.insert(c.group);
+  EXPECT_GE(groups.size(), 2u);
+}
+
+TEST(InstanceTest, MotionLoadErrorsNameTheField) {
+  const std::string kNoInertia = R"("part": {"mass": 10, "com": [0, 0, -0.1]})";
+  const std::string nope = R"([[1, 0, 0], [0, 1, 0], [0, 0, 1.01]])";
+  ExpectInputError(Loads(R"({"pose": {"matrix": )" + nope + "}}"), "loads[1].pose.matrix",
+                   "is not a rotation matrix: it is not orthonormal");
+  ExpectInputError(Loads(R"({"pose": {"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}})"),
+                   "loads[1].pose.matrix", "determinant -1");
+  ExpectInputError(Loads(R"({"pose": {"matrix": [[1, 0, 0], [0, 1, 0]]}})"),
+                   "loads[1].pose.matrix", "got an array of 2 elements");
+  ExpectInputError(Loads(R"({"pose": {"rpy_deg": [0, 90]}})"), "loads[1].pose.rpy_deg",
+                   "expected [roll, pitch, yaw] in deg, got an array of 2 elements");
+  ExpectInputError(Loads(R"({"pose": {"rpy_deg": [0, 0, 0], "angle_deg": 3}})"), "loads[1].pose",
+                   "has 'angle_deg' and 'rpy_deg'");
+  ExpectInputError(Loads(R"({"pose": {}})"), "loads[1].pose.angle_deg",
+                   "is required (or give the orientation as 'rpy_deg' or 'matrix')");
+  ExpectInputError(Loads(R"({"pose": {"angle_deg": 0, "acceleration_frame": "tool"}})"),
+                   "loads[1].pose.acceleration_frame", "unknown frame 'tool'");
+  ExpectInputError(Loads(R"({"pose": {"angle_deg": 0, "omega": [0, 0, 1]}})", kNoInertia),
+                   "loads[1].pose.omega", "needs part.inertia");
+  ExpectInputError(Loads(R"({"pose": {"angle_deg": 0}, "alpha": [0, 0, 1]})", kNoInertia),
+                   "loads[1].alpha", "needs part.inertia");
+  ExpectInputError(Loads(R"({"pose": {"angle_deg": 0, "omega": [0, 0, 1]}, "omega": [0, 0, 1]})"),
+                   "loads[1].omega", "is given twice");
+  ExpectInputError(
+      Loads(R"({"sweep": {"parameter": "alpha.x", "from": 0, "to": 1, "step": 1}})", kNoInertia),
+      "loads[1].sweep.parameter", "needs part.inertia");
+  ExpectInputError(Loads(R"({"sweep": {"parameter": "jerk.z", "from": 0, "to": 1, "step": 1}})"),
+                   "loads[1].sweep.parameter", "unknown sweep parameter 'jerk.z' (valid: angle,");
+  ExpectInputError(
+      Loads(R"({"sweep": {"parameter": "acceleration.z", "from_deg": 0, "to": 1, "step": 1}})"),
+      "loads[1].sweep.from_deg", "is for an angle: give 'from' in m/s^2");
+  ExpectInputError(Loads(R"({"sweep": {"parameter": "acceleration.y", "to": 1, "step": 1}})"),
+                   "loads[1].sweep.from", "is required");
+  ExpectInputError(Loads(R"({"sweep": {"from": 0, "from_deg": 0, "to": 1, "step": 1}})"),
+                   "loads[1].sweep", "has 'from' and 'from_deg'");
+  ExpectInputError(
+      Loads(R"({"sweep": {"angle_deg": 5, "from_deg": 0, "to_deg": 1, "step_deg": 1}})"),
+      "loads[1].sweep.angle_deg", "is what this sweep varies");
+  ExpectInputError(Loads(R"({"sweep": {"parameter": "roll", "matrix": [[1, 0, 0], [0, 1, 0],
+                                       [0, 0, 1]], "from": 0, "to": 1, "step": 1}})"),
+                   "loads[1].sweep.matrix", "does not go with a sweep of 'roll'");
+  ExpectInputError(
+      Loads(R"({"sweep": {"parameter": "acceleration.x", "from": 0, "to": 1, "step": 1e-6}})"),
+      "loads[1].sweep.step", "steps from 0 to 1 m/s^2 (at most 100000)");
+  ExpectInputError(Loads(R"({"trajectory": []})"), "loads[1].trajectory", "has no waypoints");
+  ExpectInputError(Loads(R"({"trajectory": {"waypoints": []}})"), "loads[1].trajectory.waypoints",
+                   "has no waypoints");
+  ExpectInputError(Loads(R"({"trajectory": {}})"), "loads[1].trajectory", "needs 'waypoints'");
+  ExpectInputError(Loads(R"({"trajectory": 3})"), "loads[1].trajectory",
+                   "expected a list of waypoints");
+  ExpectInputError(Loads(R"({"trajectory": [{}], "acceleration": [0, 0, 1]})"),
+                   "loads[1].acceleration", "give it in each waypoint");
+  ExpectInputError(Loads(R"({"trajectory": [{"name": "a"}, {"name": "a"}]})"),
+                   "loads[1].trajectory[1].name", "waypoint 'a' is already named by");
+  ExpectInputError(Loads(R"({"trajectory": [{"axis": "y"}]})"),
+                   "loads[1].trajectory[0].angle_deg", "is required with 'axis'");
+  ExpectInputError(Loads(R"({"trajectory": [{}]})", R"("x": 0)"), "loads[1].trajectory",
+                   "a trajectory load needs part.mass and part.com");
+  const std::string straight = R"({"trajectory": {"straight": {"from": [0, 0, 0], "to": [1, 0, 0],
+                                   "v_max": 1, "a_max": 1, )";
+  ExpectInputError(Loads(straight + R"("samples": 0}}})"), "loads[1].trajectory.straight.samples",
+                   "must be a whole number in [2, 100000] (got 0)");
+  ExpectInputError(Loads(straight + R"("samples": 1e9}}})"),
+                   "loads[1].trajectory.straight.samples", "(got 1e+09)");
+  ExpectInputError(Loads(straight + R"("samples": 2.5}}})"),
+                   "loads[1].trajectory.straight.samples", "whole number");
+  ExpectInputError(Loads(R"({"trajectory": {"straight": {"from": [0, 0, 0], "to": [1, 0, 0],
+                              "v_max": 0, "a_max": 1}}})"),
+                   "loads[1].trajectory.straight.v_max", "must be a positive number (got 0)");
+  ExpectInputError(Loads(R"({"trajectory": {"straight": {"from": [0, 0, 0], "to": [1, 0, 0],
+                              "v_max": 1}}})"),
+                   "loads[1].trajectory.straight.a_max", "is required");
+  ExpectInputError(Loads(R"({"trajectory": {"straight": {"from": [1, 0, 0], "to": [1, 0, 0],
+                              "v_max": 1, "a_max": 1}}})"),
+                   "loads[1].trajectory.straight.to", "same point as 'from'");
+  ExpectInputError(Loads(R"({"trajectory": {"straight": {"from": [0, 0, 0], "to": [1, 0, 0],
+                              "v_max": 1e-12, "a_max": 1}}})"),
+                   "loads[1].trajectory.straight", "check v_max and a_max");
+}
 
 }  // namespace
 }  // namespace holdfast

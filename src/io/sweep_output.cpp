@@ -55,7 +55,30 @@ std::string CsvCell(const std::string& s) {
 struct CaseKey {
   std::string group;
   std::optional<double> parameter;
+  std::string parameter_name;  // "angle" where a case of old carries none
+  std::string parameter_unit;
 };
+
+// "angle (deg)", "acceleration.z (m/s^2)", "waypoint" (an index has no unit).
+std::string ParameterText(const CaseKey& key) {
+  return key.parameter_unit.empty() ? key.parameter_name
+                                    : key.parameter_name + " (" + key.parameter_unit + ")";
+}
+
+// The one parameter every case that has one shares, or null (none, or several kinds).
+const CaseKey* CommonParameter(const std::vector<CaseKey>& keys) {
+  const CaseKey* common = nullptr;
+  for (const auto& k : keys) {
+    if (!k.parameter) continue;
+    if (!common) {
+      common = &k;
+    } else if (k.parameter_name != common->parameter_name ||
+               k.parameter_unit != common->parameter_unit) {
+      return nullptr;
+    }
+  }
+  return common;
+}
 
 std::vector<CaseKey> FindKeys(const Instance& instance, const std::vector<CaseResult>& results) {
   // Results normally come in the instance's load order; fall back to the name otherwise
@@ -70,7 +93,13 @@ std::vector<CaseKey> FindKeys(const Instance& instance, const std::vector<CaseRe
     } else if (auto it = by_name.find(results[i].name); it != by_name.end()) {
       load = it->second;
     }
-    if (load) keys[i] = {load->group, load->parameter};
+    if (!load) continue;
+    keys[i] = {load->group, load->parameter, load->parameter_name, load->parameter_unit};
+    // A swept parameter without a name is the pose angle, the only one there was.
+    if (keys[i].parameter && keys[i].parameter_name.empty()) {
+      keys[i].parameter_name = "angle";
+      keys[i].parameter_unit = "deg";
+    }
   }
   return keys;
 }
@@ -82,8 +111,13 @@ std::string CornerColumn(std::size_t i, int cup) {
 std::string CsvText(const std::vector<CaseResult>& results, const std::vector<CaseKey>& keys) {
   const std::vector<CaseResult::Corner> no_corners;
   const auto& corners = results.empty() ? no_corners : results.front().corners;
-  std::string out =
-      "case,group,parameter,Fx,Fy,Fz,Tx,Ty,Tz,p0,a,b,p_min,vl_min,f_min,x_K,y_K,sense,holds";
+  // The parameter column says what it holds unless it is the pose angle (or a mix).
+  const CaseKey* common = CommonParameter(keys);
+  const std::string parameter_column = common && common->parameter_name != "angle"
+                                           ? CsvCell(ParameterText(*common))
+                                           : "parameter";
+  std::string out = "case,group," + parameter_column +
+                    ",Fx,Fy,Fz,Tx,Ty,Tz,p0,a,b,p_min,vl_min,f_min,x_K,y_K,sense,holds";
   // Cells are appended one by one rather than with "," + cell: fewer temporaries, and GCC 12
   // raises a false -Wrestrict on the latter (GCC bug 105329).
   auto cell = [&out](const std::string& text) {
@@ -143,20 +177,24 @@ std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
   WriteFileAtomically(csv, CsvText(results, keys));
   written.push_back(csv);
 
-  // The x axis: the swept angle when every case has one, else the case's position.
+  // The x axis: the swept parameter when every case has one and it is the same kind (angle,
+  // time, ...), else the case's position.
   bool all_parameters = true;
   bool one_group = true;
   for (const auto& k : keys) {
     all_parameters = all_parameters && k.parameter.has_value();
     one_group = one_group && k.group == keys.front().group;
   }
+  const CaseKey* common = CommonParameter(keys);
+  const bool by_parameter = all_parameters && common != nullptr;
   std::vector<double> x(results.size());
   for (std::size_t i = 0; i < results.size(); ++i)
-    x[i] = all_parameters ? *keys[i].parameter : static_cast<double>(i);
+    x[i] = by_parameter ? *keys[i].parameter : static_cast<double>(i);
   std::string x_label = "load case index";
-  if (all_parameters && !results.empty())
-    x_label = one_group && !keys.front().group.empty() ? "'" + keys.front().group + "' angle (deg)"
-                                                       : "sweep angle (deg)";
+  if (by_parameter)
+    x_label = (one_group && !keys.front().group.empty() ? "'" + keys.front().group + "' "
+                                                        : std::string("sweep ")) +
+              ParameterText(*common);
 
   auto series = [&](std::string label, auto value) {
     PlotSeries s;

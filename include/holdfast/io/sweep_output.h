@@ -12,10 +12,13 @@ namespace holdfast {
 
 /// Writes into `out_dir` (created if missing):
 /// - `sweep.csv`: one row per load case: case, group, parameter, Fx..Tz, p0, a, b, p_min,
-///   vl_min, f_min, x_K, y_K, sense, holds, then one column per lip corner pressure;
+///   vl_min, f_min, x_K, y_K, sense, holds, then one column per lip corner pressure; the
+///   parameter column is headed by the parameter's name and unit ("time (s)",
+///   "acceleration.z (m/s^2)") when the cases share one that is not the pose angle;
 /// - `vl_min.svg|png` (Fig. 12), `pressure.svg|png` (p0 and corner pressures, Fig. 13),
-///   `k.svg|png` (x_K, y_K, Fig. 14), `f_min.svg|png` (Fig. 15), against the sweep parameter
-///   (the case index where cases carry no parameter).
+///   `k.svg|png` (x_K, y_K, Fig. 14), `f_min.svg|png` (Fig. 15), against the sweep parameter,
+///   labelled with its name and unit (the case index where a case carries no parameter or the
+///   cases carry different kinds).
 /// Returns the paths written. Throws std::runtime_error naming a path that cannot be written.
 std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
                                               const std::vector<CaseResult>& results,
