@@ -20,6 +20,7 @@ add_library(holdfast
   io/result_json.cpp
   io/report_table.cpp
   io/plot.cpp
+  io/gripper_picture.cpp
   io/sweep_output.cpp
 )
 add_library(holdfast::holdfast ALIAS holdfast)

@@ -24,6 +24,11 @@ struct CairoDeleter {
 using CairoPtr = std::unique_ptr<cairo_t, CairoDeleter>;
 using SurfacePtr = std::unique_ptr<cairo_surface_t, CairoDeleter>;
 
+/// A colour, components in [0, 1].
+struct Rgb {
+  double r, g, b;
+};
+
 /// An axis range [lo, hi] with its tick values.
 struct Axis {
   double lo = 0.0;
@@ -41,8 +46,7 @@ std::string FormatTick(double v, const Axis& axis);
 double TextWidth(cairo_t* cr, const std::string& s);
 /// Draws `s` with its anchor at (x, y): h_align 0 left, 0.5 centre, 1 right; the cap height is
 /// centred on y when v_centre is set, else y is the baseline.
-void DrawText(cairo_t* cr, const std::string& s, double x, double y, double h_align,
-              bool v_centre);
+void DrawText(cairo_t* cr, const std::string& s, double x, double y, double h_align, bool v_centre);
 
 enum class ImageFormat { kSvg, kPng };
 /// The format named by the extension of `file` (".svg" or ".png", any case). Throws

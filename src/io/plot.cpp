@@ -37,6 +37,7 @@ using detail::DrawText;
 using detail::FormatTick;
 using detail::kMaxSidePx;
 using detail::NiceStep;
+using detail::Rgb;
 using detail::TextWidth;
 
 // The range of the finite values, widened where it is degenerate. A loose axis (y) gets a
@@ -96,9 +97,6 @@ double Fraction(const Axis& axis, double v) {
   return (0.5 * v - 0.5 * axis.lo) / (0.5 * axis.hi - 0.5 * axis.lo);
 }
 
-struct Rgb {
-  double r, g, b;
-};
 // Tableau 10: distinct hues that stay apart in print and for the common colour deficiencies.
 constexpr std::array<Rgb, 10> kPalette{{{0.122, 0.467, 0.706},
                                         {1.000, 0.498, 0.055},

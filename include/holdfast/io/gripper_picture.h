@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// The picture of a gripper under one load case: the paper's Fig. 16 for many cups.
+///
+/// Every lip is drawn true to scale in the gripper's XY plane (equal axes, mm). Around each lip
+/// the normal line pressure at the operating level, p(x, y) = k_i (p0 + a x + b y) (MODEL.md
+/// "Normal pressure"), is drawn as a fence: the offset curve P + s p(P) n(P), with n(P) the
+/// outward unit normal of the lip and one scale s (m per N/m) for all cups, filled with a colour
+/// map of p (colour bar in N/m). Negative pressure (the lip lifts) goes inward, in a warning
+/// colour. Marked: each cup's area centroid and name, the lowest-pressure point, the rotation
+/// point K when it exists, the centre of mass G projected on the face, the tangential load
+/// (Fx, Fy) as an arrow at O and the sense of Tz; the title gives the case, vl, vl_min, f_min.
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "holdfast/geometry/lip.h"
+#include "holdfast/model/evaluate.h"
+#include "holdfast/model/gripper.h"
+#include "holdfast/model/pressure_field.h"
+
+namespace holdfast {
+
+struct GripperPictureOptions {
+  int width_px = 1000;  ///< picture width, px (1 to 32767)
+  int height_px = 760;  ///< picture height, px (1 to 32767)
+  /// The largest |p| over all lips is drawn as a fence this fraction of the gripper size (the
+  /// larger side of the lips' bounding box) away from its lip; in (0, 1].
+  double fence_fraction = 0.15;
+  /// Fence sampling: points on each lip piece, ends included (a straight fence is exact with 2;
+  /// arcs and the colour map want more); 2 to 100000.
+  int samples_per_piece = 48;
+  /// Says which field is wrong and why.
+  bool IsValid(std::string* why) const;
+};
+
+/// One point of a pressure fence.
+struct FencePoint {
+  Eigen::Vector2d base = Eigen::Vector2d::Zero();    ///< the lip point P, m
+  Eigen::Vector2d normal = Eigen::Vector2d::Zero();  ///< outward unit normal n(P)
+  double p = 0.0;                                    ///< k (p0 + a x + b y) at P, N/m
+  Eigen::Vector2d tip = Eigen::Vector2d::Zero();     ///< P + scale p n, m
+};
+
+/// The fence of one lip in model coordinates: tip = P + scale k (p0 + a x + b y) n(P) at lip
+/// points P taken counter-clockwise, piece by piece (`samples_per_piece` points on each piece,
+/// ends included, as in GripperPictureOptions). At a corner, where n jumps, the corner point is
+/// repeated with n turning through the normal cone in 8 steps, so that the fence is the round
+/// offset curve of the polygon. The polyline is closed: the last point joins the first.
+/// `scale` is in m per N/m; a negative p puts the tip inside the lip.
+std::vector<FencePoint> FencePolyline(const Lip& lip, const PressureField& field, double k,
+                                      double scale, int samples_per_piece = 48);
+
+/// Writes the picture of `result` (one load case evaluated on `gripper` at operating vacuum
+/// level `vacuum_level`, fraction of p_atm) to `file`: SVG for ".svg", PNG for ".png" (any
+/// case), atomically. `com` is the part's centre of mass in the gripper frame (m), drawn
+/// projected on the face when given. Throws std::invalid_argument for invalid options or any
+/// other extension, std::runtime_error naming the file when it cannot be written.
+void WriteGripperPicture(const std::filesystem::path& file, const Gripper& gripper,
+                         const CaseResult& result, double vacuum_level,
+                         const std::optional<Eigen::Vector3d>& com,
+                         const GripperPictureOptions& options = {});
+
+}  // namespace holdfast
