@@ -212,6 +212,29 @@ TEST(FencePolyline, NegativePressureGoesInward) {
   EXPECT_GT(negative, 48);
 }
 
+TEST(FrictionDirection, BalancesTheTangentialLoad) {
+  // The arrows drawn are f p t(P): integrated over the lips they must balance the tangential
+  // load, Fx + f \int p t_x dl = 0 and Fy + f \int p t_y dl = 0 (MODEL.md "Slip"). Checked for
+  // the paper's case (K inside the lip) and the mixed gripper, by Gauss sampling of the lips
+  // (the pressure is smooth, t has a kink only at K: 1e-4 of |Ft| covers the quadrature).
+  const PaperCase paper;
+  const Gripper mixed = MixedGripper();
+  const CaseResult mixed_result = EvaluateCase(mixed, MixedLoad(8.0), HoldCriteria{});
+  for (const auto* pair : {&paper.gripper, &mixed}) {
+    const Gripper& g = *pair;
+    const CaseResult& r = pair == &mixed ? mixed_result : paper.result;
+    ASSERT_EQ(r.friction.status, FrictionStatus::kSolved);
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (const Cup& cup : g.cups())
+      for (const auto& q : SampleLip(cup.lip, 64, 8))
+        sum += r.friction.f_min * r.field.At(q.point, cup.stiffness) * q.weight *
+               FrictionDirection(r.friction, q.point);
+    const Eigen::Vector2d ft(r.wrench.force.x(), r.wrench.force.y());
+    EXPECT_LT((sum + ft).norm(), 1e-4 * ft.norm()) << sum.transpose() << " vs " << ft.transpose();
+  }
+  EXPECT_TRUE(FrictionDirection(FrictionSolution{}, {0, 0}).isZero());
+}
+
 TEST(FencePolyline, TooFewSamplesThrow) {
   EXPECT_THROW(FencePolyline(Lip::Circle(0.1, {0, 0}), {}, 1.0, 1.0, 1), std::invalid_argument);
 }

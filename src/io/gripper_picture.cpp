@@ -213,14 +213,18 @@ void DrawMarker(cairo_t* cr, Marker m, double x, double y, double r, double lw) 
   cairo_restore(cr);
 }
 
-// Text with a white halo, so that a label stays readable over the fence and the grid.
-void HaloText(cairo_t* cr, const std::string& s, double x, double y, double h_align,
+// Text with a white halo, so that a label stays readable over the fence and the grid; moved
+// inside the plot box where it would stick out of it.
+void HaloText(cairo_t* cr, const View& v, const std::string& s, double x, double y, double h_align,
               const Rgb& colour, double halo) {
   const double w = TextWidth(cr, s);
   cairo_matrix_t font;
   cairo_get_font_matrix(cr, &font);
-  const double baseline = y + 0.36 * font.yy;
-  cairo_move_to(cr, x - h_align * w, baseline);
+  const double m = 0.5 * halo + 1.0;
+  const double left = std::clamp(x - h_align * w, v.x0 + m, std::max(v.x0 + m, v.x1 - m - w));
+  const double baseline =
+      std::clamp(y + 0.36 * font.yy, v.y0 + m + 0.75 * font.yy, std::max(v.y0, v.y1 - m));
+  cairo_move_to(cr, left, baseline);
   cairo_text_path(cr, s.c_str());
   cairo_save(cr);
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
@@ -575,13 +579,40 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
 
   for (const auto& fence : s.fences) DrawFence(cr, v, s, fence, lw);
 
+  // Friction on the part at slip, f p t(P), every ~24 px of lip, a few px inside it.
+  const bool draw_friction = options.show_friction && fr.status == FrictionStatus::kSolved &&
+                             fr.f_min > 0.0 && s.scale > 0.0;
+  if (draw_friction) {
+    SetColour(cr, {0.35, 0.35, 0.35});
+    cairo_set_line_width(cr, 1.1 * lw);
+    for (const auto& fence : s.fences) {
+      double run = 1e9;
+      for (std::size_t i = 0; i < fence.size(); ++i) {
+        const FencePoint& f = fence[i];
+        if (i > 0) run += (f.base - fence[i - 1].base).norm() * v.px_per_m;
+        if (run < 24.0 * sc || f.p <= 0.0) continue;
+        run = 0.0;
+        const Vec t = FrictionDirection(fr, f.base);
+        const double len_px = s.scale * fr.f_min * f.p * v.px_per_m;
+        if (len_px < 4.0 * sc || t.isZero()) continue;
+        const auto a = v.Px(f.base - 5.0 * sc / v.px_per_m * f.normal);
+        const double ex = a[0] + len_px * t.x(), ey = a[1] - len_px * t.y();
+        const double head = std::min(7.0 * sc, 0.6 * len_px);
+        cairo_move_to(cr, a[0], a[1]);
+        cairo_line_to(cr, ex - 0.7 * head * t.x(), ey + 0.7 * head * t.y());
+        cairo_stroke(cr);
+        ArrowHead(cr, ex, ey, t.x(), -t.y(), head);
+      }
+    }
+  }
+
   // The largest pressure, at its fence tip.
   cairo_set_font_size(cr, mark_font);
   if (s.p_abs_max > 0.0 && s.p_max_point.p > 0.0) {
     const auto q = v.Px(s.p_max_point.tip + 0.02 * s.size * s.p_max_point.normal);
     const double h =
         s.p_max_point.normal.x() > 0.3 ? 0.0 : (s.p_max_point.normal.x() < -0.3 ? 1.0 : 0.5);
-    HaloText(cr, "max " + Format("%.0f", s.p_max_point.p) + " N/m", q[0],
+    HaloText(cr, v, "max " + Format("%.0f", s.p_max_point.p) + " N/m", q[0],
              q[1] - s.p_max_point.normal.y() * 0.8 * mark_font, h, kInk, 3.0 * sc);
   }
 
@@ -596,7 +627,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     const auto la_px = v.Px(load_at);
     const double lx = in_arc ? la_px[0] + 0.92 * tz_r_px : q[0] + 0.8 * marker_r;
     const double ly = in_arc ? la_px[1] - 0.92 * tz_r_px : q[1] + 1.6 * marker_r;
-    HaloText(cr, CupLabel(cups[i], i), lx, ly, 0.0, kInk, 3.0 * sc);
+    HaloText(cr, v, CupLabel(cups[i], i), lx, ly, 0.0, kInk, 3.0 * sc);
   }
 
   // The tangential load at its anchor and the sense of Tz about it.
@@ -630,7 +661,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     cairo_line_to(cr, la[0] + f * (e[0] - la[0]), la[1] + f * (e[1] - la[1]));
     cairo_stroke(cr);
     ArrowHead(cr, e[0], e[1], e[0] - la[0], e[1] - la[1], head);
-    HaloText(cr, "Ft = " + Format("%.1f", ft_norm) + " N",
+    HaloText(cr, v, "Ft = " + Format("%.1f", ft_norm) + " N",
              e[0] + 0.6 * (e[0] - la[0]) / std::max(len_px, 1.0) * head,
              e[1] + 0.9 * (e[1] - la[1]) / std::max(len_px, 1.0) * head,
              (e[0] >= la[0]) ? 0.0 : 1.0, kLoad, 3.0 * sc);
@@ -639,7 +670,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     cairo_arc(cr, la[0], la[1], 2.2 * sc, 0, 2 * kPi);
     SetColour(cr, kLoad);
     cairo_fill(cr);
-    HaloText(cr, "O", la[0] - 0.8 * marker_r, la[1] + 1.4 * marker_r, 1.0, kLoad, 3.0 * sc);
+    HaloText(cr, v, "O", la[0] - 0.8 * marker_r, la[1] + 1.4 * marker_r, 1.0, kLoad, 3.0 * sc);
   }
 
   // Points of interest on top.
@@ -657,16 +688,16 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   if (has_k && near(fr.k)) {
     const auto q = v.Px(fr.k);
     DrawMarker(cr, Marker::kK, q[0], q[1], marker_r, lw);
-    HaloText(cr, "K", q[0] + 1.4 * marker_r, q[1] - 1.2 * marker_r, 0.0, kKColour, 3.0 * sc);
+    HaloText(cr, v, "K", q[0] + 1.4 * marker_r, q[1] - 1.2 * marker_r, 0.0, kKColour, 3.0 * sc);
   }
   if (has_g && near(g)) {
     const auto q = v.Px(g);
     DrawMarker(cr, Marker::kG, q[0], q[1], marker_r, lw);
-    HaloText(cr, "G", q[0] + 1.4 * marker_r, q[1] - 1.2 * marker_r, 0.0, kInk, 3.0 * sc);
+    HaloText(cr, v, "G", q[0] + 1.4 * marker_r, q[1] - 1.2 * marker_r, 0.0, kInk, 3.0 * sc);
   }
   if (result.p_min.cup >= 0) {
     const auto q = v.Px(result.p_min.point);
-    HaloText(cr, "min " + Format("%.0f", result.p_min.value) + " N/m", q[0] + 1.5 * marker_r,
+    HaloText(cr, v, "min " + Format("%.0f", result.p_min.value) + " N/m", q[0] + 1.5 * marker_r,
              q[1] + 1.6 * marker_r, 0.0, result.p_min.value < 0 ? kWarn : kInk, 3.0 * sc);
   }
 
@@ -680,18 +711,12 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     const auto e = v.Px(edge);
     SetColour(cr, colour);
     ArrowHead(cr, e[0], e[1], d.x(), -d.y(), 14.0 * sc);
-    HaloText(cr, label, e[0] - d.x() / d.norm() * 22.0 * sc, e[1] + d.y() / d.norm() * 22.0 * sc,
+    HaloText(cr, v, label, e[0] - d.x() / d.norm() * 22.0 * sc, e[1] + d.y() / d.norm() * 22.0 * sc,
              d.x() > 0 ? 1.0 : 0.0, colour, 3.0 * sc);
   };
   cairo_set_font_size(cr, mark_font);
-  if (has_k && !near(fr.k))
-    far_arrow(
-        fr.k,
-        "K (" + Format("%.0f", fr.k.x() * 1e3) + ", " + Format("%.0f", fr.k.y() * 1e3) + ") mm",
-        kKColour);
-  if (has_g && !near(g))
-    far_arrow(g, "G (" + Format("%.0f", g.x() * 1e3) + ", " + Format("%.0f", g.y() * 1e3) + ") mm",
-              kInk);
+  if (has_k && !near(fr.k)) far_arrow(fr.k, "K", kKColour);
+  if (has_g && !near(g)) far_arrow(g, "G", kInk);
   cairo_restore(cr);
 
   // Frame, ticks, labels.
@@ -841,8 +866,24 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   marker_row(Marker::kCentroid, "cup centroid, name", marker_r);
   if (result.p_min.cup >= 0) marker_row(Marker::kMinimum, "lowest p: lifts first", 1.2 * marker_r);
   if (lifts_elsewhere) marker_row(Marker::kLiftsFirst, "lifts first as vl falls", marker_r);
-  if (has_k) marker_row(Marker::kK, "K: rotation point at slip", marker_r);
-  if (has_g) marker_row(Marker::kG, "G: centre of mass on face", marker_r);
+  // A point off the plot gets its coordinates here; the arrow at the frame shows the way.
+  auto off_plot = [&](const Vec& p) {
+    return near(p) ? std::string()
+                   : " (" + Format("%.0f", p.x() * 1e3) + ", " + Format("%.0f", p.y() * 1e3) +
+                         ") mm, off the plot";
+  };
+  if (has_k) marker_row(Marker::kK, "K: rotation point at slip" + off_plot(fr.k), marker_r);
+  if (has_g) marker_row(Marker::kG, "G: centre of mass on face" + off_plot(g), marker_r);
+  if (draw_friction)
+    rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
+                      SetColour(c, {0.35, 0.35, 0.35});
+                      cairo_set_line_width(c, 1.1 * lw);
+                      cairo_move_to(c, x + 4 * sc, yy);
+                      cairo_line_to(c, x + ww - 6 * sc, yy);
+                      cairo_stroke(c);
+                      ArrowHead(c, x + ww - 2 * sc, yy, 1, 0, 7 * sc);
+                    },
+                    "friction f p on the part at slip"});
   if (has_ft)
     rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
                       SetColour(c, kLoad);
@@ -878,8 +919,15 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   const double row_h = legend_font * 1.9;
   double text_w = 0;
   for (const auto& r : rows) text_w = std::max(text_w, TextWidth(cr, r.text));
+  // The text shrinks (to 70 % at most) rather than run past the picture's edge.
+  const double text_room = width - pad - (px0 + sym_w + 0.8 * pad) - 0.5 * pad;
+  if (text_w > text_room && text_w > 0) {
+    const double shrink = std::max(0.7, text_room / text_w);
+    cairo_set_font_size(cr, legend_font * shrink);
+    text_w *= shrink;
+  }
   const double frame_h = row_h * rows.size() + pad;
-  const double frame_w = std::min(width - px0 + 0.5 * pad - pad, sym_w + 1.5 * pad + text_w + pad);
+  const double frame_w = std::min(width - px0 - 0.5 * pad, sym_w + 1.3 * pad + text_w + pad);
   cairo_rectangle(cr, crisp(px0 - 0.5 * pad), crisp(y), std::round(frame_w), std::round(frame_h));
   cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
   cairo_set_line_width(cr, 1.0);
@@ -950,6 +998,17 @@ std::vector<FencePoint> FencePolyline(const Lip& lip, const PressureField& field
       }
   }
   return out;
+}
+
+Eigen::Vector2d FrictionDirection(const FrictionSolution& friction, const Eigen::Vector2d& point) {
+  if (friction.status != FrictionStatus::kSolved) return Vec::Zero();
+  if (friction.translation) {
+    const Vec slide(friction.twist.x(), friction.twist.y());
+    return slide.norm() > 0.0 ? Vec(-slide.normalized()) : Vec::Zero();
+  }
+  const Vec d = point - friction.k;
+  const double r = d.norm();
+  return r > 0.0 ? Vec(friction.sense * Vec(d.y(), -d.x()) / r) : Vec::Zero();
 }
 
 void WriteGripperPicture(const std::filesystem::path& file, const Gripper& gripper,

@@ -33,6 +33,9 @@ struct GripperPictureOptions {
   /// Fence sampling: points on each lip piece, ends included (a straight fence is exact with 2;
   /// arcs and the colour map want more); 2 to 100000.
   int samples_per_piece = 48;
+  /// Also draw the friction line load f_min p t(P) on the part at incipient slip (the paper's
+  /// tangential elementary forces of Fig. 16) as arrows just inside the lips, at the fence scale.
+  bool show_friction = true;
   /// Says which field is wrong and why.
   bool IsValid(std::string* why) const;
 };
@@ -53,6 +56,12 @@ struct FencePoint {
 /// `scale` is in m per N/m; a negative p puts the tip inside the lip.
 std::vector<FencePoint> FencePolyline(const Lip& lip, const PressureField& field, double k,
                                       double scale, int samples_per_piece = 48);
+
+/// Unit direction t(P) of the friction on the part at lip point P (m) at incipient slip
+/// (MODEL.md "Slip"): s (P - K)^perp / |P - K| with (u, v)^perp = (v, -u) about K, or against
+/// the sliding direction for a translation. Zero when `friction` has no slip solution (not
+/// kSolved) or P is K.
+Eigen::Vector2d FrictionDirection(const FrictionSolution& friction, const Eigen::Vector2d& point);
 
 /// Writes the picture of `result` (one load case evaluated on `gripper` at operating vacuum
 /// level `vacuum_level`, fraction of p_atm) to `file`: SVG for ".svg", PNG for ".png" (any
