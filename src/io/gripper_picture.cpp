@@ -582,6 +582,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   // Friction on the part at slip, f p t(P), every ~24 px of lip, a few px inside it.
   const bool draw_friction = options.show_friction && fr.status == FrictionStatus::kSolved &&
                              fr.f_min > 0.0 && s.scale > 0.0;
+  bool friction_drawn = false;  // some arrow was long enough to draw: it goes in the legend
   if (draw_friction) {
     SetColour(cr, {0.35, 0.35, 0.35});
     cairo_set_line_width(cr, 1.1 * lw);
@@ -594,7 +595,8 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
         run = 0.0;
         const Vec t = FrictionDirection(fr, f.base);
         const double len_px = s.scale * fr.f_min * f.p * v.px_per_m;
-        if (len_px < 4.0 * sc || t.isZero()) continue;
+        if (len_px < 4.0 * sc || t.isZero()) continue;  // too short to read
+        friction_drawn = true;
         const auto a = v.Px(f.base - 5.0 * sc / v.px_per_m * f.normal);
         const double ex = a[0] + len_px * t.x(), ey = a[1] - len_px * t.y();
         const double head = std::min(7.0 * sc, 0.6 * len_px);
@@ -874,7 +876,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   };
   if (has_k) marker_row(Marker::kK, "K: rotation point at slip" + off_plot(fr.k), marker_r);
   if (has_g) marker_row(Marker::kG, "G: centre of mass on face" + off_plot(g), marker_r);
-  if (draw_friction)
+  if (friction_drawn)
     rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
                       SetColour(c, {0.35, 0.35, 0.35});
                       cairo_set_line_width(c, 1.1 * lw);
