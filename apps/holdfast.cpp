@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "holdfast/io/catalog.h"
 #include "holdfast/io/instance.h"
 #include "holdfast/io/report_table.h"
 #include "holdfast/io/result_json.h"
@@ -25,12 +26,20 @@ constexpr int kExitDoesNotHold = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 3;
 
-// Evaluates every load case of the instance on `threads` threads.
-std::vector<holdfast::CaseResult> Evaluate(const holdfast::Instance& inst, int threads) {
+// Every load case of the instance evaluated on `threads` threads, with the sizing rules.
+struct Analysis {
+  std::vector<holdfast::CaseResult> results;
+  holdfast::SizingComparison rules;
+};
+
+Analysis Evaluate(const holdfast::Instance& inst, int threads) {
   const holdfast::Gripper gripper(inst.cups, inst.p_atm);
   holdfast::EvaluateOptions options;
   options.threads = threads;
-  return holdfast::EvaluateCases(gripper, inst.loads, inst.hold, options);
+  Analysis a;
+  a.results = holdfast::EvaluateCases(gripper, inst.loads, inst.hold, options);
+  a.rules = holdfast::CompareSizingRules(gripper, inst.loads, a.results, inst.hold, options);
+  return a;
 }
 
 // 3 when some K solve failed, else 1 when some case does not hold, else 0.
@@ -60,28 +69,36 @@ holdfast::Instance LoadWithCups(const std::string& file) {
 int RunAnalyze(const std::string& file, bool json, int threads) {
   const holdfast::Instance inst = LoadWithCups(file);
   PrintWarnings(inst);
-  const auto results = Evaluate(inst, threads);
+  const Analysis a = Evaluate(inst, threads);
   if (json) {
-    std::cout << holdfast::AnalysisToJson(inst, results) << "\n";
+    std::cout << holdfast::AnalysisToJson(inst, a.results, &a.rules) << "\n";
   } else {
-    std::cout << holdfast::AnalysisTable(inst, results);
+    std::cout << holdfast::AnalysisTable(inst, a.results, &a.rules);
   }
-  return Verdict(results);
+  return Verdict(a.results);
 }
 
 int RunSweep(const std::string& file, const std::string& out_dir, int threads) {
   const holdfast::Instance inst = LoadWithCups(file);
   PrintWarnings(inst);
-  const auto results = Evaluate(inst, threads);
+  const Analysis a = Evaluate(inst, threads);
+  const auto& results = a.results;
   std::vector<std::filesystem::path> written;
   try {
     written = holdfast::WriteSweep(inst, results, out_dir);
   } catch (const std::runtime_error& e) {
     throw holdfast::InputError(out_dir, "--out", e.what());
   }
-  std::cout << holdfast::AnalysisTable(inst, results);
+  std::cout << holdfast::AnalysisTable(inst, results, &a.rules);
   for (const auto& p : written) std::cout << "wrote " << p.string() << "\n";
   return Verdict(results);
+}
+
+int RunCatalog(const std::string& file, bool json) {
+  const holdfast::Catalog loaded = file.empty() ? holdfast::Catalog{} : holdfast::LoadCatalog(file);
+  const holdfast::Catalog& catalog = file.empty() ? holdfast::BuiltinCatalog() : loaded;
+  std::cout << (json ? holdfast::CatalogJson(catalog) + "\n" : holdfast::CatalogTable(catalog));
+  return kExitHolds;
 }
 
 }  // namespace
@@ -107,6 +124,12 @@ int main(int argc, char** argv) {
   sweep->add_option("--threads", threads, "Threads over the load cases (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
 
+  std::string catalog_file;
+  bool catalog_json = false;
+  auto* catalog = app.add_subcommand("catalog", "List the cup catalogue (instances/catalog/cups.json)");
+  catalog->add_option("--file", catalog_file, "Another catalogue file to list and check");
+  catalog->add_flag("--json", catalog_json, "Print exactly one JSON document");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -126,6 +149,7 @@ int main(int argc, char** argv) {
   try {
     if (*analyze) return RunAnalyze(analyze_file, analyze_json, threads);
     if (*sweep) return RunSweep(sweep_file, sweep_out, threads);
+    if (*catalog) return RunCatalog(catalog_file, catalog_json);
   } catch (const holdfast::InputError& e) {
     std::cerr << "holdfast: error: " << e.what() << "\n";
     return kExitBadInput;

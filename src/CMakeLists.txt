@@ -6,7 +6,6 @@ add_library(holdfast
   model/wrench.cpp
   model/load_case.cpp
   model/motion.cpp
-  model/motion.cpp
   model/gripper.cpp
   model/detachment.cpp
   model/friction_integrals.cpp
@@ -14,9 +13,13 @@ add_library(holdfast
   model/friction_convex.cpp
   model/evaluate.cpp
   model/vacuum_needed.cpp
+  model/sizing_rule.cpp
   io/atomic_file.cpp
   io/input_error.cpp
+  io/input_file.cpp
   io/instance.cpp
+  io/catalog.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp
   io/result_json.cpp
   io/report_table.cpp
   io/plot.cpp
@@ -24,6 +27,12 @@ add_library(holdfast
   io/sweep_output.cpp
 )
 add_library(holdfast::holdfast ALIAS holdfast)
+
+# The cup catalogue, compiled in so that the binary needs no data file at run time.
+set(HOLDFAST_CATALOG_FILE ${PROJECT_SOURCE_DIR}/instances/catalog/cups.json)
+file(READ ${HOLDFAST_CATALOG_FILE} HOLDFAST_CATALOG_JSON)
+configure_file(io/builtin_catalog.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HOLDFAST_CATALOG_FILE})
 target_compile_features(holdfast PUBLIC cxx_std_20)
 target_compile_options(holdfast PRIVATE ${HOLDFAST_WARNINGS})
 target_include_directories(holdfast PUBLIC ${PROJECT_SOURCE_DIR}/include

@@ -276,6 +276,23 @@ double Lip::Radius() const {
   return r;
 }
 
+Eigen::AlignedBox2d Lip::BoundingBox() const {
+  Eigen::AlignedBox2d box;
+  for (const auto& p : pieces_) {
+    box.extend(p.start);
+    box.extend(p.end);
+    if (p.kind != LipPiece::Kind::kArc) continue;
+    // The arc's extreme points in x and y: angles k pi / 2 inside its sweep.
+    const double lo = std::min(p.theta0, p.theta0 + p.sweep);
+    const double hi = std::max(p.theta0, p.theta0 + p.sweep);
+    const double quarter = 0.5 * std::numbers::pi;
+    for (double k = std::ceil(lo / quarter); k * quarter <= hi; k += 1.0)
+      box.extend(p.center + p.radius * Eigen::Vector2d(std::cos(k * quarter),
+                                                       std::sin(k * quarter)));
+  }
+  return box;
+}
+
 std::vector<Eigen::Vector2d> Lip::Vertices() const {
   std::vector<Eigen::Vector2d> v;
   if (shape_ == LipShape::kCircle) return v;

@@ -17,6 +17,9 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "holdfast/io/catalog.h"
+#include "holdfast/io/input_file.h"
+
 namespace holdfast {
 namespace {
 
@@ -307,8 +310,8 @@ class InstanceParser {
     if (!root.is_object())
       Fail("", std::string("expected a JSON object at the top level, got ") + root.type_name());
     WarnUnknown(root, "",
-                {"name", "description", "units", "environment", "part", "cups", "vacuum", "loads",
-                 "safety", "optimize"});
+                {"name", "description", "units", "environment", "part", "catalog", "cups", "vacuum",
+                 "loads", "safety", "optimize"});
     inst_.source = source_;
     inst_.name = std::filesystem::path(source_).stem().string();
     if (const Json* v = Find(root, "name")) {
@@ -319,8 +322,10 @@ class InstanceParser {
     if (const Json* v = Find(root, "units")) ParseUnits(*v);
     if (const Json* v = Find(root, "environment")) ParseEnvironment(*v);
     if (const Json* v = Find(root, "part")) ParsePart(*v);
+    if (const Json* v = Find(root, "catalog")) ParseCatalogField(*v);
     if (const Json* v = Find(root, "cups")) ParseCups(*v);
     ParseVacuum(Find(root, "vacuum"));
+    ApplyCupVacuumLevels();
     if (const Json* v = Find(root, "safety")) ParseSafety(*v);
     if (const Json* v = Find(root, "loads")) ParseLoads(*v);
     // Validated by the optimiser (a later issue); only its form is checked here.
@@ -443,6 +448,7 @@ class InstanceParser {
 
   Cup ParseCup(const Json& v, const std::string& path) {
     const Json& obj = Object(v, path);
+    if (const Json* id = Find(obj, "catalog")) return CatalogCup(obj, *id, path);
     const Json& shape_json =
         Require(obj, path, "shape", std::string(" (valid: ") + kValidShapes + ")");
     const std::string shape_name = String(shape_json, Field(path, "shape"));
@@ -456,28 +462,24 @@ class InstanceParser {
     switch (shape) {
       case LipShape::kCircle:
         WarnUnknown(obj, path,
-                    {"shape", "center", "angle_deg", "stiffness", "name", "diameter", "radius"});
+                    {"shape", "center", "angle_deg", "stiffness", "name", "diameter", "radius", "vacuum_level"});
         break;
       case LipShape::kSquare:
-        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "side"});
+        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "side", "vacuum_level"});
         break;
       case LipShape::kRectangle:
-        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "size"});
+        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "size", "vacuum_level"});
         break;
       case LipShape::kRoundedRectangle:
         WarnUnknown(obj, path,
-                    {"shape", "center", "angle_deg", "stiffness", "name", "size", "corner_radius"});
+                    {"shape", "center", "angle_deg", "stiffness", "name", "size", "corner_radius", "vacuum_level"});
         break;
       case LipShape::kPolygon:
-        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "lip"});
+        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "lip", "vacuum_level"});
         break;
     }
 
-    Eigen::Vector2d center = Eigen::Vector2d::Zero();
-    if (const Json* c = Find(obj, "center")) center = Point2(*c, Field(path, "center"));
-    double angle = 0.0;
-    if (const Json* a = Find(obj, "angle_deg"))
-      angle = AngleDeg(*a, Field(path, "angle_deg")) * std::numbers::pi / 180.0;
+    const auto [center, angle] = Placement(obj, path);
     double stiffness = 1.0;
     if (const Json* k = Find(obj, "stiffness")) {
       const std::string k_path = Field(path, "stiffness");
@@ -488,6 +490,7 @@ class InstanceParser {
     }
     std::string name;
     if (const Json* n = Find(obj, "name")) name = String(*n, Field(path, "name"));
+    CupVacuumLevel(obj, path);
 
     // Lip errors on a polygon are about its vertex list; on the other shapes about the cup.
     const std::string lip_path = shape == LipShape::kPolygon ? Field(path, "lip") : path;
@@ -500,6 +503,60 @@ class InstanceParser {
     } catch (const std::invalid_argument& e) {  // GeometryError
       Fail(lip_path, e.what());
     }
+  }
+
+  // A cup's "center" (file units, default [0, 0]) and "angle_deg" (default 0), in m and rad.
+  std::pair<Eigen::Vector2d, double> Placement(const Json& obj, const std::string& path) {
+    Eigen::Vector2d center = Eigen::Vector2d::Zero();
+    if (const Json* c = Find(obj, "center")) center = Point2(*c, Field(path, "center"));
+    double angle = 0.0;
+    if (const Json* a = Find(obj, "angle_deg"))
+      angle = AngleDeg(*a, Field(path, "angle_deg")) * std::numbers::pi / 180.0;
+    return {center, angle};
+  }
+
+  // A cup's own vacuum circuit, "vacuum_level" (fraction of p_atm): remembered with the cup's
+  // index and turned into Cup::vacuum_ratio once vacuum.level is known (ApplyCupVacuumLevels).
+  void CupVacuumLevel(const Json& obj, const std::string& path) {
+    if (const Json* l = Find(obj, "vacuum_level"))
+      cup_levels_.push_back(
+          {inst_.cups.size(), InRange(*l, Field(path, "vacuum_level"), 0.0, 1.0)});
+  }
+
+  void ApplyCupVacuumLevels() {
+    for (const auto& [index, level] : cup_levels_) {
+      const std::string path = Field(Item("cups", index), "vacuum_level");
+      if (!(inst_.hold.vacuum_level > 0.0))
+        Fail(path, "needs vacuum.level > 0: a cup's own level is taken relative to it");
+      inst_.cups[index].vacuum_ratio = level / inst_.hold.vacuum_level;
+    }
+  }
+
+  // {"catalog": "flat-50", "center", "angle_deg", "name", "vacuum_level"}: a cup of the
+  // catalogue placed on the gripper.
+  Cup CatalogCup(const Json& obj, const Json& id_json, const std::string& path) {
+    const std::string id_path = Field(path, "catalog");
+    const std::string id = String(id_json, id_path);
+    if (Find(obj, "shape"))
+      Fail(path, "give either 'catalog' (a catalogue cup) or 'shape' (its geometry), not both");
+    WarnUnknown(obj, path, {"catalog", "center", "angle_deg", "name", "vacuum_level"});
+    const Catalog& catalog = catalog_ ? *catalog_ : BuiltinCatalog();
+    const CatalogEntry* entry = catalog.Find(id);
+    if (!entry) {
+      std::string some;
+      for (std::size_t k = 0; k < catalog.entries.size() && k < 4; ++k)
+        some += (k ? ", " : "") + catalog.entries[k].id;
+      Fail(id_path, "unknown catalogue cup '" + Printable(id) + "' in " + catalog.source +
+                        " (e.g. " + some + "; `holdfast catalog` lists them all)");
+    }
+    const auto [center, angle] = Placement(obj, path);
+    Cup cup = entry->cup;
+    const Eigen::Matrix2d q = Eigen::Rotation2Dd(angle).toRotationMatrix();
+    cup.lip = cup.lip.Transformed(q, center);
+    cup.name = entry->id;
+    if (const Json* n = Find(obj, "name")) cup.name = String(*n, Field(path, "name"));
+    CupVacuumLevel(obj, path);
+    return cup;
   }
 
   Lip MakeLip(const Json& obj, const std::string& path, LipShape shape,
@@ -1010,9 +1067,97 @@ class InstanceParser {
     for (auto& c : cases) inst_.loads.push_back(std::move(c));
   }
 
+  // "catalog": a catalogue file (relative to the instance) used instead of the built-in one.
+  void ParseCatalogField(const Json& v) {
+    const std::filesystem::path file = base_dir_ / String(v, "catalog");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+      Fail("catalog", "cannot read catalogue file '" + Printable(file.string()) + "'");
+    own_catalog_ = LoadCatalog(file);
+    catalog_ = &own_catalog_;
+  }
+
+ public:
+  // A catalogue document (catalog.h).
+  Catalog ParseCatalogDocument(const Json& root) {
+    try {
+      return ParseCatalogRoot(root);
+    } catch (const Json::exception& e) {
+      Fail(current_, "unexpected JSON value: " + ShortReason(e.what()));
+    }
+  }
+
+ private:
+  Catalog ParseCatalogRoot(const Json& root) {
+    if (!root.is_object())
+      Fail("", std::string("expected a JSON object at the top level, got ") + root.type_name());
+    WarnUnknown(root, "", {"name", "note", "units", "cups"});
+    Catalog cat;
+    cat.source = source_;
+    if (const Json* v = Find(root, "name")) cat.name = String(*v, "name");
+    if (const Json* v = Find(root, "note")) String(*v, "note");
+    if (const Json* v = Find(root, "units")) ParseUnits(*v);
+    const Json& cups = Array(Require(root, "", "cups"), "cups");
+    if (cups.empty()) Fail("cups", "the catalogue has no cups");
+    for (std::size_t i = 0; i < cups.size(); ++i) {
+      const std::string path = Item("cups", i);
+      const Json& obj = Object(cups[i], path);
+      const std::string id = String(Require(obj, path, "id"), Field(path, "id"));
+      if (id.empty()) Fail(Field(path, "id"), "must not be empty");
+      if (cat.Find(id)) Fail(Field(path, "id"), "cup '" + Printable(id) + "' is listed twice");
+      std::string family, description;
+      if (const Json* f = Find(obj, "family")) family = String(*f, Field(path, "family"));
+      if (const Json* d = Find(obj, "description"))
+        description = String(*d, Field(path, "description"));
+      // The geometry is an instance cup's, without placement or a circuit of its own.
+      Json geometry = obj;
+      for (const char* key : {"id", "family", "description", "outer_diameter", "outer_size"})
+        geometry.erase(key);
+      for (const char* key : {"center", "angle_deg", "vacuum_level", "catalog"})
+        if (geometry.contains(key))
+          Fail(Field(path, key),
+               "does not belong in a catalogue entry (give it where the cup is used)");
+      CatalogEntry e{id, std::move(family), std::move(description), ParseCup(geometry, path)};
+      e.cup.name = id;
+      e.cup.catalog_id = id;
+      e.cup.rim = Rim(obj, path, e.cup.lip);
+      cat.entries.push_back(std::move(e));
+    }
+    return cat;
+  }
+
+  // Half the difference between the footprint ("outer_diameter" of a circle, "outer_size" of
+  // the others) and the lip; 0 when neither is given.
+  double Rim(const Json& obj, const std::string& path, const Lip& lip) {
+    const Json* od = Find(obj, "outer_diameter");
+    const Json* os = Find(obj, "outer_size");
+    if (od && os) Fail(path, "give either 'outer_diameter' or 'outer_size', not both");
+    if (!od && !os) return 0.0;
+    const Eigen::Vector2d lip_size = lip.BoundingBox().sizes();
+    Eigen::Vector2d outer;
+    std::string field;
+    if (od) {
+      field = Field(path, "outer_diameter");
+      const double d = Size(*od, field);
+      outer = {d, d};
+    } else {
+      field = Field(path, "outer_size");
+      const Json& a = Tuple(*os, field, 2, "[width, height]");
+      outer = {Size(a[0], Item(field, 0)), Size(a[1], Item(field, 1))};
+    }
+    const double rim = 0.5 * (outer - lip_size).minCoeff();
+    if (rim < 0.0)
+      Fail(field, "is smaller than the lip (" + Num(lip_size.x() / unit_) + " x " +
+                      Num(lip_size.y() / unit_) + LengthUnitSuffix() + ")");
+    return rim;
+  }
+
   std::string source_;
   std::filesystem::path base_dir_;
   Instance inst_;
+  const Catalog* catalog_ = nullptr;  // the instance's own catalogue; null: the built-in one
+  Catalog own_catalog_;
+  std::vector<std::pair<std::size_t, double>> cup_levels_;  // (cup index, vacuum_level)
   double unit_ = 1.0;  // metres per file length unit
   std::string unit_name_ = "m";
   bool has_mass_ = false;
@@ -1029,30 +1174,16 @@ Instance ParseInstance(const std::string& text, const std::string& source,
 }
 
 Instance LoadInstance(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec) throw InputError(source, "", "cannot read file: " + ec.message());
-  if (!std::filesystem::exists(status))
-    throw InputError(source, "", "cannot read file: no such file");
-  if (std::filesystem::is_directory(status))
-    throw InputError(source, "", "cannot read file: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(source, "", std::string("cannot read file: ") + std::strerror(errno));
-  // Read in chunks with a cap rather than trusting the size: a device or a pipe has none.
-  std::string text;
-  char buf[1 << 16];
-  while (in) {
-    in.read(buf, sizeof buf);
-    text.append(buf, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes)
-      throw InputError(
-          source, "",
-          "cannot read file: larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB");
-  }
-  if (in.bad())
-    throw InputError(source, "", std::string("cannot read file: ") + std::strerror(errno));
-  return ParseInstance(text, source, path.parent_path());
+  return ParseInstance(ReadInputFile(path, kMaxFileBytes), path.string(), path.parent_path());
+}
+
+Catalog ParseCatalog(const std::string& text, const std::string& source) {
+  const Json root = ParseJson(text, source);
+  return InstanceParser(source, {}).ParseCatalogDocument(root);
+}
+
+Catalog LoadCatalog(const std::filesystem::path& path) {
+  return ParseCatalog(ReadInputFile(path, kMaxFileBytes), path.string());
 }
 
 }  // namespace holdfast

@@ -24,9 +24,74 @@ double Tenth(double v) {
   return r == 0.0 ? 0.0 : r;
 }
 
+// The cups' share of the case that needs the most vacuum.
+void CupsOfCase(const Instance& inst, const std::vector<CaseResult>& results,
+                const std::string& name, std::ostringstream& os) {
+  const CaseResult* r = nullptr;
+  for (const auto& c : results)
+    if (c.name == name) r = &c;
+  if (!r || r->cups.size() < 2) return;
+  os << "cups in case " << name << " (at vacuum level " << Fmt("%.1f", 100 * inst.hold.vacuum_level)
+     << " %):\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "  %4s %-16s %12s %12s %12s %22s\n", "cup", "name",
+                "F_V N", "line load N", "p_min N/m", "at (x, y) m");
+  os << line;
+  for (std::size_t i = 0; i < r->cups.size(); ++i) {
+    const CupResult& u = r->cups[i];
+    const std::string at =
+        "(" + Fmt("%.4f", u.p_min.point.x()) + ", " + Fmt("%.4f", u.p_min.point.y()) + ")";
+    std::snprintf(line, sizeof line, "  %4zu %-16s %12.1f %12.1f %12.1f %22s%s\n", i,
+                  inst.cups[i].name.substr(0, 16).c_str(), u.vacuum_force, u.line_load,
+                  Tenth(u.p_min.value), at.c_str(),
+                  static_cast<int>(i) == r->detachment.cup ? "  lifts first" : "");
+    os << line;
+  }
+}
+
+// The vacuum needed with the safety factors, and the margins to the operating and best levels.
+void Needed(const Instance& inst, const WorstCase& w, std::ostringstream& os) {
+  os << "vacuum needed " << Percent(w.vl_required) << " % (" << w.governs << ", case "
+     << w.vl_required_case << ", safety detach " << inst.hold.safety_detach;
+  if (inst.hold.friction) os << ", slip " << inst.hold.safety_slip;
+  os << "); operating level " << Fmt("%.2f", 100 * inst.hold.vacuum_level) << " %: margin "
+     << Percent(inst.hold.vacuum_level - w.vl_required) << " points";
+  if (inst.vacuum_max)
+    os << "; generator best " << Fmt("%.2f", 100 * *inst.vacuum_max) << " %: margin "
+       << Percent(*inst.vacuum_max - w.vl_required) << " points";
+  os << "\n";
+  if (!inst.hold.friction) os << "(no part.friction given: slip is not checked)\n";
+}
+
+void Rules(const Instance& inst, const SizingComparison& s, std::ostringstream& os) {
+  os << "simple sizing rules (holding force m (g + a) S, / mu for a vertical lift) beside the "
+        "model:\n";
+  os << "  m (g + a) = " << Fmt("%.1f", s.load_force) << " N (largest load force, case "
+     << s.load_case << "); cups' vacuum force at " << Fmt("%.1f", 100 * inst.hold.vacuum_level)
+     << " %: " << Fmt("%.1f", s.vacuum_force) << " N\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-11s %4s %12s %10s %11s  %s\n", "rule", "S", "force N",
+                "vl rule %", "rule says", "the model at the rule's vl");
+  os << line;
+  for (const auto& r : s.rules) {
+    const std::string model =
+        r.model_holds ? "holds"
+                      : "DROPS: " + std::string(r.model_governs == "slip" ? "slips" : "detaches") +
+                            " in " + r.model_case + " (needs " + Percent(r.model_needs) + " %)";
+    std::snprintf(line, sizeof line, "  %-11s %4.1f %12.1f %10s %11s  %s\n", r.rule.c_str(),
+                  r.safety, r.holding_force, Percent(r.vl_rule).c_str(),
+                  r.rule_holds ? "holds" : "too weak", model.c_str());
+    os << line;
+  }
+  os << "  the model: " << Percent(s.vl_model_nominal) << " % with no safety factor (case "
+     << s.nominal_case << "), " << Percent(s.vl_model_required)
+     << " % with the safety factors (case " << s.required_case << ")\n";
+}
+
 }  // namespace
 
-std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& results) {
+std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& results,
+                          const SizingComparison* rules) {
   std::ostringstream os;
   os << "instance " << inst.name << ": " << inst.cups.size() << " cup(s), vacuum level "
      << Fmt("%.1f", 100 * inst.hold.vacuum_level) << " %, p_atm " << inst.p_atm << " Pa";
@@ -35,8 +100,8 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     os << ", safety detach " << inst.hold.safety_detach << " slip " << inst.hold.safety_slip;
   os << "\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-16s %9s %10s %11s %11s %10s %8s %10s %10s %5s  %s\n",
-                "case", "vl_min %", "p0 N/m", "a N/m2", "b N/m2", "p_min N/m", "f_min",
+  std::snprintf(line, sizeof line, "%-16s %9s %9s %10s %11s %11s %10s %8s %10s %10s %5s  %s\n",
+                "case", "vl_min %", "need %", "p0 N/m", "a N/m2", "b N/m2", "p_min N/m", "f_min",
                 "x_K m", "y_K m", "holds", "note");
   os << line;
   for (const auto& r : results) {
@@ -53,9 +118,10 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     }
     if (r.detaches) note = "detaches";
     else if (r.slips) note = "slips";
-    if (!r.solved()) note = r.friction.message;
-    std::snprintf(line, sizeof line, "%-16s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
-                  r.name.c_str(), Percent(r.detachment.vl_min).c_str(), Tenth(r.field.p0),
+    if (!r.solved()) note = r.failure();
+    std::snprintf(line, sizeof line, "%-16s %9s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
+                  r.name.c_str(), Percent(r.detachment.vl_min).c_str(),
+                  Percent(r.needed.required).c_str(), Tenth(r.field.p0),
                   Tenth(r.field.a), Tenth(r.field.b), Tenth(r.p_min.value), f.c_str(), xk.c_str(), yk.c_str(),
                   r.holds() ? "yes" : "NO", note.c_str());
     os << line;
@@ -64,6 +130,9 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   os << "worst vl_min " << Percent(w.vl_min) << " % at " << w.vl_min_case;
   if (w.f_min) os << "; worst f_min " << Fmt("%.4f", *w.f_min) << " at " << w.f_min_case;
   os << "\n";
+  CupsOfCase(inst, results, w.vl_required_case, os);
+  Needed(inst, w, os);
+  if (rules) Rules(inst, *rules, os);
   bool holds = true;
   for (const auto& r : results) holds = holds && r.holds();
   os << (holds ? "the design holds in every load case\n" : "the design does NOT hold in every load case\n");

@@ -13,6 +13,21 @@ json Number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json Point(const Eigen::Vector2d& p) { return json::array({p.x(), p.y()}); }
 
+json NeededToJson(const VacuumNeeded& n) {
+  json j;
+  j["detach"] = Number(n.detach);
+  if (n.slip) {
+    j["slip"] = Number(n.slip->vl);
+    j["slip_status"] = std::string(ToString(n.slip->status));
+    if (!n.slip->message.empty()) j["slip_message"] = n.slip->message;
+  } else {
+    j["slip"] = nullptr;
+  }
+  j["required"] = Number(n.required);
+  j["governs"] = n.governs;
+  return j;
+}
+
 json CaseToJson(const CaseResult& r) {
   json c;
   c["name"] = r.name;
@@ -41,22 +56,66 @@ json CaseToJson(const CaseResult& r) {
   for (const auto& k : r.corners)
     corners.push_back({{"cup", k.cup}, {"point", Point(k.point)}, {"p", k.p}});
   c["corners"] = corners;
+  json cups = json::array();
+  for (std::size_t i = 0; i < r.cups.size(); ++i) {
+    const CupResult& u = r.cups[i];
+    cups.push_back({{"cup", i},
+                    {"vacuum_force", u.vacuum_force},
+                    {"line_load", u.line_load},
+                    {"p_min", u.p_min.value},
+                    {"p_min_point", Point(u.p_min.point)}});
+  }
+  c["cups"] = cups;
+  c["vacuum_needed"] = NeededToJson(r.needed);
+  c["safety_achieved"] = {{"detach", Number(r.detach_factor)},
+                          {"slip", r.slip_factor ? Number(*r.slip_factor) : json(nullptr)}};
   c["detaches"] = r.detaches;
   c["slips"] = r.slips;
   c["holds"] = r.holds();
   return c;
 }
 
+json RulesToJson(const SizingComparison& s) {
+  json rules = json::array();
+  for (const auto& r : s.rules)
+    rules.push_back({{"rule", r.rule},
+                     {"safety", r.safety},
+                     {"holding_force", r.holding_force},
+                     {"vl_rule", Number(r.vl_rule)},
+                     {"rule_holds", r.rule_holds},
+                     {"model_holds_at_vl_rule", r.model_holds}});
+  return {{"load_force", s.load_force},
+          {"load_force_case", s.load_case},
+          {"vacuum_force", s.vacuum_force},
+          {"rules", rules},
+          {"model_vl_nominal", Number(s.vl_model_nominal)},
+          {"model_vl_nominal_case", s.nominal_case},
+          {"model_vl_required", Number(s.vl_model_required)},
+          {"model_vl_required_case", s.required_case}};
+}
+
 }  // namespace
 
-std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& results) {
+std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& results,
+                           const SizingComparison* rules) {
   json doc;
   doc["instance"] = inst.name;
   doc["units"] = {{"length", "m"}, {"force", "N"}, {"line_pressure", "N/m"}};
   doc["vacuum_level"] = inst.hold.vacuum_level;
+  doc["vacuum_max"] = inst.vacuum_max ? json(*inst.vacuum_max) : json(nullptr);
   doc["p_atm"] = inst.p_atm;
   doc["friction"] = inst.hold.friction ? json(*inst.hold.friction) : json(nullptr);
   doc["safety"] = {{"detach", inst.hold.safety_detach}, {"slip", inst.hold.safety_slip}};
+  json cups = json::array();
+  for (const auto& c : inst.cups)
+    cups.push_back({{"name", c.name},
+                    {"catalog", c.catalog_id.empty() ? json(nullptr) : json(c.catalog_id)},
+                    {"shape", std::string(ToString(c.lip.shape()))},
+                    {"center", Point(c.lip.center())},
+                    {"area", c.lip.Area()},
+                    {"stiffness", c.stiffness},
+                    {"vacuum_level", c.vacuum_ratio * inst.hold.vacuum_level}});
+  doc["cups"] = cups;
   json cases = json::array();
   bool holds = true;
   for (const auto& r : results) {
@@ -68,7 +127,14 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
   doc["worst"] = {{"vl_min", Number(w.vl_min)},
                   {"vl_min_case", w.vl_min_case},
                   {"f_min", w.f_min ? json(*w.f_min) : json(nullptr)},
-                  {"f_min_case", w.f_min_case}};
+                  {"f_min_case", w.f_min_case},
+                  {"vl_required", Number(w.vl_required)},
+                  {"vl_required_case", w.vl_required_case},
+                  {"governs", w.governs}};
+  doc["margins"] = {{"vacuum_level", Number(inst.hold.vacuum_level - w.vl_required)},
+                    {"vacuum_max", inst.vacuum_max ? Number(*inst.vacuum_max - w.vl_required)
+                                                   : json(nullptr)}};
+  if (rules) doc["sizing_rules"] = RulesToJson(*rules);
   doc["holds"] = holds;
   return doc.dump(2);
 }

@@ -1,5 +1,6 @@
 #include "holdfast/model/vacuum_needed.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -22,6 +23,7 @@ namespace {
 struct Sample {
   bool ok = false;
   bool no_tangential = false;
+  bool unloaded = false;  // some lip pressure is zero or negative: f is undefined there
   double h = 0.0;
   double slope = 0.0;
   std::string message;
@@ -38,6 +40,7 @@ Sample Evaluate(const Gripper& gripper, const Wrench& load, double vl,
   }
   if (!sol.ok()) {
     s.message = sol.message;
+    s.unloaded = sol.status == FrictionStatus::kLipsUnloaded;
     return s;
   }
   const double ext = gripper.Extent();
@@ -67,6 +70,12 @@ SlipVacuum VacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double 
     throw std::invalid_argument("VacuumAgainstSlip: need a finite vl_low <= vl_high");
   Sample lo = Evaluate(gripper, load, vl_low, options);
   out.iterations = 1;
+  if (lo.unloaded) {
+    // At vl_low = vl_min the lips may carry no load at all (f infinite): start just above it.
+    vl_low += 1e-9 * std::max(1.0, std::abs(vl_low));
+    lo = Evaluate(gripper, load, vl_low, options);
+    ++out.iterations;
+  }
   if (!lo.ok) return fail(vl_low, lo.message);
   const double target = f_allow > 0.0 ? 1.0 / f_allow : std::numeric_limits<double>::infinity();
   if (lo.no_tangential || lo.h >= target) {

@@ -8,6 +8,7 @@
 /// polygon are segments, a rounded rectangle (oval, slot cup) is four segments and four arcs.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -82,6 +83,8 @@ class Lip {
   [[nodiscard]] Eigen::Vector2d AreaCentroid() const;
   /// Largest distance from the area centroid to the lip, m: a length scale of the cup.
   [[nodiscard]] double Radius() const;
+  /// The smallest axis-aligned box holding the lip, m (exact: arcs add their extreme points).
+  [[nodiscard]] Eigen::AlignedBox2d BoundingBox() const;
   /// The corner points of the lip (segment ends), m; empty for a circle.
   [[nodiscard]] std::vector<Eigen::Vector2d> Vertices() const;
 

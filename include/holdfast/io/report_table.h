@@ -7,10 +7,13 @@
 
 #include "holdfast/io/instance.h"
 #include "holdfast/model/evaluate.h"
+#include "holdfast/model/sizing_rule.h"
 
 namespace holdfast {
 
-/// A fixed-width table, one row per load case, then the worst case and the verdict.
-std::string AnalysisTable(const Instance& instance, const std::vector<CaseResult>& results);
+/// A fixed-width table, one row per load case; the cups in the worst case; the vacuum needed
+/// and the margins; with `rules`, the sizing rules beside the model; then the verdict.
+std::string AnalysisTable(const Instance& instance, const std::vector<CaseResult>& results,
+                          const SizingComparison* rules = nullptr);
 
 }  // namespace holdfast

@@ -7,11 +7,15 @@
 
 #include "holdfast/io/instance.h"
 #include "holdfast/model/evaluate.h"
+#include "holdfast/model/sizing_rule.h"
 
 namespace holdfast {
 
-/// One JSON document: {"instance", "load_cases": [...], "worst": {...}, "holds", ...}.
-/// Infinite vl_min (no vacuum holds) is written as null with "vl_min_infinite": true.
-std::string AnalysisToJson(const Instance& instance, const std::vector<CaseResult>& results);
+/// One JSON document: {"instance", "load_cases": [...], "worst": {...}, "holds", ...}, with per
+/// case the per-cup vacuum force and minimum pressure, the vacuum needed and the safety
+/// achieved, and with `rules` the sizing-rule comparison. Non-finite numbers (vl_min when no
+/// vacuum holds) are written as null, with "vl_min_infinite": true.
+std::string AnalysisToJson(const Instance& instance, const std::vector<CaseResult>& results,
+                           const SizingComparison* rules = nullptr);
 
 }  // namespace holdfast

@@ -10,7 +10,6 @@
 namespace holdfast {
 
 struct Cup {
-  Cup() = default;
   /// A cup on the shared generator with no rim.
   Cup(Lip lip_in, double stiffness_in = 1.0, std::string name_in = {})
       : lip(std::move(lip_in)), stiffness(stiffness_in), name(std::move(name_in)) {}

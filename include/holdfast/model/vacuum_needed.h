@@ -28,7 +28,8 @@ struct SlipVacuum {
 };
 
 /// Solves f_min(vl) = f_allow for vl in [vl_low, vl_high] (vl_low must keep every lip pressed:
-/// vl_low >= vl_min of the load).
+/// vl_low >= vl_min of the load; at vl_low = vl_min, where the lips may carry nothing, the
+/// search starts 1e-9 above it).
 ///
 /// Method. With p = p_load + vl p_vac, 1 / f_min(vl) = min over twists xi with xi . L = 1 of
 /// D(xi; p) (friction_solve.h), a minimum of functions affine in vl: h(vl) = 1 / f_min(vl) is
