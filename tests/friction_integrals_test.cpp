@@ -110,32 +110,51 @@ TEST(FrictionIntegralsTest, CircleMatchesDenseQuadrature) {
   }
 }
 
+// G = dD/dxi and H = dG/dxi of the sum over `pieces` against central differences (step 1e-6
+// relative) of D and G.
+void ExpectDerivativesMatchFiniteDifferences(const std::vector<LipPiece>& pieces,
+                                             const AffineLinePressure& pr, const Eigen::Vector3d& xi) {
+  auto total = [&](const Eigen::Vector3d& x, bool h) {
+    TwistIntegrals t;
+    for (const auto& p : pieces) t += IntegrateTwist(p, pr, x, h);
+    return t;
+  };
+  const TwistIntegrals t = total(xi, true);
+  for (int c = 0; c < 3; ++c) {
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    e(c) = 1e-6 * xi.norm();
+    const TwistIntegrals tp = total(xi + e, false), tm = total(xi - e, false);
+    const double dd = (tp.d - tm.d) / (2 * e(c));
+    EXPECT_NEAR(t.g(c), dd, 1e-5 * t.g.norm()) << xi.transpose() << " " << c;
+    const Eigen::Vector3d dg = (tp.g - tm.g) / (2 * e(c));
+    EXPECT_NEAR((t.h.col(c) - dg).norm(), 0.0, 1e-4 * t.h.norm()) << xi.transpose() << " " << c;
+  }
+}
+
 TEST(FrictionIntegralsTest, GradientAndHessianMatchFiniteDifferences) {
-  // G = dD/dxi and H = dG/dxi by central differences (step 1e-6 relative), on a square made of
-  // segments (closed form) and on an arc (quadrature).
+  // On a square made of segments (closed form) and a circle (closed form or trapezoidal rule),
+  // for random twists.
   std::vector<LipPiece> pieces = Lip::Square(0.1, {0.02, 0.0}, 0.3).pieces();
   pieces.push_back(Lip::Circle(0.04, {0.2, 0.05}).pieces()[0]);
   const AffineLinePressure pr{1500.0, {3000.0, -2000.0}};
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
-  for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::Vector3d xi(n(rng), n(rng), 10.0 * n(rng));
-    auto total = [&](const Eigen::Vector3d& x, bool h) {
-      TwistIntegrals t;
-      for (const auto& p : pieces) t += IntegrateTwist(p, pr, x, h);
-      return t;
-    };
-    const TwistIntegrals t = total(xi, true);
-    for (int c = 0; c < 3; ++c) {
-      Eigen::Vector3d e = Eigen::Vector3d::Zero();
-      e(c) = 1e-6 * xi.norm();
-      const TwistIntegrals tp = total(xi + e, false), tm = total(xi - e, false);
-      const double dd = (tp.d - tm.d) / (2 * e(c));
-      EXPECT_NEAR(t.g(c), dd, 1e-5 * t.g.norm()) << trial << " " << c;
-      const Eigen::Vector3d dg = (tp.g - tm.g) / (2 * e(c));
-      EXPECT_NEAR((t.h.col(c) - dg).norm(), 0.0, 1e-4 * t.h.norm()) << trial << " " << c;
-    }
+  for (int trial = 0; trial < 20; ++trial)
+    ExpectDerivativesMatchFiniteDifferences(pieces, pr, Eigen::Vector3d(n(rng), n(rng), 10.0 * n(rng)));
+}
+
+TEST(FrictionIntegralsTest, CircleDerivativesMatchFiniteDifferencesInEveryRegime) {
+  // A full circle with K at the centre, inside and outside the closed form's range (trapezoidal
+  // rule), near the lip on both sides (closed form), and a translation.
+  const Lip circle = Lip::Circle(0.04, {0.01, 0.02});
+  const LipPiece& arc = circle.pieces()[0];
+  const AffineLinePressure pr{2500.0, {-12000.0, 7000.0}};
+  for (double rel : {0.0, 0.05, 0.5, 0.95, 1.05, 3.0, 300.0}) {
+    const Eigen::Vector2d k = arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(1.0), std::sin(1.0));
+    const double omega = -2.0;
+    ExpectDerivativesMatchFiniteDifferences({arc}, pr, Eigen::Vector3d(omega * k.y(), -omega * k.x(), omega));
   }
+  ExpectDerivativesMatchFiniteDifferences({arc}, pr, Eigen::Vector3d(0.7, -0.4, 0.0));
 }
 
 }  // namespace
