@@ -3,7 +3,8 @@
 // The gripper: N cups of diameter 50 mm on a square grid of pitch 70 mm centred at O. The part
 // is the paper's example scaled to it: weight 0.1 of the vacuum force at vl = 1 (the paper's
 // 333 N is 0.085 of its square's), centre of mass at (0.3 S, 0.1 S, -0.8 S) with S the grid's
-// half-span plus a cup radius (the paper: (0.81, 0, -2.1) times its half-side). The load cases
+// half-span plus a cup radius (gentler than the paper's (1.62, 0, -4.24) times its half-side,
+// so that every case is held at vl = 0.64 by round cups). The load cases
 // tilt it by M evenly spaced angles in (0, 90] deg about an axis a little off X, so that every
 // case has a tangential force, torsion and tilting moments; every case keeps the lips pressed
 // at the operating level 0.64 (checked before timing).

@@ -630,7 +630,7 @@ TEST(GripperTest, VacuumNeededUnderAPullThroughTheCentre) {
   // EvaluateCase searches the vacuum against slip from vl_low = max(vl_min, 0), the level at
   // which, under PullThroughCentre, the pressure is 0 on the whole lip (f_min = +infinity:
   // 1 / f_min = 0). The level it needs is still eq. 8's, and the case is held at vl = 0.64
-  // (f_min = 0.16 to 0.19 < mu = 0.5): the evaluation must succeed, with the closed form to
+  // (f_min = 0.09 and 0.18 < mu = 0.5): the evaluation must succeed, with the closed form to
   // 1e-12. A thin sheet held at its centre, pulled sideways in its plane, is such a case.
   for (const PullThroughCentre& pull : kPulls) {
     SCOPED_TRACE(std::string(ToString(pull.lip.shape())));
@@ -644,6 +644,8 @@ TEST(GripperTest, VacuumNeededUnderAPullThroughTheCentre) {
     const CaseResult r = EvaluateCase(g, load, hold);
     EXPECT_TRUE(r.solved()) << r.failure();
     EXPECT_TRUE(r.holds());
+    const double f_eq8 = pull.Ft() / (pull.load.force.z() + 0.64 * pull.p_atm * pull.lip.Area());
+    EXPECT_NEAR(r.friction.f_min, f_eq8, 1e-12 * f_eq8);
     ASSERT_TRUE(r.needed.slip.has_value());
     EXPECT_EQ(r.needed.slip->status, SlipVacuumStatus::kSolved) << r.needed.slip->message;
     EXPECT_NEAR(r.needed.slip->vl, pull.VlAgainstSlip(0.5), 1e-12 * pull.VlAgainstSlip(0.5));
