@@ -52,14 +52,24 @@ std::string FormatTime(double t, double dt) {
   int decimals = 0;
   if (dt > 0.0 && std::isfinite(dt))
     decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(dt))) + 1, 0, 30);
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, t);
-  std::string s = buf;
-  if (s.find('.') != std::string::npos) {
-    s.erase(s.find_last_not_of('0') + 1);
-    if (s.back() == '.') s.pop_back();
+  char buf[400];  // fixed notation of any double with 30 decimals fits
+  char* end = std::to_chars(buf, buf + sizeof buf, t, std::chars_format::fixed, decimals).ptr;
+  if (decimals > 0) {
+    while (end[-1] == '0') --end;
+    if (end[-1] == '.') --end;
   }
-  return s;
+  return std::string(buf, end);
+}
+
+// Marks `c` as a case of group `group` at `value` of the parameter named `parameter_name`.
+void SetGroup(LoadCase& c, const std::string& group, double value, std::string_view parameter_name,
+              std::string_view parameter_unit) {
+  c.group = group;
+  c.parameter = value;
+  // Moved from temporaries: assigning the views in place raises a false -Wrestrict in GCC 12
+  // (bug 105329).
+  c.parameter_name = std::string(parameter_name);
+  c.parameter_unit = std::string(parameter_unit);
 }
 
 }  // namespace
@@ -178,10 +188,7 @@ std::vector<LoadCase> ExpandSweep(const std::string& name, const PartProperties&
     Motion motion = base;
     SetParameter(motion, p, value);
     LoadCase c = MakeMotionCase(name + "@" + FormatParameter(value), part, motion, g);
-    c.group = name;
-    c.parameter = value;
-    c.parameter_name = ToString(p);
-    c.parameter_unit = SweepParameterUnit(p);
+    SetGroup(c, name, value, ToString(p), SweepParameterUnit(p));
     out.push_back(std::move(c));
   }
   return out;
@@ -219,10 +226,7 @@ std::vector<LoadCase> ExpandStraightMove(const std::string& name, const PartProp
     motion.acceleration = s.acceleration * direction;
     motion.acceleration_frame = Frame::kWorld;
     LoadCase c = MakeMotionCase(name + "@t=" + FormatTime(s.t, dt), part, motion, g);
-    c.group = name;
-    c.parameter = s.t;
-    c.parameter_name = "time";
-    c.parameter_unit = "s";
+    SetGroup(c, name, s.t, "time", "s");
     out.push_back(std::move(c));
   }
   return out;
@@ -236,9 +240,7 @@ std::vector<LoadCase> ExpandWaypoints(const std::string& name, const PartPropert
     const Waypoint& w = waypoints[i];
     const std::string label = w.label.empty() ? std::to_string(i) : w.label;
     LoadCase c = MakeMotionCase(name + "@" + label, part, w.motion, g);
-    c.group = name;
-    c.parameter = static_cast<double>(i);
-    c.parameter_name = "waypoint";
+    SetGroup(c, name, static_cast<double>(i), "waypoint", "");
     out.push_back(std::move(c));
   }
   return out;
