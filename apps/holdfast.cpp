@@ -8,10 +8,12 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "holdfast/io/catalog.h"
+#include "holdfast/io/gripper_picture.h"
 #include "holdfast/io/instance.h"
 #include "holdfast/io/report_table.h"
 #include "holdfast/io/result_json.h"
@@ -28,18 +30,37 @@ constexpr int kExitFailure = 3;
 
 // Every load case of the instance evaluated on `threads` threads, with the sizing rules.
 struct Analysis {
+  holdfast::Gripper gripper;
   std::vector<holdfast::CaseResult> results;
   holdfast::SizingComparison rules;
 };
 
 Analysis Evaluate(const holdfast::Instance& inst, int threads) {
-  const holdfast::Gripper gripper(inst.cups, inst.p_atm);
+  Analysis a{holdfast::Gripper(inst.cups, inst.p_atm), {}, {}};
   holdfast::EvaluateOptions options;
   options.threads = threads;
-  Analysis a;
-  a.results = holdfast::EvaluateCases(gripper, inst.loads, inst.hold, options);
-  a.rules = holdfast::CompareSizingRules(gripper, inst.loads, a.results, inst.hold, options);
+  a.results = holdfast::EvaluateCases(a.gripper, inst.loads, inst.hold, options);
+  a.rules = holdfast::CompareSizingRules(a.gripper, inst.loads, a.results, inst.hold, options);
   return a;
+}
+
+// The gripper with its lip pressure in the case that needs the most vacuum (Fig. 16).
+void WritePicture(const holdfast::Instance& inst, const Analysis& a,
+                  const std::filesystem::path& file) {
+  const holdfast::WorstCase w = holdfast::FindWorst(a.results);
+  for (const auto& r : a.results) {
+    if (r.name != w.vl_required_case) continue;
+    std::optional<Eigen::Vector3d> com;
+    if (inst.has_part) com = inst.part.com;
+    try {
+      holdfast::WriteGripperPicture(file, a.gripper, r, inst.hold.vacuum_level, com);
+    } catch (const std::runtime_error& e) {
+      throw holdfast::InputError(file.string(), "--picture", e.what());
+    } catch (const std::invalid_argument& e) {
+      throw holdfast::InputError(file.string(), "--picture", e.what());
+    }
+    return;
+  }
 }
 
 // 3 when some K solve failed, else 1 when some case does not hold, else 0.
@@ -66,10 +87,11 @@ holdfast::Instance LoadWithCups(const std::string& file) {
   return inst;
 }
 
-int RunAnalyze(const std::string& file, bool json, int threads) {
+int RunAnalyze(const std::string& file, bool json, int threads, const std::string& picture) {
   const holdfast::Instance inst = LoadWithCups(file);
   PrintWarnings(inst);
   const Analysis a = Evaluate(inst, threads);
+  if (!picture.empty()) WritePicture(inst, a, picture);
   if (json) {
     std::cout << holdfast::AnalysisToJson(inst, a.results, &a.rules) << "\n";
   } else {
@@ -88,6 +110,11 @@ int RunSweep(const std::string& file, const std::string& out_dir, int threads) {
     written = holdfast::WriteSweep(inst, results, out_dir);
   } catch (const std::runtime_error& e) {
     throw holdfast::InputError(out_dir, "--out", e.what());
+  }
+  for (const char* ext : {".svg", ".png"}) {
+    const std::filesystem::path pic = std::filesystem::path(out_dir) / (std::string("gripper") + ext);
+    WritePicture(inst, a, pic);
+    written.push_back(pic);
   }
   std::cout << holdfast::AnalysisTable(inst, results, &a.rules);
   for (const auto& p : written) std::cout << "wrote " << p.string() << "\n";
@@ -113,6 +140,9 @@ int main(int argc, char** argv) {
   auto* analyze = app.add_subcommand("analyze", "Evaluate the cups of FILE for every load case");
   analyze->add_option("FILE", analyze_file, "Instance file (JSON)")->required();
   analyze->add_flag("--json", analyze_json, "Print exactly one JSON document");
+  std::string analyze_picture;
+  analyze->add_option("--picture", analyze_picture,
+                      "Also draw the gripper with its lip pressure in the worst case (.svg or .png)");
   int threads = 1;
   analyze->add_option("--threads", threads, "Threads over the load cases (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
@@ -147,7 +177,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*analyze) return RunAnalyze(analyze_file, analyze_json, threads);
+    if (*analyze) return RunAnalyze(analyze_file, analyze_json, threads, analyze_picture);
     if (*sweep) return RunSweep(sweep_file, sweep_out, threads);
     if (*catalog) return RunCatalog(catalog_file, catalog_json);
   } catch (const holdfast::InputError& e) {
