@@ -72,7 +72,7 @@ struct CompleteElliptic {
 // From the complementary modulus kc = sqrt(1 - k^2) by the arithmetic-geometric mean:
 // K = pi / (2 M(1, kc)) and E = K (1 - sum_n 2^(n-1) c_n^2) with c_0 = k (Abramowitz and Stegun
 // 17.6.3-4), c_(n+1) = c_n^2 / (4 a_(n+1)) written without the cancelling difference
-// (a_n - b_n) / 2. Quadratic convergence: 4 to 6 steps for kc >= 0.01, 9 at kc = 1e-9.
+// (a_n - b_n) / 2. Quadratic convergence: 4 to 6 steps for kc >= 0.01, 8 at kc = 1e-9.
 CompleteElliptic CompleteEllipticFromComplement(double kc) {
   double a = 1.0, b = kc;
   double c2 = (1.0 - kc) * (1.0 + kc);  // c_0^2 = k^2

@@ -34,13 +34,13 @@ struct TwistIntegrals {
   TwistIntegrals& operator+=(const TwistIntegrals& o);
 };
 
-/// Integrals about a point K (segments, closed form), m and N.
+/// Integrals about a point K (segments and full circles, closed forms), m and N.
 struct PointIntegrals {
   double r = 0.0;                               ///< R = \int p |P - K| dl, N m
   Eigen::Vector2d w = Eigen::Vector2d::Zero();  ///< W = \int p (P - K)/|P - K| dl, N
-  /// S = \int p (P - K)(P - K)^T / |P - K|^3 dl (N/m), with |P - K| bounded below by 1e-9 times
-  /// the piece length: S is log-infinite when K lies on the piece, and serves only Newton's
-  /// step direction.
+  /// S = \int p (P - K)(P - K)^T / |P - K|^3 dl (N/m), with the distance of K from the piece
+  /// bounded below by about 1e-9 times its length (segments) or radius (circles): S is
+  /// log-infinite when K lies on the piece, and serves only Newton's step direction.
   Eigen::Matrix2d s = Eigen::Matrix2d::Zero();
 };
 
@@ -58,8 +58,9 @@ PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& segment, const AffineL
 ///   \int_0^{2 pi} q^3 dt = 4/3 (r + rho) (4 A E(k) - (r - rho)^2 K(k)),
 ///   \int_0^{2 pi} (r - rho)^2 dt / q^3 = 4 E(k) / (r + rho),
 /// the complete elliptic integrals of the first and second kind by the arithmetic-geometric
-/// mean. The division by B^3 costs digits away from the lip: rounding level (below 1e-14
-/// relative) for 0.2 r <= rho <= 100 r, which is where IntegrateTwist uses it. S is
+/// mean. The division by B^3 costs digits away from the lip: for 0.2 r <= rho <= 100 r, where
+/// IntegrateTwist uses it, the relative error stays below 2e-14 (4e-15 at the ends of that
+/// range, 1.3e-14 with K on the lip, where E comes from K(k) ~ 21 and the mean's sum). S is
 /// log-infinite when K lies on the circle; K(k) is taken at k' = sqrt(1 - k^2) >= 1e-9 there,
 /// which bounds S like the floor of the segments and changes R and W by below 1e-16.
 PointIntegrals CircleIntegralsAboutPoint(const LipPiece& circle, const AffineLinePressure& p,
