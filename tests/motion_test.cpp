@@ -28,8 +28,8 @@ constexpr double kTol = 1e-12;
 
 void ExpectVectorNear(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, double tol) {
   for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR(actual[k], expected[k], tol) << "component " << k << ": " << actual.transpose()
-                                             << " vs " << expected.transpose();
+    EXPECT_NEAR(actual[k], expected[k], tol)
+        << "component " << k << ": " << actual.transpose() << " vs " << expected.transpose();
 }
 
 void ExpectMatrixNear(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& expected, double tol) {
@@ -89,8 +89,8 @@ TEST(MotionTest, HangingStillGivesTheStaticWrench) {
   // The same bits as the pose code of old (GravityWrench) in any pose.
   Motion tilted;
   tilted.orientation = AxisAngle({1, 0, 0}, 37);
-  const Wrench g = GravityWrench(part.mass, part.com, AxisAngleRotation({1, 0, 0}, 37 * kPi / 180),
-                                 kGravity);
+  const Wrench g =
+      GravityWrench(part.mass, part.com, AxisAngleRotation({1, 0, 0}, 37 * kPi / 180), kGravity);
   const Wrench m = MotionWrench(part, tilted, kGravity);
   EXPECT_EQ(m.ToArray(), g.ToArray());
 }
@@ -220,7 +220,7 @@ TEST(MotionTest, TrapezoidalProfilePhases) {
   EXPECT_DOUBLE_EQ(p.AccelerationEnd(), 0.5);
   EXPECT_DOUBLE_EQ(p.CruiseEnd(), 2.0);
   EXPECT_DOUBLE_EQ(p.Duration(), 2.5);
-  const std::vector<ProfileSample> s = SampleProfile(p, 11);  // every 0.25 s
+  const std::vector<ProfileSample> s = SampleProfileEvenly(p, 11);  // every 0.25 s
   ASSERT_EQ(s.size(), 11u);
   for (std::size_t i = 0; i < s.size(); ++i) {
     SCOPED_TRACE(i);
@@ -237,6 +237,10 @@ TEST(MotionTest, TrapezoidalProfilePhases) {
   EXPECT_EQ(s.front().position, 0.0);
   EXPECT_EQ(s.back().position, 1.0);  // the whole distance, exactly
   EXPECT_EQ(s.back().speed, 0.0);
+  // Times outside the move are clamped to its ends.
+  EXPECT_EQ(SampleProfile(p, -1.0).position, 0.0);
+  EXPECT_EQ(SampleProfile(p, 10.0).position, 1.0);
+  EXPECT_EQ(SampleProfile(p, 10.0).t, 2.5);
 }
 
 TEST(MotionTest, TriangularProfileWhenVmaxIsNotReached) {
@@ -247,8 +251,8 @@ TEST(MotionTest, TriangularProfileWhenVmaxIsNotReached) {
   EXPECT_DOUBLE_EQ(p.AccelerationEnd(), 1.0);
   EXPECT_DOUBLE_EQ(p.CruiseEnd(), 1.0);
   EXPECT_DOUBLE_EQ(p.Duration(), 2.0);
-  const std::vector<ProfileSample> s = SampleProfile(p, 5);  // every 0.5 s
-  const std::vector<double> a = {1, 1, -1, -1, -1};  // the peak starts the braking
+  const std::vector<ProfileSample> s = SampleProfileEvenly(p, 5);  // every 0.5 s
+  const std::vector<double> a = {1, 1, -1, -1, -1};                // the peak starts the braking
   const std::vector<double> v = {0, 0.5, 1, 0.5, 0};
   const std::vector<double> x = {0, 0.125, 0.5, 0.875, 1};
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -268,7 +272,7 @@ TEST(MotionTest, ProfileSpeedIntegratesToTheDistance) {
   // (exact on the linear pieces; O(a dt^2) on the two intervals with a kink) gives the distance.
   for (const TrapezoidalProfile& p :
        {TrapezoidalProfile{0.8, 0.3, 2.5}, TrapezoidalProfile{0.05, 1.0, 4.0}}) {
-    const std::vector<ProfileSample> s = SampleProfile(p, 20001);
+    const std::vector<ProfileSample> s = SampleProfileEvenly(p, 20001);
     double covered = 0.0;
     double peak = 0.0;
     for (std::size_t i = 1; i < s.size(); ++i) {
@@ -283,7 +287,7 @@ TEST(MotionTest, ProfileSpeedIntegratesToTheDistance) {
   }
   EXPECT_FALSE((TrapezoidalProfile{1.0, 0.0, 1.0}).IsValid());
   EXPECT_FALSE((TrapezoidalProfile{0.0, 1.0, 1.0}).IsValid());
-  EXPECT_THROW(SampleProfile(TrapezoidalProfile{1.0, 1.0, 1.0}, 1), std::invalid_argument);
+  EXPECT_THROW(SampleProfileEvenly(TrapezoidalProfile{1.0, 1.0, 1.0}, 1), std::invalid_argument);
 }
 
 TEST(MotionTest, StraightMoveCasesCarryTheProfileAcceleration) {

@@ -718,7 +718,8 @@ class InstanceParser {
       std::string missing = !has_mass_ && !has_com_ ? "part.mass and part.com"
                             : !has_mass_            ? "part.mass"
                                                     : "part.com";
-      Fail(kind_path, "a " + kind + " load needs part.mass and part.com (missing: " + missing + ")");
+      Fail(kind_path,
+           "a " + kind + " load needs part.mass and part.com (missing: " + missing + ")");
     }
     if (kind == "trajectory") {
       ParseTrajectory(body, kind_path, name);
@@ -850,7 +851,8 @@ class InstanceParser {
     std::string where;
     if (const Json* a = field("acceleration", &where))
       m.acceleration = Vector3(*a, where, "[ax, ay, az]", kMaxAcceleration, " m/s^2");
-    if (const Json* f = field("acceleration_frame", &where)) m.acceleration_frame = FrameName(*f, where);
+    if (const Json* f = field("acceleration_frame", &where))
+      m.acceleration_frame = FrameName(*f, where);
     if (const Json* w = field("omega", &where)) {
       m.omega = Vector3(*w, where, "[wx, wy, wz]", kMaxAngularVelocity, " rad/s");
       RequireInertia(where);

@@ -118,8 +118,8 @@ std::string SweepParameterNames() {
 std::string_view SweepParameterUnit(SweepParameter p) { return Info(p).unit; }
 
 bool IsOrientationParameter(SweepParameter p) {
-  return p == SweepParameter::kAngle || p == SweepParameter::kRoll ||
-         p == SweepParameter::kPitch || p == SweepParameter::kYaw;
+  return p == SweepParameter::kAngle || p == SweepParameter::kRoll || p == SweepParameter::kPitch ||
+         p == SweepParameter::kYaw;
 }
 
 bool IsAngularParameter(SweepParameter p) {
@@ -216,7 +216,7 @@ std::vector<LoadCase> ExpandStraightMove(const std::string& name, const PartProp
     throw std::invalid_argument("a straight move needs distinct 'from' and 'to' points");
   const Eigen::Vector3d direction = delta / delta.norm();
   const TrapezoidalProfile profile = move.Profile();
-  const std::vector<ProfileSample> samples = SampleProfile(profile, move.samples);
+  const std::vector<ProfileSample> samples = SampleProfileEvenly(profile, move.samples);
   const double dt = profile.Duration() / (move.samples - 1);
   std::vector<LoadCase> out;
   out.reserve(samples.size());

@@ -80,8 +80,7 @@ Eigen::Matrix3d Orientation::Rotation() const {
     case Form::kAxisAngle:
       return AxisAngleRotation(axis, Radians(angle_deg));
     case Form::kRollPitchYaw:
-      return RollPitchYawRotation(Radians(rpy_deg.x()), Radians(rpy_deg.y()),
-                                  Radians(rpy_deg.z()));
+      return RollPitchYawRotation(Radians(rpy_deg.x()), Radians(rpy_deg.y()), Radians(rpy_deg.z()));
     case Form::kMatrix:
       return matrix;
   }
@@ -103,8 +102,8 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> AngularInGripperAxes(const Motion& m
 Eigen::Vector3d GripperAxesAcceleration(const PartProperties& part, const Motion& motion,
                                         const Eigen::Vector3d& omega,
                                         const Eigen::Vector3d& alpha) {
-  Eigen::Vector3d a = motion.acceleration_frame == Frame::kGripper ? motion.acceleration
-                                                                   : Eigen::Vector3d::Zero();
+  Eigen::Vector3d a =
+      motion.acceleration_frame == Frame::kGripper ? motion.acceleration : Eigen::Vector3d::Zero();
   if (motion.rotation_center) {
     const Eigen::Vector3d d = part.com - *motion.rotation_center;
     a += alpha.cross(d) + omega.cross(omega.cross(d));
@@ -200,7 +199,7 @@ ProfileSample SampleProfile(const TrapezoidalProfile& profile, double t) {
   return s;
 }
 
-std::vector<ProfileSample> SampleProfile(const TrapezoidalProfile& profile, int count) {
+std::vector<ProfileSample> SampleProfileEvenly(const TrapezoidalProfile& profile, int count) {
   std::string why;
   if (!profile.IsValid(&why)) throw std::invalid_argument("trapezoidal profile: " + why);
   if (count < 2) throw std::invalid_argument("a sampled move needs at least 2 samples");

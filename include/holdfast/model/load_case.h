@@ -33,7 +33,7 @@ struct LoadCase {
 /// acceleration (world frame, m/s^2). The axis-angle special case of Motion.
 struct PoseSpec {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit rotation axis (gripper frame at rest)
-  double angle_deg = 0.0;                            ///< rotation about `axis`, degrees
+  double angle_deg = 0.0;                           ///< rotation about `axis`, degrees
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< a_G, m/s^2, world frame
 
   /// The same as a Motion: axis-angle orientation, acceleration in world axes, no rotation.
@@ -52,10 +52,10 @@ LoadCase MakePoseCase(const std::string& name, const PartProperties& part, const
 
 /// A load parameter a sweep can vary.
 enum class SweepParameter {
-  kAngle,  ///< Orientation::angle_deg (axis-angle form), deg
-  kRoll,   ///< Orientation::rpy_deg.x() (roll-pitch-yaw form), deg
-  kPitch,  ///< Orientation::rpy_deg.y(), deg
-  kYaw,    ///< Orientation::rpy_deg.z(), deg
+  kAngle,          ///< Orientation::angle_deg (axis-angle form), deg
+  kRoll,           ///< Orientation::rpy_deg.x() (roll-pitch-yaw form), deg
+  kPitch,          ///< Orientation::rpy_deg.y(), deg
+  kYaw,            ///< Orientation::rpy_deg.z(), deg
   kAccelerationX,  ///< Motion::acceleration components, m/s^2
   kAccelerationY,
   kAccelerationZ,
@@ -114,7 +114,7 @@ struct StraightMove {
   [[nodiscard]] TrapezoidalProfile Profile() const;
 };
 
-/// One load case per sample of the move (SampleProfile): the part accelerates along
+/// One load case per sample of the move (SampleProfileEvenly): the part accelerates along
 /// (to - from) / |to - from| in world axes with the profile's acceleration at that time. Cases
 /// are named "NAME@t=T" with T in seconds, rounded to the fewest decimals that keep the sampled
 /// times apart, and carry parameter t (s), parameter_name "time", parameter_unit "s". Throws

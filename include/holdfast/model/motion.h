@@ -53,9 +53,9 @@ struct Orientation {
     kMatrix,        ///< `matrix` as given
   };
   Form form = Form::kAxisAngle;
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();    ///< unit axis (gripper frame at rest)
-  double angle_deg = 0.0;                             ///< about `axis`, deg
-  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();  ///< (roll, pitch, yaw), deg
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();       ///< unit axis (gripper frame at rest)
+  double angle_deg = 0.0;                                ///< about `axis`, deg
+  Eigen::Vector3d rpy_deg = Eigen::Vector3d::Zero();     ///< (roll, pitch, yaw), deg
   Eigen::Matrix3d matrix = Eigen::Matrix3d::Identity();  ///< a rotation (IsRotation)
 
   /// R, gripper frame to world, from the form in use.
@@ -127,6 +127,6 @@ ProfileSample SampleProfile(const TrapezoidalProfile& profile, double t);
 /// `count` >= 2 samples at the evenly spaced times t_i = Duration() i / (count - 1), from the
 /// start to the end of the move inclusive. Throws std::invalid_argument if the profile is not
 /// valid or count < 2.
-std::vector<ProfileSample> SampleProfile(const TrapezoidalProfile& profile, int count);
+std::vector<ProfileSample> SampleProfileEvenly(const TrapezoidalProfile& profile, int count);
 
 }  // namespace holdfast
