@@ -275,3 +275,92 @@ TEST_F(CliTest, PaperExampleJsonMatchesModelNumbers) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string SourcePath(const std::string& rel) { return (kSourceDir / rel).string(); }
+
+nlohmann::json ParseOne(const RunResult& r) {
+  try {
+    return nlohmann::json::parse(r.out);
+  } catch (const nlohmann::json::exception& e) {
+    ADD_FAILURE() << "stdout is not one JSON document: " << e.what();
+    return {};
+  }
+}
+
+TEST_F(CliTest, CatalogCommandListsEveryCupOfTheFile) {
+  // Reference: instances/catalog/cups.json read here with nlohmann.
+  std::ifstream in(kSourceDir / "instances/catalog/cups.json");
+  const nlohmann::json file = nlohmann::json::parse(in);
+  const RunResult table = RunHoldfast({"catalog"});
+  EXPECT_EQ(table.exit_code, 0) << table.err;
+  for (const auto& c : file["cups"])
+    EXPECT_NE(table.out.find(c["id"].get<std::string>() + " "), std::string::npos) << c["id"];
+  const RunResult json = RunHoldfast({"catalog", "--json"});
+  EXPECT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json doc = ParseOne(json);
+  ASSERT_EQ(doc["cups"].size(), file["cups"].size());
+  for (std::size_t i = 0; i < doc["cups"].size(); ++i)
+    EXPECT_EQ(doc["cups"][i]["id"], file["cups"][i]["id"]);
+  const RunResult bad = RunHoldfast({"catalog", "--file", SourcePath("tests/bad_input/malformed.json")});
+  EXPECT_EQ(bad.exit_code, 2);
+  ExpectOneLine(bad.err);
+}
+
+TEST_F(CliTest, FourCupsJsonBalancesAndDoesNotDependOnThreads) {
+  const std::string file = SourcePath("instances/four_cups.json");
+  const RunResult one = RunHoldfast({"analyze", file, "--json", "--threads", "1"});
+  const RunResult two = RunHoldfast({"analyze", file, "--json", "--threads", "2"});
+  EXPECT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, two.out);  // identical results for any thread count
+  const nlohmann::json doc = ParseOne(one);
+  ASSERT_EQ(doc["cups"].size(), 4u);
+  EXPECT_EQ(doc["cups"][0]["catalog"], "flat-50");
+  EXPECT_DOUBLE_EQ(doc["cups"][3]["vacuum_level"].get<double>(), 0.5);
+  for (const auto& c : doc["load_cases"]) {
+    SCOPED_TRACE(c["name"].get<std::string>());
+    // Eq. 17 from the printed numbers: Fz + sum F_V,i - sum line loads = 0.
+    double sum = c["wrench"][2].get<double>();
+    for (const auto& u : c["cups"])
+      sum += u["vacuum_force"].get<double>() - u["line_load"].get<double>();
+    EXPECT_NEAR(sum, 0.0, 1e-9);
+    const double required = c["vacuum_needed"]["required"].get<double>();
+    EXPECT_GE(required, 1.5 * c["vl_min"].get<double>() - 1e-12);
+  }
+  EXPECT_TRUE(doc["sizing_rules"].is_object());
+  EXPECT_NEAR(doc["margins"]["vacuum_level"].get<double>(),
+              0.6 - doc["worst"]["vl_required"].get<double>(), 1e-12);
+}
+
+TEST_F(CliTest, ADesignThatDoesNotHoldExits1WithTheReport) {
+  // The paper's part at vl = 0.5, below its vl_min of 61.7 % near 62 deg.
+  std::ifstream in(kSourceDir / "instances/paper_example.json");
+  nlohmann::json inst = nlohmann::json::parse(in);
+  inst["vacuum"]["level"] = 0.5;
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("holdfast_cli_weak_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(path) << inst.dump();
+  const RunResult r = RunHoldfast({"analyze", path.string(), "--json"});
+  std::filesystem::remove(path);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json doc = ParseOne(r);
+  EXPECT_FALSE(doc["holds"].get<bool>());
+  EXPECT_LT(doc["margins"]["vacuum_level"].get<double>(), 0.0);
+}
+
+TEST_F(CliTest, PictureIsWrittenAndABadPictureExits2) {
+  const auto pic = std::filesystem::temp_directory_path() /
+                   ("holdfast_cli_pic_" + std::to_string(::getpid()) + ".svg");
+  const RunResult r =
+      RunHoldfast({"analyze", SourcePath("instances/four_cups.json"), "--picture", pic.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::file_size(pic) > 1000);
+  std::filesystem::remove(pic);
+  const RunResult bad = RunHoldfast(
+      {"analyze", SourcePath("instances/four_cups.json"), "--picture", "/tmp/x.jpg"});
+  EXPECT_EQ(bad.exit_code, 2);
+  ExpectOneLine(bad.err);
+}
+
+}  // namespace

@@ -290,7 +290,11 @@ Scene MakeScene(const Gripper& gripper, const CaseResult& result,
   s.p_abs_max = std::max(std::abs(p_min), std::abs(p_max));
   if (!std::isfinite(s.p_abs_max)) s.p_abs_max = 0.0;
   s.any_negative = p_min < 0.0;
-  s.scale = s.p_abs_max > 0.0 ? options.fence_fraction * s.size / s.p_abs_max : 0.0;
+  double smallest_cup = kInf;
+  for (const Cup& cup : cups) smallest_cup = std::min(smallest_cup, cup.lip.Radius());
+  const double reach =
+      std::min(options.fence_fraction * s.size, options.fence_cup_fraction * smallest_cup);
+  s.scale = s.p_abs_max > 0.0 ? reach / s.p_abs_max : 0.0;
   for (auto& fence : s.fences)
     for (auto& f : fence) f.tip = f.base + s.scale * f.p * f.normal;
   s.p_max_point.tip = s.p_max_point.base + s.scale * s.p_max_point.p * s.p_max_point.normal;
@@ -958,6 +962,8 @@ bool GripperPictureOptions::IsValid(std::string* why) const {
     return fail("height_px must be " + side + ", got " + std::to_string(height_px));
   if (!(fence_fraction > 0.0 && fence_fraction <= 1.0))
     return fail("fence_fraction must be in (0, 1], got " + Format("%g", fence_fraction));
+  if (!(fence_cup_fraction > 0.0 && fence_cup_fraction <= 10.0))
+    return fail("fence_cup_fraction must be in (0, 10], got " + Format("%g", fence_cup_fraction));
   if (samples_per_piece < 2 || samples_per_piece > 100000)
     return fail("samples_per_piece must be 2 to 100000, got " + std::to_string(samples_per_piece));
   return true;

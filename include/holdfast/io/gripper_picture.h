@@ -28,8 +28,11 @@ struct GripperPictureOptions {
   int width_px = 1000;  ///< picture width, px (1 to 32767)
   int height_px = 760;  ///< picture height, px (1 to 32767)
   /// The largest |p| over all lips is drawn as a fence this fraction of the gripper size (the
-  /// larger side of the lips' bounding box) away from its lip; in (0, 1].
+  /// larger side of the lips' bounding box) away from its lip, but never further than
+  /// `fence_cup_fraction` of the smallest cup's radius, so that the fences of small cups far
+  /// apart stay apart; in (0, 1].
   double fence_fraction = 0.15;
+  double fence_cup_fraction = 0.8;  ///< in (0, 10]
   /// Fence sampling: points on each lip piece, ends included (a straight fence is exact with 2;
   /// arcs and the colour map want more); 2 to 100000.
   int samples_per_piece = 48;
