@@ -1,0 +1,109 @@
+#pragma once
+/// @file
+/// The layout solvers (issue 4 item 4): a local solve of LayoutProblem's NLP by Ipopt or by
+/// NLopt (SLSQP), both with the problem's exact first derivatives, and a global phase by
+/// multistart: deterministic starts drawn from a seed, centres sampled in each cup's region,
+/// solved in parallel over OpenMP threads, the best kept with a deterministic tie-break.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "holdfast/optimize/layout_problem.h"
+
+namespace holdfast {
+
+/// The local solver.
+enum class LayoutSolver {
+  kIpopt,  ///< Ipopt interior point, limited-memory Hessian
+  kNlopt,  ///< NLopt LD_SLSQP
+};
+/// "ipopt", "nlopt".
+std::string_view ToString(LayoutSolver s);
+/// Inverse of ToString; throws std::invalid_argument listing the valid names.
+LayoutSolver LayoutSolverFromString(std::string_view name);
+
+struct OptimizeOptions {
+  /// Local solver of every start.
+  LayoutSolver solver = LayoutSolver::kIpopt;
+  /// Number of starts (>= 1). Start 0 is `initial` when given; the others are random.
+  int starts = 8;
+  /// Seed of the starts: start s draws from a generator seeded with (seed, s), so each start
+  /// is the same whatever the number of starts or threads.
+  std::uint64_t seed = 1;
+  /// OpenMP threads over the starts (0: OpenMP's default); each local solve is serial. The
+  /// result does not depend on it.
+  int threads = 1;
+  /// Convergence tolerance of the local solver: Ipopt's `tol`; NLopt's ftol_rel and xtol_rel.
+  double tolerance = 1e-9;
+  /// Iteration (Ipopt) or evaluation (NLopt) limit of one local solve.
+  int max_iterations = 1000;
+  /// Largest violation of the (scaled, order-one) rows accepted in a result.
+  double feasibility_tolerance = 1e-7;
+  /// Optional first start: the centres (2 N, m).
+  std::optional<Eigen::VectorXd> initial;
+  /// Says which field is wrong and why.
+  bool IsValid(std::string* why) const;
+};
+
+/// Solver-neutral outcome of one local solve, mapped from each back end in one place.
+enum class LocalStatus {
+  kSolved,            ///< converged to the tolerance, feasible
+  kAcceptable,        ///< stopped short of the tolerance (acceptable point, limit, roundoff) but feasible
+  kInfeasible,        ///< ended at a point violating the rows beyond feasibility_tolerance
+  kEvaluationFailed,  ///< a K solve failed where the solver could not step around it
+  kFailed,            ///< the solver itself failed (error, bad option, exception)
+};
+std::string_view ToString(LocalStatus s);
+
+/// One local solve.
+struct LocalResult {
+  LocalStatus status = LocalStatus::kFailed;
+  std::string message;
+  Eigen::VectorXd start;    ///< start centres, 2 N, m
+  Eigen::VectorXd centres;  ///< final centres, 2 N, m
+  double epigraph = 0.0;    ///< final t of the NLP
+  /// The model's objective at `centres` by the direct route (LayoutProblem::EvaluateLayout).
+  double objective = 0.0;
+  double max_violation = 0.0;  ///< LayoutProblem::MaxViolation at the end
+  int iterations = 0;          ///< Ipopt iterations or NLopt evaluations
+  [[nodiscard]] bool ok() const {
+    return status == LocalStatus::kSolved || status == LocalStatus::kAcceptable;
+  }
+};
+
+/// One local solve from `centres0` (2 N, m), t started at the model's objective there.
+LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& centres0,
+                       const OptimizeOptions& options);
+
+enum class OptimizeStatus {
+  kSolved,     ///< at least one start ended feasible
+  kNoFeasible, ///< every start failed or ended infeasible: `centres` is the least violating
+};
+std::string_view ToString(OptimizeStatus s);
+
+struct OptimizeResult {
+  OptimizeStatus status = OptimizeStatus::kNoFeasible;
+  std::string message;
+  Eigen::VectorXd centres;  ///< best layout, 2 N, m
+  double objective = 0.0;   ///< the model's objective there (LayoutValue::objective)
+  LayoutValue value;        ///< the model's values there
+  int best_start = -1;
+  std::vector<LocalResult> starts;  ///< per start, in start order
+  [[nodiscard]] bool ok() const { return status == OptimizeStatus::kSolved; }
+};
+
+/// The start centres of start s (2 N, m): `initial` for s = 0 when given, else each centre
+/// uniform in its region (rejection in the region's bounding box), the whole layout redrawn up
+/// to 200 times until the gap rows hold. Deterministic in (seed, s).
+Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions& options, int s);
+
+/// Multistart: every start solved by SolveLocal, in parallel; the best is the lowest objective
+/// among the ok() starts, ties to the lowest start index. Throws std::invalid_argument when
+/// the options are not valid or `initial` has the wrong size.
+OptimizeResult OptimizeLayout(const LayoutProblem& problem, const OptimizeOptions& options);
+
+}  // namespace holdfast

@@ -1,0 +1,174 @@
+#pragma once
+/// @file
+/// The layout problem (MODEL.md "Layout optimisation", issue 4 item 3): where to put the centres
+/// of N cups of given shapes so that the gripper holds best over all load cases.
+///
+/// Variables x = (c_0x, c_0y, ..., c_{N-1}x, c_{N-1}y, t) (m, and t in the objective's unit):
+/// cup i's lip, given with its reference point at the origin, is translated by c_i (its angle is
+/// fixed); t is the epigraph variable of the worst case. The NLP is
+///   minimise t  subject to  g(x) >= 0,  lower <= x <= upper,
+/// with the rows of g, each scaled to be of order one:
+///   - pressure rows, one per load case c, cup i and critical point q of cup i:
+///       p_ciq(x) / p_scale >= 0  at the vacuum level s(t): s = t (detach), s = t / S_detach
+///       (hold), s = vl (slip). p = k_i (p0 + a Q_x + b Q_y - r sqrt(a^2 + b^2 + eps^2)) with
+///       (p0, a, b) = M(x)^{-1} (rhs_load + s rhs_vac) the normal solve of gripper.h. A critical
+///       point is a segment start (r = 0, a polygon vertex) or an arc's centre with its radius:
+///       exact for circles and for convex lips whose arcs join the segments tangentially
+///       (rounded rectangles, slots: the minimum over the lip is the minimum over the inner
+///       corners of the circle form), conservative for other arcs (the full circle's minimum is
+///       below the arc's). eps = 1e-9 p_scale / l_scale keeps the circle form smooth at
+///       a = b = 0 and lowers p by at most 1e-9 p_scale r / l_scale.
+///   - slip rows, one per load case with a tangential load: slip: t - f_c(x) >= 0 with f_c the
+///       f_min of friction_solve.h at vl; hold (only with a friction mu): (mu / S_slip) / f_c(x;
+///       vl = t) - 1 >= 0, i.e. S_slip f_min <= mu at vl = t (f falls as vl rises).
+///       Gradients by the envelope theorem: 1 / f = min over xi . L = 1 of D(xi; x), L fixed.
+///   - region rows: (b_i - A_i c_i) / l_scale >= 0 (LinearRegion of each cup);
+///   - gap rows, one per pair: (|c_i - c_j|^2 - (R_i + R_j + gap)^2) / l_scale^2 >= 0 with R_i
+///       the footprint's bounding radius about the reference point (lip plus rim): exact for
+///       round cups centred at their reference point, conservative for other shapes.
+/// In hold mode with a friction, t >= 0 (the level the model reports is at least max(vl_min, 0)).
+
+#include <Eigen/Core>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "holdfast/model/cup.h"
+#include "holdfast/model/evaluate.h"
+#include "holdfast/model/friction_solve.h"
+#include "holdfast/model/gripper.h"
+#include "holdfast/model/load_case.h"
+
+namespace holdfast {
+
+/// What the layout optimiser minimises (MODEL.md "Layout optimisation").
+enum class LayoutObjective {
+  kDetach,  ///< worst-case vl_min over the load cases (fraction of p_atm)
+  kSlip,    ///< worst-case f_min at the operating level HoldCriteria::vacuum_level
+  kHold,    ///< the vacuum needed, max over cases of max(S_detach vl_min, vl_slip)
+};
+/// "detach", "slip", "hold".
+std::string_view ToString(LayoutObjective o);
+/// Inverse of ToString; throws std::invalid_argument listing the valid names.
+LayoutObjective LayoutObjectiveFromString(std::string_view name);
+
+/// A convex region of a cup's centre: a c <= b row by row (a in 1, b in m). To be fed from
+/// geometry/placement_region.h's ConvexPiece.
+struct LinearRegion {
+  Eigen::MatrixX2d a;
+  Eigen::VectorXd b;
+};
+
+/// The data of a layout problem.
+struct LayoutProblemData {
+  /// The cups, each lip given with its reference point at the origin (x_i = lip + c_i).
+  std::vector<Cup> cups;
+  double p_atm = 101325.0;  ///< atmospheric pressure, Pa
+  std::vector<LoadCase> loads;
+  /// Operating vacuum level (slip objective), friction mu and safety factors (hold objective).
+  HoldCriteria hold;
+  /// One convex region per cup for its centre c_i (m). Must be bounded and non-empty.
+  std::vector<LinearRegion> regions;
+  double gap = 0.0;  ///< minimum clearance between cup footprints, m
+  LayoutObjective objective = LayoutObjective::kHold;
+};
+
+/// The values of the model at a layout, computed the direct way (Gripper + EvaluateCases +
+/// FindWorst), independent of the NLP's rows.
+struct LayoutValue {
+  double vl_min = 0.0;         ///< worst-case vl_min, fraction of p_atm
+  double f_min = 0.0;          ///< worst-case f_min at the operating level (+inf if undefined)
+  double vl_required = 0.0;    ///< worst-case required vacuum (hold), fraction of p_atm
+  double objective = 0.0;      ///< the one of the three the objective names
+  bool solved = true;          ///< false when some K solve failed
+};
+
+/// The NLP of the file comment, with exact first derivatives.
+class LayoutProblem {
+ public:
+  /// Throws std::invalid_argument for inconsistent data (no cups or loads, a region per cup
+  /// missing, an empty or unbounded region, invalid hold criteria, hold or slip rows needed
+  /// without the data they need).
+  explicit LayoutProblem(LayoutProblemData data, FrictionOptions friction = {});
+
+  [[nodiscard]] const LayoutProblemData& data() const { return data_; }
+  [[nodiscard]] int num_cups() const { return static_cast<int>(data_.cups.size()); }
+  /// 2 N + 1.
+  [[nodiscard]] int num_variables() const { return 2 * num_cups() + 1; }
+  [[nodiscard]] int num_constraints() const { return static_cast<int>(rows_.size()); }
+
+  /// Bounds of x: each centre within its region's bounding box (redundant with the region rows,
+  /// for the solvers' sake); t unbounded (or >= 0, see the file comment). +-inf where unbounded.
+  [[nodiscard]] const Eigen::VectorXd& lower() const { return lower_; }
+  [[nodiscard]] const Eigen::VectorXd& upper() const { return upper_; }
+
+  /// The (row, column) pairs of the Jacobian that may be non-zero, fixed for the problem.
+  [[nodiscard]] const std::vector<std::pair<int, int>>& JacobianStructure() const {
+    return structure_;
+  }
+
+  /// g(x) (num_constraints) and, if `jacobian` is not null, its dense Jacobian (num_constraints x
+  /// num_variables; zero outside JacobianStructure). Returns false, with the reason, when a K
+  /// solve failed (its slip row is then set to -10, its gradient to zero: a violated row for
+  /// solvers that cannot be told of a failed evaluation).
+  bool Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g, Eigen::MatrixXd* jacobian,
+                std::string* why = nullptr) const;
+
+  /// A short name of row r, e.g. "pressure case 'tilt@30' cup 2 point 1", for messages.
+  [[nodiscard]] std::string RowName(int r) const;
+
+  /// The cups placed at `centres` (2 N, m) and the gripper they make.
+  [[nodiscard]] std::vector<Cup> PlacedCups(const Eigen::VectorXd& centres) const;
+  [[nodiscard]] Gripper MakeGripper(const Eigen::VectorXd& centres) const;
+
+  /// The model's values at `centres` by the direct route (EvaluateCases), for checks and for
+  /// the result.
+  [[nodiscard]] LayoutValue EvaluateLayout(const Eigen::VectorXd& centres) const;
+
+  /// x for the centres with t = the model's objective there (enlarged by 1e-6 of its size so
+  /// the start is strictly feasible in t); t = 1 when that objective is not finite.
+  [[nodiscard]] Eigen::VectorXd StartPoint(const Eigen::VectorXd& centres) const;
+
+  /// Largest violation of the rows and bounds at x, in the rows' scaled units (0 if feasible).
+  [[nodiscard]] double MaxViolation(const Eigen::VectorXd& x) const;
+
+  /// Vertices of cup i's region (counter-clockwise), m.
+  [[nodiscard]] const std::vector<Eigen::Vector2d>& RegionVertices(int cup) const {
+    return vertices_.at(cup);
+  }
+  /// Footprint bounding radius of cup i about its reference point (lip plus rim), m.
+  [[nodiscard]] double FootprintRadius(int cup) const { return radius_.at(cup); }
+  /// The row scales: line pressure p_scale (N/m) and length l_scale (m).
+  [[nodiscard]] double pressure_scale() const { return p_scale_; }
+  [[nodiscard]] double length_scale() const { return l_scale_; }
+
+ private:
+  enum class RowKind { kPressure, kSlip, kRegion, kGap };
+  struct Row {
+    RowKind kind;
+    int load = -1;   // load case (pressure, slip)
+    int cup = -1;    // cup (pressure, region, first of a gap pair)
+    int index = -1;  // critical point (pressure), row of A (region), second cup (gap)
+  };
+  struct Critical {
+    Eigen::Vector2d q;  // untranslated, m
+    double r = 0.0;     // m; 0 for a vertex
+  };
+  LayoutProblemData data_;
+  FrictionOptions friction_;
+  std::vector<std::vector<Critical>> critical_;
+  std::vector<std::vector<Eigen::Vector2d>> vertices_;
+  std::vector<double> radius_;
+  std::vector<LipMoments> moments0_;  // k-weighted, untranslated
+  std::vector<double> vacuum_force_;  // p_atm A_i ratio_i, N per unit vl
+  std::vector<Eigen::Vector2d> centroid0_;
+  std::vector<bool> tangential_;  // per load case
+  std::vector<Row> rows_;
+  std::vector<std::pair<int, int>> structure_;
+  Eigen::VectorXd lower_, upper_;
+  double p_scale_ = 1.0, l_scale_ = 1.0, eps_ = 0.0;
+  bool slip_rows_ = false;
+};
+
+}  // namespace holdfast

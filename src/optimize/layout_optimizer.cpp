@@ -1,0 +1,209 @@
+#include "holdfast/optimize/layout_optimizer.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "optimize/local_solvers.h"
+
+namespace holdfast {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Uniform in [0, 1) from the top 53 bits: the same numbers on every standard library
+// (std::uniform_real_distribution is not specified bit for bit).
+double Uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+bool InRegion(const LinearRegion& r, const Eigen::Vector2d& c) {
+  return ((r.a * c - r.b).array() <= 0.0).all();
+}
+
+}  // namespace
+
+std::string_view ToString(LayoutSolver s) {
+  switch (s) {
+    case LayoutSolver::kIpopt: return "ipopt";
+    case LayoutSolver::kNlopt: return "nlopt";
+  }
+  return "?";
+}
+
+LayoutSolver LayoutSolverFromString(std::string_view name) {
+  for (auto s : {LayoutSolver::kIpopt, LayoutSolver::kNlopt})
+    if (name == ToString(s)) return s;
+  throw std::invalid_argument("unknown solver '" + std::string(name) +
+                              "': expected ipopt or nlopt");
+}
+
+std::string_view ToString(LocalStatus s) {
+  switch (s) {
+    case LocalStatus::kSolved: return "solved";
+    case LocalStatus::kAcceptable: return "acceptable";
+    case LocalStatus::kInfeasible: return "infeasible";
+    case LocalStatus::kEvaluationFailed: return "evaluation_failed";
+    case LocalStatus::kFailed: return "failed";
+  }
+  return "?";
+}
+
+std::string_view ToString(OptimizeStatus s) {
+  switch (s) {
+    case OptimizeStatus::kSolved: return "solved";
+    case OptimizeStatus::kNoFeasible: return "no_feasible";
+  }
+  return "?";
+}
+
+bool OptimizeOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (starts < 1) return fail("starts must be at least 1");
+  if (threads < 0) return fail("threads must be >= 0 (0: OpenMP's default)");
+  if (!(tolerance > 0 && tolerance < 1)) return fail("tolerance must be in (0, 1)");
+  if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  if (!(feasibility_tolerance > 0 && feasibility_tolerance < 1))
+    return fail("feasibility_tolerance must be in (0, 1)");
+  if (initial && !initial->allFinite()) return fail("initial centres must be finite");
+  return true;
+}
+
+Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions& options,
+                             int s) {
+  const int n = problem.num_cups();
+  if (s == 0 && options.initial) return *options.initial;
+  std::seed_seq seq{static_cast<std::uint32_t>(options.seed),
+                    static_cast<std::uint32_t>(options.seed >> 32), static_cast<std::uint32_t>(s)};
+  std::mt19937_64 rng(seq);
+  Eigen::VectorXd c(2 * n);
+  const double gap = problem.data().gap;
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d lo = problem.lower().segment<2>(2 * i);
+      const Eigen::Vector2d hi = problem.upper().segment<2>(2 * i);
+      Eigen::Vector2d p;
+      bool inside = false;
+      for (int k = 0; k < 1000 && !inside; ++k) {
+        p = lo + (hi - lo).cwiseProduct(Eigen::Vector2d(Uniform(rng), Uniform(rng)));
+        inside = InRegion(problem.data().regions[i], p);
+      }
+      if (!inside) {  // a sliver region: its vertices' mean
+        p.setZero();
+        for (const auto& v : problem.RegionVertices(i)) p += v;
+        p /= static_cast<double>(problem.RegionVertices(i).size());
+      }
+      c.segment<2>(2 * i) = p;
+    }
+    bool apart = true;
+    for (int i = 0; i < n && apart; ++i)
+      for (int j = i + 1; j < n && apart; ++j)
+        apart = (c.segment<2>(2 * i) - c.segment<2>(2 * j)).norm() >=
+                problem.FootprintRadius(i) + problem.FootprintRadius(j) + gap;
+    if (apart) break;
+  }
+  return c;
+}
+
+LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& centres0,
+                       const OptimizeOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("OptimizeOptions: " + why);
+  if (centres0.size() != 2 * problem.num_cups())
+    throw std::invalid_argument("SolveLocal: need 2 N = " + std::to_string(2 * problem.num_cups()) +
+                                " start coordinates");
+  LocalResult r;
+  try {
+    const Eigen::VectorXd x0 = problem.StartPoint(centres0);
+    r = options.solver == LayoutSolver::kIpopt ? detail::SolveWithIpopt(problem, x0, options)
+                                               : detail::SolveWithNlopt(problem, x0, options);
+    r.start = centres0;
+    if (r.centres.size() != centres0.size()) return r;  // the solver did not run
+    Eigen::VectorXd x(problem.num_variables());
+    x << r.centres, r.epigraph;
+    r.max_violation = problem.MaxViolation(x);
+    const LayoutValue v = problem.EvaluateLayout(r.centres);
+    r.objective = v.objective;
+    if (r.ok() && r.max_violation > options.feasibility_tolerance) {
+      std::ostringstream os;
+      os << r.message << "; but the end point violates the rows by " << r.max_violation;
+      r.message = os.str();
+      r.status = LocalStatus::kInfeasible;
+    }
+    if (r.ok() && !(v.solved && std::isfinite(v.objective))) {
+      r.message += "; but the model cannot evaluate the end point";
+      r.status = LocalStatus::kEvaluationFailed;
+    }
+  } catch (const std::exception& e) {
+    // A degenerate layout (singular normal system) or an allocation failure: this start fails.
+    r.status = LocalStatus::kFailed;
+    r.message = std::string("local solve failed: ") + e.what();
+    r.start = centres0;
+  }
+  return r;
+}
+
+OptimizeResult OptimizeLayout(const LayoutProblem& problem, const OptimizeOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("OptimizeOptions: " + why);
+  if (options.initial && options.initial->size() != 2 * problem.num_cups())
+    throw std::invalid_argument("OptimizeOptions: initial needs 2 N centre coordinates");
+  OptimizeResult result;
+  result.starts.resize(options.starts);
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  // Each start draws its own centres from (seed, s) and writes only its own slot: the results
+  // do not depend on the thread count or the schedule.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
+  for (int s = 0; s < options.starts; ++s) {
+    try {
+      result.starts[s] = SolveLocal(problem, StartCentres(problem, options, s), options);
+    } catch (const std::exception& e) {
+      result.starts[s].status = LocalStatus::kFailed;
+      result.starts[s].message = e.what();
+    }
+  }
+  // The best: lowest objective among the ok starts, ties to the lowest index; without any, the
+  // least violating start that ran.
+  int best = -1, ran = -1, ok_count = 0;
+  for (int s = 0; s < options.starts; ++s) {
+    const LocalResult& r = result.starts[s];
+    if (r.ok()) {
+      ++ok_count;
+      if (best < 0 || r.objective < result.starts[best].objective) best = s;
+    }
+    if (r.centres.size() == 2 * problem.num_cups() &&
+        (ran < 0 || r.max_violation < result.starts[ran].max_violation))
+      ran = s;
+  }
+  std::ostringstream os;
+  if (best >= 0) {
+    result.status = OptimizeStatus::kSolved;
+    os << ok_count << " of " << options.starts << " starts feasible; best is start " << best
+       << " (" << ToString(options.solver) << ")";
+  } else {
+    result.status = OptimizeStatus::kNoFeasible;
+    best = ran;
+    os << "no start of " << options.starts << " ended feasible";
+    if (ran >= 0) os << "; the least violating is start " << ran << ": " << result.starts[ran].message;
+  }
+  result.message = os.str();
+  result.best_start = best;
+  if (best >= 0) {
+    result.centres = result.starts[best].centres;
+    result.objective = result.starts[best].objective;
+    try {
+      result.value = problem.EvaluateLayout(result.centres);
+    } catch (const std::exception&) {
+      result.objective = kInf;
+    }
+  }
+  return result;
+}
+
+}  // namespace holdfast

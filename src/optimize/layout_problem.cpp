@@ -1,0 +1,451 @@
+#include "holdfast/optimize/layout_problem.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "holdfast/geometry/lip_moments.h"
+#include "holdfast/model/friction_integrals.h"
+
+namespace holdfast {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Translated k-weighted moments of a cup: x -> x + c.
+LipMoments Translated(const LipMoments& m, const Eigen::Vector2d& c) {
+  LipMoments t;
+  t.m0 = m.m0;
+  t.mx = m.mx + c.x() * m.m0;
+  t.my = m.my + c.y() * m.m0;
+  t.mxx = m.mxx + 2 * c.x() * m.mx + c.x() * c.x() * m.m0;
+  t.mxy = m.mxy + c.x() * m.my + c.y() * m.mx + c.x() * c.y() * m.m0;
+  t.myy = m.myy + 2 * c.y() * m.my + c.y() * c.y() * m.m0;
+  return t;
+}
+
+// The normal system's matrix (gripper.cpp's row order: eqs. 17, 18, 19).
+Eigen::Matrix3d NormalMatrix(const LipMoments& m) {
+  Eigen::Matrix3d a;
+  a << m.m0, m.mx, m.my, m.my, m.mxy, m.myy, m.mx, m.mxx, m.mxy;
+  return a;
+}
+
+// Vertices of {c : a c <= b}: the pairwise intersections of the boundary lines that satisfy
+// every row, sorted counter-clockwise about their mean.
+std::vector<Eigen::Vector2d> RegionPolygon(const LinearRegion& r) {
+  std::vector<Eigen::Vector2d> v;
+  const int m = static_cast<int>(r.b.size());
+  const double scale = std::max(1.0, r.b.cwiseAbs().maxCoeff());
+  for (int i = 0; i < m; ++i)
+    for (int j = i + 1; j < m; ++j) {
+      Eigen::Matrix2d a;
+      a.row(0) = r.a.row(i);
+      a.row(1) = r.a.row(j);
+      const double det = a.determinant();
+      if (std::abs(det) <= 1e-12 * a.cwiseAbs().maxCoeff() * a.cwiseAbs().maxCoeff()) continue;
+      const Eigen::Vector2d p = a.inverse() * Eigen::Vector2d(r.b(i), r.b(j));
+      if (((r.a * p - r.b).array() <= 1e-10 * scale).all()) v.push_back(p);
+    }
+  if (v.empty()) return v;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : v) mean += p;
+  mean /= static_cast<double>(v.size());
+  std::sort(v.begin(), v.end(), [&](const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    return std::atan2(p.y() - mean.y(), p.x() - mean.x()) <
+           std::atan2(q.y() - mean.y(), q.x() - mean.x());
+  });
+  return v;
+}
+
+}  // namespace
+
+std::string_view ToString(LayoutObjective o) {
+  switch (o) {
+    case LayoutObjective::kDetach: return "detach";
+    case LayoutObjective::kSlip: return "slip";
+    case LayoutObjective::kHold: return "hold";
+  }
+  return "?";
+}
+
+LayoutObjective LayoutObjectiveFromString(std::string_view name) {
+  for (auto o : {LayoutObjective::kDetach, LayoutObjective::kSlip, LayoutObjective::kHold})
+    if (name == ToString(o)) return o;
+  throw std::invalid_argument("unknown objective '" + std::string(name) +
+                              "': expected detach, slip or hold");
+}
+
+LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
+    : data_(std::move(data)), friction_(friction) {
+  const int n = num_cups();
+  if (n == 0) throw std::invalid_argument("LayoutProblem: no cups");
+  if (data_.loads.empty()) throw std::invalid_argument("LayoutProblem: no load cases");
+  if (static_cast<int>(data_.regions.size()) != n)
+    throw std::invalid_argument("LayoutProblem: " + std::to_string(data_.regions.size()) +
+                                " regions for " + std::to_string(n) + " cups: need one per cup");
+  if (!(std::isfinite(data_.p_atm) && data_.p_atm > 0))
+    throw std::invalid_argument("LayoutProblem: p_atm must be positive");
+  if (!(std::isfinite(data_.gap) && data_.gap >= 0))
+    throw std::invalid_argument("LayoutProblem: gap must be >= 0");
+  std::string why;
+  if (!data_.hold.IsValid(&why)) throw std::invalid_argument("LayoutProblem: " + why);
+  if (!friction_.IsValid(&why)) throw std::invalid_argument("LayoutProblem: " + why);
+  const LayoutObjective obj = data_.objective;
+  slip_rows_ = obj == LayoutObjective::kSlip ||
+               (obj == LayoutObjective::kHold && data_.hold.friction.has_value());
+  if (obj == LayoutObjective::kHold && data_.hold.friction && !(*data_.hold.friction > 0))
+    throw std::invalid_argument("LayoutProblem: the hold objective needs a friction > 0");
+
+  double area = 0, length = 0, kmean = 0;
+  for (int i = 0; i < n; ++i) {
+    const Cup& cup = data_.cups[i];
+    if (!(cup.stiffness > 0)) throw std::invalid_argument("LayoutProblem: stiffness must be > 0");
+    moments0_.push_back(ComputeMoments(cup.lip).Scaled(cup.stiffness));
+    vacuum_force_.push_back(data_.p_atm * cup.lip.Area() * cup.vacuum_ratio);
+    centroid0_.push_back(cup.lip.AreaCentroid());
+    area += cup.lip.Area();
+    length += cup.lip.Length();
+    kmean += cup.stiffness / n;
+    std::vector<Critical> crit;
+    double rad = 0;
+    for (const auto& piece : cup.lip.pieces()) {
+      if (piece.kind == LipPiece::Kind::kSegment) {
+        crit.push_back({piece.start, 0.0});
+        rad = std::max(rad, piece.start.norm());
+      } else {
+        crit.push_back({piece.center, piece.radius});
+        rad = std::max(rad, piece.center.norm() + piece.radius);
+      }
+    }
+    critical_.push_back(std::move(crit));
+    radius_.push_back(rad + cup.rim);
+    const LinearRegion& reg = data_.regions[i];
+    if (reg.a.rows() != reg.b.size() || reg.b.size() < 3 || !reg.a.allFinite() ||
+        !reg.b.allFinite())
+      throw std::invalid_argument("LayoutProblem: region " + std::to_string(i) +
+                                  " needs at least three finite rows a c <= b");
+    vertices_.push_back(RegionPolygon(reg));
+    if (vertices_.back().size() < 3)
+      throw std::invalid_argument("LayoutProblem: region " + std::to_string(i) +
+                                  " is empty, degenerate or unbounded");
+  }
+  l_scale_ = *std::max_element(radius_.begin(), radius_.end());
+  p_scale_ = data_.p_atm * area / length * kmean;
+  eps_ = 1e-9 * p_scale_ / l_scale_;
+
+  // Rows.
+  for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
+    const Wrench& w = data_.loads[c].wrench;
+    tangential_.push_back(std::hypot(w.force.x(), w.force.y()) + std::abs(w.torque.z()) / l_scale_ >
+                          0.0);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < static_cast<int>(critical_[i].size()); ++j)
+        rows_.push_back({RowKind::kPressure, c, i, j});
+  }
+  if (slip_rows_)
+    for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c)
+      if (tangential_[c]) rows_.push_back({RowKind::kSlip, c, -1, -1});
+  for (int i = 0; i < n; ++i)
+    for (int r = 0; r < data_.regions[i].b.size(); ++r) rows_.push_back({RowKind::kRegion, -1, i, r});
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) rows_.push_back({RowKind::kGap, -1, i, j});
+  const int nv = num_variables();
+  for (int r = 0; r < num_constraints(); ++r) {
+    const Row& row = rows_[r];
+    if (row.kind == RowKind::kPressure || row.kind == RowKind::kSlip) {
+      for (int v = 0; v < nv; ++v) structure_.emplace_back(r, v);
+    } else if (row.kind == RowKind::kRegion) {
+      structure_.emplace_back(r, 2 * row.cup);
+      structure_.emplace_back(r, 2 * row.cup + 1);
+    } else {
+      for (int k : {row.cup, row.index}) {
+        structure_.emplace_back(r, 2 * k);
+        structure_.emplace_back(r, 2 * k + 1);
+      }
+    }
+  }
+  lower_ = Eigen::VectorXd::Constant(nv, -kInf);
+  upper_ = Eigen::VectorXd::Constant(nv, kInf);
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector2d lo = vertices_[i][0], hi = vertices_[i][0];
+    for (const auto& p : vertices_[i]) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    lower_.segment<2>(2 * i) = lo;
+    upper_.segment<2>(2 * i) = hi;
+  }
+  if (obj == LayoutObjective::kHold && data_.hold.friction) lower_(nv - 1) = 0.0;
+}
+
+std::string LayoutProblem::RowName(int r) const {
+  const Row& row = rows_.at(r);
+  std::ostringstream os;
+  switch (row.kind) {
+    case RowKind::kPressure:
+      os << "pressure, case '" << data_.loads[row.load].name << "', cup " << row.cup
+         << ", point " << row.index;
+      break;
+    case RowKind::kSlip: os << "slip, case '" << data_.loads[row.load].name << "'"; break;
+    case RowKind::kRegion: os << "region of cup " << row.cup << ", row " << row.index; break;
+    case RowKind::kGap: os << "gap between cups " << row.cup << " and " << row.index; break;
+  }
+  return os.str();
+}
+
+std::vector<Cup> LayoutProblem::PlacedCups(const Eigen::VectorXd& centres) const {
+  if (centres.size() < 2 * num_cups())
+    throw std::invalid_argument("LayoutProblem: need 2 N centre coordinates");
+  std::vector<Cup> cups = data_.cups;
+  for (int i = 0; i < num_cups(); ++i)
+    cups[i].lip = cups[i].lip.Transformed(Eigen::Matrix2d::Identity(), centres.segment<2>(2 * i));
+  return cups;
+}
+
+Gripper LayoutProblem::MakeGripper(const Eigen::VectorXd& centres) const {
+  return Gripper(PlacedCups(centres), data_.p_atm);
+}
+
+LayoutValue LayoutProblem::EvaluateLayout(const Eigen::VectorXd& centres) const {
+  const Gripper gripper = MakeGripper(centres);
+  EvaluateOptions opts;
+  opts.friction = friction_;
+  opts.vacuum_needed = data_.objective == LayoutObjective::kHold;
+  const std::vector<CaseResult> results = EvaluateCases(gripper, data_.loads, data_.hold, opts);
+  LayoutValue v;
+  const WorstCase w = FindWorst(results);
+  v.vl_min = w.vl_min;
+  v.vl_required = w.vl_required;
+  v.f_min = w.f_min.value_or(kInf);
+  for (const auto& r : results) {
+    if (!r.solved()) v.solved = false;
+    if (!r.friction.ok()) v.f_min = kInf;  // f is undefined in some case: the lips lift
+  }
+  switch (data_.objective) {
+    case LayoutObjective::kDetach: v.objective = v.vl_min; break;
+    case LayoutObjective::kSlip: v.objective = v.f_min; break;
+    case LayoutObjective::kHold: v.objective = v.vl_required; break;
+  }
+  return v;
+}
+
+Eigen::VectorXd LayoutProblem::StartPoint(const Eigen::VectorXd& centres) const {
+  Eigen::VectorXd x(num_variables());
+  x.head(2 * num_cups()) = centres.head(2 * num_cups());
+  double t = 1.0;
+  try {
+    const LayoutValue v = EvaluateLayout(centres);
+    if (std::isfinite(v.objective)) t = v.objective + 1e-6 * std::max(1e-3, std::abs(v.objective));
+  } catch (const std::invalid_argument&) {
+    // a degenerate layout (the normal system is singular): start with t = 1
+  }
+  x(num_variables() - 1) = std::max(t, lower_(num_variables() - 1));
+  return x;
+}
+
+double LayoutProblem::MaxViolation(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd g;
+  Evaluate(x, &g, nullptr);
+  double v = std::max(0.0, -g.minCoeff());
+  v = std::max(v, (lower_ - x).maxCoeff() / l_scale_);
+  v = std::max(v, (x - upper_).maxCoeff() / l_scale_);
+  return v;
+}
+
+bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
+                             Eigen::MatrixXd* jac, std::string* why) const {
+  const int n = num_cups(), nv = num_variables(), nt = nv - 1;
+  if (x.size() != nv) throw std::invalid_argument("LayoutProblem::Evaluate: x has the wrong size");
+  Eigen::VectorXd& g = *g_out;
+  g.setZero(num_constraints());
+  if (jac) jac->setZero(num_constraints(), nv);
+  const double t = x(nt);
+  const LayoutObjective obj = data_.objective;
+
+  // The normal system at x: M(x), the vacuum right-hand side and their derivatives.
+  std::vector<LipMoments> mom(n);
+  LipMoments total;
+  Eigen::Vector3d rhs_vac = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d c = x.segment<2>(2 * i);
+    mom[i] = Translated(moments0_[i], c);
+    total += mom[i];
+    const Eigen::Vector2d cen = centroid0_[i] + c;
+    rhs_vac += vacuum_force_[i] * Eigen::Vector3d(1.0, cen.y(), cen.x());
+  }
+  const Eigen::Matrix3d mat = NormalMatrix(total);
+  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(mat);
+  // dM / dc_{i,x} and dM / dc_{i,y}; d rhs_vac / dc: fv_i e_2 (x), fv_i e_1 (y).
+  std::vector<Eigen::Matrix3d> dm(2 * n);
+  for (int i = 0; i < n; ++i) {
+    LipMoments dx, dy;
+    dx.mx = mom[i].m0;
+    dx.mxx = 2 * mom[i].mx;
+    dx.mxy = mom[i].my;
+    dy.my = mom[i].m0;
+    dy.myy = 2 * mom[i].my;
+    dy.mxy = mom[i].mx;
+    dm[2 * i] = NormalMatrix(dx);
+    dm[2 * i + 1] = NormalMatrix(dy);
+  }
+  const Eigen::Vector3d field_vac = lu.solve(rhs_vac);
+
+  // The field at level s and its derivatives in (c, t) given ds/dt: 3 x nv.
+  auto field_at = [&](const Wrench& w, double s, double ds_dt, Eigen::Matrix<double, 3, Eigen::Dynamic>* d) {
+    const Eigen::Vector3d rhs_load(w.force.z(), w.torque.x(), -w.torque.y());
+    const Eigen::Vector3d f = lu.solve(rhs_load) + s * field_vac;
+    if (d) {
+      d->setZero(3, nv);
+      for (int i = 0; i < n; ++i)
+        for (int a = 0; a < 2; ++a) {
+          Eigen::Vector3d drhs = Eigen::Vector3d::Zero();
+          drhs(a == 0 ? 2 : 1) = s * vacuum_force_[i];
+          d->col(2 * i + a) = lu.solve(drhs - dm[2 * i + a] * f);
+        }
+      d->col(nt) = ds_dt * field_vac;
+    }
+    return f;
+  };
+
+  double s_press = 0, ds_press = 0, s_slip = 0, ds_slip = 0;
+  switch (obj) {
+    case LayoutObjective::kDetach: s_press = t; ds_press = 1; break;
+    case LayoutObjective::kSlip:
+      s_press = s_slip = data_.hold.vacuum_level;
+      break;
+    case LayoutObjective::kHold:
+      s_press = t / data_.hold.safety_detach;
+      ds_press = 1 / data_.hold.safety_detach;
+      s_slip = t;
+      ds_slip = 1;
+      break;
+  }
+
+  const int nload = static_cast<int>(data_.loads.size());
+  std::vector<Eigen::Vector3d> fields(nload);
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> dfields(nload);
+  for (int c = 0; c < nload; ++c)
+    fields[c] = field_at(data_.loads[c].wrench, s_press, ds_press, jac ? &dfields[c] : nullptr);
+
+  bool ok = true;
+  std::optional<Gripper> gripper;
+  for (int r = 0; r < num_constraints(); ++r) {
+    const Row& row = rows_[r];
+    switch (row.kind) {
+      case RowKind::kPressure: {
+        const Eigen::Vector3d& f = fields[row.load];
+        const Critical& cr = critical_[row.cup][row.index];
+        const double k = data_.cups[row.cup].stiffness;
+        const Eigen::Vector2d q = cr.q + x.segment<2>(2 * row.cup);
+        const double norm = cr.r > 0 ? std::sqrt(f(1) * f(1) + f(2) * f(2) + eps_ * eps_) : 1.0;
+        const double p = k * (f(0) + f(1) * q.x() + f(2) * q.y() - (cr.r > 0 ? cr.r * norm : 0.0));
+        g(r) = p / p_scale_;
+        if (jac) {
+          Eigen::RowVector3d dp_df(1.0, q.x(), q.y());
+          if (cr.r > 0) {
+            dp_df(1) -= cr.r * f(1) / norm;
+            dp_df(2) -= cr.r * f(2) / norm;
+          }
+          Eigen::RowVectorXd row_d = (k / p_scale_) * dp_df * dfields[row.load];
+          row_d(2 * row.cup) += k * f(1) / p_scale_;
+          row_d(2 * row.cup + 1) += k * f(2) / p_scale_;
+          jac->row(r) = row_d;
+        }
+        break;
+      }
+      case RowKind::kSlip: {
+        if (!gripper) gripper.emplace(MakeGripper(x));
+        const Wrench& w = data_.loads[row.load].wrench;
+        Eigen::Matrix<double, 3, Eigen::Dynamic> dfs;
+        const Eigen::Vector3d fv = field_at(w, s_slip, ds_slip, jac ? &dfs : nullptr);
+        const PressureField field{fv(0), fv(1), fv(2)};
+        const FrictionSolution sol = SolveFriction(*gripper, field, w, friction_);
+        if (sol.status == FrictionStatus::kNoTangentialLoad) {
+          g(r) = obj == LayoutObjective::kSlip ? t : 1.0;
+          if (jac && obj == LayoutObjective::kSlip) (*jac)(r, nt) = 1.0;
+          break;
+        }
+        if (!sol.ok()) {
+          g(r) = -10.0;
+          if (ok && why) *why = RowName(r) + ": " + sol.message;
+          ok = false;
+          break;
+        }
+        // The optimal twist on the plane xi . L = 1 (friction_solve.h): h = D(xi) = 1 / f.
+        const double ext = gripper->Extent();
+        Eigen::Vector3d xi(sol.twist.x(), sol.twist.y(), sol.twist.z() / ext);
+        xi /= xi.x() * w.force.x() + xi.y() * w.force.y() + xi.z() * w.torque.z();
+        // D is linear in the pressure: integrate |v| against unit pressures 1, x, y per cup.
+        double h = 0.0;
+        Eigen::RowVector3d dh_df = Eigen::RowVector3d::Zero();
+        Eigen::RowVectorXd dh = Eigen::RowVectorXd::Zero(nv);
+        const auto& cups = gripper->cups();
+        for (int i = 0; i < n; ++i) {
+          const double k = cups[i].stiffness;
+          TwistIntegrals iu, ix, iy;
+          AffineLinePressure pu, px, py;
+          pu.c = k;
+          px.g = Eigen::Vector2d(k, 0);
+          py.g = Eigen::Vector2d(0, k);
+          for (const auto& piece : cups[i].lip.pieces()) {
+            iu += IntegrateTwist(piece, pu, xi, false);
+            ix += IntegrateTwist(piece, px, xi, false);
+            iy += IntegrateTwist(piece, py, xi, false);
+          }
+          h += fv(0) * iu.d + fv(1) * ix.d + fv(2) * iy.d;
+          dh_df += Eigen::RowVector3d(iu.d, ix.d, iy.d);
+          // Moving cup i by dc moves its lip points and its pressure with them:
+          // d|v(P)|/dP = omega (v_y, -v_x)/|v| and dp/dc = k (a, b).
+          const Eigen::Vector3d gi = fv(0) * iu.g + fv(1) * ix.g + fv(2) * iy.g;
+          dh(2 * i) += fv(1) * iu.d + xi.z() * gi(1);
+          dh(2 * i + 1) += fv(2) * iu.d - xi.z() * gi(0);
+        }
+        if (jac) dh += dh_df * dfs;
+        const double f_min = 1.0 / h;
+        if (obj == LayoutObjective::kSlip) {
+          g(r) = t - f_min;
+          if (jac) {
+            jac->row(r) = dh / (h * h);  // -df = dh / h^2
+            (*jac)(r, nt) += 1.0;
+          }
+        } else {
+          const double scale = *data_.hold.friction / data_.hold.safety_slip;
+          g(r) = scale * h - 1.0;
+          if (jac) jac->row(r) = scale * dh;
+        }
+        (void)f_min;
+        break;
+      }
+      case RowKind::kRegion: {
+        const LinearRegion& reg = data_.regions[row.cup];
+        const Eigen::Vector2d c = x.segment<2>(2 * row.cup);
+        g(r) = (reg.b(row.index) - reg.a.row(row.index).dot(c)) / l_scale_;
+        if (jac) {
+          (*jac)(r, 2 * row.cup) = -reg.a(row.index, 0) / l_scale_;
+          (*jac)(r, 2 * row.cup + 1) = -reg.a(row.index, 1) / l_scale_;
+        }
+        break;
+      }
+      case RowKind::kGap: {
+        const int i = row.cup, j = row.index;
+        const Eigen::Vector2d d = x.segment<2>(2 * i) - x.segment<2>(2 * j);
+        const double dist = radius_[i] + radius_[j] + data_.gap;
+        const double l2 = l_scale_ * l_scale_;
+        g(r) = (d.squaredNorm() - dist * dist) / l2;
+        if (jac) {
+          jac->block<1, 2>(r, 2 * i) = 2 * d.transpose() / l2;
+          jac->block<1, 2>(r, 2 * j) = -2 * d.transpose() / l2;
+        }
+        break;
+      }
+    }
+  }
+  return ok;
+}
+
+}  // namespace holdfast

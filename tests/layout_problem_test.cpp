@@ -1,0 +1,189 @@
+// Tests of the layout NLP (optimize/layout_problem.h): the rows' Jacobian against central finite
+// differences, and the rows' optimum in t at a fixed layout against the model evaluated the
+// direct way (Gripper + EvaluateCases + FindWorst).
+#include "holdfast/optimize/layout_problem.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace holdfast {
+namespace {
+
+LinearRegion Box(double x0, double x1, double y0, double y1) {
+  LinearRegion r;
+  r.a.resize(4, 2);
+  r.a << 1, 0, -1, 0, 0, 1, 0, -1;
+  r.b.resize(4);
+  r.b << x1, -x0, y1, -y0;
+  return r;
+}
+
+LoadCase Case(const std::string& name, const std::array<double, 6>& w) {
+  LoadCase c;
+  c.name = name;
+  c.wrench = Wrench::FromArray(w);
+  return c;
+}
+
+// Four shapes: a circle, a turned square, a slot (rounded rectangle) and a triangle, each with
+// its reference point at the origin; loads with tangential parts and moments of both signs.
+LayoutProblemData MixedShapes(LayoutObjective objective) {
+  LayoutProblemData d;
+  d.cups.emplace_back(Lip::Circle(0.025, {0, 0}));
+  d.cups.emplace_back(Lip::Square(0.04, {0, 0}, 0.3), 1.5);
+  d.cups.emplace_back(Lip::RoundedRectangle({0.06, 0.03}, 0.015, {0, 0}, 0.7));
+  d.cups.emplace_back(Lip::Polygon({{-0.02, -0.015}, {0.025, -0.01}, {0.0, 0.025}}, {0, 0}, 0.0));
+  d.cups[0].rim = 0.005;
+  d.p_atm = 100000.0;
+  d.loads = {Case("hang", {3, -2, -60, 1.5, -2.0, 0.4}), Case("tilt", {-25, 10, -20, -3.0, 1.0, -0.8}),
+             Case("swing", {15, 30, -40, 2.0, 2.5, 1.2})};
+  d.hold.vacuum_level = 0.6;
+  d.hold.friction = 0.5;
+  d.hold.safety_detach = 1.3;
+  d.hold.safety_slip = 1.5;
+  for (int i = 0; i < 4; ++i) d.regions.push_back(Box(-0.2, 0.2, -0.15, 0.15));
+  d.gap = 0.01;
+  d.objective = objective;
+  return d;
+}
+
+Eigen::VectorXd MixedCentres() {
+  Eigen::VectorXd c(8);
+  c << -0.11, -0.07, 0.12, -0.05, 0.09, 0.08, -0.08, 0.06;
+  return c;
+}
+
+// Reference: central differences of Evaluate's rows with steps of 1e-6 of the length scale (m)
+// and of t; their truncation error is O(h^2) ~ 1e-12 relative and the rounding error about
+// 1e-16 / 1e-6 = 1e-10 relative, far below the 1e-5 the issue asks for. The error of a row is
+// measured relative to the largest entry of that row.
+double MaxRelativeJacobianError(const LayoutProblem& p, const Eigen::VectorXd& x) {
+  Eigen::VectorXd g;
+  Eigen::MatrixXd jac;
+  std::string why;
+  EXPECT_TRUE(p.Evaluate(x, &g, &jac, &why)) << why;
+  Eigen::MatrixXd fd(jac.rows(), jac.cols());
+  for (int v = 0; v < x.size(); ++v) {
+    const double h = v + 1 == x.size() ? 1e-6 : 1e-6 * p.length_scale();
+    Eigen::VectorXd xp = x, xm = x, gp, gm;
+    xp(v) += h;
+    xm(v) -= h;
+    EXPECT_TRUE(p.Evaluate(xp, &gp, nullptr));
+    EXPECT_TRUE(p.Evaluate(xm, &gm, nullptr));
+    fd.col(v) = (gp - gm) / (2 * h);
+  }
+  double worst = 0.0;
+  for (int r = 0; r < jac.rows(); ++r) {
+    const double scale = std::max(jac.row(r).cwiseAbs().maxCoeff(), 1e-300);
+    const double e = (fd.row(r) - jac.row(r)).cwiseAbs().maxCoeff() / scale;
+    EXPECT_LT(e, 1e-5) << p.RowName(r);
+    worst = std::max(worst, e);
+  }
+  // Entries outside the fixed structure must be zero.
+  Eigen::MatrixXd mask = Eigen::MatrixXd::Zero(jac.rows(), jac.cols());
+  for (const auto& [r, c] : p.JacobianStructure()) mask(r, c) = 1.0;
+  EXPECT_EQ((jac.array() * (1.0 - mask.array())).cwiseAbs().maxCoeff(), 0.0);
+  return worst;
+}
+
+// The layout of MixedCentres with epigraph t, checked row by row.
+void CheckJacobian(LayoutObjective objective, double t) {
+  const LayoutProblem p(MixedShapes(objective));
+  Eigen::VectorXd x(9);
+  x << MixedCentres(), t;
+  const double e = MaxRelativeJacobianError(p, x);
+  std::printf("%s: max relative FD error %.2e over %d rows\n",
+              std::string(ToString(objective)).c_str(), e, p.num_constraints());
+}
+
+TEST(LayoutProblem, DetachJacobianMatchesFiniteDifferences) {
+  CheckJacobian(LayoutObjective::kDetach, 0.4);
+}
+// t is the friction bound here; the pressure rows sit at the operating level 0.6.
+TEST(LayoutProblem, SlipJacobianMatchesFiniteDifferences) {
+  CheckJacobian(LayoutObjective::kSlip, 0.3);
+}
+// Pressure rows at 0.7 / S_detach, slip rows at 0.7, both depending on t.
+TEST(LayoutProblem, HoldJacobianMatchesFiniteDifferences) {
+  CheckJacobian(LayoutObjective::kHold, 0.7);
+}
+
+// At a fixed layout the NLP's value is the smallest t with every model row >= 0 (the rows rise
+// with t). Reference: the model's worst case by EvaluateCases (vl_min by MinimumVacuum's ratio
+// search, f_min by SolveFriction, the vacuum against slip by VacuumAgainstSlip's root search),
+// a different route from the rows. At that t the smallest row must be zero to the solvers'
+// tolerances (1e-8: VacuumAgainstSlip stops at 1e-10 in 1/f, the circle form is lowered by
+// 1e-9 at most) and every row non-negative; a t 1e-6 lower must violate a row.
+void ExpectRowsTightAtModelObjective(LayoutObjective objective) {
+  const LayoutProblem p(MixedShapes(objective));
+  const Eigen::VectorXd c = MixedCentres();
+  const LayoutValue v = p.EvaluateLayout(c);
+  ASSERT_TRUE(v.solved);
+  ASSERT_TRUE(std::isfinite(v.objective));
+  auto min_model_row = [&](double t) {
+    Eigen::VectorXd x(9), g;
+    x << c, t;
+    EXPECT_TRUE(p.Evaluate(x, &g, nullptr));
+    double m = std::numeric_limits<double>::infinity();
+    for (int r = 0; r < p.num_constraints(); ++r)
+      if (p.RowName(r).rfind("pressure", 0) == 0 || p.RowName(r).rfind("slip", 0) == 0)
+        m = std::min(m, g(r));
+    return m;
+  };
+  const double at = min_model_row(v.objective);
+  EXPECT_NEAR(at, 0.0, 1e-8) << ToString(objective) << " objective " << v.objective;
+  EXPECT_LT(min_model_row(v.objective - 1e-6 * std::abs(v.objective)), 0.0);
+  std::printf("%s: model objective %.9g, smallest row there %.2e\n",
+              std::string(ToString(objective)).c_str(), v.objective, at);
+}
+
+TEST(LayoutProblem, DetachRowsTightAtWorstVacuumLevel) {
+  ExpectRowsTightAtModelObjective(LayoutObjective::kDetach);
+}
+TEST(LayoutProblem, SlipRowsTightAtWorstFriction) {
+  ExpectRowsTightAtModelObjective(LayoutObjective::kSlip);
+}
+TEST(LayoutProblem, HoldRowsTightAtRequiredVacuum) {
+  ExpectRowsTightAtModelObjective(LayoutObjective::kHold);
+}
+
+// The gap and region rows against their closed forms: two circles of radius r + rim touching
+// with the gap give a zero gap row; a centre on a region edge gives a zero region row.
+TEST(LayoutProblem, GapAndRegionRowsAgainstClosedForm) {
+  LayoutProblemData d = MixedShapes(LayoutObjective::kDetach);
+  d.cups = {Cup(Lip::Circle(0.02, {0, 0})), Cup(Lip::Circle(0.03, {0, 0}))};
+  d.cups[0].rim = 0.004;
+  d.regions.resize(2);
+  const LayoutProblem p(d);
+  EXPECT_DOUBLE_EQ(p.FootprintRadius(0), 0.024);
+  const double dist = 0.024 + 0.03 + d.gap;
+  Eigen::VectorXd x(5), g;
+  x << -0.2, 0.0, -0.2 + dist, 0.0, 0.5;
+  ASSERT_TRUE(p.Evaluate(x, &g, nullptr));
+  const int last = p.num_constraints() - 1;
+  EXPECT_NEAR(g(last), 0.0, 1e-12) << p.RowName(last);
+  // Cup 0 sits on x = -0.2, the region's left edge: its row "-x <= 0.2" is zero.
+  bool found = false;
+  for (int r = 0; r < p.num_constraints(); ++r)
+    if (p.RowName(r) == "region of cup 0, row 1") {
+      EXPECT_NEAR(g(r), 0.0, 1e-14);
+      found = true;
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST(LayoutProblem, MisuseThrows) {
+  LayoutProblemData d = MixedShapes(LayoutObjective::kDetach);
+  d.regions.pop_back();
+  EXPECT_THROW(LayoutProblem{d}, std::invalid_argument);
+  d = MixedShapes(LayoutObjective::kDetach);
+  d.regions[1].b(0) = -1.0;  // x <= -1 and x >= -0.2: empty
+  EXPECT_THROW(LayoutProblem{d}, std::invalid_argument);
+  EXPECT_THROW(LayoutObjectiveFromString("grip"), std::invalid_argument);
+  EXPECT_EQ(LayoutObjectiveFromString("hold"), LayoutObjective::kHold);
+}
+
+}  // namespace
+}  // namespace holdfast
