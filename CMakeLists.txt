@@ -16,7 +16,9 @@ find_package(OpenMP REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Ipopt 3.11 ships no CMake config: pkg-config only.
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(CGAL REQUIRED)  # header-only (CGAL 5.5): exact kernel, Minkowski sums, Booleans
 
 set(HOLDFAST_WARNINGS -Wall -Wextra -Wpedantic)
 

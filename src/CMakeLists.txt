@@ -3,6 +3,9 @@
 add_library(holdfast
   geometry/lip.cpp
   geometry/lip_moments.cpp
+  geometry/face.cpp
+  geometry/face_cgal.cpp
+  geometry/placement_region.cpp
   model/wrench.cpp
   model/load_case.cpp
   model/motion.cpp
@@ -14,10 +17,15 @@ add_library(holdfast
   model/evaluate.cpp
   model/vacuum_needed.cpp
   model/sizing_rule.cpp
+  optimize/layout_problem.cpp
+  optimize/ipopt_layout.cpp
+  optimize/nlopt_layout.cpp
+  optimize/layout_optimizer.cpp
   io/atomic_file.cpp
   io/input_error.cpp
   io/input_file.cpp
   io/instance.cpp
+  io/dxf_face.cpp
   io/catalog.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp
   io/result_json.cpp
@@ -40,4 +48,10 @@ target_include_directories(holdfast PUBLIC ${PROJECT_SOURCE_DIR}/include
 target_compile_definitions(holdfast PUBLIC HOLDFAST_VERSION="${PROJECT_VERSION}")
 target_link_libraries(holdfast
   PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IPOPT PkgConfig::CAIRO OpenMP::OpenMP_CXX)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IPOPT PkgConfig::NLOPT PkgConfig::CAIRO OpenMP::OpenMP_CXX)
+target_link_libraries(holdfast PRIVATE CGAL::CGAL)
+# dxflib (Debian libdxflib-dev) ships no CMake config: one header directory and one library.
+find_path(DXFLIB_INCLUDE_DIR dxflib/dl_dxf.h REQUIRED)
+find_library(DXFLIB_LIBRARY dxflib REQUIRED)
+target_include_directories(holdfast SYSTEM PRIVATE ${DXFLIB_INCLUDE_DIR})
+target_link_libraries(holdfast PRIVATE ${DXFLIB_LIBRARY})
