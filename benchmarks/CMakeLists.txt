@@ -6,3 +6,7 @@ target_link_libraries(model_benchmark PRIVATE holdfast::holdfast benchmark::benc
 add_executable(gripper_benchmark gripper_benchmark.cpp)
 target_compile_options(gripper_benchmark PRIVATE ${HOLDFAST_WARNINGS})
 target_link_libraries(gripper_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)
+
+add_executable(placement_benchmark placement_benchmark.cpp)
+target_compile_options(placement_benchmark PRIVATE ${HOLDFAST_WARNINGS})
+target_link_libraries(placement_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)

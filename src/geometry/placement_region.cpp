@@ -534,6 +534,9 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
     for (const auto& piece : MergedConvexPieces(part, options.merge_pieces))
       region.pieces.push_back(MakePiece(piece));
   }
+  // Largest first: the optimiser tries the roomiest pieces before the slivers along curves.
+  std::stable_sort(region.pieces.begin(), region.pieces.end(),
+                   [](const ConvexPiece& a, const ConvexPiece& b) { return a.area > b.area; });
   region.area = CGAL::to_double(area);
   std::ostringstream msg;
   msg << region.components.size() << " component(s), " << region.pieces.size()

@@ -82,7 +82,9 @@ struct RegionComponent {
 struct PlacementRegion {
   /// The region as polygons with holes (for pictures and reports).
   std::vector<RegionComponent> components;
-  /// A decomposition of the region into convex pieces with disjoint interiors covering it.
+  /// A decomposition of the region into convex pieces with disjoint interiors covering it,
+  /// largest area first. Along a polygonised curve every edge needs its own piece (a convex
+  /// piece cannot hold two edges of a convex obstacle), so curved holes bring many small pieces.
   std::vector<ConvexPiece> pieces;
   /// Area of the region, m^2 (exact area of the computed polygons, rounded once).
   double area = 0.0;
