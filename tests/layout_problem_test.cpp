@@ -8,52 +8,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "layout_examples.h"
+
 namespace holdfast {
 namespace {
 
-LinearRegion Box(double x0, double x1, double y0, double y1) {
-  LinearRegion r;
-  r.a.resize(4, 2);
-  r.a << 1, 0, -1, 0, 0, 1, 0, -1;
-  r.b.resize(4);
-  r.b << x1, -x0, y1, -y0;
-  return r;
-}
-
-LoadCase Case(const std::string& name, const std::array<double, 6>& w) {
-  LoadCase c;
-  c.name = name;
-  c.wrench = Wrench::FromArray(w);
-  return c;
-}
-
-// Four shapes: a circle, a turned square, a slot (rounded rectangle) and a triangle, each with
-// its reference point at the origin; loads with tangential parts and moments of both signs.
-LayoutProblemData MixedShapes(LayoutObjective objective) {
-  LayoutProblemData d;
-  d.cups.emplace_back(Lip::Circle(0.025, {0, 0}));
-  d.cups.emplace_back(Lip::Square(0.04, {0, 0}, 0.3), 1.5);
-  d.cups.emplace_back(Lip::RoundedRectangle({0.06, 0.03}, 0.015, {0, 0}, 0.7));
-  d.cups.emplace_back(Lip::Polygon({{-0.02, -0.015}, {0.025, -0.01}, {0.0, 0.025}}, {0, 0}, 0.0));
-  d.cups[0].rim = 0.005;
-  d.p_atm = 100000.0;
-  d.loads = {Case("hang", {3, -2, -60, 1.5, -2.0, 0.4}), Case("tilt", {-25, 10, -20, -3.0, 1.0, -0.8}),
-             Case("swing", {15, 30, -40, 2.0, 2.5, 1.2})};
-  d.hold.vacuum_level = 0.6;
-  d.hold.friction = 0.5;
-  d.hold.safety_detach = 1.3;
-  d.hold.safety_slip = 1.5;
-  for (int i = 0; i < 4; ++i) d.regions.push_back(Box(-0.2, 0.2, -0.15, 0.15));
-  d.gap = 0.01;
-  d.objective = objective;
-  return d;
-}
-
-Eigen::VectorXd MixedCentres() {
-  Eigen::VectorXd c(8);
-  c << -0.11, -0.07, 0.12, -0.05, 0.09, 0.08, -0.08, 0.06;
-  return c;
-}
+using testing::MixedCentres;
+using testing::MixedShapes;
 
 // Reference: central differences of Evaluate's rows with steps of 1e-6 of the length scale (m)
 // and of t; their truncation error is O(h^2) ~ 1e-12 relative and the rounding error about
@@ -147,6 +108,10 @@ TEST(LayoutProblem, SlipRowsTightAtWorstFriction) {
 }
 TEST(LayoutProblem, HoldRowsTightAtRequiredVacuum) {
   ExpectRowsTightAtModelObjective(LayoutObjective::kHold);
+  // Slip governs there, so the slip rows are the tight ones.
+  const LayoutProblem p(MixedShapes(LayoutObjective::kHold));
+  const LayoutValue v = p.EvaluateLayout(MixedCentres());
+  EXPECT_GT(v.vl_required, 1.01 * p.data().hold.safety_detach * v.vl_min);
 }
 
 // The gap and region rows against their closed forms: two circles of radius r + rim touching
@@ -172,6 +137,11 @@ TEST(LayoutProblem, GapAndRegionRowsAgainstClosedForm) {
       found = true;
     }
   EXPECT_TRUE(found);
+  // Other shapes take their bounding circle about the reference point: a square of side
+  // 0.04 m its half diagonal, the 0.06 m x 0.03 m slot its half length.
+  const LayoutProblem q(MixedShapes(LayoutObjective::kDetach));
+  EXPECT_NEAR(q.FootprintRadius(1), 0.02 * std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(q.FootprintRadius(2), 0.03, 1e-15);
 }
 
 TEST(LayoutProblem, MisuseThrows) {

@@ -5,6 +5,7 @@
 #include <coin/IpTNLP.hpp>
 
 #include <cassert>
+#include <mutex>
 #include <sstream>
 #include <string>
 
@@ -18,10 +19,21 @@ using Ipopt::Number;
 
 constexpr double kIpoptInf = 2e19;  // |bound| >= 1e19 (nlp_upper_bound_inf) is no bound
 
+// Ipopt 3.11's MUMPS keeps Fortran module state (dmumps_load: "Attempt to DEALLOCATE
+// unallocated 'load_flops'" with two concurrent solves): Ipopt's own work, the linear algebra
+// included, runs under this lock, one solve at a time. The callbacks release it while they
+// evaluate the rows (the K solves of the slip rows dominate), so starts still overlap there.
+std::mutex ipopt_mutex;
+
 class LayoutNlp : public Ipopt::TNLP {
  public:
-  LayoutNlp(const LayoutProblem* problem, const Eigen::VectorXd& x0)
-      : problem_(problem), x0_(x0), n_(problem->num_variables()), m_(problem->num_constraints()) {}
+  LayoutNlp(const LayoutProblem* problem, const Eigen::VectorXd& x0,
+            std::unique_lock<std::mutex>* lock)
+      : problem_(problem),
+        x0_(x0),
+        n_(problem->num_variables()),
+        m_(problem->num_constraints()),
+        lock_(lock) {}
 
   struct Outcome {
     bool finalized = false;
@@ -79,6 +91,7 @@ class LayoutNlp : public Ipopt::TNLP {
 
   bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
     assert(n == n_ && m == m_);
+    (void)n;
     if (!Update(x, new_x)) return false;
     for (Index j = 0; j < m; ++j) g[j] = g_(j);
     return true;
@@ -87,6 +100,8 @@ class LayoutNlp : public Ipopt::TNLP {
   bool eval_jac_g(Index n, const Number* x, bool new_x, Index m, Index nele_jac, Index* i_row,
                   Index* j_col, Number* values) override {
     assert(n == n_ && m == m_);
+    (void)n;
+    (void)m;
     const auto& s = problem_->JacobianStructure();
     assert(nele_jac == static_cast<Index>(s.size()));
     (void)nele_jac;
@@ -157,7 +172,15 @@ class LayoutNlp : public Ipopt::TNLP {
         const Eigen::Map<const Eigen::VectorXd> xv(x, n_);
         std::string why;
         have_ = true;
-        valid_ = problem_->Evaluate(xv, &g_, &jac_, &why);
+        // The rows touch nothing of Ipopt's: other solves may run meanwhile.
+        lock_->unlock();
+        try {
+          valid_ = problem_->Evaluate(xv, &g_, &jac_, &why);
+        } catch (...) {
+          lock_->lock();
+          throw;
+        }
+        lock_->lock();
         if (!valid_) error_ = why;
       }
       return valid_;
@@ -174,6 +197,7 @@ class LayoutNlp : public Ipopt::TNLP {
   const LayoutProblem* problem_;
   Eigen::VectorXd x0_;
   Index n_, m_;
+  std::unique_lock<std::mutex>* lock_;  // held by SolveWithIpopt around Ipopt's work
   Eigen::VectorXd g_;
   Eigen::MatrixXd jac_;
   bool have_ = false, valid_ = false, callback_failed_ = false;
@@ -186,6 +210,7 @@ class LayoutNlp : public Ipopt::TNLP {
 LocalResult SolveWithIpopt(const LayoutProblem& problem, const Eigen::VectorXd& x0,
                            const OptimizeOptions& options) {
   LocalResult result;
+  std::unique_lock<std::mutex> lock(ipopt_mutex);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto& opts = *app->Options();
   opts.SetIntegerValue("print_level", 0);
@@ -202,7 +227,7 @@ LocalResult SolveWithIpopt(const LayoutProblem& problem, const Eigen::VectorXd& 
     return result;
   }
   // The SmartPtr owns the adapter; `adapter` only reads its outcome while `nlp` is alive.
-  auto* adapter = new LayoutNlp(&problem, x0);
+  auto* adapter = new LayoutNlp(&problem, x0, &lock);
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = adapter;
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   const auto& out = adapter->outcome();

@@ -406,9 +406,8 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
           dh(2 * i + 1) += fv(2) * iu.d - xi.z() * gi(0);
         }
         if (jac) dh += dh_df * dfs;
-        const double f_min = 1.0 / h;
         if (obj == LayoutObjective::kSlip) {
-          g(r) = t - f_min;
+          g(r) = t - 1.0 / h;
           if (jac) {
             jac->row(r) = dh / (h * h);  // -df = dh / h^2
             (*jac)(r, nt) += 1.0;
@@ -418,7 +417,6 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
           g(r) = scale * h - 1.0;
           if (jac) jac->row(r) = scale * dh;
         }
-        (void)f_min;
         break;
       }
       case RowKind::kRegion: {
