@@ -75,6 +75,11 @@ TEST(PlacementRegionTest, SquareHoleIsGrownIntoARoundedSquare) {
   EXPECT_LE(region.area, exact);
   ASSERT_EQ(region.components.size(), 1u);
   EXPECT_EQ(region.components[0].holes.size(), 1u);
+  // Orientation does not matter: the same face with every ring turned the other way.
+  Face turned = face;
+  turned.outer = Reversed(turned.outer);
+  turned.holes[0] = Reversed(turned.holes[0]);
+  EXPECT_NEAR(ComputePlacementRegion(turned, RoundCup(r, 0.0), 0.0, m).area, region.area, 1e-15);
 }
 
 TEST(PlacementRegionTest, LShapedFaceHasAFilletAtTheReflexCorner) {
@@ -305,6 +310,43 @@ TEST(PlacementRegionTest, CheckLayoutUsesTheCoresOfOvalsAndPolygons) {
   // Bounding radii: the oval's half length plus the rim, the square's half diagonal.
   EXPECT_NEAR(FootprintBoundingRadius(oval), 0.032, 1e-15);
   EXPECT_NEAR(FootprintBoundingRadius(square), 0.02 * std::sqrt(2.0), 1e-15);
+}
+
+TEST(PlacementRegionTest, PairExclusionZoneHoldsEveryTooCloseOffset) {
+  // Independent reference: CheckLayout's exact pair distance. An oval with a rim and a square
+  // turned 45 deg: every offset outside the zone keeps the gap; every offset that breaks it is
+  // inside; inside by more than the tolerance breaks it. Two round cups: an N-gon of inradius
+  // R_a + R_b + gap (its rows' offsets all equal that sum).
+  Cup oval(Lip::RoundedRectangle({0.07, 0.03}, 0.015, {0.0, 0.0}, 0.0));
+  oval.rim = 0.003;
+  const Cup square(Lip::Square(0.04, {0.0, 0.0}, 0.0));
+  const double angle_a = 0.3, angle_b = kPi / 4, gap = 0.005;
+  const ConvexPiece zone = PairExclusionZone(oval, angle_a, square, angle_b, gap);
+  const Face face = Plate(1.0, 1.0);
+  const Eigen::Vector2d cb(0.5, 0.5);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.12, 0.12);
+  int outside = 0, too_close = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Eigen::Vector2d d(u(rng), u(rng));
+    const LayoutCheck check = CheckLayout(
+        face, {PlaceCup(oval, cb + d, angle_a), PlaceCup(square, cb, angle_b)}, 0.0, gap);
+    const double v = zone.Violation(d);
+    if (v > 0.0) {
+      ++outside;
+      EXPECT_TRUE(check.feasible) << "d = " << d.transpose() << ": " << check.violations[0];
+    }
+    if (!check.feasible) {
+      ++too_close;
+      EXPECT_LE(v, 0.0) << "d = " << d.transpose();
+    }
+    if (v < -PlacementOptions{}.tolerance) EXPECT_FALSE(check.feasible) << "d = " << d.transpose();
+  }
+  EXPECT_GT(outside, 500);
+  EXPECT_GT(too_close, 500);
+  const ConvexPiece round = PairExclusionZone(RoundCup(0.02, 0.002), 0.0, RoundCup(0.01, 0.0), 1.0, gap);
+  EXPECT_NEAR(round.b.minCoeff(), 0.022 + 0.01 + gap, 1e-15);
+  EXPECT_NEAR(round.b.maxCoeff(), 0.022 + 0.01 + gap, 1e-15);
 }
 
 TEST(PlacementRegionTest, MisuseThrows) {

@@ -47,10 +47,12 @@ Eigen::Vector2d ToEigen(const Point& p) {
   return Eigen::Vector2d(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
 }
 
-Polygon ToPolygon(const Ring& ring, bool reverse) {
+// The ring as an exact polygon, counter-clockwise whatever its given orientation (the face is
+// meant to arrive validated, but a clockwise outline would silently invert every sum).
+Polygon CounterClockwise(const Ring& ring) {
   Polygon p;
   for (const auto& v : ring) p.push_back(ToPoint(v));
-  if (reverse) p.reverse_orientation();
+  if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
   return p;
 }
 
@@ -455,6 +457,28 @@ double FootprintBoundingRadius(const Cup& cup) {
   return r + core.radius;
 }
 
+ConvexPiece PairExclusionZone(const Cup& a, double angle_a, const Cup& b, double angle_b,
+                              double gap, const PlacementOptions& options) {
+  using namespace detail;
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("PlacementOptions: " + why);
+  if (!(std::isfinite(gap) && gap >= 0.0))
+    throw std::invalid_argument("gap must be finite and >= 0 m (got " + std::to_string(gap) + ")");
+  const Core core_a = FootprintCore(PlaceCup(a, Eigen::Vector2d::Zero(), angle_a).lip, a.rim);
+  const Core core_b = FootprintCore(PlaceCup(b, Eigen::Vector2d::Zero(), angle_b).lip, b.rim);
+  // C_a - C_b is the hull of the vertex differences (the cores' hulls, for concave polygons).
+  std::vector<Point> differences;
+  for (const auto& p : core_a.points)
+    for (const auto& q : core_b.points) differences.push_back(ToPoint(p) + (CGAL::ORIGIN - ToPoint(q)));
+  std::vector<Point> hull;
+  CGAL::convex_hull_2(differences.begin(), differences.end(), std::back_inserter(hull));
+  Core zone;
+  for (const auto& p : hull) zone.points.push_back(ToEigen(p));
+  const double grow = core_a.radius + core_b.radius + gap;
+  const Polygon polygon = GrownCore(zone, grow, grow > 0.0 ? DiscSides(grow, options) : 0, 0.0);
+  return MakePiece(std::vector<Point>(polygon.vertices_begin(), polygon.vertices_end()));
+}
+
 PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double angle,
                                        double margin, const PlacementOptions& options) {
   using namespace detail;
@@ -485,8 +509,10 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
   const Eigen::Vector2d pad = Eigen::Vector2d::Constant(2.0 * reach + box.diagonal().norm());
   const Eigen::Vector2d lo = box.min() - pad, hi = box.max() + pad;
   const Ring frame = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
-  PolygonWithHoles outside(ToPolygon(frame, false));
-  outside.add_hole(ToPolygon(face.outer, true));
+  PolygonWithHoles outside(CounterClockwise(frame));
+  Polygon outline = CounterClockwise(face.outer);
+  outline.reverse_orientation();  // a hole of the frame
+  outside.add_hole(outline);
   const PolygonWithHoles outside_grown = CGAL::minkowski_sum_2(outside, minus_s);
   PolygonSet allowed;
   for (auto h = outside_grown.holes_begin(); h != outside_grown.holes_end(); ++h) {
@@ -506,9 +532,9 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
 
   // Minus every hole and keep-out grown by -S.
   std::vector<PolygonWithHoles> blocked;
-  for (const auto& h : face.holes) blocked.push_back(CGAL::minkowski_sum_2(ToPolygon(h, true), minus_s));
+  for (const auto& h : face.holes) blocked.push_back(CGAL::minkowski_sum_2(CounterClockwise(h), minus_s));
   for (const auto& k : face.keep_outs)
-    blocked.push_back(CGAL::minkowski_sum_2(ToPolygon(k, false), minus_s));
+    blocked.push_back(CGAL::minkowski_sum_2(CounterClockwise(k), minus_s));
   if (!blocked.empty()) {
     PolygonSet obstacles;
     obstacles.join(blocked.begin(), blocked.end());

@@ -111,9 +111,21 @@ Cup PlaceCup(const Cup& cup, const Eigen::Vector2d& position, double angle);
 /// constraint is exact; for others it is conservative (CheckLayout is the exact test).
 double FootprintBoundingRadius(const Cup& cup);
 
+/// The exclusion zone of two cups at fixed angles, for a linear gap constraint between non-round
+/// cups: with d = c_a - c_b the difference of their centres (m), the footprints of `a` turned by
+/// `angle_a` and `b` turned by `angle_b` come closer than `gap` only if d lies in the interior of
+/// the zone Z = (C_a - C_b) (+) D(rho_a + rho_b + gap), C the cores (convex hulls of them for
+/// non-convex polygon lips). The returned piece is the circumscribed polygon of Z (its disc an
+/// N-gon within PlacementOptions::tolerance), so it holds Z: any row k with
+/// a.row(k) d >= b(k) is a sufficient linear constraint (choose one row per pair, as one piece per
+/// cup for containment). For two round cups Z is the disc |d| < R_a + R_b + gap.
+ConvexPiece PairExclusionZone(const Cup& a, double angle_a, const Cup& b, double angle_b,
+                              double gap, const PlacementOptions& options = {});
+
 /// The region of `cup`'s reference point, turned by `angle` (rad) about its centre, where its
 /// footprint keeps `margin` (m, >= 0) from the outline, the holes and the keep-outs of `face`
-/// (outer CCW, holes CW, keep-outs CCW, as after validation). An empty region is data (with a
+/// (simple rings, holes inside the outline, as after validation; any orientation: each ring is
+/// taken counter-clockwise for the sums). An empty region is data (with a
 /// message); negative margin or invalid options throw std::invalid_argument, a lip that is not
 /// of the core-plus-disc form throws GeometryError.
 PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double angle,
@@ -139,7 +151,8 @@ struct LayoutCheck {
   [[nodiscard]] bool ok() const { return feasible; }
 };
 
-/// Exact feasibility of placed cups on `face` (validated orientation) with margin and gap (m).
+/// Exact feasibility of placed cups on `face` (validated: simple rings; inclusion tests do not
+/// depend on orientation) with margin and gap (m).
 /// Distances are between the footprints' cores (exact squared distances between segments in
 /// CGAL's exact kernel), compared exactly with (rho + margin)^2 or (rho_a + rho_b + gap)^2;
 /// a footprint crossing a boundary or containing an obstacle is found by exact intersection
