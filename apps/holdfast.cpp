@@ -87,7 +87,8 @@ holdfast::Instance LoadWithCups(const std::string& file) {
   return inst;
 }
 
-int RunAnalyze(const std::string& file, bool json, int threads, const std::string& picture) {
+int RunAnalyze(const std::string& file, bool json, int threads, const std::string& picture,
+               bool per_cup) {
   const holdfast::Instance inst = LoadWithCups(file);
   PrintWarnings(inst);
   const Analysis a = Evaluate(inst, threads);
@@ -95,7 +96,7 @@ int RunAnalyze(const std::string& file, bool json, int threads, const std::strin
   if (json) {
     std::cout << holdfast::AnalysisToJson(inst, a.results, &a.rules) << "\n";
   } else {
-    std::cout << holdfast::AnalysisTable(inst, a.results, &a.rules);
+    std::cout << holdfast::AnalysisTable(inst, a.results, &a.rules, per_cup);
   }
   return Verdict(a.results);
 }
@@ -143,6 +144,9 @@ int main(int argc, char** argv) {
   std::string analyze_picture;
   analyze->add_option("--picture", analyze_picture,
                       "Also draw the gripper with its lip pressure in the worst case (.svg or .png)");
+  bool analyze_per_cup = false;
+  analyze->add_flag("--per-cup", analyze_per_cup,
+                    "Print each cup's vacuum force, line load and lowest pressure for every case");
   int threads = 1;
   analyze->add_option("--threads", threads, "Threads over the load cases (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
@@ -177,7 +181,7 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*analyze) return RunAnalyze(analyze_file, analyze_json, threads, analyze_picture);
+    if (*analyze) return RunAnalyze(analyze_file, analyze_json, threads, analyze_picture, analyze_per_cup);
     if (*sweep) return RunSweep(sweep_file, sweep_out, threads);
     if (*catalog) return RunCatalog(catalog_file, catalog_json);
   } catch (const holdfast::InputError& e) {

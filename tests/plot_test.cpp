@@ -247,14 +247,17 @@ TEST_F(SweepOutputTest, PaperExampleTiltSweep) {
   const Csv csv = ReadCsv(out / "sweep.csv");
   ASSERT_EQ(csv.rows.size(), 91u);
   for (const auto& row : csv.rows) EXPECT_EQ(row.size(), csv.header.size());
-  EXPECT_EQ(csv.header.size(), 19u + 4u);  // the documented columns and 4 square corners
+  EXPECT_EQ(csv.header.size(), 22u + 4u);  // the documented columns and 4 square corners
   for (int i = 0; i < 4; ++i)
-    EXPECT_EQ(csv.Column("p_corner" + std::to_string(i) + "_cup0"), 19u + i);
+    EXPECT_EQ(csv.Column("p_corner" + std::to_string(i) + "_cup0"), 22u + i);
 
   const auto& row90 = csv.rows.back();
   EXPECT_EQ(row90[csv.Column("case")], "tilt@90");
   EXPECT_EQ(row90[csv.Column("group")], "tilt");
   EXPECT_EQ(Parse(row90[csv.Column("parameter")]), 90.0);
+  EXPECT_EQ(row90[csv.Column("parameter_name")], "angle");
+  EXPECT_EQ(row90[csv.Column("parameter_unit")], "deg");
+  EXPECT_EQ(Parse(row90[csv.Column("vl_required")]), results.back().needed.required);
   // Shortest round-trip text: the value read back is the very double the model computed.
   EXPECT_EQ(Parse(row90[csv.Column("vl_min")]), results.back().detachment.vl_min);
   EXPECT_EQ(Parse(row90[csv.Column("f_min")]), results.back().friction.f_min);

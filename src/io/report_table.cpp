@@ -25,13 +25,9 @@ double Tenth(double v) {
 }
 
 // The cups' share of the case that needs the most vacuum.
-void CupsOfCase(const Instance& inst, const std::vector<CaseResult>& results,
-                const std::string& name, std::ostringstream& os) {
-  const CaseResult* r = nullptr;
-  for (const auto& c : results)
-    if (c.name == name) r = &c;
+void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& os) {
   if (!r || r->cups.size() < 2) return;
-  os << "cups in case " << name << " (at vacuum level " << Fmt("%.1f", 100 * inst.hold.vacuum_level)
+  os << "cups in case " << r->name << " (at vacuum level " << Fmt("%.1f", 100 * inst.hold.vacuum_level)
      << " %):\n";
   char line[256];
   std::snprintf(line, sizeof line, "  %4s %-16s %12s %12s %12s %22s\n", "cup", "name",
@@ -91,7 +87,7 @@ void Rules(const Instance& inst, const SizingComparison& s, std::ostringstream& 
 }  // namespace
 
 std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& results,
-                          const SizingComparison* rules) {
+                          const SizingComparison* rules, bool every_case_cups) {
   std::ostringstream os;
   os << "instance " << inst.name << ": " << inst.cups.size() << " cup(s), vacuum level "
      << Fmt("%.1f", 100 * inst.hold.vacuum_level) << " %, p_atm " << inst.p_atm << " Pa";
@@ -130,7 +126,8 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   os << "worst vl_min " << Percent(w.vl_min) << " % at " << w.vl_min_case;
   if (w.f_min) os << "; worst f_min " << Fmt("%.4f", *w.f_min) << " at " << w.f_min_case;
   os << "\n";
-  CupsOfCase(inst, results, w.vl_required_case, os);
+  for (const auto& r : results)
+    if (every_case_cups || r.name == w.vl_required_case) CupsOfCase(inst, &r, os);
   Needed(inst, w, os);
   if (rules) Rules(inst, *rules, os);
   bool holds = true;

@@ -111,13 +111,11 @@ std::string CornerColumn(std::size_t i, int cup) {
 std::string CsvText(const std::vector<CaseResult>& results, const std::vector<CaseKey>& keys) {
   const std::vector<CaseResult::Corner> no_corners;
   const auto& corners = results.empty() ? no_corners : results.front().corners;
-  // The parameter column says what it holds unless it is the pose angle (or a mix).
-  const CaseKey* common = CommonParameter(keys);
-  const std::string parameter_column = common && common->parameter_name != "angle"
-                                           ? CsvCell(ParameterText(*common))
-                                           : "parameter";
-  std::string out = "case,group," + parameter_column +
-                    ",Fx,Fy,Fz,Tx,Ty,Tz,p0,a,b,p_min,vl_min,f_min,x_K,y_K,sense,holds";
+  // The swept value keeps its column name "parameter" whatever it is; what it is and its unit
+  // follow in parameter_name and parameter_unit.
+  std::string out =
+      "case,group,parameter,parameter_name,parameter_unit"
+      ",Fx,Fy,Fz,Tx,Ty,Tz,p0,a,b,p_min,vl_min,f_min,x_K,y_K,sense,holds,vl_required";
   // Cells are appended one by one rather than with "," + cell: fewer temporaries, and GCC 12
   // raises a false -Wrestrict on the latter (GCC bug 105329).
   auto cell = [&out](const std::string& text) {
@@ -133,6 +131,8 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
     out += CsvCell(c.name);
     cell(CsvCell(keys[r].group));
     cell(keys[r].parameter ? Number(*keys[r].parameter) : std::string());
+    cell(keys[r].parameter ? CsvCell(keys[r].parameter_name) : std::string());
+    cell(keys[r].parameter ? CsvCell(keys[r].parameter_unit) : std::string());
     for (double v : c.wrench.ToArray()) cell(Number(v));
     for (double v : {c.field.p0, c.field.a, c.field.b, c.p_min.value, c.detachment.vl_min,
                      has_f ? c.friction.f_min : kNaN, has_k ? c.friction.k.x() : kNaN,
@@ -140,6 +140,7 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
       cell(Number(v));
     cell(has_f ? std::to_string(c.friction.sense) : std::string());
     cell(c.holds() ? "true" : "false");
+    cell(Number(c.needed.required));
     // Corners are the same for every case of one instance; a short list gives empty cells.
     for (std::size_t i = 0; i < corners.size(); ++i)
       cell(i < c.corners.size() ? Number(c.corners[i].p) : std::string());

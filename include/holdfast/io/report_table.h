@@ -13,7 +13,8 @@ namespace holdfast {
 
 /// A fixed-width table, one row per load case; the cups in the worst case; the vacuum needed
 /// and the margins; with `rules`, the sizing rules beside the model; then the verdict.
+/// With `every_case_cups`, the cups' share is printed for every case, not only the worst.
 std::string AnalysisTable(const Instance& instance, const std::vector<CaseResult>& results,
-                          const SizingComparison* rules = nullptr);
+                          const SizingComparison* rules = nullptr, bool every_case_cups = false);
 
 }  // namespace holdfast

@@ -11,10 +11,10 @@
 namespace holdfast {
 
 /// Writes into `out_dir` (created if missing):
-/// - `sweep.csv`: one row per load case: case, group, parameter, Fx..Tz, p0, a, b, p_min,
-///   vl_min, f_min, x_K, y_K, sense, holds, then one column per lip corner pressure; the
-///   parameter column is headed by the parameter's name and unit ("time (s)",
-///   "acceleration.z (m/s^2)") when the cases share one that is not the pose angle;
+/// - `sweep.csv`: one row per load case: case, group, parameter, parameter_name ("angle",
+///   "time", "acceleration.z", ...), parameter_unit ("deg", "s", "m/s^2"), Fx..Tz, p0, a, b,
+///   p_min, vl_min, f_min, x_K, y_K, sense, holds, vl_required (the vacuum the case needs with
+///   the safety factors), then one column per lip corner pressure;
 /// - `vl_min.svg|png` (Fig. 12), `pressure.svg|png` (p0 and corner pressures, Fig. 13),
 ///   `k.svg|png` (x_K, y_K, Fig. 14), `f_min.svg|png` (Fig. 15), against the sweep parameter,
 ///   labelled with its name and unit (the case index where a case carries no parameter or the
