@@ -17,7 +17,9 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "holdfast/geometry/face.h"
 #include "holdfast/io/catalog.h"
+#include "holdfast/io/dxf_face.h"
 #include "holdfast/io/input_file.h"
 
 namespace holdfast {
@@ -399,29 +401,53 @@ class InstanceParser {
     return 0.5 * (m + m.transpose());
   }
 
-  // Only the form for now: the face polygon is validated (with CGAL) when the optimiser needs it.
+  // part.face: a polygon with holes and keep-outs in file units, or a DXF file (its `scale` in m
+  // per drawing unit) with keep-outs in file units; validated (ValidateFace) and kept, in metres.
   void ParseFace(const Json& v, const std::string& path) {
-    const Json& face = Object(v, path);
-    WarnUnknown(face, path, {"outer", "holes", "dxf", "scale"});
-    const Json* outer = Find(face, "outer");
-    const Json* dxf = Find(face, "dxf");
+    const Json& obj = Object(v, path);
+    WarnUnknown(obj, path, {"outer", "holes", "keep_out", "dxf", "scale"});
+    const Json* outer = Find(obj, "outer");
+    const Json* dxf = Find(obj, "dxf");
     if (outer && dxf) Fail(path, "give either 'outer' or 'dxf', not both");
     if (!outer && !dxf) Fail(path, "needs 'outer' (a polygon [[x, y], ...]) or 'dxf' (a file)");
+    Face face;
+    face.source = source_ + ": " + path;
     if (outer) {
-      FacePolygon(*outer, Field(path, "outer"));
-      if (const Json* holes = Find(face, "holes")) {
+      face.outer = FacePolygon(*outer, Field(path, "outer"));
+      if (const Json* holes = Find(obj, "holes")) {
         const std::string holes_path = Field(path, "holes");
         const Json& list = Array(*holes, holes_path);
-        for (std::size_t i = 0; i < list.size(); ++i) FacePolygon(list[i], Item(holes_path, i));
+        for (std::size_t i = 0; i < list.size(); ++i)
+          face.holes.push_back(FacePolygon(list[i], Item(holes_path, i)));
       }
-      if (Find(face, "scale")) Warn("field '" + Field(path, "scale") + "' applies only to 'dxf'");
-      return;
+      if (Find(obj, "scale")) Warn("field '" + Field(path, "scale") + "' applies only to 'dxf'");
+    } else {
+      face = DxfFacePart(obj, *dxf, path);
     }
+    if (const Json* keep = Find(obj, "keep_out")) {
+      const std::string keep_path = Field(path, "keep_out");
+      const Json& list = Array(*keep, keep_path);
+      for (std::size_t i = 0; i < list.size(); ++i)
+        face.keep_outs.push_back(FacePolygon(list[i], Item(keep_path, i)));
+    }
+    FaceCheckOptions options;
+    options.max_abs_coordinate = kMaxLength;
+    options.message_unit = unit_;
+    const FaceCheck check = ValidateFace(&face, options);
+    for (const std::string& w : check.warnings) Warn("field '" + Field(path, w.substr(0, w.find(": "))) + "'" + w.substr(w.find(": ")));
+    if (!check.ok()) Fail(Field(path, check.field), check.problem);
+    inst_.face = std::move(face);
+  }
+
+  // The face of part.face.dxf (outline and holes, in metres); its errors name the field.
+  Face DxfFacePart(const Json& obj, const Json& dxf, const std::string& path) {
     const std::string dxf_path = Field(path, "dxf");
-    const std::string file = String(*dxf, dxf_path);
+    const std::string file = String(dxf, dxf_path);
     if (file.empty()) Fail(dxf_path, "must name a file");
-    if (const Json* s = Find(face, "scale")) Positive(*s, Field(path, "scale"), kMaxLength, " m");
-    if (Find(face, "holes")) Warn("field '" + Field(path, "holes") + "' applies only to 'outer'");
+    DxfFaceOptions options;
+    if (const Json* s = Find(obj, "scale"))
+      options.scale = Positive(*s, Field(path, "scale"), kMaxLength, " m");
+    if (Find(obj, "holes")) Warn("field '" + Field(path, "holes") + "' applies only to 'outer'");
     std::filesystem::path p(file);
     if (p.is_relative()) p = base_dir_ / p;
     std::error_code ec;
@@ -431,12 +457,21 @@ class InstanceParser {
                          "': " + (ec ? ec.message() : std::string("no such file")));
     if (std::filesystem::is_directory(status))
       Fail(dxf_path, "cannot read file '" + p.string() + "': is a directory");
+    try {
+      DxfFace read = ReadDxfFace(p, options);
+      for (const std::string& w : read.warnings) Warn("field '" + dxf_path + "': " + w);
+      return std::move(read.face);
+    } catch (const InputError& e) {
+      Fail(dxf_path, e.what());
+    }
   }
 
-  void FacePolygon(const Json& v, const std::string& path) {
-    const auto pts = Points(v, path);
+  // At least three [x, y] points, in metres.
+  Ring FacePolygon(const Json& v, const std::string& path) {
+    auto pts = Points(v, path);
     if (pts.size() < 3)
       Fail(path, "a polygon needs at least 3 points (got " + std::to_string(pts.size()) + ")");
+    return pts;
   }
 
   void ParseCups(const Json& v) {

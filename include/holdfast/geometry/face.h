@@ -4,6 +4,7 @@
 /// plane (MODEL.md "Layout optimisation"), with keep-out zones the lips must not touch.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,62 @@ struct Face {
   std::vector<Ring> keep_outs;  ///< regions the lips must not touch (counter-clockwise)
   std::string source;           ///< where it came from ("part.face", a DXF path), for messages
 };
+
+/// Signed area of a ring by the shoelace formula, m^2: positive when counter-clockwise.
+/// Summed about the first vertex, so that far-off coordinates lose no more than they must.
+double SignedArea(const Ring& ring);
+
+/// Area of the material, m^2: |outer| minus the |holes| (keep-outs are material: not subtracted).
+/// Meaningful for a validated face (holes inside the outer and disjoint).
+double Area(const Face& face);
+
+/// Centroid of the material (outer minus holes), m: the first moments of the rings' shoelace
+/// triangles over Area(face). Undefined (NaN) for a face of zero area.
+Eigen::Vector2d Centroid(const Face& face);
+
+/// Axis-aligned bounding box of a ring, m (empty for an empty ring).
+Eigen::AlignedBox2d BoundingBox(const Ring& ring);
+
+/// Bounding box of the face, m: that of its outer ring (holes lie inside it).
+Eigen::AlignedBox2d BoundingBox(const Face& face);
+
+/// Which ring of a face a finding of ValidateFace is about.
+enum class FaceRing { kOuter, kHole, kKeepOut };
+
+/// Options of ValidateFace.
+struct FaceCheckOptions {
+  /// m: a vertex with |x| or |y| beyond this is rejected (the instance's bound on lengths).
+  double max_abs_coordinate = 1e6;
+  /// m per unit of the coordinates quoted in messages (the file's unit: 0.001 for mm).
+  double message_unit = 1.0;
+};
+
+/// The verdict of ValidateFace: the first fault found (in the order outer, holes, keep-outs, and
+/// by edge within a ring) and the non-fatal remarks.
+struct FaceCheck {
+  bool valid = true;
+  FaceRing ring = FaceRing::kOuter;  ///< the ring at fault (when !valid)
+  int index = -1;                    ///< its index among the holes or keep-outs; -1 for outer
+  std::string field;                 ///< the ring's JSON name: "outer", "holes[1]", "keep_out[0]"
+  std::string problem;               ///< one line: "hole crosses the outline at (0.12, 0.05)"
+  /// Remarks that did not stop validation, each "FIELD: text" ("outer: 1 repeated consecutive
+  /// vertex removed (vertex 4)").
+  std::vector<std::string> warnings;
+  [[nodiscard]] bool ok() const { return valid; }
+};
+
+/// Validates `face` and normalises it in place (exact predicates of CGAL's Epick kernel):
+/// removes repeated consecutive vertices (the closing repeat of the first one too) with a
+/// warning; rejects non-finite or too large coordinates, rings of fewer than 3 distinct
+/// vertices, rings of zero area (all vertices on one line), self-intersecting rings (naming the
+/// edges, numbered by their first vertex in the ring as given, and an approximate point), holes
+/// that cross or touch the outline or each other, lie outside the outline or inside another
+/// hole; orients the outer ring counter-clockwise, holes clockwise and keep-outs
+/// counter-clockwise. Keep-outs must be simple but may cross the outline and each other.
+/// O(n log n + k) in the total number of vertices n (a box-intersection sweep over the edges; k
+/// pairs of edges with overlapping boxes, about 2n for a sensible face) plus one point location
+/// per hole in the outer ring and per pair of holes with overlapping boxes.
+/// On failure the face is left partly normalised.
+FaceCheck ValidateFace(Face* face, const FaceCheckOptions& options = {});
 
 }  // namespace holdfast

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "holdfast/geometry/face.h"
 #include "holdfast/io/input_error.h"
 #include "holdfast/model/cup.h"
 #include "holdfast/model/evaluate.h"
@@ -27,6 +28,11 @@ struct Instance {
   HoldCriteria hold;              ///< vacuum.level, part.friction, safety factors
   std::optional<double> vacuum_max;  ///< vacuum.max, the generator's best level
   std::vector<LoadCase> loads;    ///< every load case, sweeps expanded, in file order
+  /// part.face in metres, validated and normalised (ValidateFace: outer counter-clockwise, holes
+  /// clockwise, keep-outs counter-clockwise); from `outer`/`holes`/`keep_out` (file units) or
+  /// from `dxf` (ReadDxfFace, `scale` m per drawing unit) plus `keep_out` (file units). Unset
+  /// when the file gives no face.
+  std::optional<Face> face;
   std::vector<std::string> warnings;  ///< unknown fields and other non-fatal remarks
 };
 
@@ -44,7 +50,9 @@ struct Instance {
 /// part.mass and part.com. Numbers beyond any physical gripper (lengths over 1e6 m, masses over
 /// 1e9 kg, sweeps of more than 100000 steps, ...) are rejected rather than left to overflow.
 /// Unknown fields are not errors: each adds "FILE: unknown field 'path' ignored" to `warnings`.
-/// `part.face` and `optimize` are only checked for form here; the face itself is not kept.
+/// `part.face` is validated whole (ValidateFace; a DXF face read with ReadDxfFace), its faults
+/// named by field ("part.face.holes[1]: hole crosses the outline at (0.12, 0.05)", coordinates
+/// in file units), and kept in `face`; `optimize` is only checked for form here.
 Instance LoadInstance(const std::filesystem::path& path);
 
 /// The same from text; `source` names it in errors; relative paths resolve against `base_dir`.

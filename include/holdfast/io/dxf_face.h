@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// The part's face from a DXF drawing (INTERFACE.md `part.face.dxf`, `batch` DXF faces), read
+/// with dxflib: closed LWPOLYLINE / POLYLINE (bulges are arcs), chains of LINE, ARC and open
+/// polylines joined end to end into closed loops, CIRCLE. The largest closed loop (by area) is
+/// the outline, the loops inside it are holes; a loop outside the outline is an error (one part
+/// per file: a second outline is ambiguous). SPLINE and ELLIPSE are errors (convert them to
+/// polylines in CAD); annotation and other entities (TEXT, DIMENSION, POINT, HATCH, INSERT, ...)
+/// are ignored with a warning, and are an error when nothing else is drawn. Entities inside
+/// BLOCKS are not drawn unless inserted, and INSERT is not expanded: explode blocks first.
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "holdfast/geometry/face.h"
+
+namespace holdfast {
+
+struct DxfFaceOptions {
+  /// m per drawing unit. Unset: from the header's $INSUNITS when it names a unit, else 0.001
+  /// (millimetres). When given it wins over $INSUNITS (a warning says so if they differ).
+  std::optional<double> scale;
+  /// m: the largest distance between an arc and its polygon. Arcs are polygonised
+  /// conservatively: the polygon of the outline lies inside the true outline and that of a hole
+  /// contains the true hole (vertices on the arc where the material is on the arc's concave
+  /// side, on tangents outside it otherwise), so a lip inside the polygon face is on the part.
+  double chord_tolerance = 1e-5;
+  /// m: ends of LINE, ARC and open polylines closer than this are joined; a larger gap leaves
+  /// an open loop, which is an error.
+  double join_tolerance = 1e-5;
+  /// Entities on a layer whose name starts with one of these are not read (e.g. "zone_" for the
+  /// quality zones of a leather hide, which are material, not holes). Empty: every layer.
+  std::vector<std::string> ignored_layer_prefixes;
+};
+
+/// A face read from a DXF file.
+struct DxfFace {
+  Face face;                ///< validated (ValidateFace), in metres, `source` = the file
+  double scale = 0.001;     ///< m per drawing unit, as used
+  std::string scale_from;   ///< "given", "$INSUNITS = 4 (mm)" or "default (mm)"
+  std::size_t loops = 0;    ///< closed loops found (outline + holes)
+  std::vector<std::string> warnings;  ///< each "FILE: remark"
+};
+
+/// Reads the face of a DXF file. Throws InputError(file, "", problem) with a one-line problem
+/// for an unreadable file, a file that is not an ASCII DXF (binary data, a binary DXF, a line
+/// where a group code must be), no entities, no supported entities, SPLINE or ELLIPSE, an open
+/// loop ("loop of 3 entities starting at (x, y) is not closed: gap 0.4 mm"), loops outside the
+/// outline, and every fault of ValidateFace (quoting the loop by its first point, in drawing
+/// units). Coordinates beyond 1e6 m after scaling are rejected.
+DxfFace ReadDxfFace(const std::filesystem::path& path, const DxfFaceOptions& options = {});
+
+/// The same from the file's text; `source` names it in errors and in Face::source.
+DxfFace ParseDxfFace(const std::string& text, const std::string& source,
+                     const DxfFaceOptions& options = {});
+
+}  // namespace holdfast

@@ -1,0 +1,581 @@
+#include "holdfast/io/dxf_face.h"
+
+#include <dxflib/dl_creationadapter.h>
+#include <dxflib/dl_dxf.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string_view>
+
+#include "holdfast/io/input_error.h"
+#include "holdfast/io/input_file.h"
+
+namespace holdfast {
+namespace detail {
+namespace {
+
+using Vec = Eigen::Vector2d;
+constexpr double kPi = std::numbers::pi;
+constexpr double kDefaultScale = 0.001;  // m per drawing unit: millimetres
+constexpr std::size_t kMaxArcSteps = 100000;
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+std::string At(const Vec& p) {
+  std::string s(1, '(');  // appended, not "(" + ...: GCC 12 warns falsely (-Wrestrict) on that
+  s += Num(p.x());
+  s += ", ";
+  s += Num(p.y());
+  s += ')';
+  return s;
+}
+
+// A straight edge (bulge 0) or an arc from a to b, in drawing units. bulge = tan(theta / 4),
+// theta the arc's signed included angle (positive counter-clockwise), as in LWPOLYLINE.
+struct Prim {
+  Vec a, b;
+  double bulge = 0.0;
+};
+
+// Prims in order, end to end; `entities` counts the DXF entities it was made of.
+struct Chain {
+  std::vector<Prim> prims;
+  std::size_t entities = 1;
+  std::string kind;  // the first entity's type, for messages
+  Vec start() const { return prims.front().a; }
+  Vec end() const { return prims.back().b; }
+  void Reverse() {
+    std::reverse(prims.begin(), prims.end());
+    for (Prim& p : prims) {
+      std::swap(p.a, p.b);
+      p.bulge = -p.bulge;
+    }
+  }
+};
+
+// Signed area of a closed chain, drawing units^2: the chords' shoelace plus each arc's circular
+// segment, (r^2 / 2)(theta - sin theta), signed like theta.
+double ChainArea(const Chain& c) {
+  const Vec o = c.start();
+  double a = 0.0;
+  for (const Prim& p : c.prims) {
+    const Vec u = p.a - o, v = p.b - o;
+    a += 0.5 * (u.x() * v.y() - u.y() * v.x());
+    if (p.bulge != 0.0) {
+      const double theta = 4.0 * std::atan(p.bulge);
+      const double d = (p.b - p.a).norm();
+      const double r = d / (2.0 * std::sin(std::abs(theta) / 2.0));
+      a += 0.5 * r * r * (theta - std::sin(theta));
+    }
+  }
+  return a;
+}
+
+// The polygon of a closed chain whose material lies on its left. Arcs turning left (centre on
+// the material side) get vertices on the arc, arcs turning right get vertices on tangents
+// outside it: either way the polygon stays in the material, within `tol` of the arc.
+Ring Polygonise(const Chain& c, double tol) {
+  Ring ring;
+  for (const Prim& p : c.prims) {
+    ring.push_back(p.a);
+    if (p.bulge == 0.0) continue;
+    const double theta = 4.0 * std::atan(p.bulge);
+    const Vec chord = p.b - p.a;
+    const double d = chord.norm();
+    if (d == 0.0) continue;
+    const double r = d / (2.0 * std::sin(std::abs(theta) / 2.0));
+    const Vec left(-chord.y() / d, chord.x() / d);
+    const Vec centre = 0.5 * (p.a + p.b) + left * (0.5 * d * (1.0 - p.bulge * p.bulge) / (2.0 * p.bulge));
+    const double a0 = std::atan2(p.a.y() - centre.y(), p.a.x() - centre.x());
+    const bool inscribed = theta > 0.0;
+    const double x = std::min(tol / r, 1.0);
+    const double step_max = inscribed ? 2.0 * std::acos(1.0 - x) : 2.0 * std::acos(1.0 / (1.0 + x));
+    std::size_t n = static_cast<std::size_t>(std::ceil(std::abs(theta) / std::max(step_max, 1e-300)));
+    n = std::clamp<std::size_t>(n, static_cast<std::size_t>(std::ceil(std::abs(theta) / (kPi / 2))),
+                                kMaxArcSteps);
+    const double phi = theta / static_cast<double>(n);
+    if (inscribed) {
+      for (std::size_t k = 1; k < n; ++k) {
+        const double t = a0 + phi * static_cast<double>(k);
+        ring.push_back(centre + r * Vec(std::cos(t), std::sin(t)));
+      }
+    } else {
+      const double rr = r / std::cos(phi / 2.0);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double t = a0 + phi * (static_cast<double>(k) + 0.5);
+        ring.push_back(centre + rr * Vec(std::cos(t), std::sin(t)));
+      }
+    }
+  }
+  return ring;
+}
+
+// Crossing number of q against a polygon (plain: the exact checks come in ValidateFace).
+bool Inside(const Ring& ring, const Vec& q) {
+  bool in = false;
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const Vec& a = ring[i];
+    const Vec& b = ring[j];
+    if ((a.y() > q.y()) != (b.y() > q.y()) &&
+        q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
+      in = !in;
+  }
+  return in;
+}
+
+// What a scan of the group codes finds before dxflib reads the file.
+struct Scan {
+  std::map<std::string, std::size_t> entities;  // type -> count, in ENTITIES
+  std::size_t total = 0;
+  bool has_entities_section = false;
+  std::optional<int> insunits;
+};
+
+[[noreturn]] void Fail(const std::string& source, const std::string& problem) {
+  throw InputError(source, "", problem);
+}
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  return s;
+}
+
+Scan ScanGroups(const std::string& text, const std::string& source) {
+  if (text.rfind("AutoCAD Binary DXF", 0) == 0)
+    Fail(source, "is a binary DXF, which is not supported: save it as ASCII DXF");
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+      Fail(source, "is not a DXF file: binary data at byte " + std::to_string(i));
+  }
+  Scan scan;
+  std::size_t pos = 0, line = 0;
+  std::string section;
+  bool in_section_name = false, want_insunits = false, any = false;
+  while (pos < text.size()) {
+    auto next_line = [&]() -> std::optional<std::string_view> {
+      if (pos >= text.size()) return std::nullopt;
+      std::size_t e = text.find('\n', pos);
+      if (e == std::string::npos) e = text.size();
+      std::string_view s(text.data() + pos, e - pos);
+      pos = e + 1;
+      ++line;
+      return Trim(s);
+    };
+    const auto code_text = next_line();
+    if (!code_text) break;
+    if (code_text->empty() && pos >= text.size()) break;  // trailing newline
+    int code = 0;
+    const auto [ptr, ec] = std::from_chars(code_text->data(), code_text->data() + code_text->size(), code);
+    if (ec != std::errc() || ptr != code_text->data() + code_text->size() || code < 0 || code > 1071) {
+      std::string shown(code_text->substr(0, 40));
+      for (char& ch : shown)
+        if (static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
+      Fail(source, "is not a DXF file: line " + std::to_string(line) +
+                       " should be a group code (an integer), found '" + shown + "'");
+    }
+    const auto value = next_line();
+    if (!value) Fail(source, "is truncated: group code " + std::to_string(code) + " at line " +
+                                 std::to_string(line) + " has no value");
+    any = true;
+    if (in_section_name && code == 2) {
+      section = std::string(*value);
+      if (section == "ENTITIES") scan.has_entities_section = true;
+      in_section_name = false;
+      continue;
+    }
+    in_section_name = false;
+    if (code == 0) {
+      if (*value == "SECTION") {
+        in_section_name = true;
+      } else if (*value == "ENDSEC") {
+        section.clear();
+      } else if (section == "ENTITIES" && *value != "VERTEX" && *value != "SEQEND") {
+        ++scan.entities[std::string(*value)];
+        ++scan.total;
+      }
+    }
+    if (section == "HEADER") {
+      if (code == 9) want_insunits = *value == "$INSUNITS";
+      else if (want_insunits && code == 70) {
+        int u = 0;
+        std::from_chars(value->data(), value->data() + value->size(), u);
+        scan.insunits = u;
+        want_insunits = false;
+      }
+    }
+  }
+  if (!any) Fail(source, "is empty: not a DXF file");
+  if (!scan.has_entities_section) Fail(source, "has no ENTITIES section: nothing is drawn");
+  if (scan.total == 0) Fail(source, "has no entities: the ENTITIES section is empty");
+  return scan;
+}
+
+// m per unit of $INSUNITS and its name; {0, ""} for unitless (0) and unknown codes.
+struct Unit {
+  double metres = 0.0;
+  const char* name = "";
+};
+Unit InsUnits(int code) {
+  switch (code) {
+    case 1: return {0.0254, "inch"};
+    case 2: return {0.3048, "foot"};
+    case 4: return {0.001, "mm"};
+    case 5: return {0.01, "cm"};
+    case 6: return {1.0, "m"};
+    case 7: return {1000.0, "km"};
+    case 8: return {2.54e-8, "microinch"};
+    case 9: return {2.54e-5, "mil"};
+    case 10: return {0.9144, "yard"};
+    case 13: return {1e-6, "micron"};
+    case 14: return {0.1, "dm"};
+    default: return {};
+  }
+}
+
+// Collects the drawn geometry of the ENTITIES section from dxflib's callbacks.
+class Collector : public DL_CreationAdapter {
+ public:
+  explicit Collector(const std::vector<std::string>& ignored_layer_prefixes)
+      : ignored_(ignored_layer_prefixes) {}
+  std::vector<Chain> closed, open;
+  std::map<std::string, std::size_t> rejected;  // SPLINE, ELLIPSE, 3D polylines and meshes
+
+  void addBlock(const DL_BlockData&) override { Flush(), in_block_ = true; }
+  void endBlock() override { Flush(), in_block_ = false; }
+  // Not endSection: dxflib calls it at every group code 0, between a POLYLINE and its VERTEX.
+  void endSequence() override { Flush(); }
+  void endEntity() override {}
+
+  void addLine(const DL_LineData& d) override {
+    if (Skip()) return;
+    Chain c;
+    c.kind = "LINE";
+    c.prims.push_back({Vec(d.x1, d.y1), Vec(d.x2, d.y2), 0.0});
+    open.push_back(std::move(c));
+  }
+  void addArc(const DL_ArcData& d) override {
+    if (Skip()) return;
+    const bool mirror = Mirrored();
+    double a1 = d.angle1, a2 = d.angle2;
+    double sweep = std::fmod(a2 - a1, 360.0);
+    if (sweep <= 0.0) sweep += 360.0;
+    const Vec c(d.cx, d.cy);
+    auto at = [&](double deg) {
+      const double t = deg * kPi / 180.0;
+      Vec p = c + d.radius * Vec(std::cos(t), std::sin(t));
+      if (mirror) p.x() = -p.x();
+      return p;
+    };
+    Chain ch;
+    ch.kind = "ARC";
+    const double sign = mirror ? -1.0 : 1.0;
+    if (sweep >= 360.0 - 1e-9) {  // a full circle drawn as an ARC
+      ch.prims.push_back({at(a1), at(a1 + 180.0), sign});
+      ch.prims.push_back({at(a1 + 180.0), at(a1), sign});
+      closed.push_back(std::move(ch));
+      return;
+    }
+    // Split beyond a half turn so that no bulge exceeds 1 (better conditioned centres).
+    const int pieces = sweep > 180.0 ? 2 : 1;
+    for (int k = 0; k < pieces; ++k) {
+      const double s0 = a1 + sweep * k / pieces, s1 = a1 + sweep * (k + 1) / pieces;
+      ch.prims.push_back({at(s0), at(s1), sign * std::tan((s1 - s0) * kPi / 180.0 / 4.0)});
+    }
+    open.push_back(std::move(ch));
+  }
+  void addCircle(const DL_CircleData& d) override {
+    if (Skip()) return;
+    Vec c(d.cx, d.cy);
+    if (Mirrored()) c.x() = -c.x();
+    Chain ch;
+    ch.kind = "CIRCLE";
+    const Vec e(d.radius, 0.0);
+    ch.prims.push_back({c + e, c - e, 1.0});
+    ch.prims.push_back({c - e, c + e, 1.0});
+    closed.push_back(std::move(ch));
+  }
+  void addPolyline(const DL_PolylineData& d) override {
+    if (Skip()) return;
+    if (d.flags & (8 | 16 | 64)) {  // 3D polyline, polygon mesh, polyface mesh
+      ++rejected["3D POLYLINE"];
+      return;
+    }
+    poly_ = true;
+    poly_closed_ = (d.flags & 1) != 0;
+    poly_mirror_ = Mirrored();
+    vertices_.clear();
+  }
+  void addVertex(const DL_VertexData& d) override {
+    if (!poly_) return;
+    vertices_.push_back({Vec(poly_mirror_ ? -d.x : d.x, d.y), poly_mirror_ ? -d.bulge : d.bulge});
+  }
+  void addSpline(const DL_SplineData&) override { Reject("SPLINE"); }
+  void addEllipse(const DL_EllipseData&) override { Reject("ELLIPSE"); }
+
+  // Other entities end a polyline too (LWPOLYLINE has no SEQEND).
+  void addPoint(const DL_PointData&) override { Flush(); }
+  void addText(const DL_TextData&) override { Flush(); }
+  void addMText(const DL_MTextData&) override { Flush(); }
+  void addInsert(const DL_InsertData&) override { Flush(); }
+  void addHatch(const DL_HatchData&) override { Flush(); }
+  void addSolid(const DL_SolidData&) override { Flush(); }
+
+  void Flush() {
+    if (!poly_) return;
+    poly_ = false;
+    if (vertices_.size() < 2) return;  // a polyline of one vertex draws nothing
+    Chain c;
+    c.kind = "POLYLINE";
+    for (std::size_t i = 0; i + 1 < vertices_.size(); ++i)
+      c.prims.push_back({vertices_[i].p, vertices_[i + 1].p, vertices_[i].bulge});
+    if (poly_closed_) {
+      // A closing repeat of the first vertex is common: the closing edge is then empty.
+      if (vertices_.back().p != vertices_.front().p)
+        c.prims.push_back({vertices_.back().p, vertices_.front().p, vertices_.back().bulge});
+      closed.push_back(std::move(c));
+    } else {
+      open.push_back(std::move(c));
+    }
+  }
+
+ private:
+  struct Vertex {
+    Vec p;
+    double bulge;
+  };
+  // Ends any polyline; true for an entity not to be read (in a block, on an ignored layer).
+  bool Skip() {
+    Flush();
+    if (in_block_) return true;
+    const std::string layer = getAttributes().getLayer();
+    for (const std::string& prefix : ignored_)
+      if (layer.rfind(prefix, 0) == 0) return true;
+    return false;
+  }
+  void Reject(const char* type) {
+    if (!Skip()) ++rejected[type];
+  }
+  // The entity's OCS: an extrusion of (0, 0, -1) mirrors x (the arbitrary axis algorithm).
+  bool Mirrored() {
+    const double* dir = getExtrusion()->getDirection();
+    return dir[2] < 0.0;
+  }
+
+  const std::vector<std::string>& ignored_;
+  bool in_block_ = false;
+  bool poly_ = false, poly_closed_ = false, poly_mirror_ = false;
+  std::vector<Vertex> vertices_;
+};
+
+// Joins open chains end to end (ends within `tol`) into closed chains; throws for a chain that
+// does not close.
+void JoinChains(std::vector<Chain> open, double tol, double scale, const std::string& source,
+                std::vector<Chain>* closed) {
+  struct End {
+    double x;
+    std::size_t chain;
+    bool at_start;
+  };
+  std::vector<End> ends;
+  ends.reserve(2 * open.size());
+  for (std::size_t i = 0; i < open.size(); ++i) {
+    ends.push_back({open[i].start().x(), i, true});
+    ends.push_back({open[i].end().x(), i, false});
+  }
+  std::sort(ends.begin(), ends.end(), [](const End& a, const End& b) { return a.x < b.x; });
+  std::vector<bool> used(open.size(), false);
+  // The nearest free end within tol of q, as (chain, at_start).
+  auto nearest = [&](const Vec& q) -> std::optional<std::pair<std::size_t, bool>> {
+    auto it = std::lower_bound(ends.begin(), ends.end(), q.x() - tol,
+                               [](const End& e, double x) { return e.x < x; });
+    std::optional<std::pair<std::size_t, bool>> best;
+    double best_d = tol;
+    for (; it != ends.end() && it->x <= q.x() + tol; ++it) {
+      if (used[it->chain]) continue;
+      const Chain& c = open[it->chain];
+      const double d = ((it->at_start ? c.start() : c.end()) - q).norm();
+      if (d <= best_d) {
+        best_d = d;
+        best = std::pair{it->chain, it->at_start};
+      }
+    }
+    return best;
+  };
+  for (std::size_t i = 0; i < open.size(); ++i) {
+    if (used[i]) continue;
+    used[i] = true;
+    Chain loop = std::move(open[i]);
+    bool closes = false;
+    for (int direction = 0; direction < 2 && !closes; ++direction) {
+      while (true) {
+        if ((loop.end() - loop.start()).norm() <= tol && (loop.prims.size() > 1 || loop.prims[0].bulge != 0)) {
+          closes = true;
+          break;
+        }
+        const auto next = nearest(loop.end());
+        if (!next) break;
+        used[next->first] = true;
+        Chain piece = std::move(open[next->first]);
+        if (!next->second) piece.Reverse();
+        piece.prims.front().a = loop.end();  // snap the joint
+        loop.prims.insert(loop.prims.end(), piece.prims.begin(), piece.prims.end());
+        loop.entities += piece.entities;
+      }
+      if (!closes) loop.Reverse();  // grow from the other end
+    }
+    if (!closes) {
+      Fail(source, "loop of " + std::to_string(loop.entities) + " entit" +
+                       (loop.entities == 1 ? "y" : "ies") + " starting at " + At(loop.start()) +
+                       " is not closed: gap " + Num((loop.end() - loop.start()).norm() * scale * 1e3) +
+                       " mm");
+    }
+    loop.prims.back().b = loop.start();
+    closed->push_back(std::move(loop));
+  }
+}
+
+}  // namespace
+}  // namespace detail
+
+DxfFace ParseDxfFace(const std::string& text, const std::string& source,
+                     const DxfFaceOptions& options) {
+  using namespace detail;
+  const Scan scan = ScanGroups(text, source);
+  DxfFace out;
+  // Units.
+  const Unit ins = scan.insunits ? InsUnits(*scan.insunits) : Unit{};
+  if (options.scale) {
+    out.scale = *options.scale;
+    out.scale_from = "given";
+    if (ins.metres > 0 && std::abs(ins.metres - out.scale) > 1e-12 * ins.metres)
+      out.warnings.push_back(source + ": the given scale " + Num(out.scale) +
+                             " m per unit overrides $INSUNITS = " + std::to_string(*scan.insunits) +
+                             " (" + ins.name + ")");
+  } else if (ins.metres > 0) {
+    out.scale = ins.metres;
+    out.scale_from = "$INSUNITS = " + std::to_string(*scan.insunits) + " (" + ins.name + ")";
+  } else {
+    out.scale = kDefaultScale;
+    out.scale_from = "default (mm)";
+  }
+  if (!(out.scale > 0.0) || !std::isfinite(out.scale))
+    throw std::invalid_argument("ParseDxfFace: scale must be positive and finite");
+
+  Collector collector(options.ignored_layer_prefixes);
+  {
+    std::istringstream in(text);
+    DL_Dxf dxf;
+    if (!dxf.in(in, &collector)) Fail(source, "cannot be read as DXF");
+    collector.Flush();
+  }
+  if (!collector.rejected.empty()) {
+    std::string list;
+    for (const auto& [type, n] : collector.rejected)
+      list += (list.empty() ? "" : ", ") + std::to_string(n) + " " + type;
+    Fail(source, "has unsupported curves: " + list +
+                     " (convert them to polylines; supported: LWPOLYLINE, POLYLINE, LINE, ARC, "
+                     "CIRCLE)");
+  }
+  static const char* const kSupported[] = {"LWPOLYLINE", "POLYLINE", "LINE", "ARC", "CIRCLE"};
+  std::string ignored;
+  std::size_t supported = 0;
+  for (const auto& [type, n] : scan.entities) {
+    if (std::find(std::begin(kSupported), std::end(kSupported), type) != std::end(kSupported)) {
+      supported += n;
+      continue;
+    }
+    ignored += (ignored.empty() ? "" : ", ") + std::to_string(n) + " " + type;
+  }
+  if (supported == 0)
+    Fail(source, "has no supported entities: found " + ignored +
+                     " (supported: LWPOLYLINE, POLYLINE, LINE, ARC, CIRCLE)");
+  if (!ignored.empty()) out.warnings.push_back(source + ": ignored entities: " + ignored);
+
+  const double tol = options.join_tolerance / out.scale;
+  std::vector<Chain> loops = std::move(collector.closed);
+  JoinChains(std::move(collector.open), tol, out.scale, source, &loops);
+  if (loops.empty()) Fail(source, "has no closed loop");
+
+  // The outline: the largest loop by area (arcs included).
+  std::vector<double> area(loops.size());
+  std::size_t outer = 0;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    area[i] = ChainArea(loops[i]);
+    if (std::abs(area[i]) > std::abs(area[outer])) outer = i;
+  }
+  // Material on the left: the outline counter-clockwise, the holes clockwise.
+  if (area[outer] < 0) loops[outer].Reverse();
+  const double chord = options.chord_tolerance / out.scale;
+  Face& face = out.face;
+  face.source = source;
+  face.outer = Polygonise(loops[outer], chord);
+  std::vector<std::string> names{"outline (loop starting at " + At(loops[outer].start()) + ")"};
+  std::size_t outside = 0;
+  std::optional<Vec> first_outside;
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    if (i == outer) continue;
+    if (!Inside(face.outer, loops[i].start())) {
+      if (!first_outside) first_outside = loops[i].start();
+      ++outside;
+      continue;
+    }
+    if (area[i] > 0) loops[i].Reverse();
+    face.holes.push_back(Polygonise(loops[i], chord));
+    names.push_back("hole (loop starting at " + At(loops[i].start()) + ")");
+  }
+  if (outside > 0)
+    Fail(source, std::to_string(outside) + " closed loop" + (outside == 1 ? " lies" : "s lie") +
+                     " outside the outline (the first starting at " + At(*first_outside) +
+                     "): one part per file");
+  out.loops = 1 + face.holes.size();
+  for (Ring* r : [&] {
+         std::vector<Ring*> all{&face.outer};
+         for (Ring& h : face.holes) all.push_back(&h);
+         return all;
+       }())
+    for (Vec& p : *r) p *= out.scale;
+
+  FaceCheckOptions check_options;
+  check_options.message_unit = out.scale;
+  FaceCheck check = ValidateFace(&face, check_options);
+  auto name_of = [&](const std::string& field) -> std::string {
+    if (field == "outer") return names[0];
+    if (field.rfind("holes[", 0) == 0) {
+      const std::size_t i = std::stoul(field.substr(6));
+      if (i + 1 < names.size()) return names[i + 1];
+    }
+    return field;
+  };
+  for (const std::string& w : check.warnings) {
+    const auto colon = w.find(": ");
+    out.warnings.push_back(source + ": " + name_of(w.substr(0, colon)) + w.substr(colon));
+  }
+  if (!check.ok()) {
+    std::string problem = check.problem;
+    // "hole crosses holes[0]" -> the loop's name.
+    const auto at = problem.find("holes[");
+    if (at != std::string::npos) {
+      const auto close = problem.find(']', at);
+      problem = problem.substr(0, at) + name_of(problem.substr(at, close + 1 - at)) +
+                problem.substr(close + 1);
+    }
+    Fail(source, name_of(check.field) + ": " + problem);
+  }
+  return out;
+}
+
+DxfFace ReadDxfFace(const std::filesystem::path& path, const DxfFaceOptions& options) {
+  return ParseDxfFace(ReadInputFile(path), path.string(), options);
+}
+
+}  // namespace holdfast

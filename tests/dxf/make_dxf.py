@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Writes the small DXF files of tests/dxf (run from this folder; the files are committed).
+
+Each file is a minimal ASCII DXF: a HEADER with $INSUNITS where units matter, one ENTITIES
+section. The expected numbers are in tests/dxf_face_test.cpp next to each test."""
+import math
+import random
+
+
+def header(insunits=None):
+    out = ["0", "SECTION", "2", "HEADER", "9", "$ACADVER", "1", "AC1015"]
+    if insunits is not None:
+        out += ["9", "$INSUNITS", "70", str(insunits)]
+    return out + ["0", "ENDSEC"]
+
+
+def entities(*items):
+    out = ["0", "SECTION", "2", "ENTITIES"]
+    for it in items:
+        out += it
+    return out + ["0", "ENDSEC"]
+
+
+def lwpolyline(points, closed=True, bulges=None, extra=()):
+    out = ["0", "LWPOLYLINE", "8", "0", "90", str(len(points)), "70", "1" if closed else "0"]
+    out += list(extra)
+    for i, (x, y) in enumerate(points):
+        out += ["10", repr(float(x)), "20", repr(float(y))]
+        if bulges and bulges[i]:
+            out += ["42", repr(float(bulges[i]))]
+    return out
+
+
+def polyline(points, bulges, closed=True):
+    out = ["0", "POLYLINE", "8", "0", "66", "1", "10", "0.0", "20", "0.0", "30", "0.0",
+           "70", "1" if closed else "0"]
+    for (x, y), b in zip(points, bulges):
+        out += ["0", "VERTEX", "8", "0", "10", repr(float(x)), "20", repr(float(y)), "30", "0.0"]
+        if b:
+            out += ["42", repr(float(b))]
+    return out + ["0", "SEQEND", "8", "0"]
+
+
+def line(a, b):
+    return ["0", "LINE", "8", "0", "10", repr(float(a[0])), "20", repr(float(a[1])), "30", "0.0",
+            "11", repr(float(b[0])), "21", repr(float(b[1])), "31", "0.0"]
+
+
+def arc(c, r, a1, a2):
+    return ["0", "ARC", "8", "0", "10", repr(float(c[0])), "20", repr(float(c[1])), "30", "0.0",
+            "40", repr(float(r)), "50", repr(float(a1)), "51", repr(float(a2))]
+
+
+def circle(c, r, extrusion=None):
+    out = ["0", "CIRCLE", "8", "0", "10", repr(float(c[0])), "20", repr(float(c[1])), "30", "0.0",
+           "40", repr(float(r))]
+    if extrusion:
+        out += ["210", repr(float(extrusion[0])), "220", repr(float(extrusion[1])), "230",
+                repr(float(extrusion[2]))]
+    return out
+
+
+def text(p, s):
+    return ["0", "TEXT", "8", "0", "10", repr(float(p[0])), "20", repr(float(p[1])), "30", "0.0",
+            "40", "2.5", "1", s]
+
+
+def point(p):
+    return ["0", "POINT", "8", "0", "10", repr(float(p[0])), "20", repr(float(p[1])), "30", "0.0"]
+
+
+def spline():
+    out = ["0", "SPLINE", "8", "0", "70", "8", "71", "3", "72", "8", "73", "4"]
+    for k in [0, 0, 0, 0, 1, 1, 1, 1]:
+        out += ["40", str(float(k))]
+    for x, y in [(0, 0), (10, 20), (20, -20), (30, 0)]:
+        out += ["10", str(float(x)), "20", str(float(y)), "30", "0.0"]
+    return out
+
+
+def write(name, groups):
+    with open(name, "w", newline="\n") as f:
+        f.write("\n".join(groups + ["0", "EOF"]) + "\n")
+
+
+# A slot (stadium) 100 x 40 mm: two straight sides and two half-circle ends as bulges of 1.
+write("bulge_slot.dxf", header(4) + entities(
+    lwpolyline([(0, 0), (100, 0), (100, 40), (0, 40)], bulges=[0, 1, 0, 1])))
+
+# A plate 80 x 50 mm with the corner (80, 50) rounded (R10) made of LINE and ARC entities in
+# mixed order and direction, and a CIRCLE hole R10 at (30, 25).
+write("line_arc_chain.dxf", header(4) + entities(
+    line((0, 50), (70, 50)), line((80, 0), (0, 0)), arc((70, 40), 10, 0, 90),
+    circle((30, 25), 10), line((80, 0), (80, 40)), line((0, 0), (0, 50))))
+
+# A square 100 x 100 mm with a CIRCLE hole R20 at its centre.
+write("circle_hole.dxf", header(4) + entities(
+    lwpolyline([(0, 0), (100, 0), (100, 100), (0, 100)]), circle((50, 50), 20)))
+
+# An old-style POLYLINE (VERTEX ... SEQEND) in inches: a 4 x 2 in rectangle whose right side
+# bulges out as a half circle (bulge -1 traversed clockwise).
+write("polyline_inch.dxf", header(1) + entities(
+    polyline([(0, 0), (0, 2), (4, 2), (4, 0)], [0, 0, -1, 0])))
+
+# A plate -40..0 x 0..20 mm with a CIRCLE hole whose centre is given in its object coordinate
+# system with extrusion (0, 0, -1): OCS (20, 10) is WCS (-20, 10).
+write("mirrored_circle.dxf", header(4) + entities(
+    lwpolyline([(-40, 0), (0, 0), (0, 20), (-40, 20)]), circle((20, 10), 5, (0, 0, -1))))
+
+# Three LINEs of a triangle; the last stops 0.4 mm short of the first's start.
+write("open_loop.dxf", header(4) + entities(
+    line((0, 0), (50, 0)), line((50, 0), (25, 40)), line((25, 40), (0.4, 0))))
+
+# Nothing drawn but annotation.
+write("unsupported_only.dxf", header(4) + entities(text((0, 0), "PART 12"), point((5, 5))))
+
+# An outline plus a SPLINE (not supported: it must be converted to a polyline).
+write("spline.dxf", header(4) + entities(
+    lwpolyline([(0, 0), (100, 0), (100, 100), (0, 100)]), spline()))
+
+# An empty ENTITIES section.
+write("no_entities.dxf", header(4) + entities())
+
+# Two squares side by side: the second lies outside the first.
+write("two_parts.dxf", header(4) + entities(
+    lwpolyline([(0, 0), (10, 0), (10, 10), (0, 10)]),
+    lwpolyline([(20, 0), (29, 0), (29, 9), (20, 9)])))
+
+# Binary garbage under a .dxf name (fixed seed: the file is reproducible).
+rng = random.Random(4)
+with open("garbage.dxf", "wb") as f:
+    f.write(bytes(rng.randrange(256) for _ in range(512)))

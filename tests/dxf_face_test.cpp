@@ -1,0 +1,253 @@
+// The face from DXF: the small drawings of tests/dxf (made by tests/dxf/make_dxf.py) against
+// closed-form areas within the polygonisation bound, each error class, and the real part
+// library of ../shared/parts/or-datasets against its JSON polygons.
+#include "holdfast/io/dxf_face.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <set>
+#include <string>
+
+#include "holdfast/io/input_error.h"
+
+namespace holdfast {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+const std::filesystem::path kSourceDir = HOLDFAST_SOURCE_DIR;
+const std::filesystem::path kDxfDir = kSourceDir / "tests" / "dxf";
+constexpr double kTol = 1e-5;  // m: DxfFaceOptions::chord_tolerance's default
+
+DxfFace Read(const std::string& name, const DxfFaceOptions& options = {}) {
+  return ReadDxfFace(kDxfDir / name, options);
+}
+
+void ExpectError(const std::string& name, const std::string& substring) {
+  SCOPED_TRACE(name);
+  try {
+    Read(name);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (kDxfDir / name).string());
+    EXPECT_EQ(e.field(), "");
+    EXPECT_NE(e.problem().find(substring), std::string::npos)
+        << "'" << e.problem() << "' lacks '" << substring << "'";
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+  }
+}
+
+// Every vertex at distance >= r (outside == true) or <= r from c, to rounding.
+void ExpectOnSide(const Ring& ring, const Eigen::Vector2d& c, double r, bool outside) {
+  for (const auto& p : ring) {
+    const double d = (p - c).norm();
+    if (outside) {
+      EXPECT_GE(d, r * (1 - 1e-12));
+    } else if (d < r + 1e-9) {  // the vertices near the arc: on it or inside
+      EXPECT_LE(d, r * (1 + 1e-12));
+    }
+  }
+}
+
+TEST(DxfFaceTest, BulgesAreArcsPolygonisedInsideTheOutline) {
+  // A 100 x 40 mm slot: A = 100 * 40 + pi 20^2 mm^2. The ends are polygonised with vertices on
+  // the arcs (inside the outline): the polygon's area is smaller, by at most the arcs' length
+  // times the chord tolerance.
+  const DxfFace d = Read("bulge_slot.dxf");
+  EXPECT_EQ(d.scale, 0.001);
+  EXPECT_EQ(d.scale_from, "$INSUNITS = 4 (mm)");
+  const double exact = (4000 + kPi * 400) * 1e-6;
+  const double area = Area(d.face);
+  EXPECT_LE(area, exact);
+  EXPECT_LE(exact - area, 2 * kPi * 0.02 * kTol);
+  EXPECT_GT(SignedArea(d.face.outer), 0);
+  ExpectOnSide(d.face.outer, {0.1, 0.02}, 0.02, false);
+  ExpectOnSide(d.face.outer, {0.0, 0.02}, 0.02, false);
+}
+
+TEST(DxfFaceTest, LinesAndArcsChainIntoALoopAndACircleIsAHole) {
+  // 80 x 50 mm with one corner rounded R10 and a hole R10:
+  // A = 4000 - (10^2 - pi 10^2 / 4) - pi 10^2 mm^2. The polygon lies inside the true face (the
+  // corner's vertices on the arc, the hole's on tangents outside the circle), within the arcs'
+  // length times the chord tolerance.
+  const DxfFace d = Read("line_arc_chain.dxf");
+  ASSERT_EQ(d.face.holes.size(), 1u);
+  EXPECT_EQ(d.loops, 2u);
+  const double exact = (4000 - (100 - 25 * kPi) - 100 * kPi) * 1e-6;
+  const double area = Area(d.face);
+  EXPECT_LE(area, exact);
+  EXPECT_LE(exact - area, (2 * kPi * 0.01 + 0.5 * kPi * 0.01) * kTol);
+  ExpectOnSide(d.face.holes[0], {0.03, 0.025}, 0.01, true);
+  ExpectOnSide(d.face.outer, {0.07, 0.04}, 0.01, false);
+  EXPECT_LT(SignedArea(d.face.holes[0]), 0);
+}
+
+TEST(DxfFaceTest, CircleHoleIsGrownNotShrunk) {
+  // 100 x 100 mm minus a circle R20: A = 10^4 - 400 pi mm^2; the hole's polygon contains the
+  // circle, so the area is smaller by at most 2 pi r times the tolerance.
+  const DxfFace d = Read("circle_hole.dxf");
+  ASSERT_EQ(d.face.holes.size(), 1u);
+  const double exact = (10000 - 400 * kPi) * 1e-6;
+  EXPECT_LE(Area(d.face), exact);
+  EXPECT_LE(exact - Area(d.face), 2 * kPi * 0.02 * kTol);
+  ExpectOnSide(d.face.holes[0], {0.05, 0.05}, 0.02, true);
+  // A coarser tolerance gives fewer vertices, still outside the circle.
+  DxfFaceOptions coarse;
+  coarse.chord_tolerance = 1e-3;
+  const DxfFace c = Read("circle_hole.dxf", coarse);
+  EXPECT_LT(c.face.holes[0].size(), d.face.holes[0].size());
+  ExpectOnSide(c.face.holes[0], {0.05, 0.05}, 0.02, true);
+  EXPECT_LE(exact - Area(c.face), 2 * kPi * 0.02 * 1e-3);
+}
+
+TEST(DxfFaceTest, OldPolylineInInchesAndTheGivenScaleWins) {
+  // 4 x 2 in with a half circle of radius 1 in on one side: A = (8 + pi / 2) in^2.
+  const DxfFace d = Read("polyline_inch.dxf");
+  EXPECT_EQ(d.scale, 0.0254);
+  EXPECT_EQ(d.scale_from, "$INSUNITS = 1 (inch)");
+  const double exact = (8 + kPi / 2) * 0.0254 * 0.0254;
+  EXPECT_LE(Area(d.face), exact);
+  EXPECT_LE(exact - Area(d.face), kPi * 0.0254 * kTol);
+  DxfFaceOptions mm;
+  mm.scale = 0.001;
+  const DxfFace m = Read("polyline_inch.dxf", mm);
+  EXPECT_EQ(m.scale_from, "given");
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("overrides $INSUNITS = 1 (inch)"), std::string::npos);
+  EXPECT_NEAR(Area(m.face), (8 + kPi / 2) * 1e-6, kPi * 1e-3 * kTol);
+}
+
+TEST(DxfFaceTest, ExtrusionMinusZMirrorsTheObjectCoordinates) {
+  // The CIRCLE at OCS (20, 10) with extrusion (0, 0, -1) is at WCS (-20, 10): inside the plate.
+  const DxfFace d = Read("mirrored_circle.dxf");
+  ASSERT_EQ(d.face.holes.size(), 1u);
+  Face hole{d.face.holes[0], {}, {}, ""};
+  const Eigen::Vector2d c = Centroid(hole);
+  EXPECT_NEAR(c.x(), -0.020, 1e-9);
+  EXPECT_NEAR(c.y(), 0.010, 1e-9);
+}
+
+TEST(DxfFaceTest, EachBadDrawingGivesOneLine) {
+  ExpectError("open_loop.dxf", "loop of 3 entities starting at (0, 0) is not closed: gap 0.4 mm");
+  ExpectError("unsupported_only.dxf", "has no supported entities: found 1 POINT, 1 TEXT");
+  ExpectError("spline.dxf", "has unsupported curves: 1 SPLINE");
+  ExpectError("no_entities.dxf", "has no entities");
+  ExpectError("garbage.dxf", "is not a DXF file");
+  ExpectError("two_parts.dxf", "1 closed loop lies outside the outline");
+  ExpectError("no_such_file.dxf", "cannot read file");
+  EXPECT_THROW(ParseDxfFace("0\nSECTION\n2\nENTITIES\nLINE\n", "t.dxf"), InputError);
+  EXPECT_THROW(ParseDxfFace("", "t.dxf"), InputError);
+}
+
+TEST(DxfFaceTest, CoordinatesOf1e12AreRejected) {
+  const std::string text =
+      "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n90\n3\n70\n1\n10\n0\n20\n0\n10\n1e12\n20\n0\n10\n0\n"
+      "20\n1\n0\nENDSEC\n0\nEOF\n";
+  try {
+    ParseDxfFace(text, "big.dxf");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.problem().find("lies beyond"), std::string::npos) << e.problem();
+  }
+}
+
+// Shoelace area of a JSON polygon [[x, y], ...] (a closing repeat adds nothing).
+double Shoelace(const nlohmann::json& pts) {
+  double a = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const auto& p = pts[i];
+    const auto& q = pts[(i + 1) % pts.size()];
+    a += p[0].get<double>() * q[1].get<double>() - q[0].get<double>() * p[1].get<double>();
+  }
+  return 0.5 * a;
+}
+
+TEST(DxfFaceTest, RealPartLibraryAgreesWithItsJsonPolygons) {
+  const std::filesystem::path root = kSourceDir / ".." / "shared" / "parts" / "or-datasets";
+  if (!std::filesystem::exists(root)) GTEST_SKIP() << root << " not present";
+  // Every DXF of the library imports (or fails with its reason, printed).
+  // The hides of BALDACCI carry quality zones on layers "zone_*": material of another grade,
+  // drawn as closed polylines that may cross the hide's defects; not holes, so not read.
+  DxfFaceOptions options;
+  options.ignored_layer_prefixes = {"zone_"};
+  std::map<std::string, std::string> failed;
+  std::size_t dxf_count = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.path().extension() != ".dxf") continue;
+    ++dxf_count;
+    try {
+      ReadDxfFace(e.path(), options);
+    } catch (const InputError& err) {
+      failed[std::filesystem::relative(e.path(), root).string()] = err.problem();
+    }
+  }
+  // Each part with a DXF and a JSON polygon: the DXF's outline agrees in area (relative 1e-9:
+  // the same vertices, mirrored in y, the shoelace of either in double) and vertex count (the
+  // JSON's closing repeat not counted).
+  std::size_t parts = 0, agree = 0;
+  std::vector<std::string> disagree;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream in(e.path());
+    const auto doc = nlohmann::json::parse(in);
+    for (const char* list : {"Items", "Objects"}) {
+      if (!doc.contains(list)) continue;
+      for (const auto& item : doc[list]) {
+        if (!item.contains("Dxf") || !item.contains("Shape")) continue;
+        // "SimplePolygon": Data = [[x, y], ...]; "Polygon": Data = {"Outer": ..., "Inner": [...]}.
+        const auto& data = item["Shape"]["Data"];
+        const bool with_holes = data.is_object();
+        const auto& pts = with_holes ? data["Outer"] : data;
+        const std::size_t holes = with_holes && data.contains("Inner") ? data["Inner"].size() : 0;
+        const std::filesystem::path dxf = e.path().parent_path() / item["Dxf"].get<std::string>();
+        const std::string name = std::filesystem::relative(dxf, root).string();
+        ++parts;
+        if (failed.count(name)) {
+          disagree.push_back(name + ": not imported");
+          continue;
+        }
+        const DxfFace d = ReadDxfFace(dxf, options);
+        std::size_t n = pts.size();
+        if (n > 1 && pts[0] == pts[n - 1]) --n;
+        const double json_area = std::abs(Shoelace(pts)) * 1e-6;  // mm^2 -> m^2 (scale 0.001)
+        const double dxf_area = std::abs(SignedArea(d.face.outer));
+        const double rel = std::abs(dxf_area - json_area) / json_area;
+        if (rel <= 1e-9 && d.face.outer.size() == n && d.face.holes.size() == holes) {
+          ++agree;
+        } else {
+          disagree.push_back(name + ": area " + std::to_string(dxf_area) + " vs " +
+                             std::to_string(json_area) + " m^2, vertices " +
+                             std::to_string(d.face.outer.size()) + " vs " + std::to_string(n) + ", holes " +
+                             std::to_string(d.face.holes.size()) + " vs " + std::to_string(holes));
+        }
+      }
+    }
+  }
+  std::cout << "or-datasets: " << dxf_count << " DXF files, " << failed.size()
+            << " not imported; " << parts << " parts with DXF and JSON, " << agree << " agree\n";
+  for (const auto& [name, why] : failed) std::cout << "  not imported: " << name << ": " << why << "\n";
+  for (const auto& s : disagree) std::cout << "  disagrees: " << s << "\n";
+  EXPECT_GT(dxf_count, 0u);
+  // The only files refused are BALDACCI's hides (o_*.dxf), for the defects of their JSON
+  // "Inner" lists, which cross or touch the hide's outline or lie outside it: not a valid face.
+  std::size_t refused = 0;
+  for (const auto& [name, why] : failed) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(name.rfind("BALDACCI/", 0), 0u);
+    EXPECT_NE(name.find("/o_"), std::string::npos);
+    EXPECT_TRUE(why.find("hole crosses the outline") != std::string::npos ||
+                why.find("hole touches the outline") != std::string::npos ||
+                why.find("outside the outline") != std::string::npos)
+        << why;
+    ++refused;
+  }
+  EXPECT_EQ(agree + refused, parts);
+}
+
+}  // namespace
+}  // namespace holdfast
