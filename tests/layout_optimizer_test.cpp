@@ -58,7 +58,8 @@ TEST(LayoutOptimizer, IpoptAndNloptReachTheSameOptimumFromTheSameStart) {
     EXPECT_NEAR(a.objective, b.objective, 1e-4 * std::abs(a.objective)) << trial.name;
     std::printf("%s: start %.9g, Ipopt %.9g (%d it), NLopt %.9g (%d evals), rel. diff %.1e\n",
                 trial.name, start, a.objective, a.starts[0].iterations, b.objective,
-                b.starts[0].iterations, std::abs(a.objective - b.objective) / std::abs(a.objective));
+                b.starts[0].iterations,
+                std::abs(a.objective - b.objective) / std::abs(a.objective));
   }
 }
 
@@ -68,8 +69,9 @@ void ExpectFeasible(const LayoutProblem& p, const Eigen::VectorXd& c) {
     const LinearRegion& r = p.data().regions[i];
     EXPECT_LE((r.a * c.segment<2>(2 * i) - r.b).maxCoeff(), 1e-7 * p.length_scale()) << i;
     for (int j = i + 1; j < p.num_cups(); ++j)
-      EXPECT_GE((c.segment<2>(2 * i) - c.segment<2>(2 * j)).norm(),
-                p.FootprintRadius(i) + p.FootprintRadius(j) + p.data().gap - 1e-7 * p.length_scale());
+      EXPECT_GE(
+          (c.segment<2>(2 * i) - c.segment<2>(2 * j)).norm(),
+          p.FootprintRadius(i) + p.FootprintRadius(j) + p.data().gap - 1e-7 * p.length_scale());
   }
 }
 

@@ -1,10 +1,9 @@
 // Ipopt back end of the layout problem: a thin Ipopt::TNLP delegate in the shape of Ipopt's
 // examples/hs071_cpp around LayoutProblem::Evaluate.
 
+#include <cassert>
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpTNLP.hpp>
-
-#include <cassert>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -74,7 +73,9 @@ class LayoutNlp : public Ipopt::TNLP {
     (void)init_x;
     (void)init_z;
     (void)init_lambda;
-    for (Index i = 0; i < n; ++i) x[i] = x0_(i);
+    for (Index i = 0; i < n; ++i) {
+      x[i] = x0_(i);
+    }
     return true;
   }
 
@@ -84,7 +85,9 @@ class LayoutNlp : public Ipopt::TNLP {
   }
 
   bool eval_grad_f(Index n, const Number*, bool, Number* grad_f) override {
-    for (Index i = 0; i < n; ++i) grad_f[i] = 0.0;
+    for (Index i = 0; i < n; ++i) {
+      grad_f[i] = 0.0;
+    }
     grad_f[n - 1] = 1.0;
     return true;
   }
@@ -92,8 +95,12 @@ class LayoutNlp : public Ipopt::TNLP {
   bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
     assert(n == n_ && m == m_);
     (void)n;
-    if (!Update(x, new_x)) return false;
-    for (Index j = 0; j < m; ++j) g[j] = g_(j);
+    if (!Update(x, new_x)) {
+      return false;
+    }
+    for (Index j = 0; j < m; ++j) {
+      g[j] = g_(j);
+    }
     return true;
   }
 
@@ -112,8 +119,12 @@ class LayoutNlp : public Ipopt::TNLP {
       }
       return true;
     }
-    if (!Update(x, new_x)) return false;
-    for (size_t k = 0; k < s.size(); ++k) values[k] = jac_(s[k].first, s[k].second);
+    if (!Update(x, new_x)) {
+      return false;
+    }
+    for (size_t k = 0; k < s.size(); ++k) {
+      values[k] = jac_(s[k].first, s[k].second);
+    }
     return true;
   }
 
@@ -158,8 +169,9 @@ class LayoutNlp : public Ipopt::TNLP {
         os << "Ipopt failed (SolverReturn " << static_cast<int>(status) << ")";
         break;
     }
-    if (!error_.empty() && status != Ipopt::USER_REQUESTED_STOP)
+    if (!error_.empty() && status != Ipopt::USER_REQUESTED_STOP) {
       os << "; last failed evaluation: " << error_;
+    }
     outcome_.message = os.str();
   }
 
@@ -181,7 +193,9 @@ class LayoutNlp : public Ipopt::TNLP {
           throw;
         }
         lock_->lock();
-        if (!valid_) error_ = why;
+        if (!valid_) {
+          error_ = why;
+        }
       }
       return valid_;
     } catch (const std::exception& e) {
@@ -232,8 +246,8 @@ LocalResult SolveWithIpopt(const LayoutProblem& problem, const Eigen::VectorXd& 
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   const auto& out = adapter->outcome();
   if (!out.finalized) {
-    result.message = "Ipopt did not run (ApplicationReturnStatus " +
-                     std::to_string(static_cast<int>(st)) + ")";
+    result.message =
+        "Ipopt did not run (ApplicationReturnStatus " + std::to_string(static_cast<int>(st)) + ")";
     return result;
   }
   result.status = out.status;

@@ -28,57 +28,83 @@ bool InRegion(const LinearRegion& r, const Eigen::Vector2d& c) {
 
 std::string_view ToString(LayoutSolver s) {
   switch (s) {
-    case LayoutSolver::kIpopt: return "ipopt";
-    case LayoutSolver::kNlopt: return "nlopt";
+    case LayoutSolver::kIpopt:
+      return "ipopt";
+    case LayoutSolver::kNlopt:
+      return "nlopt";
   }
   return "?";
 }
 
 LayoutSolver LayoutSolverFromString(std::string_view name) {
-  for (auto s : {LayoutSolver::kIpopt, LayoutSolver::kNlopt})
-    if (name == ToString(s)) return s;
+  for (auto s : {LayoutSolver::kIpopt, LayoutSolver::kNlopt}) {
+    if (name == ToString(s)) {
+      return s;
+    }
+  }
   throw std::invalid_argument("unknown solver '" + std::string(name) +
                               "': expected ipopt or nlopt");
 }
 
 std::string_view ToString(LocalStatus s) {
   switch (s) {
-    case LocalStatus::kSolved: return "solved";
-    case LocalStatus::kAcceptable: return "acceptable";
-    case LocalStatus::kInfeasible: return "infeasible";
-    case LocalStatus::kEvaluationFailed: return "evaluation_failed";
-    case LocalStatus::kFailed: return "failed";
+    case LocalStatus::kSolved:
+      return "solved";
+    case LocalStatus::kAcceptable:
+      return "acceptable";
+    case LocalStatus::kInfeasible:
+      return "infeasible";
+    case LocalStatus::kEvaluationFailed:
+      return "evaluation_failed";
+    case LocalStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
 
 std::string_view ToString(OptimizeStatus s) {
   switch (s) {
-    case OptimizeStatus::kSolved: return "solved";
-    case OptimizeStatus::kNoFeasible: return "no_feasible";
+    case OptimizeStatus::kSolved:
+      return "solved";
+    case OptimizeStatus::kNoFeasible:
+      return "no_feasible";
   }
   return "?";
 }
 
 bool OptimizeOptions::IsValid(std::string* why) const {
   auto fail = [&](const char* m) {
-    if (why) *why = m;
+    if (why) {
+      *why = m;
+    }
     return false;
   };
-  if (starts < 1) return fail("starts must be at least 1");
-  if (threads < 0) return fail("threads must be >= 0 (0: OpenMP's default)");
-  if (!(tolerance > 0 && tolerance < 1)) return fail("tolerance must be in (0, 1)");
-  if (max_iterations < 1) return fail("max_iterations must be at least 1");
-  if (!(feasibility_tolerance > 0 && feasibility_tolerance < 1))
+  if (starts < 1) {
+    return fail("starts must be at least 1");
+  }
+  if (threads < 0) {
+    return fail("threads must be >= 0 (0: OpenMP's default)");
+  }
+  if (!(tolerance > 0 && tolerance < 1)) {
+    return fail("tolerance must be in (0, 1)");
+  }
+  if (max_iterations < 1) {
+    return fail("max_iterations must be at least 1");
+  }
+  if (!(feasibility_tolerance > 0 && feasibility_tolerance < 1)) {
     return fail("feasibility_tolerance must be in (0, 1)");
-  if (initial && !initial->allFinite()) return fail("initial centres must be finite");
+  }
+  if (initial && !initial->allFinite()) {
+    return fail("initial centres must be finite");
+  }
   return true;
 }
 
-Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions& options,
-                             int s) {
+Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions& options, int s) {
   const int n = problem.num_cups();
-  if (s == 0 && options.initial) return *options.initial;
+  if (s == 0 && options.initial) {
+    return *options.initial;
+  }
   std::seed_seq seq{static_cast<std::uint32_t>(options.seed),
                     static_cast<std::uint32_t>(options.seed >> 32), static_cast<std::uint32_t>(s)};
   std::mt19937_64 rng(seq);
@@ -96,17 +122,23 @@ Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions
       }
       if (!inside) {  // a sliver region: its vertices' mean
         p.setZero();
-        for (const auto& v : problem.RegionVertices(i)) p += v;
+        for (const auto& v : problem.RegionVertices(i)) {
+          p += v;
+        }
         p /= static_cast<double>(problem.RegionVertices(i).size());
       }
       c.segment<2>(2 * i) = p;
     }
     bool apart = true;
-    for (int i = 0; i < n && apart; ++i)
-      for (int j = i + 1; j < n && apart; ++j)
+    for (int i = 0; i < n && apart; ++i) {
+      for (int j = i + 1; j < n && apart; ++j) {
         apart = (c.segment<2>(2 * i) - c.segment<2>(2 * j)).norm() >=
                 problem.FootprintRadius(i) + problem.FootprintRadius(j) + gap;
-    if (apart) break;
+      }
+    }
+    if (apart) {
+      break;
+    }
   }
   return c;
 }
@@ -114,17 +146,22 @@ Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions
 LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& centres0,
                        const OptimizeOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("OptimizeOptions: " + why);
-  if (centres0.size() != 2 * problem.num_cups())
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("OptimizeOptions: " + why);
+  }
+  if (centres0.size() != 2 * problem.num_cups()) {
     throw std::invalid_argument("SolveLocal: need 2 N = " + std::to_string(2 * problem.num_cups()) +
                                 " start coordinates");
+  }
   LocalResult r;
   try {
     const Eigen::VectorXd x0 = problem.StartPoint(centres0);
     r = options.solver == LayoutSolver::kIpopt ? detail::SolveWithIpopt(problem, x0, options)
                                                : detail::SolveWithNlopt(problem, x0, options);
     r.start = centres0;
-    if (r.centres.size() != centres0.size()) return r;  // the solver did not run
+    if (r.centres.size() != centres0.size()) {
+      return r;  // the solver did not run
+    }
     Eigen::VectorXd x(problem.num_variables());
     x << r.centres, r.epigraph;
     r.max_violation = problem.MaxViolation(x);
@@ -151,9 +188,12 @@ LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& cent
 
 OptimizeResult OptimizeLayout(const LayoutProblem& problem, const OptimizeOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("OptimizeOptions: " + why);
-  if (options.initial && options.initial->size() != 2 * problem.num_cups())
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("OptimizeOptions: " + why);
+  }
+  if (options.initial && options.initial->size() != 2 * problem.num_cups()) {
     throw std::invalid_argument("OptimizeOptions: initial needs 2 N centre coordinates");
+  }
   OptimizeResult result;
   result.starts.resize(options.starts);
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
@@ -175,22 +215,27 @@ OptimizeResult OptimizeLayout(const LayoutProblem& problem, const OptimizeOption
     const LocalResult& r = result.starts[s];
     if (r.ok()) {
       ++ok_count;
-      if (best < 0 || r.objective < result.starts[best].objective) best = s;
+      if (best < 0 || r.objective < result.starts[best].objective) {
+        best = s;
+      }
     }
     if (r.centres.size() == 2 * problem.num_cups() &&
-        (ran < 0 || r.max_violation < result.starts[ran].max_violation))
+        (ran < 0 || r.max_violation < result.starts[ran].max_violation)) {
       ran = s;
+    }
   }
   std::ostringstream os;
   if (best >= 0) {
     result.status = OptimizeStatus::kSolved;
-    os << ok_count << " of " << options.starts << " starts feasible; best is start " << best
-       << " (" << ToString(options.solver) << ")";
+    os << ok_count << " of " << options.starts << " starts feasible; best is start " << best << " ("
+       << ToString(options.solver) << ")";
   } else {
     result.status = OptimizeStatus::kNoFeasible;
     best = ran;
     os << "no start of " << options.starts << " ended feasible";
-    if (ran >= 0) os << "; the least violating is start " << ran << ": " << result.starts[ran].message;
+    if (ran >= 0) {
+      os << "; the least violating is start " << ran << ": " << result.starts[ran].message;
+    }
   }
   result.message = os.str();
   result.best_start = best;

@@ -41,19 +41,28 @@ std::vector<Eigen::Vector2d> RegionPolygon(const LinearRegion& r) {
   std::vector<Eigen::Vector2d> v;
   const int m = static_cast<int>(r.b.size());
   const double scale = std::max(1.0, r.b.cwiseAbs().maxCoeff());
-  for (int i = 0; i < m; ++i)
+  for (int i = 0; i < m; ++i) {
     for (int j = i + 1; j < m; ++j) {
       Eigen::Matrix2d a;
       a.row(0) = r.a.row(i);
       a.row(1) = r.a.row(j);
       const double det = a.determinant();
-      if (std::abs(det) <= 1e-12 * a.cwiseAbs().maxCoeff() * a.cwiseAbs().maxCoeff()) continue;
+      if (std::abs(det) <= 1e-12 * a.cwiseAbs().maxCoeff() * a.cwiseAbs().maxCoeff()) {
+        continue;
+      }
       const Eigen::Vector2d p = a.inverse() * Eigen::Vector2d(r.b(i), r.b(j));
-      if (((r.a * p - r.b).array() <= 1e-10 * scale).all()) v.push_back(p);
+      if (((r.a * p - r.b).array() <= 1e-10 * scale).all()) {
+        v.push_back(p);
+      }
     }
-  if (v.empty()) return v;
+  }
+  if (v.empty()) {
+    return v;
+  }
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : v) mean += p;
+  for (const auto& p : v) {
+    mean += p;
+  }
   mean /= static_cast<double>(v.size());
   std::sort(v.begin(), v.end(), [&](const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
     return std::atan2(p.y() - mean.y(), p.x() - mean.x()) <
@@ -66,16 +75,22 @@ std::vector<Eigen::Vector2d> RegionPolygon(const LinearRegion& r) {
 
 std::string_view ToString(LayoutObjective o) {
   switch (o) {
-    case LayoutObjective::kDetach: return "detach";
-    case LayoutObjective::kSlip: return "slip";
-    case LayoutObjective::kHold: return "hold";
+    case LayoutObjective::kDetach:
+      return "detach";
+    case LayoutObjective::kSlip:
+      return "slip";
+    case LayoutObjective::kHold:
+      return "hold";
   }
   return "?";
 }
 
 LayoutObjective LayoutObjectiveFromString(std::string_view name) {
-  for (auto o : {LayoutObjective::kDetach, LayoutObjective::kSlip, LayoutObjective::kHold})
-    if (name == ToString(o)) return o;
+  for (auto o : {LayoutObjective::kDetach, LayoutObjective::kSlip, LayoutObjective::kHold}) {
+    if (name == ToString(o)) {
+      return o;
+    }
+  }
   throw std::invalid_argument("unknown objective '" + std::string(name) +
                               "': expected detach, slip or hold");
 }
@@ -83,28 +98,42 @@ LayoutObjective LayoutObjectiveFromString(std::string_view name) {
 LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
     : data_(std::move(data)), friction_(friction) {
   const int n = num_cups();
-  if (n == 0) throw std::invalid_argument("LayoutProblem: no cups");
-  if (data_.loads.empty()) throw std::invalid_argument("LayoutProblem: no load cases");
-  if (static_cast<int>(data_.regions.size()) != n)
+  if (n == 0) {
+    throw std::invalid_argument("LayoutProblem: no cups");
+  }
+  if (data_.loads.empty()) {
+    throw std::invalid_argument("LayoutProblem: no load cases");
+  }
+  if (static_cast<int>(data_.regions.size()) != n) {
     throw std::invalid_argument("LayoutProblem: " + std::to_string(data_.regions.size()) +
                                 " regions for " + std::to_string(n) + " cups: need one per cup");
-  if (!(std::isfinite(data_.p_atm) && data_.p_atm > 0))
+  }
+  if (!(std::isfinite(data_.p_atm) && data_.p_atm > 0)) {
     throw std::invalid_argument("LayoutProblem: p_atm must be positive");
-  if (!(std::isfinite(data_.gap) && data_.gap >= 0))
+  }
+  if (!(std::isfinite(data_.gap) && data_.gap >= 0)) {
     throw std::invalid_argument("LayoutProblem: gap must be >= 0");
+  }
   std::string why;
-  if (!data_.hold.IsValid(&why)) throw std::invalid_argument("LayoutProblem: " + why);
-  if (!friction_.IsValid(&why)) throw std::invalid_argument("LayoutProblem: " + why);
+  if (!data_.hold.IsValid(&why)) {
+    throw std::invalid_argument("LayoutProblem: " + why);
+  }
+  if (!friction_.IsValid(&why)) {
+    throw std::invalid_argument("LayoutProblem: " + why);
+  }
   const LayoutObjective obj = data_.objective;
   slip_rows_ = obj == LayoutObjective::kSlip ||
                (obj == LayoutObjective::kHold && data_.hold.friction.has_value());
-  if (obj == LayoutObjective::kHold && data_.hold.friction && !(*data_.hold.friction > 0))
+  if (obj == LayoutObjective::kHold && data_.hold.friction && !(*data_.hold.friction > 0)) {
     throw std::invalid_argument("LayoutProblem: the hold objective needs a friction > 0");
+  }
 
   double area = 0, length = 0, kmean = 0;
   for (int i = 0; i < n; ++i) {
     const Cup& cup = data_.cups[i];
-    if (!(cup.stiffness > 0)) throw std::invalid_argument("LayoutProblem: stiffness must be > 0");
+    if (!(cup.stiffness > 0)) {
+      throw std::invalid_argument("LayoutProblem: stiffness must be > 0");
+    }
     moments0_.push_back(ComputeMoments(cup.lip).Scaled(cup.stiffness));
     vacuum_force_.push_back(data_.p_atm * cup.lip.Area() * cup.vacuum_ratio);
     centroid0_.push_back(cup.lip.AreaCentroid());
@@ -126,13 +155,15 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
     radius_.push_back(rad + cup.rim);
     const LinearRegion& reg = data_.regions[i];
     if (reg.a.rows() != reg.b.size() || reg.b.size() < 3 || !reg.a.allFinite() ||
-        !reg.b.allFinite())
+        !reg.b.allFinite()) {
       throw std::invalid_argument("LayoutProblem: region " + std::to_string(i) +
                                   " needs at least three finite rows a c <= b");
+    }
     vertices_.push_back(RegionPolygon(reg));
-    if (vertices_.back().size() < 3)
+    if (vertices_.back().size() < 3) {
       throw std::invalid_argument("LayoutProblem: region " + std::to_string(i) +
                                   " is empty, degenerate or unbounded");
+    }
   }
   l_scale_ = *std::max_element(radius_.begin(), radius_.end());
   p_scale_ = data_.p_atm * area / length * kmean;
@@ -143,22 +174,36 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
     const Wrench& w = data_.loads[c].wrench;
     tangential_.push_back(std::hypot(w.force.x(), w.force.y()) + std::abs(w.torque.z()) / l_scale_ >
                           0.0);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < static_cast<int>(critical_[i].size()); ++j)
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < static_cast<int>(critical_[i].size()); ++j) {
         rows_.push_back({RowKind::kPressure, c, i, j});
+      }
+    }
   }
-  if (slip_rows_)
-    for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c)
-      if (tangential_[c]) rows_.push_back({RowKind::kSlip, c, -1, -1});
-  for (int i = 0; i < n; ++i)
-    for (int r = 0; r < data_.regions[i].b.size(); ++r) rows_.push_back({RowKind::kRegion, -1, i, r});
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) rows_.push_back({RowKind::kGap, -1, i, j});
+  if (slip_rows_) {
+    for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
+      if (tangential_[c]) {
+        rows_.push_back({RowKind::kSlip, c, -1, -1});
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int r = 0; r < data_.regions[i].b.size(); ++r) {
+      rows_.push_back({RowKind::kRegion, -1, i, r});
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      rows_.push_back({RowKind::kGap, -1, i, j});
+    }
+  }
   const int nv = num_variables();
   for (int r = 0; r < num_constraints(); ++r) {
     const Row& row = rows_[r];
     if (row.kind == RowKind::kPressure || row.kind == RowKind::kSlip) {
-      for (int v = 0; v < nv; ++v) structure_.emplace_back(r, v);
+      for (int v = 0; v < nv; ++v) {
+        structure_.emplace_back(r, v);
+      }
     } else if (row.kind == RowKind::kRegion) {
       structure_.emplace_back(r, 2 * row.cup);
       structure_.emplace_back(r, 2 * row.cup + 1);
@@ -180,7 +225,9 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
     lower_.segment<2>(2 * i) = lo;
     upper_.segment<2>(2 * i) = hi;
   }
-  if (obj == LayoutObjective::kHold && data_.hold.friction) lower_(nv - 1) = 0.0;
+  if (obj == LayoutObjective::kHold && data_.hold.friction) {
+    lower_(nv - 1) = 0.0;
+  }
 }
 
 std::string LayoutProblem::RowName(int r) const {
@@ -188,22 +235,30 @@ std::string LayoutProblem::RowName(int r) const {
   std::ostringstream os;
   switch (row.kind) {
     case RowKind::kPressure:
-      os << "pressure, case '" << data_.loads[row.load].name << "', cup " << row.cup
-         << ", point " << row.index;
+      os << "pressure, case '" << data_.loads[row.load].name << "', cup " << row.cup << ", point "
+         << row.index;
       break;
-    case RowKind::kSlip: os << "slip, case '" << data_.loads[row.load].name << "'"; break;
-    case RowKind::kRegion: os << "region of cup " << row.cup << ", row " << row.index; break;
-    case RowKind::kGap: os << "gap between cups " << row.cup << " and " << row.index; break;
+    case RowKind::kSlip:
+      os << "slip, case '" << data_.loads[row.load].name << "'";
+      break;
+    case RowKind::kRegion:
+      os << "region of cup " << row.cup << ", row " << row.index;
+      break;
+    case RowKind::kGap:
+      os << "gap between cups " << row.cup << " and " << row.index;
+      break;
   }
   return os.str();
 }
 
 std::vector<Cup> LayoutProblem::PlacedCups(const Eigen::VectorXd& centres) const {
-  if (centres.size() < 2 * num_cups())
+  if (centres.size() < 2 * num_cups()) {
     throw std::invalid_argument("LayoutProblem: need 2 N centre coordinates");
+  }
   std::vector<Cup> cups = data_.cups;
-  for (int i = 0; i < num_cups(); ++i)
+  for (int i = 0; i < num_cups(); ++i) {
     cups[i].lip = cups[i].lip.Transformed(Eigen::Matrix2d::Identity(), centres.segment<2>(2 * i));
+  }
   return cups;
 }
 
@@ -223,13 +278,23 @@ LayoutValue LayoutProblem::EvaluateLayout(const Eigen::VectorXd& centres) const 
   v.vl_required = w.vl_required;
   v.f_min = w.f_min.value_or(kInf);
   for (const auto& r : results) {
-    if (!r.solved()) v.solved = false;
-    if (!r.friction.ok()) v.f_min = kInf;  // f is undefined in some case: the lips lift
+    if (!r.solved()) {
+      v.solved = false;
+    }
+    if (!r.friction.ok()) {
+      v.f_min = kInf;  // f is undefined in some case: the lips lift
+    }
   }
   switch (data_.objective) {
-    case LayoutObjective::kDetach: v.objective = v.vl_min; break;
-    case LayoutObjective::kSlip: v.objective = v.f_min; break;
-    case LayoutObjective::kHold: v.objective = v.vl_required; break;
+    case LayoutObjective::kDetach:
+      v.objective = v.vl_min;
+      break;
+    case LayoutObjective::kSlip:
+      v.objective = v.f_min;
+      break;
+    case LayoutObjective::kHold:
+      v.objective = v.vl_required;
+      break;
   }
   return v;
 }
@@ -240,7 +305,9 @@ Eigen::VectorXd LayoutProblem::StartPoint(const Eigen::VectorXd& centres) const 
   double t = 1.0;
   try {
     const LayoutValue v = EvaluateLayout(centres);
-    if (std::isfinite(v.objective)) t = v.objective + 1e-6 * std::max(1e-3, std::abs(v.objective));
+    if (std::isfinite(v.objective)) {
+      t = v.objective + 1e-6 * std::max(1e-3, std::abs(v.objective));
+    }
   } catch (const std::invalid_argument&) {
     // a degenerate layout (the normal system is singular): start with t = 1
   }
@@ -257,13 +324,17 @@ double LayoutProblem::MaxViolation(const Eigen::VectorXd& x) const {
   return v;
 }
 
-bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
-                             Eigen::MatrixXd* jac, std::string* why) const {
+bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, Eigen::MatrixXd* jac,
+                             std::string* why) const {
   const int n = num_cups(), nv = num_variables(), nt = nv - 1;
-  if (x.size() != nv) throw std::invalid_argument("LayoutProblem::Evaluate: x has the wrong size");
+  if (x.size() != nv) {
+    throw std::invalid_argument("LayoutProblem::Evaluate: x has the wrong size");
+  }
   Eigen::VectorXd& g = *g_out;
   g.setZero(num_constraints());
-  if (jac) jac->setZero(num_constraints(), nv);
+  if (jac) {
+    jac->setZero(num_constraints(), nv);
+  }
   const double t = x(nt);
   const LayoutObjective obj = data_.objective;
 
@@ -296,17 +367,19 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
   const Eigen::Vector3d field_vac = lu.solve(rhs_vac);
 
   // The field at level s and its derivatives in (c, t) given ds/dt: 3 x nv.
-  auto field_at = [&](const Wrench& w, double s, double ds_dt, Eigen::Matrix<double, 3, Eigen::Dynamic>* d) {
+  auto field_at = [&](const Wrench& w, double s, double ds_dt,
+                      Eigen::Matrix<double, 3, Eigen::Dynamic>* d) {
     const Eigen::Vector3d rhs_load(w.force.z(), w.torque.x(), -w.torque.y());
     const Eigen::Vector3d f = lu.solve(rhs_load) + s * field_vac;
     if (d) {
       d->setZero(3, nv);
-      for (int i = 0; i < n; ++i)
+      for (int i = 0; i < n; ++i) {
         for (int a = 0; a < 2; ++a) {
           Eigen::Vector3d drhs = Eigen::Vector3d::Zero();
           drhs(a == 0 ? 2 : 1) = s * vacuum_force_[i];
           d->col(2 * i + a) = lu.solve(drhs - dm[2 * i + a] * f);
         }
+      }
       d->col(nt) = ds_dt * field_vac;
     }
     return f;
@@ -314,7 +387,10 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
 
   double s_press = 0, ds_press = 0, s_slip = 0, ds_slip = 0;
   switch (obj) {
-    case LayoutObjective::kDetach: s_press = t; ds_press = 1; break;
+    case LayoutObjective::kDetach:
+      s_press = t;
+      ds_press = 1;
+      break;
     case LayoutObjective::kSlip:
       s_press = s_slip = data_.hold.vacuum_level;
       break;
@@ -329,8 +405,9 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
   const int nload = static_cast<int>(data_.loads.size());
   std::vector<Eigen::Vector3d> fields(nload);
   std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> dfields(nload);
-  for (int c = 0; c < nload; ++c)
+  for (int c = 0; c < nload; ++c) {
     fields[c] = field_at(data_.loads[c].wrench, s_press, ds_press, jac ? &dfields[c] : nullptr);
+  }
 
   bool ok = true;
   std::optional<Gripper> gripper;
@@ -359,7 +436,9 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
         break;
       }
       case RowKind::kSlip: {
-        if (!gripper) gripper.emplace(MakeGripper(x));
+        if (!gripper) {
+          gripper.emplace(MakeGripper(x));
+        }
         const Wrench& w = data_.loads[row.load].wrench;
         Eigen::Matrix<double, 3, Eigen::Dynamic> dfs;
         const Eigen::Vector3d fv = field_at(w, s_slip, ds_slip, jac ? &dfs : nullptr);
@@ -367,12 +446,16 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
         const FrictionSolution sol = SolveFriction(*gripper, field, w, friction_);
         if (sol.status == FrictionStatus::kNoTangentialLoad) {
           g(r) = obj == LayoutObjective::kSlip ? t : 1.0;
-          if (jac && obj == LayoutObjective::kSlip) (*jac)(r, nt) = 1.0;
+          if (jac && obj == LayoutObjective::kSlip) {
+            (*jac)(r, nt) = 1.0;
+          }
           break;
         }
         if (!sol.ok()) {
           g(r) = -10.0;
-          if (ok && why) *why = RowName(r) + ": " + sol.message;
+          if (ok && why) {
+            *why = RowName(r) + ": " + sol.message;
+          }
           ok = false;
           break;
         }
@@ -405,7 +488,9 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
           dh(2 * i) += fv(1) * iu.d + xi.z() * gi(1);
           dh(2 * i + 1) += fv(2) * iu.d - xi.z() * gi(0);
         }
-        if (jac) dh += dh_df * dfs;
+        if (jac) {
+          dh += dh_df * dfs;
+        }
         if (obj == LayoutObjective::kSlip) {
           g(r) = t - 1.0 / h;
           if (jac) {
@@ -415,7 +500,9 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out,
         } else {
           const double scale = *data_.hold.friction / data_.hold.safety_slip;
           g(r) = scale * h - 1.0;
-          if (jac) jac->row(r) = scale * dh;
+          if (jac) {
+            jac->row(r) = scale * dh;
+          }
         }
         break;
       }

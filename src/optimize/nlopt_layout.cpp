@@ -1,10 +1,9 @@
 // NLopt back end of the layout problem: LD_SLSQP on the same rows and derivatives as Ipopt,
 // the second local solver to compare with.
 
-#include <nlopt.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <nlopt.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,13 +25,17 @@ struct NloptContext {
   std::string error;  // the last failed K solve or exception
 
   void Update(const double* xp, unsigned n) {
-    if (have && std::equal(x.begin(), x.end(), xp)) return;
+    if (have && std::equal(x.begin(), x.end(), xp)) {
+      return;
+    }
     x.assign(xp, xp + n);
     const Eigen::Map<const Eigen::VectorXd> xv(xp, n);
     std::string why;
     ++evaluations;
     // A failed K solve leaves its row violated (-10): SLSQP's line search then backs off.
-    if (!problem->Evaluate(xv, &g, &jac, &why)) error = why;
+    if (!problem->Evaluate(xv, &g, &jac, &why)) {
+      error = why;
+    }
     have = true;
   }
 };
@@ -53,8 +56,11 @@ void Constraints(unsigned m, double* result, unsigned n, const double* x, double
     ctx->Update(x, n);
     for (unsigned j = 0; j < m; ++j) {
       result[j] = -ctx->g(j);
-      if (grad)
-        for (unsigned i = 0; i < n; ++i) grad[j * n + i] = -ctx->jac(j, i);
+      if (grad) {
+        for (unsigned i = 0; i < n; ++i) {
+          grad[j * n + i] = -ctx->jac(j, i);
+        }
+      }
     }
   } catch (const std::exception& e) {
     ctx->error = e.what();

@@ -51,9 +51,9 @@ struct OptimizeOptions {
 
 /// Solver-neutral outcome of one local solve, mapped from each back end in one place.
 enum class LocalStatus {
-  kSolved,            ///< converged to the tolerance, feasible
-  kAcceptable,        ///< stopped short of the tolerance (acceptable point, limit, roundoff) but feasible
-  kInfeasible,        ///< ended at a point violating the rows beyond feasibility_tolerance
+  kSolved,      ///< converged to the tolerance, feasible
+  kAcceptable,  ///< stopped short of the tolerance (acceptable point, limit, roundoff) but feasible
+  kInfeasible,  ///< ended at a point violating the rows beyond feasibility_tolerance
   kEvaluationFailed,  ///< a K solve failed where the solver could not step around it
   kFailed,            ///< the solver itself failed (error, bad option, exception)
 };
@@ -80,8 +80,8 @@ LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& cent
                        const OptimizeOptions& options);
 
 enum class OptimizeStatus {
-  kSolved,     ///< at least one start ended feasible
-  kNoFeasible, ///< every start failed or ended infeasible: `centres` is the least violating
+  kSolved,      ///< at least one start ended feasible
+  kNoFeasible,  ///< every start failed or ended infeasible: `centres` is the least violating
 };
 std::string_view ToString(OptimizeStatus s);
 

@@ -77,11 +77,11 @@ struct LayoutProblemData {
 /// The values of the model at a layout, computed the direct way (Gripper + EvaluateCases +
 /// FindWorst), independent of the NLP's rows.
 struct LayoutValue {
-  double vl_min = 0.0;         ///< worst-case vl_min, fraction of p_atm
-  double f_min = 0.0;          ///< worst-case f_min at the operating level (+inf if undefined)
-  double vl_required = 0.0;    ///< worst-case required vacuum (hold), fraction of p_atm
-  double objective = 0.0;      ///< the one of the three the objective names
-  bool solved = true;          ///< false when some K solve failed
+  double vl_min = 0.0;       ///< worst-case vl_min, fraction of p_atm
+  double f_min = 0.0;        ///< worst-case f_min at the operating level (+inf if undefined)
+  double vl_required = 0.0;  ///< worst-case required vacuum (hold), fraction of p_atm
+  double objective = 0.0;    ///< the one of the three the objective names
+  bool solved = true;        ///< false when some K solve failed
 };
 
 /// The NLP of the file comment, with exact first derivatives.
