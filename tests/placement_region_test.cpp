@@ -344,7 +344,8 @@ TEST(PlacementRegionTest, PairExclusionZoneHoldsEveryTooCloseOffset) {
   }
   EXPECT_GT(outside, 500);
   EXPECT_GT(too_close, 500);
-  const ConvexPiece round = PairExclusionZone(RoundCup(0.02, 0.002), 0.0, RoundCup(0.01, 0.0), 1.0, gap);
+  const ConvexPiece round =
+      PairExclusionZone(RoundCup(0.02, 0.002), 0.0, RoundCup(0.01, 0.0), 1.0, gap);
   EXPECT_NEAR(round.b.minCoeff(), 0.022 + 0.01 + gap, 1e-15);
   EXPECT_NEAR(round.b.maxCoeff(), 0.022 + 0.01 + gap, 1e-15);
 }

@@ -84,8 +84,9 @@ Core FootprintCore(const Lip& lip, double rim) {
         throw GeometryError("placement: a lip with concave arcs is not a core grown by a disc");
       if (arc_radius < 0.0) arc_radius = p.radius;
       if (std::abs(p.radius - arc_radius) > 1e-12 * arc_radius)
-        throw GeometryError("placement: a lip with arcs of different radii is not a core grown "
-                            "by a disc");
+        throw GeometryError(
+            "placement: a lip with arcs of different radii is not a core grown "
+            "by a disc");
       // Consecutive arcs of an oval share their centre: keep one.
       if (core.points.empty() || (core.points.back() - p.center).norm() > 1e-12 * p.radius)
         core.points.push_back(p.center);
@@ -94,7 +95,8 @@ Core FootprintCore(const Lip& lip, double rim) {
     core.points = lip.Vertices();
     return core;
   }
-  if (core.points.size() > 1 && (core.points.front() - core.points.back()).norm() <= 1e-12 * arc_radius)
+  if (core.points.size() > 1 &&
+      (core.points.front() - core.points.back()).norm() <= 1e-12 * arc_radius)
     core.points.pop_back();
   core.radius += arc_radius;
   return core;
@@ -333,7 +335,8 @@ FT BoundarySquaredDistance(const Shape& a, const Shape& b, double scale) {
   std::vector<double> approx(static_cast<size_t>(ea) * eb);
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < ea; ++i)
-    for (int j = 0; j < eb; ++j) best = std::min(best, approx[i * eb + j] = EdgeDistanceApprox(a, i, b, j));
+    for (int j = 0; j < eb; ++j)
+      best = std::min(best, approx[i * eb + j] = EdgeDistanceApprox(a, i, b, j));
   // Double distances are within ~1e-15 scale of the truth; 1e-9 scale leaves ample room.
   const double slack = 1e-9 * scale;
   const double limit = std::pow(std::sqrt(best) + slack, 2);
@@ -358,13 +361,14 @@ bool Inside(const Shape& region, const Point& p) {
 double Depth(const Shape& a, const Shape& region, bool inside) {
   double depth = 0.0;
   for (size_t k = 0; k < a.points.size(); ++k) {
-    const auto side = CGAL::bounded_side_2(region.points.begin(), region.points.end(),
-                                           a.points[k], Kernel());
+    const auto side =
+        CGAL::bounded_side_2(region.points.begin(), region.points.end(), a.points[k], Kernel());
     if ((side == CGAL::ON_BOUNDED_SIDE) != inside || side == CGAL::ON_BOUNDARY) continue;
     double d = std::numeric_limits<double>::infinity();
     const int n = static_cast<int>(region.approx.size());
     for (int e = 0; e < n; ++e)
-      d = std::min(d, SquaredDistanceApprox(a.approx[k], region.approx[e], region.approx[(e + 1) % n]));
+      d = std::min(
+          d, SquaredDistanceApprox(a.approx[k], region.approx[e], region.approx[(e + 1) % n]));
     depth = std::max(depth, std::sqrt(d));
   }
   return depth;
@@ -372,9 +376,9 @@ double Depth(const Shape& a, const Shape& region, bool inside) {
 
 struct Relation {
   bool violated = false;
-  bool overlap = false;   // the shapes cross or one holds the other
-  double distance = 0.0;  // between the grown shapes, m (when not overlapping)
-  double clearance = 0.0; // distance minus the requirement, m
+  bool overlap = false;    // the shapes cross or one holds the other
+  double distance = 0.0;   // between the grown shapes, m (when not overlapping)
+  double clearance = 0.0;  // distance minus the requirement, m
 };
 
 // `a` grown by ra must keep `need` from `b` grown by rb. `b_is_container`: a must lie inside b
@@ -433,9 +437,7 @@ bool PlacementOptions::IsValid(std::string* why) const {
   return true;
 }
 
-double ConvexPiece::Violation(const Eigen::Vector2d& p) const {
-  return (a * p - b).maxCoeff();
-}
+double ConvexPiece::Violation(const Eigen::Vector2d& p) const { return (a * p - b).maxCoeff(); }
 
 bool PlacementRegion::Contains(const Eigen::Vector2d& p, double slack) const {
   for (const auto& piece : pieces)
@@ -469,7 +471,8 @@ ConvexPiece PairExclusionZone(const Cup& a, double angle_a, const Cup& b, double
   // C_a - C_b is the hull of the vertex differences (the cores' hulls, for concave polygons).
   std::vector<Point> differences;
   for (const auto& p : core_a.points)
-    for (const auto& q : core_b.points) differences.push_back(ToPoint(p) + (CGAL::ORIGIN - ToPoint(q)));
+    for (const auto& q : core_b.points)
+      differences.push_back(ToPoint(p) + (CGAL::ORIGIN - ToPoint(q)));
   std::vector<Point> hull;
   CGAL::convex_hull_2(differences.begin(), differences.end(), std::back_inserter(hull));
   Core zone;
@@ -532,7 +535,8 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
 
   // Minus every hole and keep-out grown by -S.
   std::vector<PolygonWithHoles> blocked;
-  for (const auto& h : face.holes) blocked.push_back(CGAL::minkowski_sum_2(CounterClockwise(h), minus_s));
+  for (const auto& h : face.holes)
+    blocked.push_back(CGAL::minkowski_sum_2(CounterClockwise(h), minus_s));
   for (const auto& k : face.keep_outs)
     blocked.push_back(CGAL::minkowski_sum_2(CounterClockwise(k), minus_s));
   if (!blocked.empty()) {
@@ -543,8 +547,9 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
   std::vector<PolygonWithHoles> parts;
   allowed.polygons_with_holes(std::back_inserter(parts));
   if (parts.empty()) {
-    region.message = "the outline leaves room for the footprint with the margin, but the holes "
-                     "and keep-outs (grown by the footprint and margin) cover all of it";
+    region.message =
+        "the outline leaves room for the footprint with the margin, but the holes "
+        "and keep-outs (grown by the footprint and margin) cover all of it";
     return region;
   }
   FT area = 0;
@@ -574,8 +579,7 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
   return region;
 }
 
-LayoutCheck CheckLayout(const Face& face, const std::vector<Cup>& cups, double margin,
-                        double gap) {
+LayoutCheck CheckLayout(const Face& face, const std::vector<Cup>& cups, double margin, double gap) {
   using namespace detail;
   if (!(std::isfinite(margin) && margin >= 0.0 && std::isfinite(gap) && gap >= 0.0))
     throw std::invalid_argument("margin and gap must be finite and >= 0 m");
@@ -600,40 +604,43 @@ LayoutCheck CheckLayout(const Face& face, const std::vector<Cup>& cups, double m
   check.cup_clearance.assign(cups.size(), std::numeric_limits<double>::infinity());
   check.worst_clearance = std::numeric_limits<double>::infinity();
   const std::string margin_text = " (margin " + Mm(margin) + ")";
-  auto record = [&](const Relation& r, std::vector<size_t> who, const std::string& sentence) {
-    for (size_t i : who) check.cup_clearance[i] = std::min(check.cup_clearance[i], r.clearance);
+  const std::string gap_text = " (gap " + Mm(gap) + ")";
+  // One relation between cup i (and cup j for a pair, else j == i) and something; the sentence
+  // is written only for a violation: "<who> overlaps <what>" or "<who> comes within <d> of <what>".
+  auto record = [&](const Relation& r, size_t i, size_t j, const std::string& what) {
+    check.cup_clearance[i] = std::min(check.cup_clearance[i], r.clearance);
+    check.cup_clearance[j] = std::min(check.cup_clearance[j], r.clearance);
     check.worst_clearance = std::min(check.worst_clearance, r.clearance);
     if (!r.violated) return;
     check.feasible = false;
-    check.violations.push_back(sentence);
+    std::string sentence;
+    if (i == j) {
+      sentence = CupLabel(cups, i);
+      const bool outline = what == "the outline";
+      sentence += r.overlap ? (outline ? " crosses or leaves " : " overlaps ")
+                            : " comes within " + Mm(r.distance) + " of ";
+      sentence += what;
+      sentence += margin_text;
+    } else {
+      sentence = "cups " + std::to_string(i);
+      sentence += " and " + std::to_string(j);
+      sentence += r.overlap ? " overlap" : " are " + Mm(r.distance) + " apart";
+      sentence += gap_text;
+    }
+    check.violations.push_back(std::move(sentence));
   };
   for (size_t i = 0; i < cups.size(); ++i) {
-    const std::string who = CupLabel(cups, i);
-    const Relation r = Relate(cores[i], radii[i], outer, 0.0, margin, true, scale);
-    record(r, {i},
-           r.overlap ? who + " crosses or leaves the outline" + margin_text
-                     : who + " comes within " + Mm(r.distance) + " of the outline" + margin_text);
-    auto obstacles = [&](const std::vector<Shape>& shapes, const std::string& kind) {
-      for (size_t k = 0; k < shapes.size(); ++k) {
-        const Relation o = Relate(cores[i], radii[i], shapes[k], 0.0, margin, false, scale);
-        const std::string what = kind + " " + std::to_string(k);
-        record(o, {i},
-               o.overlap ? who + " overlaps " + what + margin_text
-                         : who + " comes within " + Mm(o.distance) + " of " + what + margin_text);
-      }
-    };
-    obstacles(holes, "hole");
-    obstacles(keep_outs, "keep-out");
+    record(Relate(cores[i], radii[i], outer, 0.0, margin, true, scale), i, i, "the outline");
+    for (size_t k = 0; k < holes.size(); ++k)
+      record(Relate(cores[i], radii[i], holes[k], 0.0, margin, false, scale), i, i,
+             "hole " + std::to_string(k));
+    for (size_t k = 0; k < keep_outs.size(); ++k)
+      record(Relate(cores[i], radii[i], keep_outs[k], 0.0, margin, false, scale), i, i,
+             "keep-out " + std::to_string(k));
   }
-  const std::string gap_text = " (gap " + Mm(gap) + ")";
   for (size_t i = 0; i < cups.size(); ++i)
-    for (size_t j = i + 1; j < cups.size(); ++j) {
-      const Relation r = Relate(cores[i], radii[i], cores[j], radii[j], gap, false, scale);
-      const std::string who = "cups " + std::to_string(i) + " and " + std::to_string(j);
-      record(r, {i, j},
-             r.overlap ? who + " overlap" + gap_text
-                       : who + " are " + Mm(r.distance) + " apart" + gap_text);
-    }
+    for (size_t j = i + 1; j < cups.size(); ++j)
+      record(Relate(cores[i], radii[i], cores[j], radii[j], gap, false, scale), i, j, {});
   return check;
 }
 

@@ -157,7 +157,6 @@ struct LayoutCheck {
 /// CGAL's exact kernel), compared exactly with (rho + margin)^2 or (rho_a + rho_b + gap)^2;
 /// a footprint crossing a boundary or containing an obstacle is found by exact intersection
 /// and inclusion tests.
-LayoutCheck CheckLayout(const Face& face, const std::vector<Cup>& cups, double margin,
-                        double gap);
+LayoutCheck CheckLayout(const Face& face, const std::vector<Cup>& cups, double margin, double gap);
 
 }  // namespace holdfast
