@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace holdfast {
 namespace {
@@ -164,21 +166,33 @@ struct Scene {
   }
 };
 
-TEST(PlacementRegionTest, SampledCentresAgreeWithTheExactCheck) {
-  // Independent reference: CheckLayout's exact distances. Every centre inside the region must
-  // pass with clearance >= 0; a centre outside must fail, unless it lies in the band the
-  // polygonised disc gives away (exact clearance below polygon_excess).
-  const Scene scene;
-  const PlacementRegion region =
-      ComputePlacementRegion(scene.face, scene.cup, scene.angle, scene.margin);
-  ASSERT_FALSE(region.empty()) << region.message;
-  std::mt19937 rng(4);
-  std::uniform_real_distribution<double> ux(-0.01, 0.31), uy(-0.01, 0.21);
+// Independent reference: CheckLayout's exact distances. Every centre inside the region must pass
+// with clearance >= 0; a centre outside must fail, unless it lies in the band the polygonised
+// disc gives away (exact clearance below polygon_excess). Half the centres are uniform in `box`,
+// half are region vertices moved by up to 3 polygon_excess (the band itself). Returns the
+// counts of centres inside and of centres outside that fail.
+std::pair<int, int> ExpectRegionAgreesWithCheck(const Face& face, const Cup& cup, double angle,
+                                                double margin, const Eigen::AlignedBox2d& box,
+                                                int samples, unsigned seed) {
+  const PlacementRegion region = ComputePlacementRegion(face, cup, angle, margin);
+  EXPECT_FALSE(region.empty()) << region.message;
+  std::vector<Eigen::Vector2d> vertices;
+  for (const auto& c : region.components) {
+    vertices.insert(vertices.end(), c.outer.begin(), c.outer.end());
+    for (const auto& h : c.holes) vertices.insert(vertices.end(), h.begin(), h.end());
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0), jitter(-3.0, 3.0);
+  std::uniform_int_distribution<size_t> pick(0, vertices.size() - 1);
   int inside = 0, outside_failing = 0;
-  for (int k = 0; k < 3000; ++k) {
-    const Eigen::Vector2d p(ux(rng), uy(rng));
-    const LayoutCheck check =
-        CheckLayout(scene.face, {PlaceCup(scene.cup, p, scene.angle)}, scene.margin, 0.0);
+  for (int k = 0; k < samples; ++k) {
+    Eigen::Vector2d p;
+    if (k % 2 == 0) {
+      p = box.min() + Eigen::Vector2d(unit(rng), unit(rng)).cwiseProduct(box.sizes());
+    } else {
+      p = vertices[pick(rng)] + region.polygon_excess * Eigen::Vector2d(jitter(rng), jitter(rng));
+    }
+    const LayoutCheck check = CheckLayout(face, {PlaceCup(cup, p, angle)}, margin, 0.0);
     if (region.Contains(p)) {
       ++inside;
       EXPECT_TRUE(check.feasible) << "p = " << p.transpose() << ": " << check.violations[0];
@@ -189,8 +203,36 @@ TEST(PlacementRegionTest, SampledCentresAgreeWithTheExactCheck) {
           << "p = " << p.transpose() << " passes with clearance " << check.worst_clearance;
     }
   }
-  EXPECT_GT(inside, 300);
-  EXPECT_GT(outside_failing, 300);
+  return {inside, outside_failing};
+}
+
+TEST(PlacementRegionTest, SampledCentresAgreeWithTheExactCheck) {
+  const Scene scene;
+  const auto [inside, outside_failing] = ExpectRegionAgreesWithCheck(
+      scene.face, scene.cup, scene.angle, scene.margin,
+      Eigen::AlignedBox2d(Eigen::Vector2d(-0.01, -0.01), Eigen::Vector2d(0.31, 0.21)), 4000, 4);
+  EXPECT_GT(inside, 600);
+  EXPECT_GT(outside_failing, 600);
+}
+
+TEST(PlacementRegionTest, WavyFaceOfAThousandVerticesAgreesWithTheExactCheck) {
+  // Robustness on a face like the benchmark's: 1000 outline vertices, most of them reflex or
+  // convex by turns, a round hole of 64 vertices, a round cup with a rim.
+  Face face;
+  for (int k = 0; k < 1000; ++k) {
+    const double t = 2 * kPi * k / 1000;
+    const double r = 0.3 * (1 + 0.05 * std::sin(12 * t) + 0.01 * std::sin(97 * t));
+    face.outer.emplace_back(r * std::cos(t), r * std::sin(t));
+  }
+  Ring hole;
+  for (int k = 64; k > 0; --k)
+    hole.emplace_back(0.1 + 0.03 * std::cos(2 * kPi * k / 64), 0.03 * std::sin(2 * kPi * k / 64));
+  face.holes.push_back(hole);
+  const auto [inside, outside_failing] = ExpectRegionAgreesWithCheck(
+      face, RoundCup(0.02, 0.003), 0.0, 0.004,
+      Eigen::AlignedBox2d(Eigen::Vector2d(-0.35, -0.35), Eigen::Vector2d(0.35, 0.35)), 1000, 9);
+  EXPECT_GT(inside, 200);
+  EXPECT_GT(outside_failing, 200);
 }
 
 TEST(PlacementRegionTest, ConvexPiecesTileTheRegionAndHoldTheirInequalities) {

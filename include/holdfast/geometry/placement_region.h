@@ -156,7 +156,9 @@ struct LayoutCheck {
 /// Distances are between the footprints' cores (exact squared distances between segments in
 /// CGAL's exact kernel), compared exactly with (rho + margin)^2 or (rho_a + rho_b + gap)^2;
 /// a footprint crossing a boundary or containing an obstacle is found by exact intersection
-/// and inclusion tests.
+/// and inclusion tests. Shapes whose cores touch count as overlapping, so with zero margin, gap
+/// and rim a polygon lip touching the outline (or another polygon lip) is reported although it
+/// keeps the required distance 0.
 LayoutCheck CheckLayout(const Face& face, const std::vector<Cup>& cups, double margin, double gap);
 
 }  // namespace holdfast
