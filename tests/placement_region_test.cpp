@@ -60,6 +60,9 @@ TEST(PlacementRegionTest, RectangleWithRoundCupIsTheInsetRectangle) {
   EXPECT_EQ(region.pieces.size(), 1u) << "a rectangle is one convex piece after merging";
   EXPECT_LE(region.polygon_excess, PlacementOptions{}.tolerance);
   EXPECT_EQ(region.disc_sides % 4, 0);
+  // A round cup's angle changes nothing.
+  EXPECT_NEAR(ComputePlacementRegion(Plate(w, h), RoundCup(r, rim), 0.7, m).area, region.area,
+              1e-15);
 }
 
 TEST(PlacementRegionTest, SquareHoleIsGrownIntoARoundedSquare) {

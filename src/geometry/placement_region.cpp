@@ -502,7 +502,10 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
     region.disc_sides = DiscSides(grow, options);
     region.polygon_excess = grow * (1.0 / std::cos(kPi / region.disc_sides) - 1.0);
   }
-  const Polygon minus_s = Reflected(GrownCore(core, grow, region.disc_sides, angle));
+  // A round footprint's N-gon keeps its edges normal to the axes whatever the angle: exact
+  // insets of axis-parallel edges.
+  const double ngon_angle = core.points.size() == 1 ? 0.0 : angle;
+  const Polygon minus_s = Reflected(GrownCore(core, grow, region.disc_sides, ngon_angle));
 
   // outer (-) S: the holes of (frame \ outer) (+) (-S), the frame well clear of everything.
   Eigen::AlignedBox2d box;

@@ -27,7 +27,8 @@
 /// reference point. It is computed with CGAL's exact kernel (Minkowski sums by reduced
 /// convolution, regularised Boolean operations) after one approximation: the disc D(rho + m) is
 /// replaced by the circumscribed regular N-gon with edge normals at angles 2 pi k / N in the
-/// cup's own frame (N a multiple of 4), so the polygonal S contains the true one and R is
+/// cup's own frame (N a multiple of 4; for a round footprint in the face's frame, whatever the
+/// angle), so the polygonal S contains the true one and R is
 /// **inside** the true region. The N-gon lies within D((rho + m) sec(pi / N)), so R contains every
 /// position whose exact clearance (as CheckLayout reports it) is at least
 /// `PlacementRegion::polygon_excess` = (rho + m)(sec(pi / N) - 1) <= PlacementOptions::tolerance.
