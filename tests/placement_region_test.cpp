@@ -218,6 +218,28 @@ TEST(PlacementRegionTest, SampledCentresAgreeWithTheExactCheck) {
   EXPECT_GT(outside_failing, 600);
 }
 
+TEST(PlacementRegionTest, NonConvexPolygonLipWithARim) {
+  // An L-shaped lip (40 mm square minus its top-right 20 mm quadrant) with a 2 mm rim: the
+  // footprint's sum with the N-gon goes through CGAL's Minkowski sum of a non-convex polygon.
+  // Closed form in a rectangle at angle 0: the region is the rectangle shrunk by the lip's box
+  // grown by rim + margin on every side (the N-gon's edges normal to the axes make it exact).
+  // Then the Monte Carlo check against CheckLayout on the plate with a hole and a keep-out.
+  Cup cup(Lip::Polygon(
+      {{-0.02, -0.02}, {0.02, -0.02}, {0.02, 0.0}, {0.0, 0.0}, {0.0, 0.02}, {-0.02, 0.02}},
+      {0.0, 0.0}, 0.0));
+  cup.rim = 0.002;
+  const double w = 0.3, h = 0.2, m = 0.003, d = cup.rim + m;
+  const PlacementRegion region = ComputePlacementRegion(Plate(w, h), cup, 0.0, m);
+  ASSERT_FALSE(region.empty()) << region.message;
+  EXPECT_NEAR(region.area, (w - 0.04 - 2 * d) * (h - 0.04 - 2 * d), 1e-12);
+  const Scene scene;
+  const auto [inside, outside_failing] = ExpectRegionAgreesWithCheck(
+      scene.face, cup, 1.1, m,
+      Eigen::AlignedBox2d(Eigen::Vector2d(-0.01, -0.01), Eigen::Vector2d(0.31, 0.21)), 2000, 5);
+  EXPECT_GT(inside, 300);
+  EXPECT_GT(outside_failing, 300);
+}
+
 TEST(PlacementRegionTest, WavyFaceOfAThousandVerticesAgreesWithTheExactCheck) {
   // Robustness on a face like the benchmark's: 1000 outline vertices, most of them reflex or
   // convex by turns, a round hole of 64 vertices, a round cup with a rim.
