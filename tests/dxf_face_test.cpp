@@ -220,17 +220,18 @@ TEST(DxfFaceTest, RealPartLibraryAgreesWithItsJsonPolygons) {
         if (rel <= 1e-9 && d.face.outer.size() == n && d.face.holes.size() == holes) {
           ++agree;
         } else {
-          disagree.push_back(name + ": area " + std::to_string(dxf_area) + " vs " +
-                             std::to_string(json_area) + " m^2, vertices " +
-                             std::to_string(d.face.outer.size()) + " vs " + std::to_string(n) + ", holes " +
-                             std::to_string(d.face.holes.size()) + " vs " + std::to_string(holes));
+          disagree.push_back(
+              name + ": area " + std::to_string(dxf_area) + " vs " + std::to_string(json_area) +
+              " m^2, vertices " + std::to_string(d.face.outer.size()) + " vs " + std::to_string(n) +
+              ", holes " + std::to_string(d.face.holes.size()) + " vs " + std::to_string(holes));
         }
       }
     }
   }
-  std::cout << "or-datasets: " << dxf_count << " DXF files, " << failed.size()
-            << " not imported; " << parts << " parts with DXF and JSON, " << agree << " agree\n";
-  for (const auto& [name, why] : failed) std::cout << "  not imported: " << name << ": " << why << "\n";
+  std::cout << "or-datasets: " << dxf_count << " DXF files, " << failed.size() << " not imported; "
+            << parts << " parts with DXF and JSON, " << agree << " agree\n";
+  for (const auto& [name, why] : failed)
+    std::cout << "  not imported: " << name << ": " << why << "\n";
   for (const auto& s : disagree) std::cout << "  disagrees: " << s << "\n";
   EXPECT_GT(dxf_count, 0u);
   // The only files refused are BALDACCI's hides (o_*.dxf), for the defects of their JSON

@@ -127,10 +127,12 @@ TEST(FaceTest, AMillionVerticesValidateInSeconds) {
   Face face{Circle(n, 1.0), {Circle(1000, 0.1, {0.5, 0})}, {}, ""};
   const auto t0 = std::chrono::steady_clock::now();
   const FaceCheck c = ValidateFace(&face);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_TRUE(c.ok()) << c.problem;
   EXPECT_LT(seconds, 20.0);
-  const double outer = 0.5 * n * std::sin(2 * kPi / n), hole = 0.5 * 1000 * 0.01 * std::sin(2 * kPi / 1000);
+  const double outer = 0.5 * n * std::sin(2 * kPi / n),
+               hole = 0.5 * 1000 * 0.01 * std::sin(2 * kPi / 1000);
   EXPECT_NEAR(Area(face), outer - hole, 1e-9);
   // One vertex pushed across the ring: found among a million edges.
   Face bad{Circle(n, 1.0), {}, {}, ""};

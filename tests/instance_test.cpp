@@ -254,11 +254,15 @@ TEST(InstanceTest, UnknownFieldsWarn) {
 
 TEST(InstanceTest, FaceDxfResolvesAgainstBaseDir) {
   TempDir dir;
-  dir.Write("face.dxf", "0\nEOF\n");
+  // A 10 x 10 square as a closed LWPOLYLINE.
+  dir.Write("face.dxf",
+            "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n90\n4\n70\n1\n10\n0\n20\n0\n10\n10\n20\n0\n"
+            "10\n10\n20\n10\n10\n0\n20\n10\n0\nENDSEC\n0\nEOF\n");
   const std::string text =
       R"({"part": {"face": {"dxf": "face.dxf", "scale": 0.001}}, "loads": []})";
   const auto file = dir.Write("with_dxf.json", text);
   EXPECT_NO_THROW(LoadInstance(file));
+  EXPECT_NEAR(Area(*LoadInstance(file).face), 1e-4, 1e-18);  // (10 mm)^2
   const auto missing =
       dir.Write("missing_dxf.json", R"({"part": {"face": {"dxf": "nowhere.dxf"}}})");
   try {
@@ -646,6 +650,74 @@ TEST(InstanceTest, MotionLoadErrorsNameTheField) {
   ExpectInputError(Loads(R"({"trajectory": {"straight": {"from": [0, 0, 0], "to": [1, 0, 0],
                               "v_max": 1e-12, "a_max": 1}}})"),
                    "loads[1].trajectory.straight", "check v_max and a_max");
+}
+
+// part.face: kept in metres and normalised; repeated vertices are a warning, not an error; the
+// faults name the ring's field. Areas against the shoelace of the given rectangles.
+TEST(InstanceTest, FaceIsValidatedAndKept) {
+  const Instance inst = ParseInstance(
+      R"({"units": {"length": "mm"}, "part": {"face": {
+            "outer": [[-300, 200], [300, 200], [300, -200], [-300, -200], [-300, 200]],
+            "holes": [[[0, 0], [50, 0], [50, 50], [0, 50]]],
+            "keep_out": [[[250, -250], [350, -250], [350, -150], [250, -150]]]}}})",
+      "face.json");
+  ASSERT_TRUE(inst.face.has_value());
+  const Face& f = *inst.face;
+  EXPECT_EQ(f.outer.size(), 4u);  // the closing repeat dropped
+  EXPECT_GT(SignedArea(f.outer), 0);  // given clockwise, now counter-clockwise
+  EXPECT_LT(SignedArea(f.holes[0]), 0);
+  EXPECT_NEAR(Area(f), 0.6 * 0.4 - 0.05 * 0.05, 1e-15);
+  ASSERT_EQ(f.keep_outs.size(), 1u);
+  ASSERT_EQ(inst.warnings.size(), 1u);
+  EXPECT_EQ(inst.warnings[0],
+            "face.json: field 'part.face.outer': 1 repeated consecutive vertex removed (vertex 4)");
+  EXPECT_FALSE(ParseInstance(Minimal(), "t.json").face.has_value());
+}
+
+// Minimal() with `face` as part.face and `extra` at the top level.
+std::string WithFace(const std::string& face, const std::string& extra = {}) {
+  return R"({"cups": [{"shape": "square", "side": 0.2}], "vacuum": {"level": 0.64},
+            "part": {"mass": 10, "com": [0, 0, -0.1], "face": )" +
+         face + R"(}, "loads": [{"name": "w", "wrench": [0, 0, -10, 0, 0, 0]}])" +
+         (extra.empty() ? std::string() : ", " + extra) + "}";
+}
+
+TEST(InstanceTest, FaceFaultsNameTheRing) {
+  // Coordinates in messages are in file units (here mm).
+  ExpectInputError(WithFace(R"({"outer": [[0, 0], [100, 0], [100, 100], [0, 100]],
+                                "holes": [[[80, 40], [120, 40], [120, 60], [80, 60]]]})",
+                            R"("units": {"length": "mm"})"),
+                   "part.face.holes[0]", "hole crosses the outline at (100, ");
+  ExpectInputError(WithFace(R"({"outer": [[0, 0], [1, 0], [0, 1], [1, 1]]})"), "part.face.outer",
+                   "is self-intersecting: edges 1 and 3 cross at (0.5, 0.5)");
+  ExpectInputError(WithFace(R"({"outer": [[0, 0], [1e12, 0], [0, 1]]})"), "part.face.outer[1][0]",
+                   "is too large");
+  ExpectInputError(WithFace(R"({"outer": [[0, 0], [1, 0], [1, 1]],
+                                "keep_out": [[[0, 0], [1, 0], [0, 1], [1, 1]]]})"),
+                   "part.face.keep_out[0]", "is self-intersecting");
+}
+
+TEST(InstanceTest, DxfFaceWithKeepOutsInFileUnits) {
+  // tests/dxf/circle_hole.dxf: 100 x 100 mm minus a circle R20 at its centre.
+  const Instance inst = ParseInstance(
+      R"({"units": {"length": "mm"}, "part": {"face": {"dxf": "circle_hole.dxf", "scale": 0.001,
+            "keep_out": [[[90, 90], [110, 90], [110, 110], [90, 110]]]}}})",
+      "dxf.json", kSourceDir / "tests" / "dxf");
+  ASSERT_TRUE(inst.face.has_value());
+  EXPECT_EQ(inst.face->holes.size(), 1u);
+  ASSERT_EQ(inst.face->keep_outs.size(), 1u);
+  EXPECT_EQ(inst.face->keep_outs[0][0].x(), 0.09);
+  EXPECT_LE(Area(*inst.face), (1e4 - 400 * kPi) * 1e-6);
+  EXPECT_GE(Area(*inst.face), (1e4 - 400 * kPi) * 1e-6 - 2 * kPi * 0.02 * 1e-5);
+  try {
+    ParseInstance(R"({"part": {"face": {"dxf": "open_loop.dxf"}}})", "bad.json",
+                  kSourceDir / "tests" / "dxf");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "part.face.dxf");
+    EXPECT_NE(e.problem().find("open_loop.dxf: loop of 3 entities"), std::string::npos)
+        << e.problem();
+  }
 }
 
 }  // namespace

@@ -49,11 +49,17 @@ class Validator {
   Validator(Face* face, const FaceCheckOptions& options) : face_(face), options_(options) {
     rings_.push_back({FaceRing::kOuter, -1, "outer", &face->outer, {}});
     for (std::size_t i = 0; i < face->holes.size(); ++i)
-      rings_.push_back({FaceRing::kHole, static_cast<int>(i), "holes[" + std::to_string(i) + "]",
-                        &face->holes[i], {}});
+      rings_.push_back({FaceRing::kHole,
+                        static_cast<int>(i),
+                        "holes[" + std::to_string(i) + "]",
+                        &face->holes[i],
+                        {}});
     for (std::size_t i = 0; i < face->keep_outs.size(); ++i)
-      rings_.push_back({FaceRing::kKeepOut, static_cast<int>(i),
-                        "keep_out[" + std::to_string(i) + "]", &face->keep_outs[i], {}});
+      rings_.push_back({FaceRing::kKeepOut,
+                        static_cast<int>(i),
+                        "keep_out[" + std::to_string(i) + "]",
+                        &face->keep_outs[i],
+                        {}});
   }
 
   FaceCheck Run() {
@@ -89,8 +95,7 @@ class Validator {
     const double bound = options_.max_abs_coordinate;
     for (std::size_t i = 0; i < r.ring->size(); ++i) {
       const Eigen::Vector2d& p = (*r.ring)[i];
-      if (!p.allFinite())
-        return Fail(r, "vertex " + std::to_string(i) + " is not finite " + At(p));
+      if (!p.allFinite()) return Fail(r, "vertex " + std::to_string(i) + " is not finite " + At(p));
       if (std::abs(p.x()) > bound || std::abs(p.y()) > bound)
         return Fail(r, "vertex " + std::to_string(i) + " at " + At(p) + " lies beyond +-" +
                            Num(bound / options_.message_unit) + " (the bound on coordinates)");
@@ -126,7 +131,8 @@ class Validator {
         list += (k ? ", " : "") + std::to_string(removed[k]);
       if (removed.size() > 5) list += ", ...";
       check_.warnings.push_back(r.field + ": " + std::to_string(removed.size()) +
-                                (removed.size() == 1 ? " repeated consecutive vertex" : " repeated consecutive vertices") +
+                                (removed.size() == 1 ? " repeated consecutive vertex"
+                                                     : " repeated consecutive vertices") +
                                 " removed (vertex " + list + ")");
     }
     ring.swap(kept);
@@ -194,12 +200,14 @@ class Validator {
                          " (edge i runs from vertex i to the next)");
     }
     const char* verb = c.kind == Contact::kCross ? " crosses " : " touches ";
-    if (a.kind == FaceRing::kOuter) return Fail(b, std::string("hole") + verb + "the outline at " + where);
+    if (a.kind == FaceRing::kOuter)
+      return Fail(b, std::string("hole") + verb + "the outline at " + where);
     return Fail(b, std::string("hole") + verb + a.field + " at " + where);
   }
 
   // How edges (ra, ea) and (rb, eb) meet, if they may not.
-  std::optional<Contact> Meet(std::size_t ra, std::size_t ea, std::size_t rb, std::size_t eb) const {
+  std::optional<Contact> Meet(std::size_t ra, std::size_t ea, std::size_t rb,
+                              std::size_t eb) const {
     const Segment sa = Edge(ra, ea), sb = Edge(rb, eb);
     if (ra == rb) {
       if (ea == eb) return std::nullopt;
@@ -271,7 +279,8 @@ class Validator {
     // Sweep in x over the boxes: only overlapping pairs get a point location.
     std::optional<std::pair<std::size_t, std::size_t>> worst;  // (inner, outer), by key
     for (std::size_t k = 0; k < h; ++k)
-      for (std::size_t l = k + 1; l < h && box[order[l]].min().x() <= box[order[k]].max().x(); ++l) {
+      for (std::size_t l = k + 1; l < h && box[order[l]].min().x() <= box[order[k]].max().x();
+           ++l) {
         const std::size_t a = order[k], b = order[l];
         if (!box[a].intersects(box[b])) continue;
         std::optional<std::pair<std::size_t, std::size_t>> found;
@@ -288,7 +297,8 @@ class Validator {
       }
     if (!worst) return true;
     const auto [inner, outer] = *worst;
-    if (inner > outer) return Fail(rings_[1 + inner], "hole lies inside " + rings_[1 + outer].field);
+    if (inner > outer)
+      return Fail(rings_[1 + inner], "hole lies inside " + rings_[1 + outer].field);
     return Fail(rings_[1 + outer], "hole contains " + rings_[1 + inner].field);
   }
 

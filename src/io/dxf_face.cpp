@@ -93,12 +93,14 @@ Ring Polygonise(const Chain& c, double tol) {
     if (d == 0.0) continue;
     const double r = d / (2.0 * std::sin(std::abs(theta) / 2.0));
     const Vec left(-chord.y() / d, chord.x() / d);
-    const Vec centre = 0.5 * (p.a + p.b) + left * (0.5 * d * (1.0 - p.bulge * p.bulge) / (2.0 * p.bulge));
+    const Vec centre =
+        0.5 * (p.a + p.b) + left * (0.5 * d * (1.0 - p.bulge * p.bulge) / (2.0 * p.bulge));
     const double a0 = std::atan2(p.a.y() - centre.y(), p.a.x() - centre.x());
     const bool inscribed = theta > 0.0;
     const double x = std::min(tol / r, 1.0);
     const double step_max = inscribed ? 2.0 * std::acos(1.0 - x) : 2.0 * std::acos(1.0 / (1.0 + x));
-    std::size_t n = static_cast<std::size_t>(std::ceil(std::abs(theta) / std::max(step_max, 1e-300)));
+    std::size_t n =
+        static_cast<std::size_t>(std::ceil(std::abs(theta) / std::max(step_max, 1e-300)));
     n = std::clamp<std::size_t>(n, static_cast<std::size_t>(std::ceil(std::abs(theta) / (kPi / 2))),
                                 kMaxArcSteps);
     const double phi = theta / static_cast<double>(n);
@@ -144,7 +146,8 @@ struct Scan {
 }
 
 std::string_view Trim(std::string_view s) {
-  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
+    s.remove_suffix(1);
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   return s;
 }
@@ -175,8 +178,10 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
     if (!code_text) break;
     if (code_text->empty() && pos >= text.size()) break;  // trailing newline
     int code = 0;
-    const auto [ptr, ec] = std::from_chars(code_text->data(), code_text->data() + code_text->size(), code);
-    if (ec != std::errc() || ptr != code_text->data() + code_text->size() || code < 0 || code > 1071) {
+    const auto [ptr, ec] =
+        std::from_chars(code_text->data(), code_text->data() + code_text->size(), code);
+    if (ec != std::errc() || ptr != code_text->data() + code_text->size() || code < 0 ||
+        code > 1071) {
       std::string shown(code_text->substr(0, 40));
       for (char& ch : shown)
         if (static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
@@ -184,8 +189,9 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
                        " should be a group code (an integer), found '" + shown + "'");
     }
     const auto value = next_line();
-    if (!value) Fail(source, "is truncated: group code " + std::to_string(code) + " at line " +
-                                 std::to_string(line) + " has no value");
+    if (!value)
+      Fail(source, "is truncated: group code " + std::to_string(code) + " at line " +
+                       std::to_string(line) + " has no value");
     any = true;
     if (in_section_name && code == 2) {
       section = std::string(*value);
@@ -205,7 +211,8 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
       }
     }
     if (section == "HEADER") {
-      if (code == 9) want_insunits = *value == "$INSUNITS";
+      if (code == 9)
+        want_insunits = *value == "$INSUNITS";
       else if (want_insunits && code == 70) {
         int u = 0;
         std::from_chars(value->data(), value->data() + value->size(), u);
@@ -227,18 +234,30 @@ struct Unit {
 };
 Unit InsUnits(int code) {
   switch (code) {
-    case 1: return {0.0254, "inch"};
-    case 2: return {0.3048, "foot"};
-    case 4: return {0.001, "mm"};
-    case 5: return {0.01, "cm"};
-    case 6: return {1.0, "m"};
-    case 7: return {1000.0, "km"};
-    case 8: return {2.54e-8, "microinch"};
-    case 9: return {2.54e-5, "mil"};
-    case 10: return {0.9144, "yard"};
-    case 13: return {1e-6, "micron"};
-    case 14: return {0.1, "dm"};
-    default: return {};
+    case 1:
+      return {0.0254, "inch"};
+    case 2:
+      return {0.3048, "foot"};
+    case 4:
+      return {0.001, "mm"};
+    case 5:
+      return {0.01, "cm"};
+    case 6:
+      return {1.0, "m"};
+    case 7:
+      return {1000.0, "km"};
+    case 8:
+      return {2.54e-8, "microinch"};
+    case 9:
+      return {2.54e-5, "mil"};
+    case 10:
+      return {0.9144, "yard"};
+    case 13:
+      return {1e-6, "micron"};
+    case 14:
+      return {0.1, "dm"};
+    default:
+      return {};
   }
 }
 
@@ -418,7 +437,8 @@ void JoinChains(std::vector<Chain> open, double tol, double scale, const std::st
     bool closes = false;
     for (int direction = 0; direction < 2 && !closes; ++direction) {
       while (true) {
-        if ((loop.end() - loop.start()).norm() <= tol && (loop.prims.size() > 1 || loop.prims[0].bulge != 0)) {
+        if ((loop.end() - loop.start()).norm() <= tol &&
+            (loop.prims.size() > 1 || loop.prims[0].bulge != 0)) {
           closes = true;
           break;
         }
@@ -436,8 +456,8 @@ void JoinChains(std::vector<Chain> open, double tol, double scale, const std::st
     if (!closes) {
       Fail(source, "loop of " + std::to_string(loop.entities) + " entit" +
                        (loop.entities == 1 ? "y" : "ies") + " starting at " + At(loop.start()) +
-                       " is not closed: gap " + Num((loop.end() - loop.start()).norm() * scale * 1e3) +
-                       " mm");
+                       " is not closed: gap " +
+                       Num((loop.end() - loop.start()).norm() * scale * 1e3) + " mm");
     }
     loop.prims.back().b = loop.start();
     closed->push_back(std::move(loop));

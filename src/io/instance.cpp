@@ -434,7 +434,10 @@ class InstanceParser {
     options.max_abs_coordinate = kMaxLength;
     options.message_unit = unit_;
     const FaceCheck check = ValidateFace(&face, options);
-    for (const std::string& w : check.warnings) Warn("field '" + Field(path, w.substr(0, w.find(": "))) + "'" + w.substr(w.find(": ")));
+    for (const std::string& w : check.warnings) {  // "outer: 1 repeated ..."
+      const std::size_t colon = w.find(": ");
+      Warn("field '" + Field(path, w.substr(0, colon)) + "'" + w.substr(colon));
+    }
     if (!check.ok()) Fail(Field(path, check.field), check.problem);
     inst_.face = std::move(face);
   }

@@ -38,10 +38,10 @@ struct DxfFaceOptions {
 
 /// A face read from a DXF file.
 struct DxfFace {
-  Face face;                ///< validated (ValidateFace), in metres, `source` = the file
-  double scale = 0.001;     ///< m per drawing unit, as used
-  std::string scale_from;   ///< "given", "$INSUNITS = 4 (mm)" or "default (mm)"
-  std::size_t loops = 0;    ///< closed loops found (outline + holes)
+  Face face;                          ///< validated (ValidateFace), in metres, `source` = the file
+  double scale = 0.001;               ///< m per drawing unit, as used
+  std::string scale_from;             ///< "given", "$INSUNITS = 4 (mm)" or "default (mm)"
+  std::size_t loops = 0;              ///< closed loops found (outline + holes)
   std::vector<std::string> warnings;  ///< each "FILE: remark"
 };
 
