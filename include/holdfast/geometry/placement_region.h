@@ -21,9 +21,10 @@
 ///
 /// The region of positions p at angle a where the footprint fits is
 ///
-///   R = outer (-) S  minus  U_i (H_i (+) (-S)),   S = R(a) (C (+) D(rho + m)),
+///   R = outer (-) S  minus  U_i (H_i (+) (-S)),   S = Q(a) (C (+) D(rho + m)),
 ///
-/// with (-) the erosion, H_i the holes and keep-outs, -S the footprint reflected through its
+/// with (-) the erosion ({p : p + S in outer}), Q(a) the rotation by a, H_i the holes and
+/// keep-outs, -S the footprint with margin reflected through its
 /// reference point. It is computed with CGAL's exact kernel (Minkowski sums by reduced
 /// convolution, regularised Boolean operations) after one approximation: the disc D(rho + m) is
 /// replaced by the circumscribed regular N-gon with edge normals at angles 2 pi k / N in the
@@ -32,8 +33,9 @@
 /// **inside** the true region. The N-gon lies within D((rho + m) sec(pi / N)), so R contains every
 /// position whose exact clearance (as CheckLayout reports it) is at least
 /// `PlacementRegion::polygon_excess` = (rho + m)(sec(pi / N) - 1) <= PlacementOptions::tolerance.
-/// Segment lips and the face are exact; the only other error is the rounding of the polygon's
-/// double vertex coordinates (relative 1e-16).
+/// Segment lips and the face are exact (with rho + m = 0 there is no disc at all); the only
+/// other errors are the roundings of the N-gon's vertices and of the results (vertices, a, b,
+/// areas) to doubles, relative 1e-16.
 
 #include <Eigen/Core>
 #include <string>
@@ -49,7 +51,8 @@ struct PlacementOptions {
   /// region loses at most a band of positions whose exact clearance is below this.
   double tolerance = 1e-5;
   /// Merge the triangles of the decomposition into larger convex pieces (Hertel-Mehlhorn:
-  /// remove a diagonal when both its ends stay convex; at most 4x the optimal piece count).
+  /// remove a diagonal when both its ends stay convex, longest first; every diagonal left is
+  /// essential, which for a region without holes means at most 4x the fewest convex pieces).
   bool merge_pieces = true;
   /// Fewest sides of the polygonised disc (rounded up to a multiple of 4, at least 8).
   int min_disc_sides = 8;
