@@ -56,6 +56,11 @@ TEST(LayoutOptimizer, IpoptAndNloptReachTheSameOptimumFromTheSameStart) {
     const double start = p.EvaluateLayout(trial.start).objective;
     EXPECT_LT(a.objective, start) << trial.name;
     EXPECT_NEAR(a.objective, b.objective, 1e-4 * std::abs(a.objective)) << trial.name;
+    // The NLP's epigraph value at the end is the model's objective there, evaluated the direct
+    // way (EvaluateCases), to the solvers' feasibility tolerance.
+    for (const OptimizeResult* r : {&a, &b}) {
+      EXPECT_NEAR(r->starts[0].epigraph, r->objective, 1e-6 * std::abs(r->objective)) << trial.name;
+    }
     std::printf("%s: start %.9g, Ipopt %.9g (%d it), NLopt %.9g (%d evals), rel. diff %.1e\n",
                 trial.name, start, a.objective, a.starts[0].iterations, b.objective,
                 b.starts[0].iterations,
@@ -153,6 +158,23 @@ TEST(LayoutOptimizer, SameSeedSameResultForAnyThreadCount) {
     ExpectSameForAnyThreadCount(rectangle, solver, 12);
     ExpectSameForAnyThreadCount(mixed, solver, 4);
   }
+}
+
+// The random starts: each centre in its region and the footprints apart (the rejection of
+// StartCentres), different from start to start, and the given initial layout as start 0.
+TEST(LayoutOptimizer, StartsLieInTheirRegionsAndApart) {
+  const LayoutProblem p(Rectangle(true));
+  OptimizeOptions o;
+  o.seed = 7;
+  for (int s = 0; s < 20; ++s) {
+    const Eigen::VectorXd c = StartCentres(p, o, s);
+    ExpectFeasible(p, c);
+    if (s > 0) {
+      EXPECT_NE(c, StartCentres(p, o, s - 1));
+    }
+  }
+  o.initial = RectangleCorners();
+  EXPECT_EQ(StartCentres(p, o, 0), RectangleCorners());
 }
 
 // Failures are data: two cups whose regions overlap in a box too small for both (with the gap)

@@ -35,7 +35,8 @@ struct OptimizeOptions {
   /// is the same whatever the number of starts or threads.
   std::uint64_t seed = 1;
   /// OpenMP threads over the starts (0: OpenMP's default); each local solve is serial. The
-  /// result does not depend on it.
+  /// result does not depend on it. With Ipopt only the row evaluations run concurrently:
+  /// Ipopt's own steps are serialised, its linear solver (MUMPS 5.5) not being thread-safe.
   int threads = 1;
   /// Convergence tolerance of the local solver: Ipopt's `tol`; NLopt's ftol_rel and xtol_rel.
   double tolerance = 1e-9;
