@@ -142,6 +142,20 @@ TEST(DxfFaceTest, EachBadDrawingGivesOneLine) {
   ExpectError("no_such_file.dxf", "cannot read file");
   EXPECT_THROW(ParseDxfFace("0\nSECTION\n2\nENTITIES\nLINE\n", "t.dxf"), InputError);
   EXPECT_THROW(ParseDxfFace("", "t.dxf"), InputError);
+  // Impossible numbers are named, not left to the geometry (dxflib reads "nan" as 0, so the
+  // finiteness guard is not reachable from a file).
+  const std::string head = "0\nSECTION\n2\nENTITIES\n0\n";
+  const std::string tail = "\n0\nENDSEC\n0\nEOF\n";
+  for (const auto& [entity, message] : std::map<std::string, std::string>{
+           {"CIRCLE\n10\n0\n20\n0\n40\n0", "has a CIRCLE of radius 0 (must be positive)"},
+           {"ARC\n10\n0\n20\n0\n40\n-1\n50\n0\n51\n90", "has an ARC of radius -1"}}) {
+    try {
+      ParseDxfFace(head + entity + tail, "t.dxf");
+      ADD_FAILURE() << "no InputError for " << entity;
+    } catch (const InputError& e) {
+      EXPECT_NE(e.problem().find(message), std::string::npos) << e.problem();
+    }
+  }
 }
 
 TEST(DxfFaceTest, CoordinatesOf1e12AreRejected) {

@@ -8,7 +8,9 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cctype>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -718,6 +720,28 @@ TEST(InstanceTest, DxfFaceWithKeepOutsInFileUnits) {
     EXPECT_NE(e.problem().find("open_loop.dxf: loop of 3 entities"), std::string::npos)
         << e.problem();
   }
+}
+
+TEST(InstanceTest, AMillionVertexFaceLoadsInSeconds) {
+  // Issue 6's "face of a million vertices must finish in seconds": parse and validation. Not a
+  // timed test: the bound only catches quadratic work. Area against the regular n-gon's
+  // closed form n r^2 sin(2 pi / n) / 2 (r = 1 m).
+  const int n = 1000000;
+  std::string outer = "[";
+  char buf[64];
+  for (int i = 0; i < n; ++i) {
+    std::snprintf(buf, sizeof buf, "%s[%.17g, %.17g]", i ? ", " : "", std::cos(2 * kPi * i / n),
+                  std::sin(2 * kPi * i / n));
+    outer += buf;
+  }
+  outer += "]";
+  const auto t0 = std::chrono::steady_clock::now();
+  const Instance inst = ParseInstance(R"({"part": {"face": {"outer": )" + outer + "}}}", "big.json");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 30.0);
+  ASSERT_TRUE(inst.face.has_value());
+  EXPECT_NEAR(Area(*inst.face), 0.5 * n * std::sin(2 * kPi / n), 1e-9);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -21,8 +22,9 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 constexpr double kPi = std::numbers::pi;
-constexpr double kDefaultScale = 0.001;  // m per drawing unit: millimetres
-constexpr std::size_t kMaxArcSteps = 100000;
+constexpr double kDefaultScale = 0.001;         // m per drawing unit: millimetres
+constexpr std::size_t kMaxArcSteps = 100000;    // per arc
+constexpr std::size_t kMaxVertices = 10000000;  // per face: beyond it the face is unusable
 
 std::string Num(double v) {
   char buf[32];
@@ -82,8 +84,9 @@ double ChainArea(const Chain& c) {
 // The polygon of a closed chain whose material lies on its left. Arcs turning left (centre on
 // the material side) get vertices on the arc, arcs turning right get vertices on tangents
 // outside it: either way the polygon stays in the material, within `tol` of the arc.
-Ring Polygonise(const Chain& c, double tol) {
-  Ring ring;
+// Adds to *total the vertices made; false once it passes kMaxVertices.
+bool Polygonise(const Chain& c, double tol, std::size_t* total, Ring* out) {
+  Ring& ring = *out;
   for (const Prim& p : c.prims) {
     ring.push_back(p.a);
     if (p.bulge == 0.0) continue;
@@ -99,8 +102,9 @@ Ring Polygonise(const Chain& c, double tol) {
     const bool inscribed = theta > 0.0;
     const double x = std::min(tol / r, 1.0);
     const double step_max = inscribed ? 2.0 * std::acos(1.0 - x) : 2.0 * std::acos(1.0 / (1.0 + x));
-    std::size_t n =
-        static_cast<std::size_t>(std::ceil(std::abs(theta) / std::max(step_max, 1e-300)));
+    std::size_t n = kMaxArcSteps;  // a tolerance far below the radius: capped
+    if (const double steps = std::ceil(std::abs(theta) / step_max); steps < double(kMaxArcSteps))
+      n = static_cast<std::size_t>(steps);
     n = std::clamp<std::size_t>(n, static_cast<std::size_t>(std::ceil(std::abs(theta) / (kPi / 2))),
                                 kMaxArcSteps);
     const double phi = theta / static_cast<double>(n);
@@ -117,7 +121,8 @@ Ring Polygonise(const Chain& c, double tol) {
       }
     }
   }
-  return ring;
+  *total += ring.size();
+  return *total <= kMaxVertices;
 }
 
 // Crossing number of q against a polygon (plain: the exact checks come in ValidateFace).
@@ -268,6 +273,8 @@ class Collector : public DL_CreationAdapter {
       : ignored_(ignored_layer_prefixes) {}
   std::vector<Chain> closed, open;
   std::map<std::string, std::size_t> rejected;  // SPLINE, ELLIPSE, 3D polylines and meshes
+  std::string bad;             // the first entity with impossible numbers, as a problem
+  std::size_t degenerate = 0;  // LINEs of zero length, skipped
 
   void addBlock(const DL_BlockData&) override { Flush(), in_block_ = true; }
   void endBlock() override { Flush(), in_block_ = false; }
@@ -277,6 +284,11 @@ class Collector : public DL_CreationAdapter {
 
   void addLine(const DL_LineData& d) override {
     if (Skip()) return;
+    if (!Finite({d.x1, d.y1, d.x2, d.y2}, "LINE")) return;
+    if (d.x1 == d.x2 && d.y1 == d.y2) {  // draws nothing; would only confuse the joining
+      ++degenerate;
+      return;
+    }
     Chain c;
     c.kind = "LINE";
     c.prims.push_back({Vec(d.x1, d.y1), Vec(d.x2, d.y2), 0.0});
@@ -284,6 +296,8 @@ class Collector : public DL_CreationAdapter {
   }
   void addArc(const DL_ArcData& d) override {
     if (Skip()) return;
+    if (!Finite({d.cx, d.cy, d.radius, d.angle1, d.angle2}, "ARC") || !Radius(d.radius, "ARC"))
+      return;
     const bool mirror = Mirrored();
     double a1 = d.angle1, a2 = d.angle2;
     double sweep = std::fmod(a2 - a1, 360.0);
@@ -314,6 +328,7 @@ class Collector : public DL_CreationAdapter {
   }
   void addCircle(const DL_CircleData& d) override {
     if (Skip()) return;
+    if (!Finite({d.cx, d.cy, d.radius}, "CIRCLE") || !Radius(d.radius, "CIRCLE")) return;
     Vec c(d.cx, d.cy);
     if (Mirrored()) c.x() = -c.x();
     Chain ch;
@@ -336,6 +351,7 @@ class Collector : public DL_CreationAdapter {
   }
   void addVertex(const DL_VertexData& d) override {
     if (!poly_) return;
+    if (!Finite({d.x, d.y, d.bulge}, "POLYLINE vertex")) return;
     vertices_.push_back({Vec(poly_mirror_ ? -d.x : d.x, d.y), poly_mirror_ ? -d.bulge : d.bulge});
   }
   void addSpline(const DL_SplineData&) override { Reject("SPLINE"); }
@@ -379,6 +395,21 @@ class Collector : public DL_CreationAdapter {
     const std::string layer = getAttributes().getLayer();
     for (const std::string& prefix : ignored_)
       if (layer.rfind(prefix, 0) == 0) return true;
+    return false;
+  }
+  bool Finite(std::initializer_list<double> values, const char* type) {
+    for (const double v : values)
+      if (!std::isfinite(v)) {
+        if (bad.empty()) bad = std::string("has a ") + type + " with a number that is not finite";
+        return false;
+      }
+    return true;
+  }
+  bool Radius(double r, const char* type) {
+    if (r > 0.0) return true;
+    if (bad.empty())
+      bad = std::string("has ") + (type[0] == 'A' ? "an " : "a ") + type + " of radius " + Num(r) +
+            " (must be positive)";
     return false;
   }
   void Reject(const char* type) {
@@ -498,6 +529,10 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
     if (!dxf.in(in, &collector)) Fail(source, "cannot be read as DXF");
     collector.Flush();
   }
+  if (!collector.bad.empty()) Fail(source, collector.bad);
+  if (collector.degenerate > 0)
+    out.warnings.push_back(source + ": " + std::to_string(collector.degenerate) +
+                           " LINE entities of zero length ignored");
   if (!collector.rejected.empty()) {
     std::string list;
     for (const auto& [type, n] : collector.rejected)
@@ -538,7 +573,13 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   const double chord = options.chord_tolerance / out.scale;
   Face& face = out.face;
   face.source = source;
-  face.outer = Polygonise(loops[outer], chord);
+  std::size_t vertices = 0;
+  const auto too_many = [&] {
+    Fail(source, "needs more than " + std::to_string(kMaxVertices) +
+                     " vertices for its arcs at the chord tolerance of " +
+                     Num(options.chord_tolerance * 1e3) + " mm");
+  };
+  if (!Polygonise(loops[outer], chord, &vertices, &face.outer)) too_many();
   std::vector<std::string> names{"outline (loop starting at " + At(loops[outer].start()) + ")"};
   std::size_t outside = 0;
   std::optional<Vec> first_outside;
@@ -550,7 +591,7 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
       continue;
     }
     if (area[i] > 0) loops[i].Reverse();
-    face.holes.push_back(Polygonise(loops[i], chord));
+    if (!Polygonise(loops[i], chord, &vertices, &face.holes.emplace_back())) too_many();
     names.push_back("hole (loop starting at " + At(loops[i].start()) + ")");
   }
   if (outside > 0)
