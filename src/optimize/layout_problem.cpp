@@ -319,8 +319,11 @@ double LayoutProblem::MaxViolation(const Eigen::VectorXd& x) const {
   Eigen::VectorXd g;
   Evaluate(x, &g, nullptr);
   double v = std::max(0.0, -g.minCoeff());
-  v = std::max(v, (lower_ - x).maxCoeff() / l_scale_);
-  v = std::max(v, (x - upper_).maxCoeff() / l_scale_);
+  // Centres in m, scaled like the region rows; t is already of order one.
+  const int nc = 2 * num_cups();
+  v = std::max(v, (lower_.head(nc) - x.head(nc)).maxCoeff() / l_scale_);
+  v = std::max(v, (x.head(nc) - upper_.head(nc)).maxCoeff() / l_scale_);
+  v = std::max(v, lower_(nc) - x(nc));
   return v;
 }
 
