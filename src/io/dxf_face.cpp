@@ -143,6 +143,7 @@ struct Scan {
   std::map<std::string, std::size_t> entities;  // type -> count, in ENTITIES
   std::size_t total = 0;
   bool has_entities_section = false;
+  bool has_eof = false;  // the closing "0 / EOF": its absence hints at a truncated file
   std::optional<int> insunits;
 };
 
@@ -206,6 +207,7 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
     }
     in_section_name = false;
     if (code == 0) {
+      if (*value == "EOF") scan.has_eof = true;
       if (*value == "SECTION") {
         in_section_name = true;
       } else if (*value == "ENDSEC") {
@@ -503,6 +505,7 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   using namespace detail;
   const Scan scan = ScanGroups(text, source);
   DxfFace out;
+  if (!scan.has_eof) out.warnings.push_back(source + ": no EOF marker: the file may be truncated");
   // Units.
   const Unit ins = scan.insunits ? InsUnits(*scan.insunits) : Unit{};
   if (options.scale) {
@@ -559,7 +562,8 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   const double tol = options.join_tolerance / out.scale;
   std::vector<Chain> loops = std::move(collector.closed);
   JoinChains(std::move(collector.open), tol, out.scale, source, &loops);
-  if (loops.empty()) Fail(source, "has no closed loop");
+  const std::string truncated = scan.has_eof ? "" : " (no EOF marker: is the file truncated?)";
+  if (loops.empty()) Fail(source, "has no closed loop" + truncated);
 
   // The outline: the largest loop by area (arcs included).
   std::vector<double> area(loops.size());
