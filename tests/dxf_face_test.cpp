@@ -105,6 +105,26 @@ TEST(DxfFaceTest, CircleHoleIsGrownNotShrunk) {
   EXPECT_LE(exact - Area(c.face), 2 * kPi * 0.02 * 1e-3);
 }
 
+TEST(DxfFaceTest, ArcsOfAHoleChainAreGrownOutward) {
+  // 200 x 100 mm minus a slot of 100 x 40 mm with R20 ends: A = 2 10^4 - (4000 + 400 pi) mm^2.
+  // The slot's polygon contains the slot (its arc vertices outside both circles), so the area
+  // is smaller than A by at most the arcs' length times the tolerance.
+  const DxfFace d = Read("slot_hole_chain.dxf");
+  ASSERT_EQ(d.face.holes.size(), 1u);
+  const double exact = (20000 - 4000 - 400 * kPi) * 1e-6;
+  EXPECT_LE(Area(d.face), exact);
+  EXPECT_LE(exact - Area(d.face), 2 * kPi * 0.02 * kTol);
+  for (const auto& p : d.face.holes[0]) {
+    // Beyond the straight sides' ends, a vertex lies on or outside the end's circle.
+    if (p.x() > 0.15) {
+      EXPECT_GE((p - Eigen::Vector2d(0.15, 0.05)).norm(), 0.02 * (1 - 1e-12));
+    }
+    if (p.x() < 0.05) {
+      EXPECT_GE((p - Eigen::Vector2d(0.05, 0.05)).norm(), 0.02 * (1 - 1e-12));
+    }
+  }
+}
+
 TEST(DxfFaceTest, OldPolylineInInchesAndTheGivenScaleWins) {
   // 4 x 2 in with a half circle of radius 1 in on one side: A = (8 + pi / 2) in^2.
   const DxfFace d = Read("polyline_inch.dxf");

@@ -93,6 +93,13 @@ write("line_arc_chain.dxf", header(4) + entities(
     line((0, 50), (70, 50)), line((80, 0), (0, 0)), arc((70, 40), 10, 0, 90),
     circle((30, 25), 10), line((80, 0), (80, 40)), line((0, 0), (0, 50))))
 
+# A plate 200 x 100 mm with a slot hole (100 x 40 between the arc centres' ends, R20) made of
+# two LINEs and two ARCs (ARCs always run counter-clockwise in the file).
+write("slot_hole_chain.dxf", header(4) + entities(
+    lwpolyline([(0, 0), (200, 0), (200, 100), (0, 100)]),
+    line((50, 30), (150, 30)), arc((150, 50), 20, 270, 90), line((150, 70), (50, 70)),
+    arc((50, 50), 20, 90, 270)))
+
 # A square 100 x 100 mm with a CIRCLE hole R20 at its centre.
 write("circle_hole.dxf", header(4) + entities(
     lwpolyline([(0, 0), (100, 0), (100, 100), (0, 100)]), circle((50, 50), 20)))
