@@ -15,11 +15,13 @@
 #include "holdfast/io/catalog.h"
 #include "holdfast/io/gripper_picture.h"
 #include "holdfast/io/instance.h"
+#include "holdfast/io/layout_output.h"
 #include "holdfast/io/report_table.h"
 #include "holdfast/io/result_json.h"
 #include "holdfast/io/sweep_output.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/gripper.h"
+#include "holdfast/optimize/layout_run.h"
 
 namespace {
 
@@ -122,6 +124,76 @@ int RunSweep(const std::string& file, const std::string& out_dir, int threads) {
   return Verdict(results);
 }
 
+struct OptimizeArgs {
+  std::string file, out, objective, cups, solver = "ipopt";
+  int threads = 1;
+  unsigned long seed = 1;
+  int starts = 4;
+};
+
+int RunOptimize(const OptimizeArgs& args) {
+  const holdfast::Instance inst = holdfast::LoadInstance(args.file);
+  PrintWarnings(inst);
+  using holdfast::InputError;
+  if (!inst.face) throw InputError(args.file, "part.face", "is required to place cups");
+  if (!inst.optimize || !inst.optimize->cup)
+    throw InputError(args.file, "optimize.cup", "is required: the cup to place");
+  if (inst.loads.empty()) throw InputError(args.file, "loads", "no load cases");
+  if (!inst.has_part) throw InputError(args.file, "part.com", "is required to place cups");
+  holdfast::LayoutRunOptions opt;
+  opt.count = inst.optimize->count;
+  opt.margin = inst.optimize->margin;
+  opt.gap = inst.optimize->gap;
+  std::string objective = args.objective.empty() ? inst.optimize->objective : args.objective;
+  try {
+    opt.objective = holdfast::LayoutObjectiveFromString(objective);
+    opt.optimize.solver = holdfast::LayoutSolverFromString(args.solver);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("command line", "--objective/--solver", e.what());
+  }
+  if ((opt.objective != holdfast::LayoutObjective::kDetach) && !inst.hold.friction)
+    throw InputError(args.file, "part.friction", "is required for the '" + objective + "' objective");
+  if (!args.cups.empty()) {
+    if (args.cups.find("..") != std::string::npos)
+      throw InputError("command line", "--cups", "a range MIN..MAX is not supported yet: give N");
+    try {
+      opt.count = std::stoi(args.cups);
+    } catch (const std::exception&) {
+      throw InputError("command line", "--cups", "expected a number of cups, got '" + args.cups + "'");
+    }
+    if (opt.count < 1 || opt.count > 64)
+      throw InputError("command line", "--cups", "must be in [1, 64]");
+  }
+  opt.optimize.threads = args.threads;
+  opt.optimize.seed = args.seed;
+  opt.optimize.starts = args.starts;
+  const holdfast::LayoutRun run = holdfast::RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm,
+                                                      inst.loads, inst.hold, inst.part.com, opt);
+  std::vector<holdfast::CaseResult> results;
+  if (!run.cups.empty()) {
+    const holdfast::Gripper gripper(run.cups, inst.p_atm);
+    holdfast::EvaluateOptions eval;
+    eval.threads = args.threads;
+    results = holdfast::EvaluateCases(gripper, inst.loads, inst.hold, eval);
+  }
+  std::vector<std::filesystem::path> written;
+  try {
+    written = holdfast::WriteLayoutOutputs(inst, run, results, args.out);
+  } catch (const std::runtime_error& e) {
+    throw InputError(args.out, "--out", e.what());
+  }
+  for (const auto& p : written) std::cout << "wrote " << p.string() << "\n";
+  if (!run.ok()) {
+    std::cout << "no layout: " << run.message << "\n";
+    return kExitDoesNotHold;
+  }
+  const holdfast::WorstCase w = holdfast::FindWorst(results);
+  std::cout << "layout of " << run.cups.size() << " cups (" << run.message << "): objective "
+            << run.value.objective << "; vacuum needed " << 100 * w.vl_required << " % ("
+            << w.governs << ", " << w.vl_required_case << ")\n";
+  return Verdict(results);
+}
+
 int RunCatalog(const std::string& file, bool json) {
   const holdfast::Catalog loaded = file.empty() ? holdfast::Catalog{} : holdfast::LoadCatalog(file);
   const holdfast::Catalog& catalog = file.empty() ? holdfast::BuiltinCatalog() : loaded;
@@ -164,6 +236,17 @@ int main(int argc, char** argv) {
   catalog->add_option("--file", catalog_file, "Another catalogue file to list and check");
   catalog->add_flag("--json", catalog_json, "Print exactly one JSON document");
 
+  OptimizeArgs oa;
+  auto* optimize = app.add_subcommand("optimize", "Place the cups on the part's face (layout.json, layout.svg, report.md)");
+  optimize->add_option("FILE", oa.file, "Instance file (JSON) with part.face and optimize.cup")->required();
+  optimize->add_option("--out", oa.out, "Output folder")->required();
+  optimize->add_option("--objective", oa.objective, "detach, slip or hold (default: optimize.objective)");
+  optimize->add_option("--cups", oa.cups, "Number of cups (default: optimize.count)");
+  optimize->add_option("--threads", oa.threads, "Threads across starts")->check(CLI::Range(1, 1024));
+  optimize->add_option("--seed", oa.seed, "Seed of the multistart");
+  optimize->add_option("--starts", oa.starts, "Random starts per assignment")->check(CLI::Range(1, 10000));
+  optimize->add_option("--solver", oa.solver, "ipopt or nlopt");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -184,6 +267,7 @@ int main(int argc, char** argv) {
     if (*analyze) return RunAnalyze(analyze_file, analyze_json, threads, analyze_picture, analyze_per_cup);
     if (*sweep) return RunSweep(sweep_file, sweep_out, threads);
     if (*catalog) return RunCatalog(catalog_file, catalog_json);
+    if (*optimize) return RunOptimize(oa);
   } catch (const holdfast::InputError& e) {
     std::cerr << "holdfast: error: " << e.what() << "\n";
     return kExitBadInput;

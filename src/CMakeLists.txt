@@ -21,11 +21,13 @@ add_library(holdfast
   optimize/ipopt_layout.cpp
   optimize/nlopt_layout.cpp
   optimize/layout_optimizer.cpp
+  optimize/layout_run.cpp
   io/atomic_file.cpp
   io/input_error.cpp
   io/input_file.cpp
   io/instance.cpp
   io/dxf_face.cpp
+  io/layout_dxf.cpp
   io/catalog.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp
   io/result_json.cpp
@@ -33,6 +35,7 @@ add_library(holdfast
   io/plot.cpp
   io/gripper_picture.cpp
   io/sweep_output.cpp
+  io/layout_output.cpp
 )
 add_library(holdfast::holdfast ALIAS holdfast)
 

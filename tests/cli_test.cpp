@@ -364,3 +364,27 @@ TEST_F(CliTest, PictureIsWrittenAndABadPictureExits2) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(CliTest, OptimizeWritesALayoutThatAnalyzeReads) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("holdfast_cli_opt_" + std::to_string(::getpid()));
+  const RunResult r = RunHoldfast({"optimize", SourcePath("instances/plate_with_holes.json"),
+                                   "--out", out.string(), "--threads", "2", "--starts", "2"});
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
+  for (const char* f : {"layout.json", "layout.svg", "layout.png", "report.md"})
+    EXPECT_TRUE(std::filesystem::is_regular_file(out / f)) << f;
+  const RunResult again = RunHoldfast({"analyze", (out / "layout.json").string(), "--json"});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  const nlohmann::json doc = ParseOne(again);
+  ASSERT_EQ(doc["cups"].size(), 4u);
+  for (const auto& c : doc["cups"]) EXPECT_EQ(c["catalog"], "flat-40");
+  const RunResult bad = RunHoldfast({"optimize", SourcePath("instances/paper_example.json"),
+                                     "--out", out.string()});
+  EXPECT_EQ(bad.exit_code, 2);  // no part.face to place cups on
+  ExpectOneLine(bad.err);
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace

@@ -331,7 +331,7 @@ class InstanceParser {
     if (const Json* v = Find(root, "safety")) ParseSafety(*v);
     if (const Json* v = Find(root, "loads")) ParseLoads(*v);
     // Validated by the optimiser (a later issue); only its form is checked here.
-    if (const Json* v = Find(root, "optimize")) Object(*v, "optimize");
+    if (const Json* v = Find(root, "optimize")) ParseOptimize(*v);
     std::string why;
     if (!inst_.hold.IsValid(&why)) Fail("", why);  // unreachable: every field checked above
     return std::move(inst_);
@@ -1105,6 +1105,33 @@ class InstanceParser {
       Fail("loads", "has more than " + std::to_string(kMaxLoadCases) +
                         " load cases with the sweeps expanded");
     for (auto& c : cases) inst_.loads.push_back(std::move(c));
+  }
+
+  void ParseOptimize(const Json& v) {
+    const Json& o = Object(v, "optimize");
+    WarnUnknown(o, "optimize", {"cup", "count", "objective", "margin", "gap"});
+    Instance::OptimizeSpec spec;
+    if (const Json* c = Find(o, "cup")) {
+      if (c->is_object() && Find(*c, "vacuum_level"))
+        Fail("optimize.cup.vacuum_level", "does not apply to the cup to place");
+      const std::size_t levels = cup_levels_.size();
+      spec.cup = ParseCup(*c, "optimize.cup");
+      cup_levels_.resize(levels);
+    }
+    if (const Json* n = Find(o, "count")) {
+      const double count = InRange(*n, "optimize.count", 1, 64);
+      if (count != std::floor(count)) Fail("optimize.count", "must be a whole number");
+      spec.count = static_cast<int>(count);
+    }
+    if (const Json* ob = Find(o, "objective")) {
+      spec.objective = String(*ob, "optimize.objective");
+      if (spec.objective != "detach" && spec.objective != "slip" && spec.objective != "hold")
+        Fail("optimize.objective", "unknown objective '" + Printable(spec.objective) +
+                                       "' (valid: detach, slip, hold)");
+    }
+    if (const Json* m = Find(o, "margin")) spec.margin = unit_ * InRange(*m, "optimize.margin", 0, kMaxLength / unit_);
+    if (const Json* g = Find(o, "gap")) spec.gap = unit_ * InRange(*g, "optimize.gap", 0, kMaxLength / unit_);
+    inst_.optimize = std::move(spec);
   }
 
   // "catalog": a catalogue file (relative to the instance) used instead of the built-in one.

@@ -33,6 +33,15 @@ struct Instance {
   /// from `dxf` (ReadDxfFace, `scale` m per drawing unit) plus `keep_out` (file units). Unset
   /// when the file gives no face.
   std::optional<Face> face;
+  /// The `optimize` block: what `holdfast optimize` places (INTERFACE.md).
+  struct OptimizeSpec {
+    std::optional<Cup> cup;        ///< optimize.cup: an instance cup (catalogue or geometry)
+    int count = 4;                 ///< optimize.count, cups to place
+    std::string objective = "hold";  ///< detach | slip | hold
+    double margin = 0.005;         ///< optimize.margin, m: footprint to face edges and holes
+    double gap = 0.005;            ///< optimize.gap, m: between footprints
+  };
+  std::optional<OptimizeSpec> optimize;
   std::vector<std::string> warnings;  ///< unknown fields and other non-fatal remarks
 };
 

@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// The outputs of `holdfast optimize` (INTERFACE.md): layout.json, layout.svg and report.md.
+
+#include <filesystem>
+#include <vector>
+
+#include "holdfast/io/instance.h"
+#include "holdfast/model/evaluate.h"
+#include "holdfast/optimize/layout_run.h"
+
+namespace holdfast {
+
+/// Writes into `out_dir` (created if missing), each file atomically:
+/// - `layout.json`: the instance file as read, with `cups` replaced by the optimised cups
+///   (optimize.cup's fields with each `center` in the file's units), so that
+///   `holdfast analyze layout.json` re-evaluates it;
+/// - `layout.svg` and `layout.png`: the gripper with the lip pressure of the case that needs the
+///   most vacuum;
+/// - `report.md`: the cups and their positions, each load case (vl_min, f_min, vacuum needed,
+///   holds), the margins, the hand layouts beside the optimised one, and the exact check.
+/// `results` are the optimised cups evaluated on every load case. Returns the paths written;
+/// throws std::runtime_error naming a path that cannot be written.
+std::vector<std::filesystem::path> WriteLayoutOutputs(const Instance& instance,
+                                                      const LayoutRun& run,
+                                                      const std::vector<CaseResult>& results,
+                                                      const std::filesystem::path& out_dir);
+
+}  // namespace holdfast

@@ -1,0 +1,118 @@
+#include "holdfast/io/layout_output.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "holdfast/io/atomic_file.h"
+#include "holdfast/io/gripper_picture.h"
+#include "holdfast/io/input_file.h"
+
+namespace holdfast {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+std::string Fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string Percent(double vl) { return std::isfinite(vl) ? Fmt("%.2f %%", 100.0 * vl) : "never"; }
+
+std::string LayoutJson(const Instance& inst, const LayoutRun& run) {
+  Json doc = Json::parse(ReadInputFile(inst.source));
+  const Json cup = doc["optimize"]["cup"];
+  Json cups = Json::array();
+  for (const auto& c : run.cups) {
+    Json j = cup;
+    const Eigen::Vector2d centre = c.lip.center() / inst.length_unit;
+    j["center"] = {centre.x(), centre.y()};
+    j["name"] = c.name;
+    cups.push_back(j);
+  }
+  doc["cups"] = cups;
+  return doc.dump(2) + "\n";
+}
+
+std::string Report(const Instance& inst, const LayoutRun& run,
+                   const std::vector<CaseResult>& results) {
+  std::ostringstream os;
+  const WorstCase w = FindWorst(results);
+  os << "# Cup layout: " << inst.name << "\n\n";
+  os << "Objective `" << ToString(run.objective) << "`: " << Fmt("%.6g", run.value.objective)
+     << " (" << run.message << ").\n\n";
+  os << "- worst vl_min " << Percent(w.vl_min) << " (" << w.vl_min_case << ")\n";
+  if (w.f_min) os << "- worst f_min " << Fmt("%.4f", *w.f_min) << " (" << w.f_min_case << ")\n";
+  os << "- vacuum needed " << Percent(w.vl_required) << " (" << w.governs << ", "
+     << w.vl_required_case << "); operating level " << Percent(inst.hold.vacuum_level)
+     << ", margin " << Fmt("%.2f", 100 * (inst.hold.vacuum_level - w.vl_required)) << " points\n";
+  os << "- exact check (CGAL): " << (run.check.feasible ? "every footprint on the face with the margin, every pair apart by the gap" : "FAILS")
+     << "; smallest clearance " << Fmt("%.3f", 1000 * run.check.worst_clearance) << " mm\n\n";
+  os << "## Cups\n\n| cup | x (m) | y (m) | catalogue |\n| --- | --- | --- | --- |\n";
+  for (const auto& c : run.cups)
+    os << "| " << c.name << " | " << Fmt("%.5f", c.lip.center().x()) << " | "
+       << Fmt("%.5f", c.lip.center().y()) << " | " << (c.catalog_id.empty() ? "-" : c.catalog_id)
+       << " |\n";
+  os << "\n## The optimised layout beside hand layouts\n\n"
+     << "| layout | feasible | worst vl_min | worst f_min | vacuum needed |\n"
+     << "| --- | --- | --- | --- | --- |\n";
+  auto row = [&](const std::string& name, bool feasible, const LayoutValue& v) {
+    os << "| " << name << " | " << (feasible ? "yes" : "no") << " | "
+       << (feasible ? Percent(v.vl_min) : "-") << " | "
+       << (feasible && std::isfinite(v.f_min) ? Fmt("%.4f", v.f_min) : "-") << " | "
+       << (feasible ? Percent(v.vl_required) : "-") << " |\n";
+  };
+  row("optimised", run.ok(), run.value);
+  for (const auto& h : run.hands) row(h.name, h.feasible, h.value);
+  for (const auto& h : run.hands)
+    if (h.feasible && h.value.objective > 0)
+      os << "\nAgainst " << h.name << ": the objective is "
+         << Fmt("%.1f", 100.0 * (h.value.objective - run.value.objective) / h.value.objective)
+         << " % lower.\n";
+  os << "\n## Load cases\n\n| case | vl_min | f_min | vacuum needed | holds |\n"
+     << "| --- | --- | --- | --- | --- |\n";
+  for (const auto& r : results)
+    os << "| " << r.name << " | " << Percent(r.detachment.vl_min) << " | "
+       << (r.friction.ok() ? Fmt("%.4f", r.friction.f_min) : "-") << " | "
+       << Percent(r.needed.required) << " | " << (r.holds() ? "yes" : "NO") << " |\n";
+  return os.str();
+}
+
+}  // namespace
+
+std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& run,
+                                         const std::vector<CaseResult>& results,
+                                         const fs::path& out_dir) {
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec || !fs::is_directory(out_dir))
+    throw std::runtime_error("cannot create output folder '" + out_dir.string() +
+                             "': " + (ec ? ec.message() : "not a directory"));
+  std::vector<fs::path> written;
+  if (!run.cups.empty()) {
+    WriteFileAtomically(out_dir / "layout.json", LayoutJson(inst, run));
+    written.push_back(out_dir / "layout.json");
+    const WorstCase w = FindWorst(results);
+    const Gripper gripper(run.cups, inst.p_atm);
+    std::optional<Eigen::Vector3d> com;
+    if (inst.has_part) com = inst.part.com;
+    for (const auto& r : results)
+      if (r.name == w.vl_required_case) {
+        for (const char* name : {"layout.svg", "layout.png"}) {
+          WriteGripperPicture(out_dir / name, gripper, r, inst.hold.vacuum_level, com);
+          written.push_back(out_dir / name);
+        }
+        break;
+      }
+  }
+  WriteFileAtomically(out_dir / "report.md", Report(inst, run, results));
+  written.push_back(out_dir / "report.md");
+  return written;
+}
+
+}  // namespace holdfast

@@ -1,0 +1,70 @@
+// holdfast optimize end to end on the bundled instances: the result is feasible by CGAL's exact
+// check (run again here, independently of the optimiser's own), never worse than the hand
+// layouts, and its objective is what EvaluateCases gives for the placed cups.
+#include "holdfast/optimize/layout_run.h"
+
+#include <gtest/gtest.h>
+
+#include "holdfast/io/instance.h"
+
+namespace holdfast {
+namespace {
+
+const std::filesystem::path kSourceDir = HOLDFAST_SOURCE_DIR;
+
+LayoutRun RunOn(const Instance& inst, LayoutObjective objective) {
+  LayoutRunOptions opt;
+  opt.count = inst.optimize->count;
+  opt.margin = inst.optimize->margin;
+  opt.gap = inst.optimize->gap;
+  opt.objective = objective;
+  opt.optimize.starts = 2;
+  opt.optimize.threads = 2;
+  return RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads, inst.hold,
+                   inst.part.com, opt);
+}
+
+void ExpectGoodLayout(const std::string& file, LayoutObjective objective) {
+  SCOPED_TRACE(file);
+  const Instance inst = LoadInstance(kSourceDir / "instances" / file);
+  ASSERT_TRUE(inst.face && inst.optimize && inst.optimize->cup);
+  const LayoutRun run = RunOn(inst, objective);
+  ASSERT_TRUE(run.ok()) << run.message;
+  ASSERT_EQ(static_cast<int>(run.cups.size()), inst.optimize->count);
+  // Independent exact check of the placed footprints.
+  const LayoutCheck check =
+      CheckLayout(*inst.face, run.cups, inst.optimize->margin, inst.optimize->gap);
+  EXPECT_TRUE(check.feasible) << (check.violations.empty() ? "" : check.violations.front());
+  // The objective is the model's worst value for these cups.
+  const Gripper g(run.cups, inst.p_atm);
+  const WorstCase w = FindWorst(EvaluateCases(g, inst.loads, inst.hold));
+  const double model = objective == LayoutObjective::kDetach ? w.vl_min : w.vl_required;
+  EXPECT_NEAR(run.value.objective, model, 1e-9 * std::max(1.0, std::abs(model)));
+  // Never worse than a feasible hand layout.
+  int feasible_hands = 0;
+  for (const auto& h : run.hands) {
+    if (!h.feasible) continue;
+    ++feasible_hands;
+    EXPECT_LE(run.value.objective, h.value.objective * (1.0 + 1e-9) + 1e-12) << h.name;
+  }
+  EXPECT_GE(feasible_hands, 1);
+}
+
+TEST(LayoutRunTest, PlateWithHolesHold) {
+  ExpectGoodLayout("plate_with_holes.json", LayoutObjective::kHold);
+}
+
+TEST(LayoutRunTest, OffsetComBracketDetach) {
+  ExpectGoodLayout("offset_com_bracket.json", LayoutObjective::kDetach);
+}
+
+TEST(LayoutRunTest, ACupLargerThanTheFaceIsAResultNotACrash) {
+  Instance inst = LoadInstance(kSourceDir / "instances/plate_with_holes.json");
+  inst.optimize->cup = Cup(Lip::Circle(0.4, {0, 0}));
+  const LayoutRun run = RunOn(inst, LayoutObjective::kDetach);
+  EXPECT_FALSE(run.ok());
+  EXPECT_NE(run.message.find("does not fit"), std::string::npos) << run.message;
+}
+
+}  // namespace
+}  // namespace holdfast
