@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "holdfast/io/instance.h"
 
 namespace holdfast {
@@ -50,8 +52,17 @@ void ExpectGoodLayout(const std::string& file, LayoutObjective objective) {
   EXPECT_GE(feasible_hands, 1);
 }
 
-TEST(LayoutRunTest, PlateWithHolesHold) {
-  ExpectGoodLayout("plate_with_holes.json", LayoutObjective::kHold);
+TEST(LayoutRunTest, EveryBundledInstanceWithAFaceHold) {
+  // Issue 4: on every bundled instance the layout is never worse than the hand layouts.
+  int found = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSourceDir / "instances")) {
+    if (entry.path().extension() != ".json") continue;
+    const Instance inst = LoadInstance(entry.path());
+    if (!inst.face || !inst.optimize || !inst.optimize->cup) continue;
+    ++found;
+    ExpectGoodLayout(entry.path().filename().string(), LayoutObjective::kHold);
+  }
+  EXPECT_GE(found, 5);
 }
 
 TEST(LayoutRunTest, OffsetComBracketDetach) {

@@ -172,10 +172,16 @@ LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
 
     OptimizeOptions opt = options.optimize;
     if (problem.MaxViolation(problem.StartPoint(x0)) <= opt.feasibility_tolerance) opt.initial = x0;
-    const OptimizeResult res = OptimizeLayout(problem, opt);
+    OptimizeResult res = OptimizeLayout(problem, opt);
     if (!res.ok()) {
-      if (run.message.empty()) run.message = plan.name + ": " + res.message;
-      continue;
+      // Every start failed with this solver: retry with the other one before giving up.
+      const std::string first = res.message;
+      opt.solver = opt.solver == LayoutSolver::kIpopt ? LayoutSolver::kNlopt : LayoutSolver::kIpopt;
+      res = OptimizeLayout(problem, opt);
+      if (!res.ok()) {
+        if (run.message.empty()) run.message = plan.name + ": " + first + "; and " + res.message;
+        continue;
+      }
     }
     std::vector<Eigen::Vector2d> centres;
     for (int i = 0; i < n; ++i) centres.push_back(res.centres.segment<2>(2 * i));
