@@ -9,6 +9,7 @@
 #include "holdfast/io/atomic_file.h"
 #include "holdfast/io/gripper_picture.h"
 #include "holdfast/io/input_file.h"
+#include "holdfast/io/layout_dxf.h"
 
 namespace holdfast {
 namespace {
@@ -97,6 +98,8 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
   if (!run.cups.empty()) {
     WriteFileAtomically(out_dir / "layout.json", LayoutJson(inst, run));
     written.push_back(out_dir / "layout.json");
+    WriteLayoutDxf(out_dir / "layout.dxf", inst.face ? &*inst.face : nullptr, run.cups);
+    written.push_back(out_dir / "layout.dxf");
     const WorstCase w = FindWorst(results);
     const Gripper gripper(run.cups, inst.p_atm);
     std::optional<Eigen::Vector3d> com;

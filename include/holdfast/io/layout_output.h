@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The outputs of `holdfast optimize` (INTERFACE.md): layout.json, layout.svg and report.md.
+/// The outputs of `holdfast optimize` (INTERFACE.md): layout.json, layout.dxf, layout.svg and
+/// report.md.
 
 #include <filesystem>
 #include <vector>
@@ -15,6 +16,8 @@ namespace holdfast {
 /// - `layout.json`: the instance file as read, with `cups` replaced by the optimised cups
 ///   (optimize.cup's fields with each `center` in the file's units), so that
 ///   `holdfast analyze layout.json` re-evaluates it;
+/// - `layout.dxf`: face, holes, keep-outs, lips, footprints, centre marks and labels in mm for CAD
+///   (layout_dxf.h);
 /// - `layout.svg` and `layout.png`: the gripper with the lip pressure of the case that needs the
 ///   most vacuum;
 /// - `report.md`: the cups and their positions, each load case (vl_min, f_min, vacuum needed,
