@@ -250,6 +250,7 @@ TEST(InstanceTest, UnknownFieldsWarn) {
       "w.json: unknown field 'part.face.texture' ignored",
       "w.json: unknown field 'cups[0].side' ignored",
       "w.json: vacuum.level 0.9 is above vacuum.max 0.8",
+      "w.json: unknown field 'optimize.anything' ignored",
   };
   EXPECT_EQ(inst.warnings, expected);
 }

@@ -407,7 +407,9 @@ TEST(PlacementRegionTest, PairExclusionZoneHoldsEveryTooCloseOffset) {
       ++too_close;
       EXPECT_LE(v, 0.0) << "d = " << d.transpose();
     }
-    if (v < -PlacementOptions{}.tolerance) EXPECT_FALSE(check.feasible) << "d = " << d.transpose();
+    if (v < -PlacementOptions{}.tolerance) {
+      EXPECT_FALSE(check.feasible) << "d = " << d.transpose();
+    }
   }
   EXPECT_GT(outside, 500);
   EXPECT_GT(too_close, 500);

@@ -35,11 +35,11 @@ void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& o
   os << line;
   for (std::size_t i = 0; i < r->cups.size(); ++i) {
     const CupResult& u = r->cups[i];
-    const std::string at =
-        "(" + Fmt("%.4f", u.p_min.point.x()) + ", " + Fmt("%.4f", u.p_min.point.y()) + ")";
+    char at[64];
+    std::snprintf(at, sizeof at, "(%.4f, %.4f)", u.p_min.point.x(), u.p_min.point.y());
     std::snprintf(line, sizeof line, "  %4zu %-16s %12.1f %12.1f %12.1f %22s%s\n", i,
                   inst.cups[i].name.substr(0, 16).c_str(), u.vacuum_force, u.line_load,
-                  Tenth(u.p_min.value), at.c_str(),
+                  Tenth(u.p_min.value), at,
                   static_cast<int>(i) == r->detachment.cup ? "  lifts first" : "");
     os << line;
   }
@@ -70,10 +70,17 @@ void Rules(const Instance& inst, const SizingComparison& s, std::ostringstream& 
                 "vl rule %", "rule says", "the model at the rule's vl");
   os << line;
   for (const auto& r : s.rules) {
-    const std::string model =
-        r.model_holds ? "holds"
-                      : "DROPS: " + std::string(r.model_governs == "slip" ? "slips" : "detaches") +
-                            " in " + r.model_case + " (needs " + Percent(r.model_needs) + " %)";
+    // Appended piece by piece: GCC 12 raises a false -Wrestrict on a chain of + (bug 105329).
+    std::string model = "holds";
+    if (!r.model_holds) {
+      model = "DROPS: ";
+      model += r.model_governs == "slip" ? "slips" : "detaches";
+      model += " in ";
+      model += r.model_case;
+      model += " (needs ";
+      model += Percent(r.model_needs);
+      model += " %)";
+    }
     std::snprintf(line, sizeof line, "  %-11s %4.1f %12.1f %10s %11s  %s\n", r.rule.c_str(),
                   r.safety, r.holding_force, Percent(r.vl_rule).c_str(),
                   r.rule_holds ? "holds" : "too weak", model.c_str());

@@ -55,7 +55,7 @@ struct Instance {
 /// sizes and centres, polygon lips, part.com and face coordinates; never masses, inertias,
 /// wrenches or accelerations), p_atm = 101325 Pa, g = 9.81 m/s^2, cup center [0, 0],
 /// angle_deg 0, stiffness 1, corner_radius min(size)/2, safety factors 1, load name "load<i>",
-/// pose axis "x". vacuum.level is required when there are cups; pose and sweep loads require
+/// pose axis "x". vacuum.level is required when there are cups; pose, sweep and trajectory loads require
 /// part.mass and part.com. Numbers beyond any physical gripper (lengths over 1e6 m, masses over
 /// 1e9 kg, sweeps of more than 100000 steps, ...) are rejected rather than left to overflow.
 /// Unknown fields are not errors: each adds "FILE: unknown field 'path' ignored" to `warnings`.
