@@ -426,6 +426,35 @@ struct LegendRow {
   std::string text;
 };
 
+void RingPath(cairo_t* cr, const View& v, const Ring& ring) {
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    i == 0 ? MoveTo(cr, v, ring[i]) : LineTo(cr, v, ring[i]);
+  cairo_close_path(cr);
+}
+
+// The face under the lips: material light grey, holes left white, keep-outs hatched red.
+void DrawFace(cairo_t* cr, const View& v, const Face& face, double lw) {
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  RingPath(cr, v, face.outer);
+  for (const auto& h : face.holes) RingPath(cr, v, h);
+  cairo_set_source_rgb(cr, 0.93, 0.93, 0.95);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, 0.45, 0.45, 0.5);
+  cairo_set_line_width(cr, lw);
+  cairo_stroke(cr);
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  for (const auto& k : face.keep_outs) {
+    RingPath(cr, v, k);
+    cairo_set_source_rgba(cr, 0.85, 0.2, 0.2, 0.12);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.8, 0.25, 0.25);
+    const double dash[] = {4.0 * lw, 3.0 * lw};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+}
+
 void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
             const CaseResult& result, double vacuum_level,
             const std::optional<Eigen::Vector3d>& com, const GripperPictureOptions& options) {
@@ -468,6 +497,11 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     }
   };
   include(load_at);
+  if (options.face)
+    for (const auto& p : options.face->outer) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
   const bool has_k = fr.has_k() && fr.k.allFinite();
   if (has_k) include(fr.k);
   const bool has_g = com.has_value() && com->allFinite();
@@ -578,6 +612,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   }
 
   cairo_save(cr);
+  if (options.face) DrawFace(cr, v, *options.face, lw);
   cairo_rectangle(cr, v.x0, v.y0, v.x1 - v.x0, v.y1 - v.y0);
   cairo_clip(cr);
 

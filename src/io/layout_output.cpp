@@ -106,8 +106,10 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
     if (inst.has_part) com = inst.part.com;
     for (const auto& r : results)
       if (r.name == w.vl_required_case) {
+        GripperPictureOptions picture;
+        if (inst.face) picture.face = &*inst.face;
         for (const char* name : {"layout.svg", "layout.png"}) {
-          WriteGripperPicture(out_dir / name, gripper, r, inst.hold.vacuum_level, com);
+          WriteGripperPicture(out_dir / name, gripper, r, inst.hold.vacuum_level, com, picture);
           written.push_back(out_dir / name);
         }
         break;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "holdfast/geometry/face.h"
 #include "holdfast/geometry/lip.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/gripper.h"
@@ -33,6 +34,9 @@ struct GripperPictureOptions {
   /// apart stay apart; in (0, 1].
   double fence_fraction = 0.15;
   double fence_cup_fraction = 0.8;  ///< in (0, 10]
+  /// The part's face to draw under the lips (outline, holes, keep-outs), or null; not owned.
+  /// The view then takes in the whole face.
+  const Face* face = nullptr;
   /// Fence sampling: points on each lip piece, ends included (a straight fence is exact with 2;
   /// arcs and the colour map want more); 2 to 100000.
   int samples_per_piece = 48;
