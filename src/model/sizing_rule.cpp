@@ -30,12 +30,22 @@ SizingComparison CompareSizingRules(const Gripper& gripper, const std::vector<Lo
   out.vacuum_force = gripper.TotalVacuumForce(hold.vacuum_level);
   const double force_per_level = gripper.TotalVacuumForce(1.0);  // N per unit vl
 
-  HoldCriteria nominal = hold;
-  nominal.safety_detach = 1.0;
-  nominal.safety_slip = 1.0;
-  EvaluateOptions nominal_options = options;
-  nominal_options.vacuum_needed = hold.friction.has_value();
-  const WorstCase need = FindWorst(EvaluateCases(gripper, loads, nominal, nominal_options));
+  // The nominal need: the cases with safety factors 1 and the vacuum against slip solved. When
+  // `results` were evaluated exactly so, they are the nominal cases already.
+  const bool slip_needed = hold.friction.has_value();
+  const bool results_are_nominal = hold.safety_detach == 1.0 && hold.safety_slip == 1.0 &&
+                                   (options.vacuum_needed || !slip_needed);
+  WorstCase need;
+  if (results_are_nominal) {
+    need = FindWorst(results);
+  } else {
+    HoldCriteria nominal = hold;
+    nominal.safety_detach = 1.0;
+    nominal.safety_slip = 1.0;
+    EvaluateOptions nominal_options = options;
+    nominal_options.vacuum_needed = slip_needed;
+    need = FindWorst(EvaluateCases(gripper, loads, nominal, nominal_options));
+  }
   out.vl_model_nominal = need.vl_required;
   out.nominal_case = need.vl_required_case;
   const WorstCase req = FindWorst(results);

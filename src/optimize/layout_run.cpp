@@ -23,12 +23,17 @@ namespace {
 
 constexpr double kSlack = 1e-6;  // m
 
-// Target positions of the hand layouts: the inset bounding box of the allowed region (corners
-// for 4 cups, else evenly round its perimeter) and a ring around G's projection.
-std::vector<Eigen::Vector2d> BoxTargets(const PlacementRegion& region, int n) {
+Eigen::AlignedBox2d RegionBox(const PlacementRegion& region) {
   Eigen::AlignedBox2d box;
   for (const auto& p : region.pieces)
     for (const auto& v : p.vertices) box.extend(v);
+  return box;
+}
+
+// Target positions of the hand layouts: the inset bounding box of the allowed region (corners
+// for 4 cups, else evenly round its perimeter) and a ring around G's projection.
+std::vector<Eigen::Vector2d> BoxTargets(const PlacementRegion& region, int n) {
+  const Eigen::AlignedBox2d box = RegionBox(region);
   const Eigen::Vector2d lo = box.min(), hi = box.max();
   std::vector<Eigen::Vector2d> t;
   if (n == 1) return {box.center()};
@@ -50,10 +55,7 @@ std::vector<Eigen::Vector2d> BoxTargets(const PlacementRegion& region, int n) {
 
 std::vector<Eigen::Vector2d> RingTargets(const PlacementRegion& region, const Eigen::Vector2d& g,
                                          int n) {
-  Eigen::AlignedBox2d box;
-  for (const auto& p : region.pieces)
-    for (const auto& v : p.vertices) box.extend(v);
-  const double r = 0.35 * box.sizes().minCoeff();
+  const double r = 0.35 * RegionBox(region).sizes().minCoeff();
   std::vector<Eigen::Vector2d> t;
   for (int i = 0; i < n; ++i) {
     const double a = 2.0 * std::numbers::pi * (i + 0.5) / n;

@@ -49,7 +49,8 @@ struct SizingComparison {
 };
 
 /// `results` are the cases evaluated with `hold` (for the required level); the nominal need is
-/// evaluated here with safety factors 1 (the same K solves as EvaluateCases, on its threads).
+/// evaluated here with safety factors 1 (the same K solves as EvaluateCases, on its threads),
+/// or read from `results` when they were evaluated so already.
 SizingComparison CompareSizingRules(const Gripper& gripper, const std::vector<LoadCase>& loads,
                                     const std::vector<CaseResult>& results,
                                     const HoldCriteria& hold, const EvaluateOptions& options,
