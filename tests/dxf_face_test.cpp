@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <numbers>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "holdfast/io/input_error.h"
 
@@ -289,6 +291,109 @@ TEST(DxfFaceTest, RealPartLibraryAgreesWithItsJsonPolygons) {
   EXPECT_EQ(agree + refused, parts);
 }
 
+
+// Material area of a JSON ring list by horizontal scan lines, independent of CGAL: the outline
+// less the union of the holes. Between two consecutive vertex heights of any ring every edge is
+// a straight line x(y), so the material's width is linear in y except where one ring's edge
+// crosses another's; each such band is cut into `parts` equal bands and the width is taken at
+// their middles (exact for the linear pieces; the midpoint rule at the crossings). The width
+// at height y: the intervals inside the outline (even-odd crossings) less the union of the
+// intervals inside any hole. Coordinates as in the file.
+double ScanlineArea(const nlohmann::json& outer, const nlohmann::json& holes, int parts) {
+  std::vector<std::vector<Eigen::Vector2d>> rings;
+  for (const auto* list : {&outer}) {
+    rings.emplace_back();
+    for (const auto& p : *list) rings.back().emplace_back(p[0].get<double>(), p[1].get<double>());
+  }
+  for (const auto& hole : holes) {
+    rings.emplace_back();
+    for (const auto& p : hole) rings.back().emplace_back(p[0].get<double>(), p[1].get<double>());
+  }
+  auto intervals = [](const std::vector<Eigen::Vector2d>& ring, double y) {
+    std::vector<double> xs;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Eigen::Vector2d& a = ring[i];
+      const Eigen::Vector2d& b = ring[(i + 1) % ring.size()];
+      if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
+    }
+    std::sort(xs.begin(), xs.end());
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t j = 0; j + 1 < xs.size(); j += 2) out.emplace_back(xs[j], xs[j + 1]);
+    return out;
+  };
+  auto width = [&](double y) {
+    std::vector<std::pair<double, double>> cut;
+    for (std::size_t r = 1; r < rings.size(); ++r)
+      for (const auto& c : intervals(rings[r], y)) cut.push_back(c);
+    std::sort(cut.begin(), cut.end());
+    std::vector<std::pair<double, double>> merged;
+    for (const auto& c : cut)
+      if (!merged.empty() && c.first <= merged.back().second)
+        merged.back().second = std::max(merged.back().second, c.second);
+      else
+        merged.push_back(c);
+    double w = 0;
+    for (const auto& [a, b] : intervals(rings[0], y)) {
+      w += b - a;
+      for (const auto& [c, d] : merged) w -= std::max(0.0, std::min(b, d) - std::max(a, c));
+    }
+    return w;
+  };
+  std::vector<double> heights;
+  for (const auto& ring : rings)
+    for (const auto& p : ring) heights.push_back(p.y());
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
+  double area = 0;
+  for (std::size_t k = 0; k + 1 < heights.size(); ++k) {
+    const double h = (heights[k + 1] - heights[k]) / parts;
+    for (int j = 0; j < parts; ++j) area += h * width(heights[k] + (j + 0.5) * h);
+  }
+  return area;
+}
+
+// With subtract_holes (what `batch --defaults sheet_steel_2mm.json` does), every one of the 97
+// BALDACCI hides (o_*.dxf) imports although its defects cross its outline. The material read (the piece kept
+// plus the pieces left out) equals the JSON outline less the union of the JSON defects by scan
+// lines (ScanlineArea, 16 bands between vertex heights): relative 1e-6. The scan lines' own
+// error on these hides is below 1e-7 (16 against 64 bands), and the smallest defect is 2e-5 of
+// its hide, so a defect missed or cut twice fails. The 1 um pinch separations change areas by
+// about 1e-12 m^2.
+TEST(DxfFaceTest, EveryBaldacciHideImportsWithItsDefectsCutOut) {
+  const std::filesystem::path root =
+      kSourceDir / ".." / "shared" / "parts" / "or-datasets" / "BALDACCI";
+  if (!std::filesystem::exists(root)) GTEST_SKIP() << root << " not present";
+  DxfFaceOptions options;
+  options.ignored_layer_prefixes = {"zone_"};
+  options.subtract_holes = true;
+  std::size_t hides = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (e.path().extension() != ".json") continue;
+    std::ifstream in(e.path());
+    const auto doc = nlohmann::json::parse(in);
+    for (const auto& object : doc["Objects"]) {
+      const std::filesystem::path dxf = e.path().parent_path() / object["Dxf"].get<std::string>();
+      SCOPED_TRACE(dxf.string());
+      ++hides;
+      DxfFace d;
+      try {
+        d = ReadDxfFace(dxf, options);
+      } catch (const InputError& err) {
+        ADD_FAILURE() << err.what();
+        continue;
+      }
+      // "Polygon": {"Outer": ..., "Inner": [...]}; "SimplePolygon" (Test8): the ring alone.
+      const auto& data = object["Shape"]["Data"];
+      const bool with_holes = data.is_object();
+      const nlohmann::json none = nlohmann::json::array();
+      const double expected =
+          ScanlineArea(with_holes ? data["Outer"] : data, with_holes ? data["Inner"] : none, 16) *
+          1e-6;  // mm^2 -> m^2
+      EXPECT_NEAR(Area(d.face) + d.discarded_area, expected, 1e-6 * expected);
+    }
+  }
+  EXPECT_EQ(hides, 97u);  // the o_*.dxf files of BALDACCI
+}
 
 // subtract_holes: a 100 x 100 mm square with a 20 mm circle centred on its right edge. As drawn
 // it is an error (the circle's first point lies outside the outline); cut out, the face is the square less the half disc:

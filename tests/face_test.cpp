@@ -207,5 +207,53 @@ TEST(FaceTest, SeparatePinchesPartsRingsMeetingAtAVertex) {
   EXPECT_NEAR(Area(f), 100.0 - 2.0, 1e-5);
 }
 
+// An outline that touches itself at a vertex, drawn two ways (the areas by hand):
+// - an hourglass: a square less two triangular notches, from the bottom and the top, whose tips
+//   meet at (5, 5) (100 - 2 * 5 = 90). Both visits of (5, 5) are reflex; the second must go up,
+//   into its own notch.
+// - an L (area 75) less a triangle (5,5), (4.5,8), (3,8) (area 2.25) that meets the L's inner
+//   corner: the second visit of (5, 5) has edges at 0 and 124 deg, and the first visit's edges
+//   (90 and 100 deg) lie between them, so it must move into its reflex side (towards 242 deg);
+//   moving it towards its neighbours' middle (45 deg, outside the L) would make edges cross.
+// Each fails ValidateFace as drawn and passes once SeparatePinches has moved one vertex 1e-6.
+TEST(FaceTest, SeparatePinchesPartsAnOutlineTouchingItself) {
+  struct Case {
+    const char* name;
+    Ring outer;
+    double area;
+    Eigen::Vector2d away;  // the direction the second visit must move in
+  };
+  // The reflex bisector of the L's second visit: minus the sum of its unit edges.
+  const Eigen::Vector2d reflex =
+      -(Eigen::Vector2d(5, 0).normalized() + Eigen::Vector2d(-2, 3).normalized()).normalized();
+  const std::vector<Case> cases = {
+      {"hourglass",
+       {{0, 0}, {4, 0}, {5, 5}, {6, 0}, {10, 0}, {10, 10}, {6, 10}, {5, 5}, {4, 10}, {0, 10}},
+       90.0,
+       {0, 1}},
+      {"L less a triangle",
+       {{4.5, 8}, {5, 5}, {5, 10}, {0, 10}, {0, 0}, {10, 0}, {10, 5}, {5, 5}, {3, 8}},
+       72.75,
+       reflex},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Face drawn{c.outer, {}, {}, "", {}};
+    const FaceCheck before = ValidateFace(&drawn);
+    EXPECT_FALSE(before.ok());
+    Face f{c.outer, {}, {}, "", {}};
+    ASSERT_EQ(SeparatePinches(&f, 1e-6), 1u);
+    std::size_t second = 0;
+    for (std::size_t i = 0; i < f.outer.size(); ++i)
+      if (f.outer[i] != c.outer[i]) second = i;
+    const Eigen::Vector2d step = f.outer[second] - c.outer[second];
+    EXPECT_NEAR(step.norm(), 1e-6, 1e-12);
+    EXPECT_GT(step.normalized().dot(c.away), 0.99) << step.transpose();
+    const FaceCheck after = ValidateFace(&f);
+    EXPECT_TRUE(after.ok()) << after.problem;
+    EXPECT_NEAR(Area(f), c.area, 1e-5);
+  }
+}
+
 }  // namespace
 }  // namespace holdfast

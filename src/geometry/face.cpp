@@ -71,21 +71,45 @@ Eigen::AlignedBox2d BoundingBox(const Ring& ring) {
 Eigen::AlignedBox2d BoundingBox(const Face& face) { return BoundingBox(face.outer); }
 
 std::size_t SeparatePinches(Face* face, double distance) {
-  std::map<std::pair<double, double>, int> seen;
+  // For each vertex position, the edge directions (unit vectors, away from it) of the
+  // occurrences met so far.
+  std::map<std::pair<double, double>, std::vector<Eigen::Vector2d>> seen;
+  auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+  };
   std::size_t moved = 0;
   auto separate = [&](Ring& ring) {
     const std::size_t n = ring.size();
     if (n < 3) return;
     const Ring original = ring;
     for (std::size_t i = 0; i < n; ++i) {
-      const auto key = std::make_pair(original[i].x(), original[i].y());
-      if (seen[key]++ == 0) continue;
-      // Towards the middle of its neighbours: into this ring's side of the pinch.
-      const Eigen::Vector2d mid = 0.5 * (original[(i + n - 1) % n] + original[(i + 1) % n]);
-      const Eigen::Vector2d d = mid - original[i];
-      const double len = d.norm();
-      if (!(len > 0.0)) continue;
-      ring[i] = original[i] + std::min(distance, 0.25 * len) * d / len;
+      const Eigen::Vector2d to_prev = original[(i + n - 1) % n] - original[i];
+      const Eigen::Vector2d to_next = original[(i + 1) % n] - original[i];
+      const double shortest = std::min(to_prev.norm(), to_next.norm());
+      std::vector<Eigen::Vector2d>& rays = seen[{original[i].x(), original[i].y()}];
+      const bool repeat = !rays.empty();
+      if (shortest > 0.0) {
+        rays.push_back(to_prev.normalized());
+        rays.push_back(to_next.normalized());
+      }
+      if (!repeat || !(shortest > 0.0)) continue;
+      // The vertex's two edges bound two sectors; the earlier occurrences' edges lie in one of
+      // them. Moving into the other (along its bisector) parts the rings; moving into the
+      // first would make them cross. Which sector is free depends on the drawing, not on the
+      // ring's orientation: the outline touching itself may leave it on the reflex side.
+      const Eigen::Vector2d u = to_prev.normalized(), v = to_next.normalized();
+      const double span = cross(u, v);
+      Eigen::Vector2d d = u + v;  // the bisector of the sector narrower than a half turn
+      auto in_narrow = [&](const Eigen::Vector2d& r) {
+        if (span == 0.0) return cross(v, r) * cross(v, d) > 0.0;
+        return cross(u, r) * span > 0.0 && cross(r, v) * span > 0.0;
+      };
+      if (span == 0.0) d = Eigen::Vector2d(-v.y(), v.x());  // straight through: a normal
+      if (!(d.norm() > 0.0)) continue;                      // a fold-back spike
+      std::size_t inside = 0;
+      for (std::size_t k = 0; k + 2 < rays.size(); ++k) inside += in_narrow(rays[k]) ? 1 : 0;
+      if (2 * inside > rays.size() - 2) d = -d;  // the other rays are in the narrow sector
+      ring[i] = original[i] + std::min(distance, 0.25 * shortest) * d.normalized();
       ++moved;
     }
   };

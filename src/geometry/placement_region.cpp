@@ -698,6 +698,7 @@ MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes) 
   for (const auto& part : parts) {
     double area = CGAL::to_double(part.outer_boundary().area());
     for (auto h = part.holes_begin(); h != part.holes_end(); ++h) area -= std::abs(CGAL::to_double(h->area()));
+    out.total_area += area;
     if (area <= best) continue;
     best = area;
     out.largest = Face{};
@@ -705,6 +706,21 @@ MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes) 
     for (auto h = part.holes_begin(); h != part.holes_end(); ++h)
       out.largest.holes.push_back(detail::ToRing(*h));
   }
+  // The exact result rounded to doubles: where a cut passes within rounding error of a drawn
+  // vertex it leaves an edge of about 1e-15 of the part's size, and rounding may turn it across
+  // its neighbours. Vertices closer than 1e-9 of the part's size to the last one kept go.
+  const double snap = 1e-9 * BoundingBox(outer).diagonal().norm();
+  auto drop_close = [snap](Ring& ring) {
+    Ring kept;
+    kept.reserve(ring.size());
+    for (const Eigen::Vector2d& v : ring)
+      if (kept.empty() || (v - kept.back()).norm() > snap) kept.push_back(v);
+    while (kept.size() > 1 && (kept.front() - kept.back()).norm() <= snap) kept.pop_back();
+    ring = std::move(kept);
+  };
+  drop_close(out.largest.outer);
+  for (Ring& h : out.largest.holes) drop_close(h);
+  std::erase_if(out.largest.holes, [](const Ring& h) { return h.size() < 3; });
   out.area = std::max(best, 0.0);
   return out;
 }

@@ -673,6 +673,7 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
                              " holes and loops were cut out of the outline; kept the largest of " +
                              std::to_string(m.pieces) + " piece" + (m.pieces == 1 ? "" : "s") +
                              " (" + Num(m.area * 1e6) + " mm^2)");
+      out.discarded_area = m.total_area - m.area;
       m.largest.source = source;
       face = std::move(m.largest);
       // Where a cut reached the edge at a point: 1 um apart, far below any cup's margin.

@@ -88,21 +88,25 @@ struct MaterialPieces {
   Face largest;            ///< the largest connected piece: outer counter-clockwise, holes clockwise
   std::size_t pieces = 0;  ///< connected pieces of material (0 when the holes cover everything)
   double area = 0.0;       ///< m^2, of `largest`
+  double total_area = 0.0; ///< m^2, of every piece
 };
 
 /// `outer` minus the union of `holes` by exact Boolean operations (CGAL Polygon_set_2 with an
 /// exact kernel), for drawings whose holes cross or touch the outline or each other, nest or lie
 /// outside it (the defects of a leather hide drawn over its edge). Every ring must be simple
-/// (GeometryError otherwise), either orientation. The largest piece may still have a hole that
-/// touches its outline at a vertex; ValidateFace says so.
+/// (GeometryError otherwise), either orientation. The result is rounded to doubles; vertices
+/// then closer than 1e-9 of the outline's box diagonal to their predecessor are dropped (the
+/// slivers of a cut passing within rounding error of a drawn vertex). The largest piece may
+/// still have a hole that touches its outline at a vertex; ValidateFace says so.
 MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes);
 
 /// Separates the rings of `face` where they meet at a vertex: the outline touching itself, a hole
 /// touching the outline or another hole at a shared vertex (what SubtractHoles leaves where a
 /// cut-out reaches the edge at a point). Each repeat of a vertex already met (outline first,
-/// then the holes in order; exact coordinates) is moved `distance` (m; at most a quarter of the
-/// way) towards the middle of its two neighbours, into its own ring's side. Returns the number of
-/// vertices moved. A vertex touching the inside of another edge is not found.
+/// then the holes in order; exact coordinates) is moved `distance` (m; at most a quarter of its
+/// shorter edge) along the bisector of the sector between its two edges that holds none of the
+/// edges met there before (that sector may be reflex). Returns the number of vertices moved. A
+/// vertex touching the inside of another edge is not found.
 std::size_t SeparatePinches(Face* face, double distance);
 
 }  // namespace holdfast
