@@ -390,6 +390,9 @@ int main(int argc, char** argv) {
   batch->add_option("--cups", ba.cups, "Number of cups N or MIN..MAX (default: optimize.count)");
   batch->add_option("--starts", ba.options.part.optimize.starts, "Random starts per assignment")->check(CLI::Range(1, 10000));
   batch->add_option("--seed", ba.options.part.optimize.seed, "Seed of the multistart");
+  batch->add_option("--global", ba.options.part.optimize.global_evaluations,
+                    "Evaluations of a global phase (NLopt ISRES) per part before its local starts (default 0: none)")
+      ->check(CLI::Range(0, 10000000));
   batch->add_option("--solver", ba.solver, "nlopt (SLSQP, default) or ipopt");
   batch->add_option("--progress", ba.progress, "auto (a bar on a terminal, else lines), bar, lines or none");
 

@@ -178,6 +178,55 @@ TEST_F(BatchTest, BadDefaultsGiveOneLineNamingFileAndField) {
   EXPECT_NE(r.err.find("--defaults"), std::string::npos) << r.err;
 }
 
+// Defaults that the instance contradicts (tests/bad_defaults/contradicting/MANIFEST): each
+// instance alone through `holdfast batch` with its defaults. An error is the part's bad_input row
+// and one line on stderr naming the file (the instance, as found under DIR, or the defaults
+// file) and the field, exit 2; a warning lets the part run and is in its record.
+TEST_F(BatchTest, DefaultsContradictedByTheInstanceGiveOneLineOrAWarning) {
+  const fs::path dir = kSourceDir / "tests" / "bad_defaults" / "contradicting";
+  std::istringstream manifest(Read(dir / "MANIFEST"));
+  std::string line;
+  int checked = 0;
+  while (std::getline(manifest, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string instance, defaults, expect, names, field, substring;
+    for (std::string* f : {&instance, &defaults, &expect, &names, &field, &substring})
+      std::getline(fields, *f, '\t');
+    SCOPED_TRACE(instance);
+    const fs::path parts = tmp_ / ("parts_" + instance), out = tmp_ / ("out_" + instance);
+    fs::create_directories(parts);
+    fs::copy_file(dir / instance, parts / instance);
+    const fs::path defaults_file = kSourceDir / defaults;
+    const RunResult r = RunHoldfast({"batch", parts.string(), "--out", out.string(), "--defaults",
+                                     defaults_file.string(), "--starts", "1"});
+    const std::vector<Row> rows = ReadSummary(out / "summary.csv");
+    ASSERT_EQ(rows.size(), 1u) << r.err;
+    const Json record = Json::parse(Read(out / rows[0].name / "record.json"));
+    if (expect == "error") {
+      EXPECT_EQ(r.exit_code, 2);
+      EXPECT_EQ(rows[0].status, "bad_input");
+      std::vector<std::string> errors;
+      std::istringstream err(r.err);
+      for (std::string l; std::getline(err, l);)
+        if (l.rfind("holdfast: error: ", 0) == 0) errors.push_back(l);
+      ASSERT_EQ(errors.size(), 1u) << r.err;
+      const std::string named = names == "instance" ? instance : defaults_file.string();
+      EXPECT_EQ(errors[0].rfind("holdfast: error: " + named + ": field '" + field + "': ", 0), 0u)
+          << errors[0];
+      EXPECT_NE(errors[0].find(substring), std::string::npos) << errors[0];
+      EXPECT_NE(rows[0].message.find(substring), std::string::npos) << rows[0].message;
+    } else {
+      ASSERT_EQ(expect, "warning");
+      EXPECT_NE(rows[0].status, "bad_input") << rows[0].message;
+      EXPECT_NE(record["warnings"].dump().find(substring), std::string::npos) << record["warnings"];
+      EXPECT_NE(record["warnings"].dump().find(field), std::string::npos) << record["warnings"];
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);  // every line of the MANIFEST
+}
+
 // Every bundled defaults file is read without a warning, and its material is what its
 // description states: density x thickness.
 TEST_F(BatchTest, BundledDefaultsAreCleanAndRun) {
@@ -339,6 +388,68 @@ TEST_F(BatchTest, InstanceContradictingTheDefaultsWins) {
   EXPECT_NEAR(run["optimize"]["margin"].get<double>(), 5.0, 1e-12);
   EXPECT_EQ(run["loads"], Json::parse(Read(kSteel))["loads"]);
   EXPECT_NE(rec["status"], "bad_input") << rec["message"];
+}
+
+// A JSON instance that names its drawing (part.face.dxf, relative to the instance, outside DIR):
+// a rerun skips it, and a redrawn file makes it run again with the new face (its mass, from the
+// defaults' areal density, changes with the area).
+TEST_F(BatchTest, RedrawnDrawingOfAJsonInstanceRunsAgain) {
+  std::vector<fs::path> real;
+  for (const auto& e : fs::directory_iterator(kRealParts / "ALBANO" / "dxf"))
+    if (e.path().extension() == ".dxf") real.push_back(e.path());
+  std::sort(real.begin(), real.end());
+  ASSERT_GE(real.size(), 2u);
+  const fs::path drawing = tmp_ / "drawings" / "face.dxf";
+  fs::create_directories(drawing.parent_path());
+  fs::copy_file(real[0], drawing);
+  Write(tmp_ / "parts" / "bracket.json",
+        R"({"name": "bracket", "part": {"face": {"dxf": "../drawings/face.dxf"}}})");
+  const fs::path out = tmp_ / "out";
+  const std::vector<std::string> args = {"batch", (tmp_ / "parts").string(), "--out", out.string(),
+                                         "--defaults", kSteel.string(), "--starts", "1"};
+  const RunResult first = RunHoldfast(args);
+  ASSERT_TRUE(fs::is_regular_file(out / "bracket" / "record.json")) << first.err;
+  const Json before = Json::parse(Read(out / "bracket" / "record.json"));
+  EXPECT_NE(before["status"], "bad_input") << before["message"];
+  const RunResult again = RunHoldfast(args);
+  EXPECT_NE(again.out.find("(1 finished before, 0 run now)"), std::string::npos) << again.out;
+  fs::copy_file(real[1], drawing, fs::copy_options::overwrite_existing);
+  const RunResult redrawn = RunHoldfast(args);
+  EXPECT_NE(redrawn.out.find("(0 finished before, 1 run now)"), std::string::npos) << redrawn.out;
+  const Json after = Json::parse(Read(out / "bracket" / "record.json"));
+  EXPECT_NE(after["mass"], before["mass"]);
+}
+
+// --global N reaches each part's optimiser: report.md names the phase, a run with it is not the
+// run without it (the fingerprint differs, so every part runs again), and with the same seed
+// its starts are those of the run without plus ISRES's point, so the vacuum needed is no higher.
+TEST_F(BatchTest, GlobalPhaseRunsPerPartAndIsInTheFingerprint) {
+  const fs::path parts = tmp_ / "parts";
+  fs::create_directories(parts);
+  for (const char* f : {"brackets/gusset_250.dxf", "sheet_metal/blank_400x300_corner_holes.dxf"})
+    fs::copy_file(kSourceDir / "instances" / "library" / f, parts / fs::path(f).filename());
+  const fs::path out = tmp_ / "out";
+  auto run = [&](const std::string& global) {
+    return RunHoldfast({"batch", parts.string(), "--out", out.string(), "--defaults",
+                        kSteel.string(), "--starts", "1", "--global", global});
+  };
+  const RunResult plain = run("0");
+  ASSERT_TRUE(fs::is_regular_file(out / "summary.csv")) << plain.err;
+  std::map<std::string, double> without;
+  for (const Row& r : ReadSummary(out / "summary.csv")) {
+    ASSERT_FALSE(r.vl_required.empty()) << r.name << ": " << r.message;
+    without[r.name] = std::stod(r.vl_required);
+  }
+  ASSERT_EQ(without.size(), 2u);
+  const RunResult global = run("300");
+  EXPECT_NE(global.out.find("(0 finished before, 2 run now)"), std::string::npos) << global.out;
+  for (const Row& r : ReadSummary(out / "summary.csv")) {
+    SCOPED_TRACE(r.name);
+    const std::string report = Read(out / r.name / "report.md");
+    EXPECT_NE(report.find("global phase: 300 ISRES evaluations"), std::string::npos) << report;
+    EXPECT_LE(std::stod(r.vl_required), without[r.name] + 1e-9);
+  }
+  EXPECT_NE(run("300").out.find("(2 finished before, 0 run now)"), std::string::npos);
 }
 
 struct Stamp {

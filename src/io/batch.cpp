@@ -273,6 +273,15 @@ std::string PartInstance(const Part& part, const Defaults* defaults, const Batch
     std::set<std::string> drop;
     std::string why;
     if (HasAny(ip, kMassFields)) {
+      // The defaults' material made both the mass and the centre of mass; the instance's own
+      // mass replaces that material, so it must place its centre of mass too (and conversely).
+      for (const auto& [given, missing] : {std::pair{"mass", "com"}, std::pair{"com", "mass"}})
+        if (ip.contains(given) && !ip.contains(missing) && HasAny(dp, kMaterialFields))
+          throw InputError(part.source, std::string("part.") + missing,
+                           std::string("is required: the instance gives part.") + given +
+                               ", which replaces the material of the defaults (" +
+                               defaults->file.string() + "), so it must give part." + missing +
+                               " too");
       drop = kMaterialFields;
       why = "its own mass and com";
     } else if (ip.contains("areal_density") || ip.contains("density")) {
@@ -494,6 +503,20 @@ struct Prepared {
   std::string fingerprint;
 };
 
+// The files an instance text names: part.face.dxf and catalog (absolute in instance.json).
+std::vector<fs::path> ReferencedFiles(const std::string& text) {
+  std::vector<fs::path> files;
+  const Json doc = Json::parse(text, nullptr, false);
+  if (!doc.is_object()) return files;
+  if (doc.contains("part") && doc["part"].is_object() && doc["part"].contains("face") &&
+      doc["part"]["face"].is_object() && doc["part"]["face"].contains("dxf") &&
+      doc["part"]["face"]["dxf"].is_string())
+    files.emplace_back(doc["part"]["face"]["dxf"].get<std::string>());
+  if (doc.contains("catalog") && doc["catalog"].is_string())
+    files.emplace_back(doc["catalog"].get<std::string>());
+  return files;
+}
+
 Prepared Prepare(const Part& part, const Defaults* defaults, const BatchOptions& o,
                  const std::string& options_key) {
   Prepared p;
@@ -501,8 +524,18 @@ Prepared Prepare(const Part& part, const Defaults* defaults, const BatchOptions&
   try {
     p.text = PartInstance(part, defaults, o, &p.warnings);
     hashed = p.text;
-    // instance.json names the drawing; a changed drawing must be run again.
-    if (part.dxf) hashed += ReadInputFile(part.file, kMaxFileBytes);
+    // instance.json names its drawing and cup catalogue (absolute paths, a DXF part's or a JSON
+    // instance's); when one of them changes the part must be run again.
+    for (const fs::path& file : ReferencedFiles(p.text)) {
+      hashed += '\n';
+      hashed += file.string();
+      hashed += '\n';
+      try {
+        hashed += ReadInputFile(file, kMaxFileBytes);
+      } catch (const InputError& e) {
+        hashed += e.what();  // the run will say so; a file made readable later runs again
+      }
+    }
   } catch (const InputError& e) {
     p.error = e;
     hashed = e.what();

@@ -65,6 +65,7 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   os << "- vacuum needed " << Percent(w.vl_required) << " (" << w.governs << ", "
      << w.vl_required_case << "); operating level " << Percent(inst.hold.vacuum_level)
      << ", margin " << Fmt("%.2f", 100 * (inst.hold.vacuum_level - w.vl_required)) << " points\n";
+  if (!run.search.empty()) os << "- search: " << run.search << "\n";
   os << "- exact check (CGAL): " << (run.check.feasible ? "every footprint on the face with the margin, every pair apart by the gap" : "FAILS")
      << "; smallest clearance " << Fmt("%.3f", 1000 * run.check.worst_clearance) << " mm\n\n";
   if (design && design->tried.size() > 1) {

@@ -362,6 +362,19 @@ LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
   run.value = best.result.value;
   run.check = CheckLayout(face, run.cups, options.margin, options.gap);
   run.assignment = best_plan;
+  const OptimizeOptions& o = options.optimize;
+  run.search = o.solver == LayoutSolver::kNlopt ? "SLSQP (NLopt)" : "Ipopt";
+  run.search += ", " + std::to_string(o.starts) + (o.starts == 1 ? " start" : " starts") +
+                " per assignment, seed " + std::to_string(o.seed);
+  if (o.global_evaluations > 0) {
+    run.search += "; global phase: " + std::to_string(o.global_evaluations) +
+                  " ISRES evaluations, ";
+    // The winning assignment's global phase (each assignment runs its own).
+    const double g = best.result.global_objective;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "its best feasible point %.6g", g);
+    run.search += std::isfinite(g) ? std::string(buf) : std::string("no feasible point found");
+  }
   run.message = "optimised from the " + best_plan + " assignment";
   if (turned > 0) run.message += ", then " + std::to_string(turned) + " cup turns";
   return run;

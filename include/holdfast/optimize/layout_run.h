@@ -42,6 +42,9 @@ struct LayoutRun {
   LayoutCheck check;             ///< exact feasibility of the result
   LayoutObjective objective = LayoutObjective::kHold;  ///< what was minimised
   std::string assignment;        ///< which piece assignment won
+  /// How the layout was searched, for the report: "SLSQP (NLopt), 4 starts per assignment,
+  /// seed 1; global phase: 500 ISRES evaluations, its best feasible point 0.1757".
+  std::string search;
   std::vector<HandLayout> hands; ///< the baselines
   PlacementRegion region;        ///< where the cup's centre may go (at the winning angle)
   /// No layout, and every attempt (each assignment, with both solvers) failed in the solvers
