@@ -102,6 +102,20 @@ std::string WithoutSeconds(const fs::path& csv) {
   return out;
 }
 
+// A MANIFEST's lines ('#' comments and blank lines left out), each split at tabs into
+// `columns` fields (missing trailing fields empty).
+std::vector<std::vector<std::string>> ManifestLines(const fs::path& file, std::size_t columns) {
+  std::vector<std::vector<std::string>> lines;
+  std::istringstream in(Read(file));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::vector<std::string>& f = lines.emplace_back(columns);
+    for (std::string& field : f) std::getline(fields, field, '\t');
+  }
+  return lines;
+}
+
 // The exit status INTERFACE.md gives a batch, from the statuses of its rows.
 int ExpectedExit(const std::vector<Row>& rows) {
   int code = 0;
@@ -145,16 +159,9 @@ class BatchTest : public ::testing::Test {
 TEST_F(BatchTest, BadDefaultsGiveOneLineNamingFileAndField) {
   const fs::path dir = kSourceDir / "tests" / "bad_defaults";
   CopyReal("ALBANO/dxf", 1, tmp_ / "parts");
-  std::istringstream manifest(Read(dir / "MANIFEST"));
-  std::string line;
   int checked = 0;
-  while (std::getline(manifest, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    std::string file, field, substring;
-    std::getline(fields, file, '\t');
-    std::getline(fields, field, '\t');
-    std::getline(fields, substring, '\t');
+  for (const std::vector<std::string>& line : ManifestLines(dir / "MANIFEST", 3)) {
+    const std::string &file = line[0], &field = line[1], &substring = line[2];
     SCOPED_TRACE(file);
     const fs::path defaults = dir / file;
     const RunResult r = RunHoldfast({"batch", (tmp_ / "parts").string(), "--out",
@@ -184,15 +191,10 @@ TEST_F(BatchTest, BadDefaultsGiveOneLineNamingFileAndField) {
 // file) and the field, exit 2; a warning lets the part run and is in its record.
 TEST_F(BatchTest, DefaultsContradictedByTheInstanceGiveOneLineOrAWarning) {
   const fs::path dir = kSourceDir / "tests" / "bad_defaults" / "contradicting";
-  std::istringstream manifest(Read(dir / "MANIFEST"));
-  std::string line;
   int checked = 0;
-  while (std::getline(manifest, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    std::string instance, defaults, expect, names, field, substring;
-    for (std::string* f : {&instance, &defaults, &expect, &names, &field, &substring})
-      std::getline(fields, *f, '\t');
+  for (const std::vector<std::string>& line : ManifestLines(dir / "MANIFEST", 6)) {
+    const std::string &instance = line[0], &defaults = line[1], &expect = line[2],
+                      &names = line[3], &field = line[4], &substring = line[5];
     SCOPED_TRACE(instance);
     const fs::path parts = tmp_ / ("parts_" + instance), out = tmp_ / ("out_" + instance);
     fs::create_directories(parts);
