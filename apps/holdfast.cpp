@@ -9,13 +9,11 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
-#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "holdfast/geometry/placement_region.h"
 #include "holdfast/io/batch.h"
 #include "holdfast/io/catalog.h"
 #include "holdfast/io/gripper_picture.h"
@@ -28,7 +26,6 @@
 #include "holdfast/io/verdict.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/gripper.h"
-#include "holdfast/optimize/layout_design.h"
 #include "holdfast/optimize/layout_run.h"
 
 namespace {

@@ -6,6 +6,8 @@
 # the summary has one row per DXF face found. Not part of CTest (minutes, not seconds).
 #
 # Usage: benchmarks/library_batch.sh [BUILD_DIR] [THREADS...]   (default: build, 1 2)
+# With HOLDFAST_LIBRARY_STRICT=1 (what .ci/run sets) it also fails when a part is bad input or
+# failed, or a row has no reason: the whole real library must import and run.
 # Units: ALBANO, BALDACCI, MAO and SWIM are drawn in mm (the defaults' part.face.scale); DAGLI
 # and SHIRTS in cm (--scale), as ../shared/parts/README.md says. The BALDACCI hides' quality
 # zones (layers zone_*) are material, not holes (--ignore-layer zone_); their defects drawn over
@@ -33,9 +35,9 @@ for t in "${threads[@]}"; do
   code=$?
   set -e
   end=$(date +%s.%N)
-  wall[$t]=$(echo "$end - $start" | bc -l)
+  wall[$t]=$(python3 -c "print($end - $start)")
   python3 - "$out/summary.csv" "$found" "$t" "${wall[$t]}" "$code" <<'PY'
-import csv, statistics, sys
+import csv, os, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 found, t, wall, code = int(sys.argv[2]), sys.argv[3], float(sys.argv[4]), sys.argv[5]
 secs = sorted(float(r["seconds"]) for r in rows)
@@ -49,9 +51,16 @@ print(f"threads {t}: wall {wall:.1f} s, {len(rows)} rows for {found} faces, exit
 print("  verdicts: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
 if len(rows) != found:
     sys.exit(f"summary has {len(rows)} rows for {found} faces")
+if os.environ.get("HOLDFAST_LIBRARY_STRICT") == "1":
+    bad = [r for r in rows if r["status"] in ("bad_input", "failed")]
+    silent = [r for r in rows if r["status"] != "holds" and not r["message"].strip()]
+    for r in bad + silent:
+        print(f"  {r['name']}: {r['status']}: {r['message']}")
+    if bad or silent or code not in ("0", "1"):
+        sys.exit(f"strict: {len(bad)} parts bad input or failed, {len(silent)} without a reason, exit {code}")
 PY
 done
 if [ -n "${wall[1]:-}" ] && [ -n "${wall[2]:-}" ]; then
-  echo "speed-up 1 -> 2 threads (same run): $(echo "${wall[1]} / ${wall[2]}" | bc -l | cut -c1-4)"
+  echo "speed-up 1 -> 2 threads (same run): $(python3 -c "print(f'{${wall[1]} / ${wall[2]}:.2f}')")"
 fi
 echo "outputs kept in $work"

@@ -4,7 +4,7 @@
 # tests that run the `holdfast` binary see its report on stderr and its non-zero exit).
 #   bash scripts/run_sanitizers.sh
 # Suppressions (scripts/sanitizer_suppressions/) cover third-party code only; each is
-# documented there.
+# documented there, and so is why UBSan's vptr check is left out (-fno-sanitize=vptr).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 supp="$PWD/scripts/sanitizer_suppressions"
@@ -13,7 +13,7 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsa
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer" \
   -DHOLDFAST_BUILD_BENCHMARKS=OFF >/dev/null
 # Test discovery runs every test binary at build time: under the options above already.
 cmake --build build-asan -j "$(nproc)"

@@ -4,6 +4,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
+  python3                # benchmarks/library_batch.sh (the whole-library run in CI) and the benchmark tables
   libeigen3-dev          # linear algebra for the model (3x3 normal solve, K Newton)
   coinor-libipopt-dev    # Ipopt: local NLP solves (convex f_min check, layout optimiser)
   libnlopt-cxx-dev       # NLopt: global phase and second local solver

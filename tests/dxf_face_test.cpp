@@ -300,31 +300,43 @@ TEST(DxfFaceTest, RealPartLibraryAgreesWithItsJsonPolygons) {
 // at height y: the intervals inside the outline (even-odd crossings) less the union of the
 // intervals inside any hole. Coordinates as in the file.
 double ScanlineArea(const nlohmann::json& outer, const nlohmann::json& holes, int parts) {
-  std::vector<std::vector<Eigen::Vector2d>> rings;
-  for (const auto* list : {&outer}) {
-    rings.emplace_back();
-    for (const auto& p : *list) rings.back().emplace_back(p[0].get<double>(), p[1].get<double>());
-  }
-  for (const auto& hole : holes) {
-    rings.emplace_back();
-    for (const auto& p : hole) rings.back().emplace_back(p[0].get<double>(), p[1].get<double>());
-  }
-  auto intervals = [](const std::vector<Eigen::Vector2d>& ring, double y) {
-    std::vector<double> xs;
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      const Eigen::Vector2d& a = ring[i];
-      const Eigen::Vector2d& b = ring[(i + 1) % ring.size()];
-      if ((a.y() > y) != (b.y() > y)) xs.push_back(a.x() + (y - a.y()) * (b.x() - a.x()) / (b.y() - a.y()));
-    }
-    std::sort(xs.begin(), xs.end());
-    std::vector<std::pair<double, double>> out;
-    for (std::size_t j = 0; j + 1 < xs.size(); j += 2) out.emplace_back(xs[j], xs[j + 1]);
-    return out;
+  // Every edge that is not horizontal: its lower end, its slope dx/dy and its ring (0: outline).
+  struct Edge {
+    double y0, y1, x0, slope;
+    std::size_t ring;
   };
+  std::vector<Edge> edges;
+  std::vector<double> heights;
+  auto add = [&](const nlohmann::json& ring, std::size_t index) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const double ax = ring[i][0], ay = ring[i][1];
+      const double bx = ring[(i + 1) % ring.size()][0], by = ring[(i + 1) % ring.size()][1];
+      heights.push_back(ay);
+      if (ay == by) continue;
+      const bool up = ay < by;
+      edges.push_back({up ? ay : by, up ? by : ay, up ? ax : bx, (bx - ax) / (by - ay), index});
+    }
+  };
+  add(outer, 0);
+  for (std::size_t h = 0; h < holes.size(); ++h) add(holes[h], h + 1);
+  std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.y0 < b.y0; });
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
+  // The heights rise, so the edges a line crosses (y0 <= y < y1, the even-odd rule) are kept in
+  // an active list: O(crossings) per line.
+  std::vector<const Edge*> active;
+  std::size_t next = 0;
+  std::vector<std::vector<double>> xs(holes.size() + 1);
   auto width = [&](double y) {
-    std::vector<std::pair<double, double>> cut;
-    for (std::size_t r = 1; r < rings.size(); ++r)
-      for (const auto& c : intervals(rings[r], y)) cut.push_back(c);
+    while (next < edges.size() && edges[next].y0 <= y) active.push_back(&edges[next++]);
+    std::erase_if(active, [y](const Edge* e) { return e->y1 <= y; });
+    for (auto& x : xs) x.clear();
+    for (const Edge* e : active) xs[e->ring].push_back(e->x0 + (y - e->y0) * e->slope);
+    std::vector<std::pair<double, double>> cut;  // the holes' intervals, merged
+    for (std::size_t r = 1; r < xs.size(); ++r) {
+      std::sort(xs[r].begin(), xs[r].end());
+      for (std::size_t j = 0; j + 1 < xs[r].size(); j += 2) cut.emplace_back(xs[r][j], xs[r][j + 1]);
+    }
     std::sort(cut.begin(), cut.end());
     std::vector<std::pair<double, double>> merged;
     for (const auto& c : cut)
@@ -332,18 +344,15 @@ double ScanlineArea(const nlohmann::json& outer, const nlohmann::json& holes, in
         merged.back().second = std::max(merged.back().second, c.second);
       else
         merged.push_back(c);
+    std::sort(xs[0].begin(), xs[0].end());
     double w = 0;
-    for (const auto& [a, b] : intervals(rings[0], y)) {
+    for (std::size_t j = 0; j + 1 < xs[0].size(); j += 2) {
+      const double a = xs[0][j], b = xs[0][j + 1];
       w += b - a;
       for (const auto& [c, d] : merged) w -= std::max(0.0, std::min(b, d) - std::max(a, c));
     }
     return w;
   };
-  std::vector<double> heights;
-  for (const auto& ring : rings)
-    for (const auto& p : ring) heights.push_back(p.y());
-  std::sort(heights.begin(), heights.end());
-  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
   double area = 0;
   for (std::size_t k = 0; k + 1 < heights.size(); ++k) {
     const double h = (heights[k + 1] - heights[k]) / parts;
