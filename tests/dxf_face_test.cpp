@@ -170,7 +170,16 @@ TEST(DxfFaceTest, EachBadDrawingGivesOneLine) {
   const std::string tail = "\n0\nENDSEC\n0\nEOF\n";
   for (const auto& [entity, message] : std::map<std::string, std::string>{
            {"CIRCLE\n10\n0\n20\n0\n40\n0", "has a CIRCLE of radius 0 (must be positive)"},
-           {"ARC\n10\n0\n20\n0\n40\n-1\n50\n0\n51\n90", "has an ARC of radius -1"}}) {
+           {"ARC\n10\n0\n20\n0\n40\n-1\n50\n0\n51\n90", "has an ARC of radius -1"},
+           // Vertex counts dxflib would allocate by (a fuzz finding: an overflowing count made
+           // it ask for 16 EiB): negative, beyond what the file can hold, not a number.
+           {"LWPOLYLINE\n8\n0\n90\n-4\n70\n1\n10\n0\n20\n0",
+            "line 10: the LWPOLYLINE count of group code 90 must be a whole number from 0 to 18"},
+           {"LWPOLYLINE\n8\n0\n90\n2147483647\n70\n1\n10\n0\n20\n0",
+            "found '2147483647'"},
+           {"LWPOLYLINE\n8\n0\n90\n111111111111111111111111111111111111111114\n10\n0\n20\n0",
+            "(what a file of this size can hold), found '1111111111"},
+           {"SPLINE\n8\n0\n73\n-1\n10\n0\n20\n0", "the SPLINE count of group code 73"}}) {
     try {
       ParseDxfFace(head + entity + tail, "t.dxf");
       ADD_FAILURE() << "no InputError for " << entity;

@@ -177,6 +177,7 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
   Scan scan;
   std::size_t pos = 0, line = 0;
   std::string section;
+  std::string entity;  // the type of the entity being read (after its group code 0)
   bool in_section_name = false, want_insunits = false, any = false;
   while (pos < text.size()) {
     auto next_line = [&]() -> std::optional<std::string_view> {
@@ -216,6 +217,26 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
                          std::to_string(code) + " must be a finite number, found '" +
                          Shown(*value) + "'");
     }
+    // Counts that dxflib allocates by before it reads the items (LWPOLYLINE 90: vertices;
+    // SPLINE 72 to 74: knots, control and fit points; LEADER 76: vertices; HATCH 91 to 98:
+    // paths, edges, seeds): a negative count, or one beyond what the file can hold, would make
+    // it ask for an absurd allocation. Every item takes at least one group: two lines, 4 bytes.
+    const bool count = section == "ENTITIES" &&
+                       ((entity == "LWPOLYLINE" && code == 90) ||
+                        (entity == "SPLINE" && code >= 72 && code <= 74) ||
+                        (entity == "LEADER" && code == 76) ||
+                        (entity == "HATCH" && code >= 91 && code <= 98));
+    if (count) {
+      const std::size_t most = std::max<std::size_t>(16, text.size() / 4);
+      long long n = -1;
+      const auto [end, error] = std::from_chars(value->data(), value->data() + value->size(), n);
+      if (error != std::errc() || end != value->data() + value->size() || n < 0 ||
+          static_cast<unsigned long long>(n) > most)
+        Fail(source, "line " + std::to_string(line) + ": the " + entity + " count of group code " +
+                         std::to_string(code) + " must be a whole number from 0 to " +
+                         std::to_string(most) + " (what a file of this size can hold), found '" +
+                         Shown(*value) + "'");
+    }
     if (in_section_name && code == 2) {
       section = std::string(*value);
       if (section == "ENTITIES") scan.has_entities_section = true;
@@ -224,6 +245,7 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
     }
     in_section_name = false;
     if (code == 0) {
+      entity = std::string(*value);
       if (*value == "EOF") scan.has_eof = true;
       if (*value == "SECTION") {
         in_section_name = true;

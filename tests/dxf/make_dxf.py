@@ -2,7 +2,10 @@
 """Writes the small DXF files of tests/dxf (run from this folder; the files are committed).
 
 Each file is a minimal ASCII DXF: a HEADER with $INSUNITS where units matter, one ENTITIES
-section. The expected numbers are in tests/dxf_face_test.cpp next to each test."""
+section. The expected numbers are in tests/dxf_face_test.cpp next to each test.
+
+Not made here: huge_vertex_count.dxf, fuzz_dxf's finding of 2026-12-15 (an LWPOLYLINE whose
+vertex count overflows, on which dxflib asked for a 16 EiB allocation), kept byte for byte."""
 import math
 import random
 

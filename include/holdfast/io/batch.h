@@ -11,8 +11,9 @@
 /// last `record.json`: the part's verdict and its seconds. A part is finished when its record is
 /// in place; every file is written atomically, so a run killed at any moment leaves finished
 /// parts finished, and a rerun with the same OUT takes their records as they are (unless the
-/// part's instance, its DXF drawing or the run's options changed since: the record keeps a
-/// fingerprint of them; a DXF named inside a JSON instance is not in it).
+/// part's instance, a file it names (its DXF drawing, whether the part is a DXF face or a
+/// JSON instance naming one, and its cup catalogue) or the run's options changed since: the
+/// record keeps a fingerprint of them).
 /// The summary (`summary.csv`, `summary.md`, `vacuum_needed.svg` / `.png`) is rebuilt from the
 /// records, so a resumed run writes the same summary as an uninterrupted one.
 
