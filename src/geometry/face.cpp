@@ -88,16 +88,15 @@ std::size_t SeparatePinches(Face* face, double distance) {
       const double shortest = std::min(to_prev.norm(), to_next.norm());
       std::vector<Eigen::Vector2d>& rays = seen[{original[i].x(), original[i].y()}];
       const bool repeat = !rays.empty();
-      if (shortest > 0.0) {
-        rays.push_back(to_prev.normalized());
-        rays.push_back(to_next.normalized());
-      }
-      if (!repeat || !(shortest > 0.0)) continue;
+      if (!(shortest > 0.0)) continue;
+      const Eigen::Vector2d u = to_prev.normalized(), v = to_next.normalized();
+      rays.push_back(u);
+      rays.push_back(v);
+      if (!repeat) continue;
       // The vertex's two edges bound two sectors; the earlier occurrences' edges lie in one of
       // them. Moving into the other (along its bisector) parts the rings; moving into the
       // first would make them cross. Which sector is free depends on the drawing, not on the
       // ring's orientation: the outline touching itself may leave it on the reflex side.
-      const Eigen::Vector2d u = to_prev.normalized(), v = to_next.normalized();
       const double span = cross(u, v);
       Eigen::Vector2d d = u + v;  // the bisector of the sector narrower than a half turn
       auto in_narrow = [&](const Eigen::Vector2d& r) {

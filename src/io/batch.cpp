@@ -21,6 +21,7 @@
 #include "holdfast/io/input_error.h"
 #include "holdfast/io/input_file.h"
 #include "holdfast/io/plot.h"
+#include "io/format_number.h"
 
 namespace holdfast {
 namespace {
@@ -32,11 +33,7 @@ constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
 constexpr const char* kRecordFile = "record.json";
 constexpr const char* kInstanceFile = "instance.json";
 
-std::string Fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+using detail::Fmt;
 
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -508,12 +505,10 @@ std::vector<fs::path> ReferencedFiles(const std::string& text) {
   std::vector<fs::path> files;
   const Json doc = Json::parse(text, nullptr, false);
   if (!doc.is_object()) return files;
-  if (doc.contains("part") && doc["part"].is_object() && doc["part"].contains("face") &&
-      doc["part"]["face"].is_object() && doc["part"]["face"].contains("dxf") &&
-      doc["part"]["face"]["dxf"].is_string())
-    files.emplace_back(doc["part"]["face"]["dxf"].get<std::string>());
-  if (doc.contains("catalog") && doc["catalog"].is_string())
-    files.emplace_back(doc["catalog"].get<std::string>());
+  for (const char* field : {"/part/face/dxf", "/catalog"}) {
+    const Json::json_pointer at(field);
+    if (doc.contains(at) && doc[at].is_string()) files.emplace_back(doc[at].get<std::string>());
+  }
   return files;
 }
 

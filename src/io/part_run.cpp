@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <utility>
@@ -11,6 +10,7 @@
 #include "holdfast/io/layout_output.h"
 #include "holdfast/io/verdict.h"
 #include "holdfast/model/gripper.h"
+#include "io/format_number.h"
 
 namespace holdfast {
 namespace {
@@ -23,11 +23,7 @@ constexpr std::array<std::pair<PartStatus, std::string_view>, 5> kStatusNames{{
     {PartStatus::kFailed, "failed"},
 }};
 
-std::string Percent(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * v);
-  return buf;
-}
+std::string Percent(double v) { return detail::Fmt("%.1f %%", 100.0 * v); }
 
 }  // namespace
 
@@ -100,11 +96,10 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
   if (options.no_room_is_bad_input && !tried.empty() &&
       std::all_of(tried.begin(), tried.end(),
                   [](const LayoutCandidate& c) { return c.run.region.empty(); })) {
-    char margin[32];
-    std::snprintf(margin, sizeof margin, "%g", 1000.0 * opt.margin);
     throw InputError(inst.source, "optimize.cup",
-                     std::string("does not fit anywhere on part.face with optimize.margin ") +
-                         margin + " mm: " + tried.front().run.region.message);
+                     "does not fit anywhere on part.face with optimize.margin " +
+                         detail::Fmt("%g", 1000.0 * opt.margin) +
+                         " mm: " + tried.front().run.region.message);
   }
   if (const LayoutCandidate* best = part.design.best()) {
     part.run = best->run;

@@ -1,7 +1,6 @@
 #include "holdfast/io/verdict.h"
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 #include "holdfast/geometry/placement_region.h"
@@ -100,12 +99,9 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
                   Fmt("%.4g", 1000.0 * options.gap) + " mm";
   // Footprints lie on the face and do not overlap: n of them cover at most its area. A
   // footprint holds the lip's area; a round one is the disc of the lip radius plus the rim.
-  const double lip_radius = cup.lip.Radius();
-  const bool round = cup.lip.Vertices().empty() &&
-                     std::abs(cup.lip.Area() - std::numbers::pi * lip_radius * lip_radius) <=
-                         1e-9 * cup.lip.Area();
-  const double footprint = round ? std::numbers::pi * std::pow(lip_radius + cup.rim, 2)
-                                 : cup.lip.Area();
+  const double footprint = IsRound(cup)
+                              ? std::numbers::pi * std::pow(cup.lip.Radius() + cup.rim, 2)
+                              : cup.lip.Area();
   const double face_area = Area(face);
   if (n * footprint > face_area)
     s += ": they cannot fit, their footprints cover " + Fmt("%.4g", 1e4 * n * footprint) +
