@@ -6,6 +6,7 @@ add_library(holdfast
   geometry/face.cpp
   geometry/face_cgal.cpp
   geometry/placement_region.cpp
+  geometry/region_query.cpp
   model/wrench.cpp
   model/load_case.cpp
   model/motion.cpp
@@ -21,6 +22,7 @@ add_library(holdfast
   optimize/ipopt_layout.cpp
   optimize/nlopt_layout.cpp
   optimize/layout_optimizer.cpp
+  optimize/packing.cpp
   optimize/layout_run.cpp
   optimize/layout_design.cpp
   io/atomic_file.cpp

@@ -195,14 +195,15 @@ RunResult Optimize(const fs::path& file, const fs::path& out) {
 }
 
 TEST_F(ImpossibleTest, MoreCupsThanTheFaceHoldsIsNoLayoutWithTheReport) {
-  // 12 discs of 50 mm cover 12 pi 0.025^2 = 235.6 cm^2 > the 0.12 m face's 144 cm^2: provably
-  // no layout; the sentence says so with both areas.
+  // 12 discs of 50 mm, each grown by half the 5 mm gap (less than the margin), are disjoint in
+  // the face and cover 12 pi 0.0275^2 = 285.1 cm^2 > the 0.12 m face's 144 cm^2: provably no
+  // layout; the sentence says so with both areas.
   const fs::path out = OutDir("crowded");
   const RunResult r = Optimize(Write("crowded", SquareFace(0.12, 12, 0.6, 1.0)), out);
   const std::string sentence =
       "no layout: no place found for 12 cups of 50 mm across on the face with margin 5 mm and "
-      "gap 5 mm: they cannot fit, their footprints cover 235.6 cm^2 and the face has 144 cm^2; "
-      "use fewer or smaller cups, or a smaller margin or gap";
+      "gap 5 mm: they cannot fit, their 12 footprints, each grown by half the gap or the margin "
+      "(the smaller), are disjoint and cover 285.1 cm^2, and the face has 144 cm^2";
   ExpectHas(r.out, sentence);
   const std::string report = ReadAll(out / "report.md");
   ExpectHas(report, "**No layout**: no place found for 12 cups");
@@ -211,13 +212,14 @@ TEST_F(ImpossibleTest, MoreCupsThanTheFaceHoldsIsNoLayoutWithTheReport) {
 
 TEST_F(ImpossibleTest, CupsThatFitByAreaButNotByPlaceAreNoLayout) {
   // Centres of 50 mm cups with 5 mm margin on a 0.12 m square lie in a 60 mm square and must be
-  // 55 mm apart; 5 points in a square of side s are at most s / sqrt(2) = 42 mm apart: no
-  // layout, though 5 discs (98 cm^2) are less than the face (144 cm^2).
+  // 55 mm apart; the square cut into 2 x 2 cells of diameter 42 mm < 55 mm holds one centre a
+  // cell (pigeonhole): no layout of 5, though 5 discs (98 cm^2) are less than the face
+  // (144 cm^2). The verdict says "cannot fit" with that proof.
   const fs::path out = OutDir("packed");
   const RunResult r = Optimize(Write("packed", SquareFace(0.12, 5, 0.6, 1.0)), out);
   ExpectHas(r.out, "no layout: no place found for 5 cups of 50 mm across on the face with "
-                       "margin 5 mm and gap 5 mm; use fewer or smaller cups");
-  EXPECT_EQ(r.out.find("cannot fit"), std::string::npos) << r.out;
+                       "margin 5 mm and gap 5 mm: they cannot fit, the region of the cup centres "
+                       "holds at most 4 centres 55 mm apart");
   EXPECT_TRUE(fs::is_regular_file(out / "report.md"));
 }
 

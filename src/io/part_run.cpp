@@ -86,6 +86,7 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
   design.run = opt;
   design.vacuum_available = inst.vacuum_max.value_or(inst.hold.vacuum_level);
   design.angle_step = inst.optimize->angle_step_deg * std::numbers::pi / 180.0;
+  design.user_cups = inst.cups;
   Face face = *inst.face;
   face.envelope = inst.optimize->envelope;
 

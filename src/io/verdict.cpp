@@ -91,25 +91,26 @@ std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const Hold
 
 std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOptions& options,
                            const LayoutRun& run) {
+  (void)face;
   const int n = options.count;
   const double radius = FootprintBoundingRadius(cup);
   std::string s = "no place found for " + std::to_string(n) + (n == 1 ? " cup" : " cups") +
                   " of " + Fmt("%.4g", 2000.0 * radius) + " mm across on the face with margin " +
                   Fmt("%.4g", 1000.0 * options.margin) + " mm and gap " +
                   Fmt("%.4g", 1000.0 * options.gap) + " mm";
-  // Footprints lie on the face and do not overlap: n of them cover at most its area. A
-  // footprint holds the lip's area; a round one is the disc of the lip radius plus the rim.
-  const double footprint = IsRound(cup)
-                              ? std::numbers::pi * std::pow(cup.lip.Radius() + cup.rim, 2)
-                              : cup.lip.Area();
-  const double face_area = Area(face);
-  if (n * footprint > face_area)
-    s += ": they cannot fit, their footprints cover " + Fmt("%.4g", 1e4 * n * footprint) +
-         " cm^2 and the face has " + Fmt("%.4g", 1e4 * face_area) + " cm^2";
-  bool hand_fits = false;
-  for (const auto& h : run.hands) hand_fits = hand_fits || h.feasible;
-  s += hand_fits ? "; a hand layout fits but the optimiser did not find one"
-                 : "; use fewer or smaller cups, or a smaller margin or gap";
+  // "Cannot fit" only with a proof (RunLayout's `proof`, or no position for one cup at all);
+  // otherwise what was searched.
+  if (!run.proof.empty()) return s + ": they cannot fit, " + run.proof;
+  if (run.region.empty())
+    return s + ": they cannot fit, no position of one cup keeps the margin (" + run.message + ")";
+  const SearchStats& st = run.stats;
+  s += "; the search found none, which is not a proof that none exists (" +
+       std::to_string(st.starts) + " starts, " + std::to_string(st.packings) +
+       " packings of the whole region";
+  if (st.packings == 0)
+    s += "; the packer placed at most " + std::to_string(st.most_placed) + " of " +
+         std::to_string(n);
+  s += "); use fewer or smaller cups, or a smaller margin or gap";
   if (!run.message.empty()) s += " (optimiser: " + run.message + ")";
   return s;
 }

@@ -35,7 +35,49 @@ std::string Percent(double v) {
   return buf;
 }
 
+// The turn (rad) that maps `type`'s lip onto `placed`'s about their centres, if any.
+std::optional<double> MatchTurn(const Cup& type, const Cup& placed) {
+  const Lip& a = type.lip;
+  const Lip& b = placed.lip;
+  const double scale = std::max(a.Radius(), 1e-12);
+  auto near = [&](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(x)); };
+  if (a.shape() != b.shape() || !near(a.Area(), b.Area()) || !near(a.Length(), b.Length()) ||
+      !near(type.rim, placed.rim) || !near(type.stiffness, placed.stiffness) ||
+      !near(type.vacuum_ratio, placed.vacuum_ratio))
+    return std::nullopt;
+  if (IsRound(type)) return 0.0;
+  const std::vector<Eigen::Vector2d> va = a.Vertices(), vb = b.Vertices();
+  if (va.size() != vb.size() || va.empty()) return std::nullopt;
+  const Eigen::Vector2d pb = vb[0] - b.center();
+  for (std::size_t k = 0; k < va.size(); ++k) {
+    const Eigen::Vector2d pa = va[k] - a.center();
+    const double turn = std::atan2(pb.y(), pb.x()) - std::atan2(pa.y(), pa.x());
+    const Cup moved = PlaceCup(type, placed.lip.center(), turn);
+    const std::vector<Eigen::Vector2d> vm = moved.lip.Vertices();
+    bool all = true;
+    for (const auto& v : vb) {
+      bool hit = false;
+      for (const auto& w : vm) hit = hit || (v - w).norm() <= 1e-9 * scale;
+      all = all && hit;
+    }
+    if (all) return turn;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::optional<InitialLayout> MatchLayout(const Cup& type, const std::vector<Cup>& cups) {
+  if (cups.empty()) return std::nullopt;
+  InitialLayout layout;
+  for (const auto& c : cups) {
+    const std::optional<double> turn = MatchTurn(type, c);
+    if (!turn) return std::nullopt;
+    layout.centres.push_back(c.lip.center());
+    layout.angles.push_back(*turn);
+  }
+  return layout;
+}
 
 LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, double p_atm,
                           const std::vector<LoadCase>& loads, const HoldCriteria& hold,
@@ -52,6 +94,8 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
       run_options.count = n;
       if (run_options.angles.empty())
         run_options.angles = CandidateAngles(types[t], options.angle_step);
+      if (static_cast<int>(options.user_cups.size()) == n)
+        run_options.initial = MatchLayout(types[t], options.user_cups);
       LayoutCandidate c;
       c.type = t;
       c.cup = TypeName(types[t], t);

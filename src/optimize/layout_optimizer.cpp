@@ -209,6 +209,7 @@ namespace {
 
 struct GlobalContext {
   const LayoutProblem* problem;
+  const std::function<double(int, const Eigen::Vector2d&)>* outside = nullptr;
   int evaluations = 0;
 };
 
@@ -230,13 +231,18 @@ double GlobalObjective(unsigned n, const double* x, double* grad, void* data) {
 // <= 0 over the problem's length scale squared.
 void GlobalConstraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
                        void* data) {
-  const LayoutProblem& p = *static_cast<GlobalContext*>(data)->problem;
+  const auto& ctx = *static_cast<GlobalContext*>(data);
+  const LayoutProblem& p = *ctx.problem;
   if (grad) std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
   unsigned k = 0;
   const int cups = p.num_cups();
   for (int i = 0; i < cups; ++i) {
     const LinearRegion& r = p.data().regions[i];
     const Eigen::Vector2d c(x[2 * i], x[2 * i + 1]);
+    if (ctx.outside && *ctx.outside) {
+      result[k++] = (*ctx.outside)(i, c);
+      continue;
+    }
     for (int e = 0; e < r.a.rows(); ++e) result[k++] = r.a.row(e).dot(c) - r.b(e);
   }
   for (int i = 0; i < cups; ++i) {
@@ -250,14 +256,15 @@ void GlobalConstraints(unsigned m, double* result, unsigned n, const double* x, 
 
 }  // namespace
 
-std::optional<Eigen::VectorXd> GlobalSearch(const LayoutProblem& problem,
-                                            const OptimizeOptions& options, double* objective,
-                                            std::string* message) {
+std::optional<Eigen::VectorXd> GlobalSearch(
+    const LayoutProblem& problem, const OptimizeOptions& options, double* objective,
+    std::string* message, const std::function<double(int, const Eigen::Vector2d&)>& outside) {
   const int cups = problem.num_cups();
   const unsigned n = static_cast<unsigned>(2 * cups);
   unsigned m = static_cast<unsigned>(cups * (cups - 1) / 2);
-  for (const auto& r : problem.data().regions) m += static_cast<unsigned>(r.a.rows());
-  GlobalContext ctx{&problem};
+  for (const auto& r : problem.data().regions)
+    m += outside ? 1u : static_cast<unsigned>(r.a.rows());
+  GlobalContext ctx{&problem, &outside};
   std::vector<double> x(n);
   const Eigen::VectorXd start = StartCentres(problem, options, 0);
   std::copy(start.data(), start.data() + n, x.begin());

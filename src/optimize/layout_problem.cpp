@@ -40,6 +40,38 @@ Eigen::Matrix3d NormalMatrix(const LipMoments& m) {
 // Vertices of {c : a c <= b}: the pairwise intersections of the boundary lines that satisfy
 // every row, sorted counter-clockwise about their mean.
 std::vector<Eigen::Vector2d> RegionPolygon(const LinearRegion& r) {
+  if (!r.hull.empty()) {
+    // Sutherland-Hodgman: the hull clipped by each row in turn.
+    std::vector<Eigen::Vector2d> poly = r.hull;
+    for (int i = 0; i < r.b.size() && poly.size() >= 3; ++i) {
+      const Eigen::Vector2d n = r.a.row(i).transpose();
+      std::vector<Eigen::Vector2d> out;
+      const std::size_t k = poly.size();
+      for (std::size_t j = 0; j < k; ++j) {
+        const Eigen::Vector2d& p = poly[j];
+        const Eigen::Vector2d& q = poly[(j + 1) % k];
+        const double fp = n.dot(p) - r.b(i), fq = n.dot(q) - r.b(i);
+        if (fp <= 0.0) out.push_back(p);
+        if ((fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0))
+          out.push_back(p + (fp / (fp - fq)) * (q - p));
+      }
+      poly = std::move(out);
+    }
+    // Drop repeats: a degenerate (zero-area) result counts as empty.
+    std::vector<Eigen::Vector2d> v;
+    for (const auto& p : poly)
+      if (v.empty() || (p - v.back()).norm() > 1e-15 * std::max(1.0, p.norm())) v.push_back(p);
+    if (v.size() >= 2 && (v.front() - v.back()).norm() <= 1e-15 * std::max(1.0, v.front().norm()))
+      v.pop_back();
+    double area = 0.0;
+    for (std::size_t j = 0; j < v.size(); ++j) {
+      const auto& p = v[j];
+      const auto& q = v[(j + 1) % v.size()];
+      area += p.x() * q.y() - p.y() * q.x();
+    }
+    if (v.size() < 3 || !(area > 0.0)) v.clear();
+    return v;
+  }
   std::vector<Eigen::Vector2d> v;
   const int m = static_cast<int>(r.b.size());
   const double scale = std::max(1.0, r.b.cwiseAbs().maxCoeff());

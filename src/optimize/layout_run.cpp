@@ -1,11 +1,20 @@
 #include "holdfast/optimize/layout_run.h"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
+
+#include "holdfast/geometry/region_query.h"
+#include "holdfast/optimize/packing.h"
 
 namespace holdfast {
 
@@ -126,29 +135,61 @@ std::vector<Cup> Placed(const Cup& cup, const std::vector<Eigen::Vector2d>& cent
   return cups;
 }
 
-// A layout under way: each cup's angle (index into the angle list), its convex piece of that
-// angle's region, and its centre.
+// One allowed region of the cup's centre: at one angle, with its boundary for queries.
+struct AngleRegion {
+  double angle = 0.0;
+  PlacementRegion region;
+  std::unique_ptr<RegionBoundary> boundary;
+};
+
+// A layout under way: each cup's angle (index into the regions) and its centre.
 struct Layout {
   std::vector<int> angle;
-  std::vector<int> piece;
   std::vector<Eigen::Vector2d> centre;
-  OptimizeResult result;
-  bool solved = false;
 };
+
+// One local descent from a start, and where it ended.
+struct Descent {
+  std::string name;        // the start's name
+  Layout layout;           // the best layout reached (the start itself when nothing beat it)
+  LayoutValue value;
+  bool ok = false;         // `layout` passes the exact check and the model evaluates it
+  int solves = 0, regrowths = 0;
+  std::string why;         // when !ok
+};
+
+// a is better than b: a lower objective; within the tie tolerance the lower worst vl_min, then
+// the lower worst f_min. `criterion` (if not null) names what decided, or stays empty on a tie.
+constexpr double kTie = 1e-6;
+bool Close(double a, double b) {
+  return std::abs(a - b) <= kTie * std::max({std::abs(a), std::abs(b), 1e-3});
+}
+bool Better(const LayoutValue& a, const LayoutValue& b, std::string* criterion = nullptr) {
+  auto decide = [&](double x, double y, const char* name) -> int {
+    if (Close(x, y) || (!std::isfinite(x) && !std::isfinite(y))) return 0;
+    if (criterion) *criterion = name;
+    return x < y ? 1 : -1;
+  };
+  if (int d = decide(a.objective, b.objective, "objective")) return d > 0;
+  if (int d = decide(a.vl_min, b.vl_min, "worst vl_min")) return d > 0;
+  if (int d = decide(a.f_min, b.f_min, "worst f_min")) return d > 0;
+  if (criterion) criterion->clear();
+  return false;
+}
 
 class Runner {
  public:
   Runner(const Face& face, const Cup& cup, double p_atm, const std::vector<LoadCase>& loads,
          const HoldCriteria& hold, const LayoutRunOptions& options,
-         const std::vector<double>& angles, const std::vector<PlacementRegion>& regions)
+         const std::vector<AngleRegion>& regions)
       : face_(face), cup_(cup), p_atm_(p_atm), loads_(loads), hold_(hold), options_(options),
-        angles_(angles), regions_(regions) {}
+        regions_(regions) {}
 
-  LayoutProblem Problem(const Layout& l) const {
+  LayoutProblem Problem(const Layout& l, const std::vector<ConvexPiece>& pieces) const {
     const int n = static_cast<int>(l.angle.size());
     LayoutProblemData data;
     for (int i = 0; i < n; ++i)
-      data.cups.push_back(PlaceCup(cup_, Eigen::Vector2d::Zero(), angles_[l.angle[i]]));
+      data.cups.push_back(PlaceCup(cup_, Eigen::Vector2d::Zero(), regions_[l.angle[i]].angle));
     data.p_atm = p_atm_;
     data.loads = loads_;
     data.hold = hold_;
@@ -156,60 +197,142 @@ class Runner {
     // the region and the gap keeps its optimum feasible in the exact check.
     data.gap = options_.gap + kSlack;
     data.objective = options_.objective;
-    data.threads = options_.optimize.threads > 0 ? options_.optimize.threads : 1;
-    for (int i = 0; i < n; ++i) {
-      const ConvexPiece& piece = regions_[l.angle[i]].pieces[l.piece[i]];
-      data.regions.push_back({piece.a, piece.b.array() - kSlack});
-    }
+    data.threads = 1;  // the descents run in parallel instead
+    for (int i = 0; i < n; ++i)
+      data.regions.push_back({pieces[i].a, pieces[i].b.array() - kSlack, pieces[i].vertices});
     return LayoutProblem(std::move(data));
   }
 
   std::vector<double> Angles(const Layout& l) const {
     std::vector<double> a;
-    for (int k : l.angle) a.push_back(angles_[k]);
+    for (int k : l.angle) a.push_back(regions_[k].angle);
     return a;
   }
 
   std::vector<Cup> Cups(const Layout& l) const { return Placed(cup_, l.centre, Angles(l)); }
 
-  // Optimises the centres of `l` from its centres (the first start when feasible, or always
-  // with `force_initial`), retrying with the other solver when every start fails. On success
-  // the centres are the solver's and the layout passed the exact check; else `why` says what
-  // went wrong.
-  bool Solve(Layout* l, const OptimizeOptions& base, bool force_initial, std::string* why) const {
-    const LayoutProblem problem = Problem(*l);
-    const int n = static_cast<int>(l->centre.size());
-    Eigen::VectorXd x0(2 * n);
-    for (int i = 0; i < n; ++i) x0.segment<2>(2 * i) = l->centre[i];
-    OptimizeOptions opt = base;
-    if (force_initial ||
-        problem.MaxViolation(problem.StartPoint(x0)) <= opt.feasibility_tolerance)
-      opt.initial = x0;
-    OptimizeResult res = OptimizeLayout(problem, opt);
-    if (!res.ok()) {
-      // Every start failed with this solver: retry with the other one before giving up.
-      const std::string first = res.message;
-      opt.solver = opt.solver == LayoutSolver::kIpopt ? LayoutSolver::kNlopt : LayoutSolver::kIpopt;
-      const bool first_failed = res.solver_failed();
-      res = OptimizeLayout(problem, opt);
-      if (!res.ok()) {
-        *why = first + "; and " + res.message;
-        if (first_failed && res.solver_failed()) *why = "the solvers failed: " + *why;
-        return false;
-      }
+  // Each centre moved into its region (2 kSlack inside) when it is not: into the nearest convex
+  // piece. False when a cup's region is empty.
+  bool Settle(Layout* l) const {
+    for (std::size_t i = 0; i < l->centre.size(); ++i) {
+      const AngleRegion& r = regions_[l->angle[i]];
+      if (r.region.empty()) return false;
+      if (r.boundary->SignedDistance(l->centre[i]) >= 2.0 * kSlack) continue;
+      l->centre[i] = Assign(r.region, {l->centre[i]}).start[0];
     }
-    Layout out = *l;
-    for (int i = 0; i < n; ++i) out.centre[i] = res.centres.segment<2>(2 * i);
-    const LayoutCheck check = CheckLayout(face_, Cups(out), options_.margin, options_.gap);
-    if (!check.feasible) {
-      *why = "the solver's layout fails the exact check: " +
-             (check.violations.empty() ? std::string() : check.violations.front());
-      return false;
-    }
-    out.result = std::move(res);
-    out.solved = true;
-    *l = std::move(out);
     return true;
+  }
+
+  // The model's values at a layout, or nullopt when it fails the exact check or the model
+  // cannot evaluate it.
+  std::optional<LayoutValue> Value(const Layout& l, const LayoutProblem& problem) const {
+    if (!CheckLayout(face_, Cups(l), options_.margin, options_.gap).feasible) return std::nullopt;
+    try {
+      const LayoutValue v = problem.EvaluateLayout(Centres(l));
+      if (v.solved && std::isfinite(v.objective)) return v;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+  }
+
+  static Eigen::VectorXd Centres(const Layout& l) {
+    Eigen::VectorXd x(2 * static_cast<int>(l.centre.size()));
+    for (std::size_t i = 0; i < l.centre.size(); ++i) x.segment<2>(2 * i) = l.centre[i];
+    return x;
+  }
+
+  // One local descent (RunLayout's comment, item 2).
+  Descent Descend(const std::string& name, Layout start, const OptimizeOptions& base) const {
+    Descent d;
+    d.name = name;
+    if (!Settle(&start)) {
+      d.why = "a cup's region is empty";
+      return d;
+    }
+    Layout cur = start;
+    const int n = static_cast<int>(cur.centre.size());
+    // The start's own values when it passes the exact check: once a solve has succeeded, the
+    // descent ends no worse than its start.
+    std::optional<LayoutValue> start_value;
+    constexpr int kMaxRounds = 8;
+    for (int round = 0; round < kMaxRounds; ++round) {
+      std::vector<GrownPiece> grown;
+      std::vector<ConvexPiece> pieces;
+      for (int i = 0; i < n; ++i) {
+        grown.push_back(GrowConvexPiece(*regions_[cur.angle[i]].boundary, cur.centre[i]));
+        if (grown.back().empty()) break;
+        pieces.push_back(grown.back().piece);
+      }
+      if (static_cast<int>(pieces.size()) < n) {
+        if (!d.ok) d.why = "a centre lies on the region's boundary";
+        break;
+      }
+      std::optional<LayoutProblem> problem;
+      try {
+        problem.emplace(Problem(cur, pieces));
+      } catch (const std::exception& e) {
+        if (!d.ok) d.why = e.what();
+        break;
+      }
+      if (round == 0) start_value = Value(cur, *problem);
+      OptimizeOptions opt = base;
+      opt.starts = 1;
+      opt.global_evaluations = 0;
+      opt.threads = 1;
+      opt.initial = Centres(cur);
+      ++d.solves;
+      if (round > 0) ++d.regrowths;
+      OptimizeResult res = OptimizeLayout(*problem, opt);
+      if (!res.ok()) {
+        const std::string first = res.message;
+        const bool first_failed = res.solver_failed();
+        opt.solver =
+            opt.solver == LayoutSolver::kIpopt ? LayoutSolver::kNlopt : LayoutSolver::kIpopt;
+        ++d.solves;
+        res = OptimizeLayout(*problem, opt);
+        if (!res.ok()) {
+          if (!d.ok) {
+            d.why = first + "; and " + res.message;
+            if (first_failed && res.solver_failed()) d.why = "the solvers failed: " + d.why;
+          }
+          break;
+        }
+      }
+      Layout next = cur;
+      for (int i = 0; i < n; ++i) next.centre[i] = res.centres.segment<2>(2 * i);
+      std::optional<LayoutValue> v = Value(next, *problem);
+      if (round == 0 && start_value && (!v || Better(*start_value, *v))) {
+        next = cur;
+        v = start_value;
+      }
+      if (!v) {
+        if (!d.ok) d.why = "the solver's layout fails the exact check";
+        break;
+      }
+      if (d.ok && !(v->objective < d.value.objective - 1e-9 * std::max(1.0, std::abs(d.value.objective))) &&
+          !Better(*v, d.value))
+        break;
+      d.layout = next;
+      d.value = *v;
+      d.ok = true;
+      // Piece hopping: on when some cup ends against a row that touches the boundary away
+      // from it (a cut through free space, not a wall).
+      bool against_cut = false;
+      for (int i = 0; i < n && !against_cut; ++i) {
+        const ConvexPiece& piece = grown[i].piece;
+        const Eigen::Vector2d& c = next.centre[i];
+        const double scale = regions_[cur.angle[i]].boundary->scale();
+        for (int r = 0; r < piece.b.size() && !against_cut; ++r) {
+          const double room = piece.b(r) - piece.a.row(r).dot(c);
+          if (room > 2.0 * kSlack + 1e-7 * scale || !grown[i].touch[r].allFinite()) continue;
+          const Eigen::Vector2d foot = c + room * piece.a.row(r).transpose();
+          against_cut = (foot - grown[i].touch[r]).norm() > 10.0 * kSlack + 1e-6 * scale;
+        }
+      }
+      if (!against_cut) break;
+      cur = next;
+    }
+    return d;
   }
 
  private:
@@ -219,9 +342,164 @@ class Runner {
   const std::vector<LoadCase>& loads_;
   const HoldCriteria& hold_;
   const LayoutRunOptions& options_;
-  const std::vector<double>& angles_;
-  const std::vector<PlacementRegion>& regions_;
+  const std::vector<AngleRegion>& regions_;
 };
+
+// Distinct end layouts (same angles, every centre within `tol` of one of the other's).
+int CountDistinct(const std::vector<const Descent*>& ends, double tol) {
+  std::vector<const Layout*> seen;
+  for (const Descent* d : ends) {
+    bool fresh = true;
+    for (const Layout* s : seen) {
+      std::vector<bool> used(s->centre.size(), false);
+      bool same = true;
+      for (std::size_t i = 0; i < d->layout.centre.size() && same; ++i) {
+        int hit = -1;
+        for (std::size_t j = 0; j < s->centre.size(); ++j)
+          if (!used[j] && s->angle[j] == d->layout.angle[i] &&
+              (s->centre[j] - d->layout.centre[i]).norm() <= tol) {
+            hit = static_cast<int>(j);
+            break;
+          }
+        if (hit < 0) same = false;
+        else used[hit] = true;
+      }
+      if (same) {
+        fresh = false;
+        break;
+      }
+    }
+    if (fresh) seen.push_back(&d->layout);
+  }
+  return static_cast<int>(seen.size());
+}
+
+// Sum of the positive turns (rad) of a ring, the region on its left.
+double PositiveTurning(const Ring& ring) {
+  double sum = 0.0;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d a = ring[i] - ring[(i + n - 1) % n];
+    const Eigen::Vector2d b = ring[(i + 1) % n] - ring[i];
+    const double turn = std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+    sum += std::max(0.0, turn);
+  }
+  return sum;
+}
+
+double Perimeter(const Ring& ring) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) sum += (ring[(i + 1) % ring.size()] - ring[i]).norm();
+  return sum;
+}
+
+// A proof that `n` cups cannot be placed, or empty (RunLayout's comment).
+std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunOptions& options,
+                       const std::vector<AngleRegion>& regions) {
+  char buf[512];
+  // 1. Area: footprints grown by min(margin, gap / 2) are disjoint and lie in the material.
+  const double delta = std::min(options.margin, 0.5 * options.gap);
+  double one = cup.lip.Area();
+  const LipShape shape = cup.lip.shape();
+  if (shape != LipShape::kPolygon)  // convex lips: Steiner's formula for the lip grown by rim + delta
+    one += cup.lip.Length() * (cup.rim + delta) +
+           std::numbers::pi * (cup.rim + delta) * (cup.rim + delta);
+  const double material = Area(face);
+  if (n * one > material) {
+    std::snprintf(buf, sizeof buf,
+                  "their %d footprints, each grown by half the gap or the margin (the smaller), "
+                  "are disjoint and cover %.4g cm^2, and the face has %.4g cm^2",
+                  n, 1e4 * n * one, 1e4 * material);
+    return buf;
+  }
+  // 2. Per component of a region that holds every feasible centre (round cups): disjoint discs
+  // of radius D / 2 about centres D apart lie in the component grown by D / 2, whose area is at
+  // most A + L r + (positive turning) r^2 / 2; a component narrower than D holds one.
+  if (!IsRound(cup) || regions.empty()) return {};
+  const double rho = cup.lip.Radius() + cup.rim;
+  const int sides = regions.front().region.disc_sides;
+  PlacementRegion outer = regions.front().region;
+  if (sides > 0) {
+    const double inner_margin = (rho + options.margin) * std::cos(std::numbers::pi / sides) - rho;
+    if (inner_margin < 0.0) return {};
+    PlacementOptions po;
+    po.min_disc_sides = sides;
+    try {
+      outer = ComputePlacementRegion(face, PlaceCup(cup, Eigen::Vector2d::Zero(), 0.0), 0.0,
+                                     inner_margin, po);
+    } catch (const std::exception&) {
+      return {};
+    }
+  }
+  const double d = 2.0 * rho + options.gap;
+  const double r = 0.5 * d;
+  int bound = 0;
+  std::string parts;
+  for (const auto& comp : outer.components) {
+    const Eigen::AlignedBox2d box = BoundingBox(comp.outer);
+    const double diameter = box.diagonal().norm();  // at least the component's diameter
+    int b = 1;
+    if (diameter >= d) {
+      // Pigeonhole: the box cut into kx x ky cells of diameter below d holds one centre a cell.
+      const double w = box.sizes().x(), h = box.sizes().y();
+      long cells = std::numeric_limits<long>::max();
+      for (int kx = 1; kx <= 256; ++kx) {
+        const double a = w / kx;
+        if (a >= d) continue;
+        const double b_max = std::sqrt(d * d - a * a) * (1.0 - 1e-12);
+        const long ky = static_cast<long>(std::floor(h / b_max)) + 1;
+        cells = std::min(cells, static_cast<long>(kx) * ky);
+      }
+      double area = SignedArea(comp.outer), length = Perimeter(comp.outer);
+      double turning = PositiveTurning(comp.outer);
+      for (const auto& h : comp.holes) {
+        area += SignedArea(h);  // clockwise: negative
+        length += Perimeter(h);
+        turning += PositiveTurning(h);
+      }
+      const double grown = area + length * r + 0.5 * turning * r * r;
+      const double by_area = std::floor(grown / (std::numbers::pi * r * r) + 1e-9);
+      b = static_cast<int>(std::max(1.0, std::min<double>(by_area, static_cast<double>(cells))));
+    }
+    bound += b;
+    if (!parts.empty()) parts += " + ";
+    parts += std::to_string(b);
+    if (bound >= n) return {};
+  }
+  const std::string held =
+      outer.components.size() == 1
+          ? std::string("the region of the cup centres holds")
+          : "the region of the cup centres has " + std::to_string(outer.components.size()) +
+                " components, which hold " + parts + " =";
+  std::snprintf(buf, sizeof buf,
+                "%s at most %d centres %.4g mm apart (bounds by area and perimeter, and by cells "
+                "narrower than that), fewer than %d",
+                held.c_str(), bound, 1e3 * d, n);
+  return buf;
+}
+
+// The bounding box of every region as one convex piece: for layouts only evaluated, and the
+// bounds of the global phase.
+ConvexPiece BoxPiece(const std::vector<AngleRegion>& regions) {
+  Eigen::AlignedBox2d box;
+  for (const auto& r : regions)
+    for (const auto& p : r.region.pieces)
+      for (const auto& v : p.vertices) box.extend(v);
+  ConvexPiece piece;
+  const Eigen::Vector2d lo = box.min(), hi = box.max();
+  piece.vertices = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
+  piece.a.resize(4, 2);
+  piece.a << 0, -1, 1, 0, 0, 1, -1, 0;
+  piece.b.resize(4);
+  piece.b << -lo.y(), hi.x(), hi.y(), -lo.x();
+  // Room for the slack the problem takes off.
+  piece.b.array() += 2.0 * kSlack;
+  piece.vertices = {lo.array() - 2.0 * kSlack, Eigen::Vector2d(hi.x() + 2.0 * kSlack, lo.y() - 2.0 * kSlack),
+                    hi.array() + 2.0 * kSlack, Eigen::Vector2d(lo.x() - 2.0 * kSlack, hi.y() + 2.0 * kSlack)};
+  piece.area = (hi - lo).prod();
+  return piece;
+}
+
 
 }  // namespace
 
@@ -255,130 +533,269 @@ LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
                     const Eigen::Vector3d& com, const LayoutRunOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("LayoutRunOptions: " + why);
+  const auto clock_start = std::chrono::steady_clock::now();
   LayoutRun run;
   run.objective = options.objective;
+  const int n = options.count;
+  if (options.initial && (options.initial->centres.size() != static_cast<std::size_t>(n) ||
+                          options.initial->angles.size() != static_cast<std::size_t>(n)))
+    throw std::invalid_argument("LayoutRunOptions: the initial layout needs one centre and one "
+                                "angle per cup");
   const Cup at_origin = PlaceCup(cup, Eigen::Vector2d::Zero(), 0.0);
-  const std::vector<double> angles =
+  std::vector<double> angles =
       IsRound(cup) ? std::vector<double>{0.0}
                    : (options.angles.empty() ? std::vector<double>{0.0} : options.angles);
-  std::vector<PlacementRegion> regions;
+  // The user's angles join the candidates, so that their layout is a start as drawn.
+  std::vector<int> initial_angle;
+  if (options.initial) {
+    for (double a : options.initial->angles) {
+      int k = 0;
+      if (!IsRound(cup)) {
+        k = -1;
+        for (std::size_t j = 0; j < angles.size() && k < 0; ++j)
+          if (std::abs(std::remainder(a - angles[j], 2.0 * std::numbers::pi)) <= 1e-9)
+            k = static_cast<int>(j);
+        if (k < 0) {
+          k = static_cast<int>(angles.size());
+          angles.push_back(a);
+        }
+      }
+      initial_angle.push_back(k);
+    }
+  }
+  std::vector<AngleRegion> regions(angles.size());
   int first_fit = -1;
   for (std::size_t k = 0; k < angles.size(); ++k) {
-    regions.push_back(ComputePlacementRegion(face, at_origin, angles[k], options.margin));
-    if (first_fit < 0 && !regions.back().empty()) first_fit = static_cast<int>(k);
+    regions[k].angle = angles[k];
+    regions[k].region = ComputePlacementRegion(face, at_origin, angles[k], options.margin);
+    regions[k].boundary = std::make_unique<RegionBoundary>(regions[k].region);
+    if (first_fit < 0 && !regions[k].region.empty()) first_fit = static_cast<int>(k);
   }
   if (first_fit < 0) {
-    run.region = regions.front();
+    run.region = regions.front().region;
     run.message = "the cup does not fit on the face with the margin" +
                   std::string(angles.size() > 1 ? " at any of the angles tried: " : ": ") +
-                  regions.front().message;
+                  regions.front().region.message;
     return run;
   }
-  const int n = options.count;
-  const Runner runner(face, at_origin, p_atm, loads, hold, options, angles, regions);
+  const Runner runner(face, at_origin, p_atm, loads, hold, options, regions);
+  const OptimizeOptions& o = options.optimize;
 
-  // Phase 1: every cup at the same angle, from each hand layout's piece assignment.
-  Layout best;
-  int attempts = 0, solver_failures = 0;
-  double best_value = std::numeric_limits<double>::infinity();
-  std::string best_plan;
-  for (std::size_t k = 0; k < angles.size(); ++k) {
-    const PlacementRegion& region = regions[k];
+  // The starts, in a fixed order: the user's layout, the hand layouts, the packings.
+  struct Start {
+    std::string name;
+    Layout layout;
+  };
+  std::vector<Start> starts;
+  if (options.initial) {
+    Start s{options.initial->name, {initial_angle, options.initial->centres}};
+    HandLayout row;
+    row.name = s.name;
+    row.cups = runner.Cups(s.layout);
+    row.feasible = CheckLayout(face, row.cups, options.margin, options.gap).feasible;
+    if (row.feasible) {
+      std::vector<ConvexPiece> boxes;
+      row.value = runner.Problem(s.layout, std::vector<ConvexPiece>(n, BoxPiece(regions)))
+                      .EvaluateLayout(Runner::Centres(s.layout));
+    }
+    run.hands.push_back(std::move(row));
+    starts.push_back(std::move(s));
+  }
+  const double distance = 2.0 * FootprintBoundingRadius(at_origin) + options.gap + 3.0 * kSlack;
+  const int usable = static_cast<int>(std::count_if(
+      regions.begin(), regions.end(), [](const AngleRegion& r) { return !r.region.empty(); }));
+  int packings = 0, most_placed = 0;
+  std::string packing_account;
+  for (std::size_t k = 0; k < regions.size(); ++k) {
+    const PlacementRegion& region = regions[k].region;
     if (region.empty()) continue;
-    struct Plan {
-      std::string name;
-      std::vector<Eigen::Vector2d> targets;
-    };
-    const std::vector<Plan> plans = {{"inset corners", BoxTargets(region, n)},
-                                     {"ring around G", RingTargets(region, com.head<2>(), n)}};
-    for (const auto& plan : plans) {
-      const Assignment asg = Assign(region, plan.targets);
-      Layout l;
-      l.angle.assign(n, static_cast<int>(k));
-      l.piece = asg.piece;
-      l.centre = asg.start;
+    const std::string at = angles.size() > 1 ? " at " + FormatDegrees(angles[k]) : std::string();
+    const std::vector<std::pair<std::string, std::vector<Eigen::Vector2d>>> plans = {
+        {"inset corners", BoxTargets(region, n)},
+        {"ring around G", RingTargets(region, com.head<2>(), n)}};
+    for (const auto& [plan, targets] : plans) {
+      Start s{plan + at, {std::vector<int>(n, static_cast<int>(k)), Assign(region, targets).start}};
       if (static_cast<int>(k) == first_fit) {
         // The hand layout: the targets snapped onto the face, as a designer would place them.
         HandLayout hand;
-        hand.name = plan.name;
-        hand.cups = runner.Cups(l);
+        hand.name = plan;
+        hand.cups = runner.Cups(s.layout);
         hand.feasible = CheckLayout(face, hand.cups, options.margin, options.gap).feasible;
-        if (hand.feasible) {
-          Eigen::VectorXd x0(2 * n);
-          for (int i = 0; i < n; ++i) x0.segment<2>(2 * i) = l.centre[i];
-          hand.value = runner.Problem(l).EvaluateLayout(x0);
-        }
+        if (hand.feasible)
+          hand.value = runner.Problem(s.layout, std::vector<ConvexPiece>(n, BoxPiece(regions)))
+                           .EvaluateLayout(Runner::Centres(s.layout));
         run.hands.push_back(hand);
       }
-      const std::string name =
-          angles.size() > 1 ? plan.name + " at " + FormatDegrees(angles[k]) : plan.name;
-      ++attempts;
-      if (!runner.Solve(&l, options.optimize, false, &why)) {
-        if (why.rfind("the solvers failed", 0) == 0) ++solver_failures;
-        if (run.message.empty()) run.message = name + ": " + why;
-        continue;
-      }
-      if (l.result.objective < best_value) {
-        best_value = l.result.objective;
-        best = std::move(l);
-        best_plan = name;
-        run.region = region;
-      }
+      starts.push_back(std::move(s));
+    }
+    PackingOptions po;
+    po.packings = std::max(usable > 1 ? 4 : 1, o.starts / usable);
+    po.seed = o.seed + 7919 * k;
+    po.clearance = 2.0 * kSlack;
+    const PackingResult packed = PackCentres(region, *regions[k].boundary, n, distance, po);
+    most_placed = std::max(most_placed, packed.most_placed);
+    if (packing_account.empty() || !packed.packings.empty()) packing_account = packed.message + at;
+    for (std::size_t p = 0; p < packed.packings.size(); ++p) {
+      ++packings;
+      starts.push_back({"packing " + std::to_string(p + 1) + " (" + packed.packings[p].method +
+                            ")" + at,
+                        {std::vector<int>(n, static_cast<int>(k)), packed.packings[p].centres}});
     }
   }
-  if (!best.solved) {
-    run.region = regions[first_fit];
-    run.solver_failed = attempts > 0 && solver_failures == attempts;
+
+  // Every start descended, in parallel; each writes only its own slot.
+  std::vector<Descent> ends(starts.size());
+  const int threads = std::max(
+      1, std::min<int>(static_cast<int>(starts.size()), o.threads > 0 ? o.threads : omp_get_max_threads()));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
+  for (std::size_t s = 0; s < starts.size(); ++s) {
+    try {
+      ends[s] = runner.Descend(starts[s].name, starts[s].layout, o);
+    } catch (const std::exception& e) {
+      ends[s].name = starts[s].name;
+      ends[s].why = e.what();
+    }
+  }
+  // The global phase over the whole region, at the best start's angle (ISRES: serial).
+  auto best_of = [&]() {
+    int best = -1;
+    for (int s = 0; s < static_cast<int>(ends.size()); ++s)
+      if (ends[s].ok && (best < 0 || Better(ends[s].value, ends[best].value))) best = s;
+    return best;
+  };
+  std::string global_account;
+  if (o.global_evaluations > 0) {
+    int b = best_of();
+    const int k = b >= 0 ? ends[b].layout.angle[0] : first_fit;
+    Layout seed_layout = b >= 0 ? ends[b].layout : starts.back().layout;
+    if (b >= 0) seed_layout.angle.assign(n, k);
+    const LayoutProblem box_problem =
+        runner.Problem(seed_layout, std::vector<ConvexPiece>(n, BoxPiece(regions)));
+    OptimizeOptions go = o;
+    go.initial = Runner::Centres(seed_layout);
+    double value = 0.0;
+    const RegionBoundary& boundary = *regions[k].boundary;
+    const auto outside = [&](int, const Eigen::Vector2d& c) {
+      return 2.0 * kSlack - boundary.SignedDistance(c);
+    };
+    const std::optional<Eigen::VectorXd> point =
+        GlobalSearch(box_problem, go, &value, &global_account, outside);
+    if (point) {
+      Layout l = seed_layout;
+      for (int i = 0; i < n; ++i) l.centre[i] = point->segment<2>(2 * i);
+      starts.push_back({"global phase", l});
+      ends.push_back(runner.Descend("global phase", l, o));
+    }
+  }
+  // The best, ties broken on purpose; the runner-up says which criterion decided.
+  SearchStats& stats = run.stats;
+  stats.packings = packings;
+  stats.packing = packing_account;
+  stats.most_placed = most_placed;
+  stats.starts = static_cast<int>(ends.size());
+  std::vector<const Descent*> feasible;
+  for (const auto& e : ends) {
+    stats.solves += e.solves;
+    stats.regrowths += e.regrowths;
+    if (e.ok) feasible.push_back(&e);
+  }
+  stats.feasible = static_cast<int>(feasible.size());
+  {
+    double tol = 1e-4;
+    for (const auto& r : regions)
+      if (!r.region.empty()) tol = 1e-4 * r.boundary->scale();
+    stats.local_optima = CountDistinct(feasible, tol);
+  }
+  {
+    double best = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < static_cast<int>(ends.size()); ++s) {
+      if (ends[s].ok) best = std::min(best, ends[s].value.objective);
+      const int count = s + 1;
+      if ((count & (count - 1)) == 0 || count == static_cast<int>(ends.size()))
+        stats.convergence.emplace_back(count, best);
+    }
+  }
+  int best = best_of();
+  if (best < 0) {
+    run.region = regions[first_fit].region;
+    int solver_failures = 0;
+    for (const auto& e : ends)
+      if (e.why.rfind("the solvers failed", 0) == 0) ++solver_failures;
+    run.solver_failed = !ends.empty() && solver_failures == static_cast<int>(ends.size()) &&
+                        packings > 0;
+    run.proof = ProveNoFit(face, at_origin, n, options, regions);
+    std::ostringstream os;
+    os << "none found: " << ends.size() << " starts (" << packings << " packings: "
+       << packing_account << ")";
+    if (packings == 0) os << "; the packer placed at most " << most_placed << " of " << n << " cups";
+    for (const auto& e : ends)
+      if (!e.why.empty()) {
+        os << "; " << e.name << ": " << e.why;
+        break;
+      }
+    run.message = os.str();
+    stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
     return run;
   }
+  stats.best_start = ends[best].name;
+  stats.decided_by = "only layout";
+  {
+    // The runner-up: the best of the others; what separates the winner from it.
+    int second = -1;
+    for (int s = 0; s < static_cast<int>(ends.size()); ++s)
+      if (s != best && ends[s].ok && (second < 0 || Better(ends[s].value, ends[second].value)))
+        second = s;
+    if (second >= 0) {
+      std::string criterion;
+      Better(ends[best].value, ends[second].value, &criterion);
+      stats.decided_by = criterion.empty() ? "start order" : criterion;
+    }
+  }
+  Descent chosen = ends[best];
+
   // Phase 2 (cups that are not round): each cup in turn tries the other angles, the others
-  // kept, its centre moved into the nearest piece of that angle's region; a change is kept
-  // when the re-optimised layout is better.
+  // kept; a change is kept when the descent from it lowers the objective.
   int turned = 0;
   if (angles.size() > 1) {
-    OptimizeOptions one = options.optimize;
-    one.starts = 1;
-    one.global_evaluations = 0;
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < static_cast<int>(angles.size()); ++k) {
-        if (k == best.angle[i] || regions[k].empty()) continue;
-        Layout trial = best;
-        const Assignment asg = Assign(regions[k], {best.centre[i]});
+        if (k == chosen.layout.angle[i] || regions[k].region.empty()) continue;
+        Layout trial = chosen.layout;
         trial.angle[i] = k;
-        trial.piece[i] = asg.piece[0];
-        trial.centre[i] = asg.start[0];
-        if (runner.Solve(&trial, one, true, &why) &&
-            trial.result.objective < best_value - 1e-9 * std::max(1.0, std::abs(best_value))) {
-          best_value = trial.result.objective;
-          best = std::move(trial);
+        Descent d = runner.Descend(chosen.name, trial, o);
+        stats.solves += d.solves;
+        stats.regrowths += d.regrowths;
+        if (d.ok && d.value.objective < chosen.value.objective -
+                                            1e-9 * std::max(1.0, std::abs(chosen.value.objective))) {
+          chosen = std::move(d);
           ++turned;
         }
       }
     }
   }
   run.status = OptimizeStatus::kSolved;
-  run.cups = runner.Cups(best);
-  run.angles = runner.Angles(best);
-  run.value = best.result.value;
+  run.cups = runner.Cups(chosen.layout);
+  run.angles = runner.Angles(chosen.layout);
+  run.value = chosen.value;
   run.check = CheckLayout(face, run.cups, options.margin, options.gap);
-  run.assignment = best_plan;
-  const OptimizeOptions& o = options.optimize;
-  run.search = o.solver == LayoutSolver::kNlopt ? "SLSQP (NLopt)" : "Ipopt";
-  run.search += ", " + std::to_string(o.starts) + (o.starts == 1 ? " start" : " starts") +
-                " per assignment, seed " + std::to_string(o.seed);
-  if (o.global_evaluations > 0) {
+  run.region = regions[chosen.layout.angle[0]].region;
+  run.assignment = chosen.name;
+  run.search = std::string(o.solver == LayoutSolver::kNlopt ? "SLSQP (NLopt)" : "Ipopt") +
+               " descents with piece hopping from " + std::to_string(stats.starts) +
+               " starts (" + std::to_string(packings) + " packings of the whole region), seed " +
+               std::to_string(o.seed);
+  if (o.global_evaluations > 0)
     run.search += "; global phase: " + std::to_string(o.global_evaluations) +
-                  " ISRES evaluations, ";
-    // The winning assignment's global phase (each assignment runs its own).
-    const double g = best.result.global_objective;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "its best feasible point %.6g", g);
-    run.search += std::isfinite(g) ? std::string(buf) : std::string("no feasible point found");
-  }
-  run.message = "optimised from the " + best_plan + " assignment";
+                  " ISRES evaluations over the whole region" +
+                  (global_account.empty() ? std::string() : " (" + global_account + ")");
+  run.message = "optimised from " + chosen.name;
   if (turned > 0) run.message += ", then " + std::to_string(turned) + " cup turns";
+  stats.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return run;
 }
+
 
 std::string FormatDegrees(double radians) {
   char buf[32];

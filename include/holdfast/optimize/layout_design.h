@@ -5,6 +5,7 @@
 /// RunLayout; the answer is the smallest count at which some type holds at the available
 /// vacuum, and at that count the type whose layout needs the least (the objective).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct LayoutDesignOptions {
   /// Angle step (rad) for cups that are not round: CandidateAngles(cup, step) when
   /// `run.angles` is empty; <= 0: each cup at its own angle only.
   double angle_step = 0.5235987755982988;  // 30 degrees
+  /// The user's own layout (the instance's cups, placed): for the (type, count) it is made of
+  /// (same lip, rim and stiffness, any position and turn, as many cups), the search's first
+  /// start and a row of the report's comparison, so the result is never worse than it.
+  std::vector<Cup> user_cups;
   bool IsValid(std::string* why) const;
 };
 
@@ -58,6 +63,10 @@ struct LayoutDesign {
 /// holds, the chosen one is the candidate needing the least vacuum (at the largest count with
 /// a layout). A single type and count is one RunLayout. Throws std::invalid_argument for
 /// invalid options or no types.
+/// The user's layout as an InitialLayout of `type` when every cup of `cups` is `type` moved and
+/// turned (same lip shape and size, rim, stiffness, vacuum ratio); nullopt otherwise.
+std::optional<InitialLayout> MatchLayout(const Cup& type, const std::vector<Cup>& cups);
+
 LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, double p_atm,
                           const std::vector<LoadCase>& loads, const HoldCriteria& hold,
                           const Eigen::Vector3d& com, const LayoutDesignOptions& options);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -136,9 +137,13 @@ Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions
 
 /// The global phase alone (options.global_evaluations > 0): the best feasible centres ISRES
 /// found (2 N, m), or nullopt with the reason in `message`. Deterministic in the seed.
-std::optional<Eigen::VectorXd> GlobalSearch(const LayoutProblem& problem,
-                                            const OptimizeOptions& options, double* objective,
-                                            std::string* message);
+/// With `outside` (cup index, centre -> how far the centre lies outside where it may go, m;
+/// <= 0 where it may go), that replaces the problem's convex regions as the containment rows:
+/// the global phase then ranges over a whole non-convex region, every assignment at once.
+std::optional<Eigen::VectorXd> GlobalSearch(
+    const LayoutProblem& problem, const OptimizeOptions& options, double* objective,
+    std::string* message,
+    const std::function<double(int, const Eigen::Vector2d&)>& outside = {});
 
 /// Multistart: every start solved by SolveLocal, in parallel; the best is the lowest objective
 /// among the ok() starts, ties to the lowest start index. Throws std::invalid_argument when

@@ -58,6 +58,10 @@ LayoutObjective LayoutObjectiveFromString(std::string_view name);
 struct LinearRegion {
   Eigen::MatrixX2d a;
   Eigen::VectorXd b;
+  /// Optional: a convex polygon (counter-clockwise, m) known to hold the region, such as the
+  /// piece before its rows were shrunk. The region's vertices are then found by clipping it with
+  /// each row, O(rows x vertices), instead of from every pair of rows, O(rows^3).
+  std::vector<Eigen::Vector2d> hull;
 };
 
 /// The data of a layout problem.
