@@ -158,7 +158,7 @@ struct OptimizeArgs {
   std::string file, out, objective, cups, solver = "nlopt";
   int threads = 1;
   unsigned long seed = 1;
-  int starts = 4;
+  int starts = 16;
   int global = 0;
   std::string fault;  // hidden: nan | throw | nan-nlopt | nan-ipopt (tests of the failure paths)
 };
@@ -366,7 +366,7 @@ int main(int argc, char** argv) {
   optimize->add_option("--cups", oa.cups, "Number of cups (default: optimize.count)");
   optimize->add_option("--threads", oa.threads, "Threads across starts")->check(CLI::Range(1, 1024));
   optimize->add_option("--seed", oa.seed, "Seed of the multistart");
-  optimize->add_option("--starts", oa.starts, "Random starts per assignment")->check(CLI::Range(1, 10000));
+  optimize->add_option("--starts", oa.starts, "Packings of the whole face the global search starts from (default 16)")->check(CLI::Range(1, 10000));
   optimize->add_option("--global", oa.global,
                        "Evaluations of a global phase (NLopt ISRES) before the local starts (default 0: none)")
       ->check(CLI::Range(0, 10000000));
@@ -374,7 +374,7 @@ int main(int argc, char** argv) {
   optimize->add_option("--solver", oa.solver, "nlopt (SLSQP, default) or ipopt");
 
   BatchArgs ba;
-  ba.options.part.optimize.starts = 4;
+  ba.options.part.optimize.starts = 16;
   auto* batch = app.add_subcommand("batch", "Optimise every part of a folder (*.json instances, *.dxf faces); resumable");
   batch->add_option("DIR", ba.options.dir, "Folder of parts (searched recursively)")->required();
   batch->add_option("--out", ba.options.out, "Output folder: one folder per part, summary.csv, summary.md")->required();
@@ -385,7 +385,7 @@ int main(int argc, char** argv) {
                     "PREFIX: entities on DXF layers whose name starts with it are not read (repeatable; e.g. zone_)");
   batch->add_option("--objective", ba.objective, "detach, slip or hold (default: optimize.objective)");
   batch->add_option("--cups", ba.cups, "Number of cups N or MIN..MAX (default: optimize.count)");
-  batch->add_option("--starts", ba.options.part.optimize.starts, "Random starts per assignment")->check(CLI::Range(1, 10000));
+  batch->add_option("--starts", ba.options.part.optimize.starts, "Packings of each face the global search starts from (default 16)")->check(CLI::Range(1, 10000));
   batch->add_option("--seed", ba.options.part.optimize.seed, "Seed of the multistart");
   batch->add_option("--global", ba.options.part.optimize.global_evaluations,
                     "Evaluations of a global phase (NLopt ISRES) per part before its local starts (default 0: none)")

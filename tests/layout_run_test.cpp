@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "holdfast/io/instance.h"
+#include "holdfast/optimize/layout_design.h"
 
 namespace holdfast {
 namespace {
@@ -95,6 +96,90 @@ TEST(LayoutRunTest, EveryBundledInstanceWithAFaceHold) {
 
 TEST(LayoutRunTest, OffsetComBracketDetach) {
   ExpectGoodLayout("offset_com_bracket.json", LayoutObjective::kDetach);
+}
+
+// The model's worst values of placed cups by the direct route (Gripper + EvaluateCases), not
+// through the optimiser.
+WorstCase Worst(const Instance& inst, const std::vector<Cup>& cups) {
+  return FindWorst(EvaluateCases(Gripper(cups, inst.p_atm), inst.loads, inst.hold));
+}
+
+TEST(LayoutRunTest, NeverWorseThanTheUsersOwnLayout) {
+  // The user's layout is a start and a report row: the result is never worse than it, judged
+  // by the model directly. The user's layout here is the best of a much larger search with
+  // another seed (64 packings), so that it is hard to beat by a default run.
+  const Instance inst = LoadInstance(kSourceDir / "instances" / "plate_with_holes.json");
+  for (LayoutObjective objective : {LayoutObjective::kDetach, LayoutObjective::kHold}) {
+    SCOPED_TRACE(ToString(objective));
+    LayoutRunOptions opt;
+    opt.count = inst.optimize->count;
+    opt.margin = inst.optimize->margin;
+    opt.gap = inst.optimize->gap;
+    opt.objective = objective;
+    opt.optimize.starts = 64;
+    opt.optimize.seed = 99;
+    const LayoutRun strong = RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads,
+                                       inst.hold, inst.part.com, opt);
+    ASSERT_TRUE(strong.ok()) << strong.message;
+    const std::optional<InitialLayout> mine = MatchLayout(*inst.optimize->cup, strong.cups);
+    ASSERT_TRUE(mine.has_value());
+    opt.optimize.starts = 1;
+    opt.optimize.seed = 1;
+    opt.initial = mine;
+    const LayoutRun run = RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads,
+                                    inst.hold, inst.part.com, opt);
+    ASSERT_TRUE(run.ok()) << run.message;
+    ASSERT_FALSE(run.hands.empty());
+    EXPECT_EQ(run.hands.front().name, "your cups");
+    EXPECT_TRUE(run.hands.front().feasible);
+    const WorstCase theirs = Worst(inst, strong.cups), ours = Worst(inst, run.cups);
+    const double a = objective == LayoutObjective::kDetach ? theirs.vl_min : theirs.vl_required;
+    const double b = objective == LayoutObjective::kDetach ? ours.vl_min : ours.vl_required;
+    EXPECT_LE(b, a * (1.0 + 1e-9) + 1e-12);
+  }
+}
+
+TEST(LayoutRunTest, TiesOnTheObjectiveGoToTheLowerVlMin) {
+  // plate_with_holes under `hold`: the vacuum needed is set by slip, which every layout of the
+  // four cups ties on (the hand layouts and the optimum agree to 1e-6); the chosen layout must
+  // then have the lowest worst vl_min among the hand layouts, and the search says it was
+  // decided by vl_min or that nothing separated them.
+  const Instance inst = LoadInstance(kSourceDir / "instances" / "plate_with_holes.json");
+  const LayoutRun run = RunOn(inst, LayoutObjective::kHold);
+  ASSERT_TRUE(run.ok()) << run.message;
+  for (const auto& h : run.hands) {
+    if (!h.feasible) continue;
+    if (std::abs(h.value.objective - run.value.objective) >
+        1e-6 * std::max(1e-3, run.value.objective))
+      continue;
+    // Within the rule's own tie tolerance (1e-6 relative) the two count as equal.
+    EXPECT_LE(run.value.vl_min, h.value.vl_min * (1.0 + 2e-6)) << h.name;
+  }
+  EXPECT_FALSE(run.stats.decided_by.empty());
+}
+
+TEST(LayoutRunTest, TheSameSeedGivesTheSameLayoutOnAnyThreadCount) {
+  const Instance inst = LoadInstance(kSourceDir / "instances" / "plate_with_holes.json");
+  LayoutRunOptions opt;
+  opt.count = 3;
+  opt.margin = inst.optimize->margin;
+  opt.gap = inst.optimize->gap;
+  opt.objective = LayoutObjective::kDetach;
+  opt.optimize.starts = 8;
+  std::vector<std::vector<Eigen::Vector2d>> layouts;
+  for (int threads : {1, 2}) {
+    opt.optimize.threads = threads;
+    const LayoutRun run = RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads,
+                                    inst.hold, inst.part.com, opt);
+    ASSERT_TRUE(run.ok()) << run.message;
+    std::vector<Eigen::Vector2d> c;
+    for (const auto& cup : run.cups) c.push_back(cup.lip.center());
+    layouts.push_back(c);
+    EXPECT_GE(run.stats.local_optima, 1);
+    EXPECT_EQ(run.stats.starts, 2 + 8);  // two hand layouts and the packings
+  }
+  ASSERT_EQ(layouts[0].size(), layouts[1].size());
+  for (std::size_t i = 0; i < layouts[0].size(); ++i) EXPECT_EQ(layouts[0][i], layouts[1][i]);
 }
 
 TEST(LayoutRunTest, ACupLargerThanTheFaceIsAResultNotACrash) {

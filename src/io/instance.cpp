@@ -313,7 +313,7 @@ class InstanceParser {
       Fail("", std::string("expected a JSON object at the top level, got ") + root.type_name());
     WarnUnknown(root, "",
                 {"name", "description", "units", "environment", "part", "catalog", "cups", "vacuum",
-                 "loads", "safety", "optimize"});
+                 "loads", "safety", "optimize", "search"});  // "search": written by optimize, ignored
     inst_.source = source_;
     inst_.name = std::filesystem::path(source_).stem().string();
     if (const Json* v = Find(root, "name")) {

@@ -24,6 +24,51 @@ using detail::Fmt;
 
 std::string Percent(double vl) { return std::isfinite(vl) ? Fmt("%.2f %%", 100.0 * vl) : "never"; }
 
+// How the layout was searched (LayoutRun::stats): written into layout.json, ignored on input.
+Json SearchJson(const LayoutRun& run) {
+  const SearchStats& st = run.stats;
+  Json conv = Json::array();
+  for (const auto& [starts, best] : st.convergence)
+    conv.push_back({{"starts", starts}, {"best_objective", std::isfinite(best) ? Json(best) : Json()}});
+  return {{"method", run.search},
+          {"starts", st.starts},
+          {"packings", st.packings},
+          {"packer", st.packing},
+          {"feasible_starts", st.feasible},
+          {"local_optima", st.local_optima},
+          {"local_solves", st.solves},
+          {"regrowths", st.regrowths},
+          {"best_start", st.best_start},
+          {"decided_by", st.decided_by},
+          {"convergence", conv},
+          {"seconds", st.seconds}};
+}
+
+// The search section of report.md.
+std::string SearchReport(const LayoutRun& run) {
+  const SearchStats& st = run.stats;
+  std::ostringstream os;
+  os << "## Search\n\n"
+     << "- method: " << run.search << "\n"
+     << "- packings of the whole region: " << st.packings << " (" << st.packing << ")\n"
+     << "- starts: " << st.starts << ", of which " << st.feasible
+     << " ended with a layout passing the exact check; " << st.local_optima
+     << " distinct local optima\n"
+     << "- local solves: " << st.solves << ", of which " << st.regrowths
+     << " after a cup's piece was grown again (piece hopping)\n";
+  if (!st.best_start.empty())
+    os << "- chosen: from " << st.best_start << "; decided by " << st.decided_by << "\n";
+  os << "- time: " << Fmt("%.2f", st.seconds) << " s\n\n";
+  if (!st.convergence.empty()) {
+    os << "| starts | best objective |\n| --- | --- |\n";
+    for (const auto& [starts, best] : st.convergence)
+      os << "| " << starts << " | " << (std::isfinite(best) ? Fmt("%.6g", best) : std::string("-"))
+         << " |\n";
+    os << "\n";
+  }
+  return os.str();
+}
+
 std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
   Json doc = Json::parse(ReadInputFile(inst.source));
   const Json& given = doc["optimize"]["cup"];
@@ -41,6 +86,7 @@ std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
     cups.push_back(j);
   }
   doc["cups"] = cups;
+  doc["search"] = SearchJson(run);
   return doc.dump(2) + "\n";
 }
 
@@ -107,7 +153,8 @@ std::string Report(const Instance& inst, const LayoutRun& run,
       os << "\nAgainst " << h.name << ": the objective is "
          << Fmt("%.1f", 100.0 * (h.value.objective - run.value.objective) / h.value.objective)
          << " % lower.\n";
-  os << "\n## Load cases\n\n| case | vl_min | f_min | vacuum needed | holds |\n"
+  os << "\n" << SearchReport(run);
+  os << "## Load cases\n\n| case | vl_min | f_min | vacuum needed | holds |\n"
      << "| --- | --- | --- | --- | --- |\n";
   for (const auto& r : results)
     os << "| " << r.name << " | " << Percent(r.detachment.vl_min) << " | "
