@@ -301,6 +301,16 @@ bool SegmentsCrossApprox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   };
   const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
   const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  const bool a_point = a == b, c_point = c == d;
+  // A point meets a segment only on its line; then, as collinear segments do, where the boxes
+  // meet (a point on the segment's line but off the segment is no crossing).
+  if ((a_point && d3 != 0) || (c_point && d1 != 0)) return false;
+  if (a_point || c_point || (d1 == 0 && d2 == 0)) {
+    return std::max(std::min(a.x(), b.x()), std::min(c.x(), d.x())) <=
+               std::min(std::max(a.x(), b.x()), std::max(c.x(), d.x())) &&
+           std::max(std::min(a.y(), b.y()), std::min(c.y(), d.y())) <=
+               std::min(std::max(a.y(), b.y()), std::max(c.y(), d.y()));
+  }
   return ((d1 <= 0 && d2 >= 0) || (d1 >= 0 && d2 <= 0)) &&
          ((d3 <= 0 && d4 >= 0) || (d3 >= 0 && d4 <= 0));
 }
