@@ -38,3 +38,9 @@ holdfast_add_test(layout_design_test)
 holdfast_add_test(batch_test nlohmann_json::nlohmann_json)
 holdfast_add_test(impossible_test nlohmann_json::nlohmann_json)
 holdfast_add_test(output_safety_test nlohmann_json::nlohmann_json)
+holdfast_add_test(layout_global_test)
+
+# attack_no_layout OUT: a grid packer against the batch's no_layout verdicts (.ci/run).
+add_executable(attack_no_layout tools/attack_no_layout.cpp)
+target_compile_options(attack_no_layout PRIVATE ${HOLDFAST_WARNINGS})
+target_link_libraries(attack_no_layout PRIVATE holdfast::holdfast nlohmann_json::nlohmann_json)
