@@ -151,7 +151,10 @@ class Packer {
     if (static_cast<int>(chosen->size()) == n_) return true;
     if (static_cast<int>(chosen->size() + cand.size()) < n_) return false;
     for (std::size_t i = 0; i < cand.size(); ++i) {
-      if ((++nodes_ & 255) == 0 && Clock::now() >= deadline_) return false;
+      if (timed_out_ || ((++nodes_ & 255) == 0 && Clock::now() >= deadline_)) {
+        timed_out_ = true;
+        return false;
+      }
       if (static_cast<int>(chosen->size() + cand.size() - i) < n_) return false;
       std::vector<int> next;
       for (std::size_t j = i + 1; j < cand.size(); ++j)
@@ -167,7 +170,21 @@ class Packer {
   double d2_;
   Clock::time_point deadline_;
   long nodes_ = 0;
+  bool timed_out_ = false;
+
+ public:
+  /// The backtracking stopped at the deadline (else it tried every subset: no packing on
+  /// these candidates).
+  [[nodiscard]] bool timed_out() const { return timed_out_; }
 };
+
+// The least diameter of n points pairwise at least 1 apart (Bateman and Erdos; n <= 7), 0 when
+// not known here: a region whose candidates spread less than d times it holds no n centres.
+double LeastDiameter(int n) {
+  static const double k[] = {0, 0, 1.0, 1.0, 1.4142135623730951, 1.618033988749895,
+                             1.902113032590307, 2.0};
+  return n >= 2 && n <= 7 ? k[n] : 0.0;
+}
 
 struct Attempt {
   bool placed = false;
@@ -199,11 +216,37 @@ Attempt Attack(const holdfast::Instance& inst, int count, double seconds) {
       if (Clock::now() >= deadline) break;
       const holdfast::PlacementRegion region =
           holdfast::ComputePlacementRegion(face, cup, angle, margin);
-      if (region.empty()) continue;
+      if (region.empty()) {
+        tried << name << " at " << holdfast::FormatDegrees(angle) << ": no room for one cup; ";
+        continue;
+      }
+      const Clock::time_point t_c = Clock::now();
       const std::vector<V2> pts = Candidates(region, rf);
+      const double t_cand = Since(t_c);
       Packer packer(pts, count, 2.0 * rf + gap + 1e-7, deadline);
       const std::vector<int> idx = packer.Run();
-      if (idx.empty()) continue;
+      if (idx.empty()) {
+        // The most points pairwise apart found, and the region's widest spread (a bound: no
+        // two centres can be further apart than the region's diameter).
+        double spread = 0.0;
+        for (std::size_t a = 0; a < pts.size(); ++a)
+          for (std::size_t b = a + 1; b < pts.size(); ++b)
+            spread = std::max(spread, (pts[a] - pts[b]).norm());
+        const double d = 2.0 * rf + gap;
+        char buf[320];
+        std::snprintf(buf, sizeof buf,
+                      "%s at %s: region of %zu components, %.1f cm^2, %zu pieces; %zu candidates "
+                      "(%.2f s), widest spread %.1f mm for centres %.1f mm apart (%s); ",
+                      name.c_str(), holdfast::FormatDegrees(angle).c_str(),
+                      region.components.size(), 1e4 * region.area, region.pieces.size(),
+                      pts.size(), t_cand, 1000.0 * spread, 1000.0 * d,
+                      spread < LeastDiameter(count) * d
+                          ? "too narrow for any packing"
+                          : (packer.timed_out() ? "search stopped at the time limit"
+                                                : "every subset of the candidates tried"));
+        tried << buf;
+        continue;
+      }
       std::vector<Cup> cups;
       for (int k : idx) cups.push_back(holdfast::PlaceCup(cup, pts[k], angle));
       const holdfast::LayoutCheck check = holdfast::CheckLayout(face, cups, margin, gap);
