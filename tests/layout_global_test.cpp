@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <ostream>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -230,7 +231,10 @@ class SingleFeasible {
     const std::int64_t key = lattice_.Key(p);
     const auto it = memo_.find(key);
     if (it != memo_.end()) return it->second;
-    const bool ok = CheckLayout(face_, {PlaceCup(cup_, p, 0.0)}, margin_, gap_).feasible;
+    // 1 nm of clearance to spare: points reached by different steps share a lattice key but
+    // may differ in the last bit, and some lie exactly at the margin.
+    const LayoutCheck c = CheckLayout(face_, {PlaceCup(cup_, p, 0.0)}, margin_, gap_);
+    const bool ok = c.feasible && c.worst_clearance > 1e-9;
     memo_.emplace(key, ok);
     return ok;
   }
@@ -252,11 +256,15 @@ std::vector<V2> GridPoints(const Eigen::AlignedBox2d& box, double h) {
   return pts;
 }
 
+// Round cups keep the gap when their centres are 2 (r + rim) + gap apart (1 nm to spare).
+bool Apart(const V2& a, const V2& b, double min_distance) {
+  return (a - b).norm() >= min_distance + 1e-9;
+}
+
 bool KeepsGap(const Layout& l, double min_distance) {
-  const double d2 = min_distance * min_distance;
   for (std::size_t a = 0; a < l.size(); ++a)
     for (std::size_t b = a + 1; b < l.size(); ++b)
-      if ((l[a] - l[b]).squaredNorm() < d2) return false;
+      if (!Apart(l[a], l[b], min_distance)) return false;
   return true;
 }
 
@@ -326,8 +334,8 @@ GridResult GridSearch(const Problem& p, const Cup& cup, const std::vector<LoadCa
                       int n) {
   const Eigen::AlignedBox2d box = BoundingBox(p.face);
   const double size = box.sizes().maxCoeff();
-  const double fine = 0.015 * size;  // the pair grid; the finest pattern step is fine / 8
-  Lattice lattice{box.min(), fine / 8.0};
+  const double fine = 0.015 * size;  // the pair grid; the finest pattern step is fine / 32
+  Lattice lattice{box.min(), fine / 32.0};
   SingleFeasible feasible(p.face, cup, p.margin, p.gap, lattice);
   const double min_d = 2.0 * (cup.lip.Radius() + cup.rim) + p.gap;
 
@@ -351,7 +359,7 @@ GridResult GridSearch(const Problem& p, const Cup& cup, const std::vector<LoadCa
   if (n == 2) {
     for (int a = 0; a < m; ++a)
       for (int b = a + 1; b < m; ++b) {
-        if ((cand[a] - cand[b]).squaredNorm() < min_d * min_d) continue;
+        if (!Apart(cand[a], cand[b], min_d)) continue;
         l[0] = cand[a];
         l[1] = cand[b];
         ++res.evaluated;
@@ -360,10 +368,9 @@ GridResult GridSearch(const Problem& p, const Cup& cup, const std::vector<LoadCa
   } else {
     for (int a = 0; a < m; ++a)
       for (int b = a + 1; b < m; ++b) {
-        if ((cand[a] - cand[b]).squaredNorm() < min_d * min_d) continue;
+        if (!Apart(cand[a], cand[b], min_d)) continue;
         for (int c = b + 1; c < m; ++c) {
-          if ((cand[a] - cand[c]).squaredNorm() < min_d * min_d ||
-              (cand[b] - cand[c]).squaredNorm() < min_d * min_d)
+          if (!Apart(cand[a], cand[c], min_d) || !Apart(cand[b], cand[c], min_d))
             continue;
           l[0] = cand[a];
           l[1] = cand[b];
@@ -375,7 +382,7 @@ GridResult GridSearch(const Problem& p, const Cup& cup, const std::vector<LoadCa
   }
   // Joint pattern search from the best distinct layouts: every cup moved by {-s, 0, s}^2 at
   // once (9^n neighbours), to the best feasible neighbour while it improves; then s halves,
-  // down to fine / 8.
+  // down to fine / 32.
   for (Scored s : best.Distinct(6, 2.0 * h)) {
     for (double step = h / 2.0; step >= lattice.unit * (1 - 1e-9); step /= 2.0) {
       for (int iter = 0; iter < 200; ++iter) {
@@ -517,6 +524,8 @@ struct Case {
   int cups;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.face << ", " << c.cups << " cups"; }
+
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   return info.param.face + "_" + std::to_string(info.param.cups) + "cups";
 }
@@ -537,7 +546,10 @@ TEST_P(GridOptimum, OptimiserIsNoWorseThanTheGrid) {
   // The grid's winner is a feasible layout (exact check), and its value is the model's.
   const std::vector<Cup> grid_cups = Place(cup, grid.best.centres);
   const LayoutCheck gc = CheckLayout(p.face, grid_cups, p.margin, p.gap);
-  ASSERT_TRUE(gc.feasible) << (gc.violations.empty() ? "" : gc.violations.front());
+  ASSERT_TRUE(gc.feasible) << (gc.violations.empty() ? "" : gc.violations.front())
+                           << " clearance " << gc.worst_clearance << " at "
+                           << grid.best.centres[0].transpose() << "; "
+                           << grid.best.centres[1].transpose();
   const WorstCase gw =
       FindWorst(EvaluateCases(Gripper(grid_cups, kPatm), loads.cases, loads.hold));
   ASSERT_NEAR(gw.vl_min, grid.best.value, 1e-12 * std::max(1.0, std::abs(gw.vl_min)));
