@@ -1,6 +1,6 @@
 // attack_no_layout: a second packing method against the batch's "no layout" verdicts.
 //
-//   attack_no_layout OUT [--seconds S] [--cups N]
+//   attack_no_layout OUT [--seconds S] [--cups N] [--all]
 //
 // For every part of a `holdfast batch` output folder OUT whose record.json says "no_layout",
 // reads the part's instance.json with holdfast's own instance reader (the face, the envelope,
@@ -16,7 +16,9 @@
 // batch --cups overrides it, so pass the same --cups here). Cups that are not round are tried
 // with every cup at each of CandidateAngles(cup, optimize.angle_step_deg).
 //
-// Prints one line per part and a summary. Exit status: 1 when some part the batch called
+// --all also attacks every part that has a layout (a check of the packer itself: it should
+// place those too); they do not count in the exit status. --seconds bounds each part's
+// packing searches (default 3). Prints one line per part and a summary. Exit status: 1 when some part the batch called
 // no_layout was placed here (a false "no layout"), 0 when none was, 2 on a usage error, an
 // OUT without records, or a record or instance that cannot be read.
 #include <algorithm>
@@ -46,12 +48,20 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+Eigen::AlignedBox2d RegionBox(const holdfast::PlacementRegion& region) {
+  Eigen::AlignedBox2d box;
+  for (const auto& comp : region.components)
+    for (const auto& v : comp.outer) box.extend(v);
+  return box;
+}
+
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Candidate centres for one angle: grid points inside the region, and its vertices inset.
-std::vector<V2> Candidates(const holdfast::PlacementRegion& region, double footprint_radius) {
+// Candidate centres for one angle: the region's vertices inset, then grid points of step
+// `h` (m) inside the region.
+std::vector<V2> Candidates(const holdfast::PlacementRegion& region, double h) {
   std::vector<V2> pts;
   constexpr double kInset = 1e-6;  // m, off the region's edges (the region is exact to 1e-16)
   for (const auto& comp : region.components) {
@@ -72,13 +82,8 @@ std::vector<V2> Candidates(const holdfast::PlacementRegion& region, double footp
       }
     }
   }
-  // Grid: about 150 steps across the region's box, and no coarser than a quarter footprint.
-  Eigen::AlignedBox2d box;
-  for (const auto& comp : region.components)
-    for (const auto& v : comp.outer) box.extend(v);
+  const Eigen::AlignedBox2d box = RegionBox(region);
   if (box.isEmpty()) return pts;
-  const double size = std::max(box.sizes().maxCoeff(), 1e-9);
-  const double h = std::min(size / 150.0, std::max(footprint_radius / 4.0, size / 400.0));
   const int nx = static_cast<int>(box.sizes().x() / h), ny = static_cast<int>(box.sizes().y() / h);
   for (int i = 0; i <= nx; ++i)
     for (int j = 0; j <= ny; ++j) {
@@ -221,22 +226,40 @@ Attempt Attack(const holdfast::Instance& inst, int count, double seconds) {
         continue;
       }
       const Clock::time_point t_c = Clock::now();
-      const std::vector<V2> pts = Candidates(region, rf);
+      // Fine: about 150 steps across the region's box, no coarser than a quarter footprint.
+      // Coarse (about 15 steps), searched first: its backtracking ends on most regions.
+      const double size = std::max(RegionBox(region).sizes().maxCoeff(), 1e-9);
+      const std::vector<V2> coarse = Candidates(region, size / 15.0);
+      const std::vector<V2> fine =
+          Candidates(region, std::min(size / 150.0, std::max(rf / 4.0, size / 400.0)));
       const double t_cand = Since(t_c);
-      Packer packer(pts, count, 2.0 * rf + gap + 1e-7, deadline);
-      const std::vector<int> idx = packer.Run();
+      const double d_min = 2.0 * rf + gap + 1e-7;
+      const Clock::time_point half = Clock::now() + (deadline - Clock::now()) / 2;
+      Packer coarse_packer(coarse, count, d_min, std::min(half, deadline));
+      std::vector<int> idx = coarse_packer.Run();
+      const std::vector<V2>* used = &coarse;
+      Packer packer(fine, count, d_min, deadline);
+      if (idx.empty()) {
+        idx = packer.Run();
+        used = &fine;
+      }
+      const std::vector<V2>& pts = *used;
       if (idx.empty()) {
         // The most points pairwise apart found, and the region's widest spread (a bound: no
         // two centres can be further apart than the region's diameter).
+        // The region's diameter is reached at two vertices of its outlines.
+        std::vector<V2> corners;
+        for (const auto& comp : region.components)
+          corners.insert(corners.end(), comp.outer.begin(), comp.outer.end());
         double spread = 0.0;
-        for (std::size_t a = 0; a < pts.size(); ++a)
-          for (std::size_t b = a + 1; b < pts.size(); ++b)
-            spread = std::max(spread, (pts[a] - pts[b]).norm());
+        for (std::size_t a = 0; a < corners.size(); ++a)
+          for (std::size_t b = a + 1; b < corners.size(); ++b)
+            spread = std::max(spread, (corners[a] - corners[b]).norm());
         const double d = 2.0 * rf + gap;
         char buf[320];
         std::snprintf(buf, sizeof buf,
                       "%s at %s: region of %zu components, %.1f cm^2, %zu pieces; %zu candidates "
-                      "(%.2f s), widest spread %.1f mm for centres %.1f mm apart (%s); ",
+                      "(%.2f s), region diameter %.1f mm for centres %.1f mm apart (%s); ",
                       name.c_str(), holdfast::FormatDegrees(angle).c_str(),
                       region.components.size(), 1e4 * region.area, region.pieces.size(),
                       pts.size(), t_cand, 1000.0 * spread, 1000.0 * d,
@@ -244,7 +267,9 @@ Attempt Attack(const holdfast::Instance& inst, int count, double seconds) {
                           ? "too narrow for any packing"
                           : (packer.timed_out() ? "search stopped at the time limit"
                                                 : "every subset of the candidates tried"));
-        tried << buf;
+        tried << buf << "coarse grid: " << coarse.size() << " candidates, "
+              << (coarse_packer.timed_out() ? "stopped at the time limit" : "every subset tried")
+              << "; ";
         continue;
       }
       std::vector<Cup> cups;
@@ -269,7 +294,7 @@ Attempt Attack(const holdfast::Instance& inst, int count, double seconds) {
 }
 
 int Usage() {
-  std::cerr << "usage: attack_no_layout OUT [--seconds S] [--cups N]\n";
+  std::cerr << "usage: attack_no_layout OUT [--seconds S] [--cups N] [--all]\n";
   return 2;
 }
 
@@ -280,10 +305,13 @@ int main(int argc, char** argv) {
   fs::path out = argv[1];
   double seconds = 3.0;
   int cups_override = 0;
+  bool all = false;  // also the parts with a layout: a check of the packer itself
   for (int i = 2; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seconds" && i + 1 < argc) {
       seconds = std::stod(argv[++i]);
+    } else if (a == "--all") {
+      all = true;
     } else if (a == "--cups" && i + 1 < argc) {
       cups_override = std::stoi(argv[++i]);
     } else {
@@ -318,18 +346,20 @@ int main(int argc, char** argv) {
       ++errors;
       continue;
     }
-    if (j.value("status", "") != "no_layout") continue;
-    ++no_layout;
+    const bool is_no_layout = j.value("status", "") == "no_layout";
+    if (!is_no_layout && !(all && j.value("cups", 0) > 0)) continue;
+    no_layout += is_no_layout;
     const std::string name = j.value("name", rec.parent_path().filename().string());
     const Clock::time_point t0 = Clock::now();
     try {
       const holdfast::Instance inst = holdfast::LoadInstance(rec.parent_path() / "instance.json");
       const int count = cups_override > 0 ? cups_override : (inst.optimize ? inst.optimize->count : 0);
       const Attempt a = Attack(inst, count, seconds);
-      if (a.placed) ++placed;
+      placed += a.placed && is_no_layout;
       char t[32];
       std::snprintf(t, sizeof t, "%.2f s", Since(t0));
-      std::cout << (a.placed ? "PLACED  " : "not placed ") << name << " (" << t << "): " << a.what
+      std::cout << (a.placed ? "PLACED  " : "not placed ") << (is_no_layout ? "" : "[has a layout] ")
+                << name << " (" << t << "): " << a.what
                 << "\n";
     } catch (const std::exception& e) {
       std::cout << "error   " << name << ": " << e.what() << "\n";
