@@ -191,6 +191,37 @@ Loads MakeLoads(const Problem& p) {
   return l;
 }
 
+// ---- independent geometry: distance to the face's boundary ---------------------------------
+
+// Even-odd rule over every ring of the outline and the holes.
+bool Inside(const Face& f, const V2& p) {
+  bool in = false;
+  const auto ring = [&](const Ring& r) {
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++)
+      if ((r[i].y() > p.y()) != (r[j].y() > p.y()) &&
+          p.x() < (r[j].x() - r[i].x()) * (p.y() - r[i].y()) / (r[j].y() - r[i].y()) + r[i].x())
+        in = !in;
+  };
+  ring(f.outer);
+  for (const auto& h : f.holes) ring(h);
+  return in;
+}
+
+// Distance (m) from p to the nearest edge of the outline or a hole.
+double BoundaryDistance(const Face& f, const V2& p) {
+  double best = kInf;
+  const auto ring = [&](const Ring& r) {
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+      const V2 e = r[i] - r[j];
+      const double t = std::clamp((p - r[j]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (p - (r[j] + t * e)).norm());
+    }
+  };
+  ring(f.outer);
+  for (const auto& h : f.holes) ring(h);
+  return best;
+}
+
 // ---- the model, directly ------------------------------------------------------------------
 
 std::vector<Cup> Place(const Cup& cup, const Layout& centres) {
@@ -233,8 +264,12 @@ class SingleFeasible {
     if (it != memo_.end()) return it->second;
     // 1 nm of clearance to spare: points reached by different steps share a lattice key but
     // may differ in the last bit, and some lie exactly at the margin.
+    // Both CheckLayout and the distance to the boundary computed here must agree (CheckLayout
+    // misses edges for some centres: see CheckLayoutOfOneRoundCupIsItsDistanceToTheBoundary).
     const LayoutCheck c = CheckLayout(face_, {PlaceCup(cup_, p, 0.0)}, margin_, gap_);
-    const bool ok = c.feasible && c.worst_clearance > 1e-9;
+    const double need = cup_.lip.Radius() + cup_.rim + margin_;
+    const bool ok = c.feasible && c.worst_clearance > 1e-9 && Inside(face_, p) &&
+                    BoundaryDistance(face_, p) > need + 1e-9;
     memo_.emplace(key, ok);
     return ok;
   }
@@ -417,22 +452,19 @@ GridResult GridSearch(const Problem& p, const Cup& cup, const std::vector<LoadCa
 
 // ---- the packer ---------------------------------------------------------------------------
 
-// Distance (m) from each grid point to the face's boundary (outline, holes), from CheckLayout
-// of a point-like cup with no margin: its clearance plus its radius; -inf where it does not fit.
+// Distance (m) from each grid point on the material to the face's boundary (outline, holes),
+// computed here (BoundaryDistance); the packing found is confirmed by CheckLayout.
 struct DistanceField {
   std::vector<V2> points;
   std::vector<double> distance;
 };
 
 DistanceField MakeDistanceField(const Face& face, double h) {
-  constexpr double kTiny = 1e-5;
-  const Cup probe = RoundCup(kTiny, 0.0);
   DistanceField f;
   for (const V2& q : GridPoints(BoundingBox(face), h)) {
-    const LayoutCheck c = CheckLayout(face, {PlaceCup(probe, q, 0.0)}, 0.0, 0.0);
-    if (!c.feasible) continue;
+    if (!Inside(face, q)) continue;
     f.points.push_back(q);
-    f.distance.push_back(c.worst_clearance + kTiny);
+    f.distance.push_back(BoundaryDistance(face, q));
   }
   return f;
 }
@@ -626,8 +658,12 @@ TEST_P(TightPacking, OptimiserPlacesWhatTheGridPacks) {
               p.name.c_str(), n, 2000.0 * r_max, field.points.size(), t_grid, 2000.0 * r,
               run.ok() ? "places them" : "finds NO layout", Seconds(t1),
               run.ok() ? "" : ": ", run.ok() ? "" : run.message.c_str());
+  std::string where;
+  for (const V2& c : packed)
+    where += " (" + std::to_string(1000.0 * c.x()) + ", " + std::to_string(1000.0 * c.y()) + ")";
   EXPECT_TRUE(run.ok()) << "a grid packing of " << n << " cups of lip diameter "
-                        << 2000.0 * r << " mm exists; " << run.message;
+                        << 2000.0 * r << " mm exists, centres (mm)" << where
+                        << ", clearance " << 1000.0 * pc.worst_clearance << " mm; " << run.message;
   if (run.ok()) {
     const LayoutCheck rc = CheckLayout(p.face, run.cups, p.margin, p.gap);
     EXPECT_TRUE(rc.feasible) << (rc.violations.empty() ? "" : rc.violations.front());
@@ -641,6 +677,42 @@ std::vector<Case> TightCases() {
   return c;
 }
 INSTANTIATE_TEST_SUITE_P(Faces, TightPacking, ::testing::ValuesIn(TightCases()), CaseName);
+
+// CheckLayout of one round cup against the distance from its centre to the face's boundary
+// computed here (point to segment, exact up to rounding): feasible exactly when the centre is
+// on the material and that distance exceeds r + rim + margin, and then its clearance is the
+// difference. On the grid of points (i + 1/2) h over each face's box; some of them share an x
+// or y coordinate with a vertex of the face.
+class CheckLayoutAgrees : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CheckLayoutAgrees, CheckLayoutOfOneRoundCupIsItsDistanceToTheBoundary) {
+  Problem p = MakeProblem(GetParam());
+  ASSERT_TRUE(ValidateFace(&p.face).ok());
+  const Cup cup = RoundCup(p.radius, p.rim);
+  const double need = p.radius + p.rim + p.margin;
+  int wrong = 0, tested = 0;
+  std::string first;
+  for (const V2& q : GridPoints(BoundingBox(p.face), 0.01 * BoundingBox(p.face).sizes().maxCoeff())) {
+    if (!Inside(p.face, q)) continue;
+    const double clearance = BoundaryDistance(p.face, q) - need;
+    if (std::abs(clearance) < 1e-9) continue;  // too close to call
+    ++tested;
+    const LayoutCheck c = CheckLayout(p.face, {PlaceCup(cup, q, 0.0)}, p.margin, p.gap);
+    const bool agree = c.feasible == (clearance > 0) &&
+                       (!c.feasible || std::abs(c.worst_clearance - clearance) < 1e-9);
+    if (!agree && wrong++ == 0)
+      first = "at (" + std::to_string(q.x()) + ", " + std::to_string(q.y()) + ") m: CheckLayout " +
+              (c.feasible ? "feasible" : "infeasible") + ", clearance " +
+              std::to_string(1000.0 * c.worst_clearance) + " mm; distance to the boundary " +
+              "minus r + rim + margin: " + std::to_string(1000.0 * clearance) + " mm";
+  }
+  std::printf("[global] %s CheckLayout vs distance: %d of %d centres disagree%s%s\n",
+              p.name.c_str(), wrong, tested, wrong ? "; first " : "", first.c_str());
+  EXPECT_EQ(wrong, 0) << first;
+}
+
+INSTANTIATE_TEST_SUITE_P(Faces, CheckLayoutAgrees, ::testing::ValuesIn(kFaces),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
 }  // namespace
 }  // namespace holdfast
