@@ -20,7 +20,8 @@ threads=("$@")
 [ ${#threads[@]} -eq 0 ] && threads=(1 2)
 lib="$here/../shared/parts/or-datasets"
 defaults="$here/instances/defaults/sheet_steel_2mm.json"
-work="${TMPDIR:-/tmp}/holdfast_library_bench.$$"
+# HOLDFAST_LIBRARY_WORK: the folder to write into (default a fresh one under TMPDIR).
+work="${HOLDFAST_LIBRARY_WORK:-${TMPDIR:-/tmp}/holdfast_library_bench.$$}"
 mkdir -p "$work"
 found=$(find "$lib" -name '*.dxf' | wc -l)
 echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2/1048576}' /proc/meminfo); $(uname -srm)"
