@@ -16,3 +16,7 @@ target_compile_options(optimizer_benchmark PRIVATE ${HOLDFAST_WARNINGS})
 # tests/layout_examples.h: the canonical layout problems' helpers.
 target_include_directories(optimizer_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(optimizer_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)
+
+add_executable(packing_benchmark packing_benchmark.cpp)
+target_compile_options(packing_benchmark PRIVATE ${HOLDFAST_WARNINGS})
+target_link_libraries(packing_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)

@@ -8,8 +8,10 @@ binary runs `holdfast optimize` on the same instance; the layout it writes is th
 (detach) and the vacuum needed (hold). Prints one row per run and the medians; the ratio of the
 objectives is old / new (above 1: the new search found a better layout).
 
-Usage: benchmarks/global_search.py NEW_BINARY OLD_BINARY [PARTS] [--threads N]
-PARTS: how many faces (default 24), taken evenly from the sorted list.
+Usage: benchmarks/global_search.py NEW_BINARY OLD_BINARY [PARTS] [--threads N] [--high-com]
+PARTS: how many faces (default 24), taken evenly from the sorted list. --high-com: the part's
+centre of mass 80 mm off the face above its box centre (5 kg) instead of the defaults' sheet
+(centroid, 1 mm off the face), so that the layout matters to the tilts and accelerations.
 """
 import json, os, statistics, subprocess, sys, tempfile, time
 
@@ -33,10 +35,30 @@ def faces(count):
     return out[::step][:count]
 
 
-def instance(dxf, cups, objective):
+def box_centre(path):
+    lines = open(path, errors="replace").read().splitlines()
+    xs, ys = [], []
+    for i in range(0, len(lines) - 1, 2):
+        code = lines[i].strip()
+        if code == "10":
+            xs.append(float(lines[i + 1]))
+        elif code == "20":
+            ys.append(float(lines[i + 1]))
+    return 0.0005 * (min(xs) + max(xs)), 0.0005 * (min(ys) + max(ys))
+
+
+def instance(dxf, cups, objective, high_com):
     d = json.loads(json.dumps(defaults))
     d.pop("description", None)
     d["name"] = os.path.relpath(dxf, lib)
+    if high_com:
+        # A part whose centre of mass lies 80 mm off the face (a box or bracket held by its
+        # face): tilts and accelerations then put moments on the cups and the layout matters.
+        cx, cy = box_centre(dxf)
+        for k in ("density", "areal_density", "thickness"):
+            d["part"].pop(k, None)
+        d["part"]["mass"] = 5.0
+        d["part"]["com"] = [cx, cy, -0.08]
     d["part"]["face"] = {"dxf": os.path.abspath(dxf), "scale": 0.001, "ignore_layers": ["zone_"],
                          "subtract_holes": True}
     d["optimize"]["count"] = cups
@@ -65,6 +87,7 @@ if __name__ == "__main__":
     new, old = sys.argv[1], sys.argv[2]
     count = int(sys.argv[3]) if len(sys.argv) > 3 and not sys.argv[3].startswith("--") else 24
     threads = int(sys.argv[sys.argv.index("--threads") + 1]) if "--threads" in sys.argv else 2
+    high_com = "--high-com" in sys.argv
     work = tempfile.mkdtemp()
     rows = []
     print("face | vertices | cups | objective | old s | new s | old obj | new obj | old/new")
@@ -72,7 +95,7 @@ if __name__ == "__main__":
         nv = vertices(dxf)
         for cups in (3, 4, 5, 6):
             for objective in ("detach", "hold"):
-                inst = instance(dxf, cups, objective)
+                inst = instance(dxf, cups, objective, high_com)
                 so, vo, ro = run(old, inst, work, threads)
                 sn, vn, rn = run(new, inst, work, threads)
                 key = 0 if objective == "detach" else 1

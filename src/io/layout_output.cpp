@@ -41,6 +41,7 @@ Json SearchJson(const LayoutRun& run) {
           {"best_start", st.best_start},
           {"decided_by", st.decided_by},
           {"convergence", conv},
+          {"largest_lip_placed", st.largest_placed > 0 ? Json(st.largest_placed) : Json()},
           {"seconds", st.seconds}};
 }
 

@@ -110,6 +110,10 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
   if (st.packings == 0)
     s += "; the packer placed at most " + std::to_string(st.most_placed) + " of " +
          std::to_string(n);
+  if (st.largest_placed > 0.0)
+    s += "; it placed all " + std::to_string(n) + " with lips up to " +
+         Fmt("%.3g", 1000.0 * st.largest_placed) + " mm across (this one is " +
+         Fmt("%.3g", 2000.0 * cup.lip.Radius()) + " mm)";
   s += "); use fewer or smaller cups, or a smaller margin or gap";
   if (!run.message.empty()) s += " (optimiser: " + run.message + ")";
   return s;

@@ -144,9 +144,20 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
     design.solver_failed = failed > 0;
     for (const auto& c : design.tried)
       if (!c.run.solver_failed && !c.run.region.empty()) design.solver_failed = false;
-    const std::string first = design.tried.empty() ? std::string() : design.tried.front().run.message;
+    // "Cannot fit" only when every (type, count) tried has a proof (or no room for one cup).
+    bool proven = !design.tried.empty();
+    for (const auto& c : design.tried)
+      proven = proven && (!c.run.proof.empty() || c.run.region.empty());
+    std::string first;
+    if (!design.tried.empty()) {
+      const LayoutRun& r = design.tried.front().run;
+      first = r.proof.empty() ? r.message : "cannot fit, " + r.proof;
+    }
     design.message = design.solver_failed ? "no layout of " + what + ": " + first
-                                          : "no layout of " + what + " fits: " + first;
+                     : proven             ? "no layout of " + what + " can fit: " + first
+                                          : "no layout of " + what +
+                                     " found (the search is not a proof that none exists): " +
+                                     first;
     return design;
   }
   const LayoutCandidate& b = design.tried[design.chosen];

@@ -393,6 +393,36 @@ double Perimeter(const Ring& ring) {
   return sum;
 }
 
+// The largest lip diameter (m; rim, margin and gap kept) at which the packer places `n` round
+// cups, by bisection on the lip radius in 8 steps below the cup's own; 0 when none.
+double LargestPacked(const Face& face, const Cup& cup, int n, const LayoutRunOptions& options,
+                     std::uint64_t seed) {
+  const double r0 = cup.lip.Radius();
+  double lo = 0.0, hi = 1.0;
+  PackingOptions po;
+  po.packings = 1;
+  po.seed = seed;
+  po.clearance = 2.0 * kSlack;
+  for (int step = 0; step < 8; ++step) {
+    const double mid = 0.5 * (lo + hi);
+    Cup small = cup;
+    small.lip = Lip::Circle(mid * r0, Eigen::Vector2d::Zero());
+    bool placed = false;
+    try {
+      const PlacementRegion region = ComputePlacementRegion(face, small, 0.0, options.margin);
+      if (!region.empty()) {
+        const RegionBoundary boundary(region);
+        const double distance =
+            2.0 * FootprintBoundingRadius(small) + options.gap + 3.0 * kSlack;
+        placed = !PackCentres(region, boundary, n, distance, po).packings.empty();
+      }
+    } catch (const std::exception&) {
+    }
+    (placed ? lo : hi) = mid;
+  }
+  return 2.0 * lo * r0;
+}
+
 // A proof that `n` cups cannot be placed, or empty (RunLayout's comment).
 std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunOptions& options,
                        const std::vector<AngleRegion>& regions) {
@@ -724,6 +754,8 @@ LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
     run.solver_failed = !ends.empty() && solver_failures == static_cast<int>(ends.size()) &&
                         packings > 0;
     run.proof = ProveNoFit(face, at_origin, n, options, regions);
+    if (run.proof.empty() && packings == 0 && IsRound(cup))
+      stats.largest_placed = LargestPacked(face, at_origin, n, options, o.seed);
     std::ostringstream os;
     os << "none found: " << ends.size() << " starts (" << packings << " packings: "
        << packing_account << ")";

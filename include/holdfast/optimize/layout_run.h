@@ -53,6 +53,9 @@ struct SearchStats {
   int packings = 0;             ///< distinct packings of the whole region used as starts
   std::string packing;          ///< the packer's own account (passes, relaxations)
   int most_placed = 0;          ///< most cups any packing pass placed
+  /// With no layout, no proof and no packing of round cups: the largest lip diameter (m; rim,
+  /// margin and gap kept) at which the packer placed all the cups; 0 when not measured.
+  double largest_placed = 0.0;
   int starts = 0;               ///< local descents run (hand layouts, user's, packings, global)
   int feasible = 0;             ///< descents that ended with a layout passing the exact check
   int local_optima = 0;         ///< distinct layouts they ended at
