@@ -9,6 +9,7 @@ binary runs `holdfast optimize` on the same instance; the layout it writes is th
 objectives is old / new (above 1: the new search found a better layout).
 
 Usage: benchmarks/global_search.py NEW_BINARY OLD_BINARY [PARTS] [--threads N] [--high-com]
+                                    [--sets A,B,...]   (default ALBANO,MAO,SWIM,BALDACCI)
 PARTS: how many faces (default 24), taken evenly from the sorted list. --high-com: the part's
 centre of mass 80 mm off the face above its box centre (5 kg) instead of the defaults' sheet
 (centroid, 1 mm off the face), so that the layout matters to the tilts and accelerations.
@@ -25,9 +26,18 @@ def vertices(path):
     return sum(1 for i in range(0, len(lines) - 1, 2) if lines[i].strip() == "10")
 
 
-def faces(count):
+# Metres per drawing unit of each set (the library's README): DAGLI and SHIRTS in cm.
+SCALE = {"ALBANO": 0.001, "MAO": 0.001, "SWIM": 0.001, "BALDACCI": 0.001, "DAGLI": 0.01,
+         "SHIRTS": 0.01}
+
+
+def scale_of(dxf):
+    return SCALE[os.path.relpath(dxf, lib).split(os.sep)[0]]
+
+
+def faces(count, sets):
     out = []
-    for s in ["ALBANO", "MAO", "SWIM", "BALDACCI"]:
+    for s in sets:
         for root, _, files in os.walk(os.path.join(lib, s)):
             out += [os.path.join(root, f) for f in files if f.endswith(".dxf")]
     out.sort()
@@ -44,7 +54,8 @@ def box_centre(path):
             xs.append(float(lines[i + 1]))
         elif code == "20":
             ys.append(float(lines[i + 1]))
-    return 0.0005 * (min(xs) + max(xs)), 0.0005 * (min(ys) + max(ys))
+    k = 0.5 * scale_of(path)
+    return k * (min(xs) + max(xs)), k * (min(ys) + max(ys))
 
 
 def instance(dxf, cups, objective, high_com):
@@ -59,7 +70,7 @@ def instance(dxf, cups, objective, high_com):
             d["part"].pop(k, None)
         d["part"]["mass"] = 5.0
         d["part"]["com"] = [cx, cy, -0.08]
-    d["part"]["face"] = {"dxf": os.path.abspath(dxf), "scale": 0.001, "ignore_layers": ["zone_"],
+    d["part"]["face"] = {"dxf": os.path.abspath(dxf), "scale": scale_of(dxf), "ignore_layers": ["zone_"],
                          "subtract_holes": True}
     d["optimize"]["count"] = cups
     d["optimize"]["objective"] = objective
@@ -91,7 +102,10 @@ if __name__ == "__main__":
     work = tempfile.mkdtemp()
     rows = []
     print("face | vertices | cups | objective | old s | new s | old obj | new obj | old/new")
-    for dxf in faces(count):
+    sets = ["ALBANO", "MAO", "SWIM", "BALDACCI"]
+    if "--sets" in sys.argv:
+        sets = sys.argv[sys.argv.index("--sets") + 1].split(",")
+    for dxf in faces(count, sets):
         nv = vertices(dxf)
         for cups in (3, 4, 5, 6):
             for objective in ("detach", "hold"):
