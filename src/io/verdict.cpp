@@ -102,7 +102,8 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
   // otherwise what was searched.
   if (!run.proof.empty()) return s + ": they cannot fit, " + run.proof;
   if (run.region.empty())
-    return s + ": they cannot fit, no position of one cup keeps the margin (" + run.message + ")";
+    return s + ": no position of one cup was found that keeps the margin, within " +
+           Fmt("%.3g", 1000.0 * run.region.polygon_excess) + " mm (" + run.message + ")";
   const SearchStats& st = run.stats;
   s += "; the search found none, which is not a proof that none exists (" +
        std::to_string(st.starts) + " starts, " + std::to_string(st.packings) +

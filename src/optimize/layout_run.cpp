@@ -423,6 +423,28 @@ double LargestPacked(const Face& face, const Cup& cup, int n, const LayoutRunOpt
   return 2.0 * lo * r0;
 }
 
+// For a round cup: a region that holds every position where the footprint keeps the margin
+// exactly. `inner` is the region as computed (its disc a circumscribed polygon of N sides, so
+// inside the true region); computed again with the margin lowered to (rho + m) cos(pi / N) - rho
+// and at least N sides, the polygon lies inside the true disc of radius rho + m, so the region
+// holds the true one. Nullopt when that margin would be negative or the computation fails.
+std::optional<PlacementRegion> HoldingRegion(const Face& face, const Cup& cup, double margin,
+                                             const PlacementRegion& inner) {
+  const int sides = inner.disc_sides;
+  if (sides == 0) return inner;  // no disc: the region is exact
+  const double rho = cup.lip.Radius() + cup.rim;
+  const double lowered = (rho + margin) * std::cos(std::numbers::pi / sides) - rho;
+  if (lowered < 0.0) return std::nullopt;
+  PlacementOptions po;
+  po.min_disc_sides = sides;
+  try {
+    return ComputePlacementRegion(face, PlaceCup(cup, Eigen::Vector2d::Zero(), 0.0), 0.0,
+                                  lowered, po);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 // A proof that `n` cups cannot be placed, or empty (RunLayout's comment).
 std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunOptions& options,
                        const std::vector<AngleRegion>& regions) {
@@ -447,20 +469,10 @@ std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunO
   // most A + L r + (positive turning) r^2 / 2; a component narrower than D holds one.
   if (!IsRound(cup) || regions.empty()) return {};
   const double rho = cup.lip.Radius() + cup.rim;
-  const int sides = regions.front().region.disc_sides;
-  PlacementRegion outer = regions.front().region;
-  if (sides > 0) {
-    const double inner_margin = (rho + options.margin) * std::cos(std::numbers::pi / sides) - rho;
-    if (inner_margin < 0.0) return {};
-    PlacementOptions po;
-    po.min_disc_sides = sides;
-    try {
-      outer = ComputePlacementRegion(face, PlaceCup(cup, Eigen::Vector2d::Zero(), 0.0), 0.0,
-                                     inner_margin, po);
-    } catch (const std::exception&) {
-      return {};
-    }
-  }
+  const std::optional<PlacementRegion> holding =
+      HoldingRegion(face, cup, options.margin, regions.front().region);
+  if (!holding) return {};
+  const PlacementRegion& outer = *holding;
   const double d = 2.0 * rho + options.gap;
   const double r = 0.5 * d;
   int bound = 0;
@@ -606,6 +618,13 @@ LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
     run.message = "the cup does not fit on the face with the margin" +
                   std::string(angles.size() > 1 ? " at any of the angles tried: " : ": ") +
                   regions.front().region.message;
+    // A proof for a round cup: the region holding every exact position is empty too.
+    if (IsRound(cup)) {
+      const std::optional<PlacementRegion> holding =
+          HoldingRegion(face, at_origin, options.margin, regions.front().region);
+      if (holding && holding->empty())
+        run.proof = "no position of one cup keeps the margin (" + regions.front().region.message + ")";
+    }
     return run;
   }
   const Runner runner(face, at_origin, p_atm, loads, hold, options, regions);
