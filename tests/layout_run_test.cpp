@@ -15,14 +15,20 @@ namespace {
 
 const std::filesystem::path kSourceDir = HOLDFAST_SOURCE_DIR;
 
-LayoutRun RunOn(const Instance& inst, LayoutObjective objective) {
+// The instance's count, margin and gap, `objective`, `starts` packings, 2 threads.
+LayoutRunOptions OptionsFor(const Instance& inst, LayoutObjective objective, int starts = 2) {
   LayoutRunOptions opt;
   opt.count = inst.optimize->count;
   opt.margin = inst.optimize->margin;
   opt.gap = inst.optimize->gap;
   opt.objective = objective;
-  opt.optimize.starts = 2;
+  opt.optimize.starts = starts;
   opt.optimize.threads = 2;
+  return opt;
+}
+
+LayoutRun RunOn(const Instance& inst, LayoutObjective objective) {
+  const LayoutRunOptions opt = OptionsFor(inst, objective);
   return RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads, inst.hold,
                    inst.part.com, opt);
 }
@@ -111,12 +117,7 @@ TEST(LayoutRunTest, NeverWorseThanTheUsersOwnLayout) {
   const Instance inst = LoadInstance(kSourceDir / "instances" / "plate_with_holes.json");
   for (LayoutObjective objective : {LayoutObjective::kDetach, LayoutObjective::kHold}) {
     SCOPED_TRACE(ToString(objective));
-    LayoutRunOptions opt;
-    opt.count = inst.optimize->count;
-    opt.margin = inst.optimize->margin;
-    opt.gap = inst.optimize->gap;
-    opt.objective = objective;
-    opt.optimize.starts = 64;
+    LayoutRunOptions opt = OptionsFor(inst, objective, 64);
     opt.optimize.seed = 99;
     const LayoutRun strong = RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads,
                                        inst.hold, inst.part.com, opt);
@@ -160,12 +161,8 @@ TEST(LayoutRunTest, TiesOnTheObjectiveGoToTheLowerVlMin) {
 
 TEST(LayoutRunTest, TheSameSeedGivesTheSameLayoutOnAnyThreadCount) {
   const Instance inst = LoadInstance(kSourceDir / "instances" / "plate_with_holes.json");
-  LayoutRunOptions opt;
+  LayoutRunOptions opt = OptionsFor(inst, LayoutObjective::kDetach, 8);
   opt.count = 3;
-  opt.margin = inst.optimize->margin;
-  opt.gap = inst.optimize->gap;
-  opt.objective = LayoutObjective::kDetach;
-  opt.optimize.starts = 8;
   std::vector<std::vector<Eigen::Vector2d>> layouts;
   for (int threads : {1, 2}) {
     opt.optimize.threads = threads;

@@ -38,9 +38,10 @@ bool InsideRing(const Ring& ring, const Eigen::Vector2d& p) {
   return inside;
 }
 
-// A convex polygon, counter-clockwise, clipped by the half-plane n . x <= c.
-std::vector<Eigen::Vector2d> Clip(const std::vector<Eigen::Vector2d>& poly,
-                                  const Eigen::Vector2d& n, double c) {
+}  // namespace
+
+std::vector<Eigen::Vector2d> ClipConvexPolygon(const std::vector<Eigen::Vector2d>& poly,
+                                               const Eigen::Vector2d& n, double c) {
   std::vector<Eigen::Vector2d> out;
   const std::size_t k = poly.size();
   for (std::size_t i = 0; i < k; ++i) {
@@ -53,6 +54,8 @@ std::vector<Eigen::Vector2d> Clip(const std::vector<Eigen::Vector2d>& poly,
   }
   return out;
 }
+
+namespace {
 
 // Whether segment [a, b] enters the polygon shrunk by `tol` (Cyrus-Beck against each edge).
 bool SegmentEnters(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& a,
@@ -168,7 +171,7 @@ GrownPiece GrowConvexPiece(const RegionBoundary& boundary, const Eigen::Vector2d
       return out;  // the seed lies on the boundary
     }
     n.normalize();
-    poly = Clip(poly, n, n.dot(q));
+    poly = ClipConvexPolygon(poly, n, n.dot(q));
     if (poly.size() < 3) return out;
     lines.emplace_back(n, n.dot(q));
     touch.push_back(q);

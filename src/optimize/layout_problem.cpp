@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "holdfast/geometry/lip_moments.h"
+#include "holdfast/geometry/region_query.h"
 #include "holdfast/model/friction_integrals.h"
 
 namespace holdfast {
@@ -43,20 +44,8 @@ std::vector<Eigen::Vector2d> RegionPolygon(const LinearRegion& r) {
   if (!r.hull.empty()) {
     // Sutherland-Hodgman: the hull clipped by each row in turn.
     std::vector<Eigen::Vector2d> poly = r.hull;
-    for (int i = 0; i < r.b.size() && poly.size() >= 3; ++i) {
-      const Eigen::Vector2d n = r.a.row(i).transpose();
-      std::vector<Eigen::Vector2d> out;
-      const std::size_t k = poly.size();
-      for (std::size_t j = 0; j < k; ++j) {
-        const Eigen::Vector2d& p = poly[j];
-        const Eigen::Vector2d& q = poly[(j + 1) % k];
-        const double fp = n.dot(p) - r.b(i), fq = n.dot(q) - r.b(i);
-        if (fp <= 0.0) out.push_back(p);
-        if ((fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0))
-          out.push_back(p + (fp / (fp - fq)) * (q - p));
-      }
-      poly = std::move(out);
-    }
+    for (int i = 0; i < r.b.size() && poly.size() >= 3; ++i)
+      poly = ClipConvexPolygon(poly, r.a.row(i).transpose(), r.b(i));
     // Drop repeats: a degenerate (zero-area) result counts as empty.
     std::vector<Eigen::Vector2d> v;
     for (const auto& p : poly)

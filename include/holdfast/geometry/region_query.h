@@ -52,6 +52,11 @@ class RegionBoundary {
   double scale_ = 0.0;
 };
 
+/// The convex polygon `poly` (counter-clockwise, m) clipped by the half-plane n . x <= c
+/// (Sutherland-Hodgman); fewer than three vertices when the half-plane leaves nothing of it.
+std::vector<Eigen::Vector2d> ClipConvexPolygon(const std::vector<Eigen::Vector2d>& poly,
+                                               const Eigen::Vector2d& n, double c);
+
 /// A convex piece of free space about a seed (see the file comment).
 struct GrownPiece {
   /// Empty (no vertices) when the seed lies outside the region or on its boundary.
