@@ -18,8 +18,10 @@ namespace holdfast {
 /// shared generator).
 class Gripper {
  public:
-  /// Throws std::invalid_argument for no cups, a non-positive stiffness or p_atm, or lips whose
-  /// moments make the normal system singular (all lip points on one line).
+  /// Throws std::invalid_argument for no cups, a non-positive stiffness or p_atm, or degenerate
+  /// lips: zero total length, or every lip point on one line (the normal system, formed in the
+  /// gripper's own frame, has a smallest singular value below 1e-12 of its largest). Where the
+  /// lips lie relative to O and how large they are does not decide whether it solves.
   Gripper(std::vector<Cup> cups, double p_atm);
 
   [[nodiscard]] const std::vector<Cup>& cups() const { return cups_; }
@@ -40,6 +42,9 @@ class Gripper {
   ///   Fz + sum F_V,i - sum \int p dl = 0                (eq. 17 with eq. 2)
   ///   Tx + sum F_V,i y_i - sum \int p y dl = 0          (eq. 18 with eq. 3)
   ///   Ty - sum F_V,i x_i + sum \int p x dl = 0          (eq. 19 with eq. 4)
+  /// It is solved in the gripper's own frame, xi = (x - c) / L with c = LipCentroid() and
+  /// L = Extent() (the torques moved to c, unknowns p(c), a L, b L), and the result is given
+  /// about O as p0 + a x + b y.
   [[nodiscard]] PressureField Solve(const Wrench& load, double vl) const;
   /// Total normal line load sum_i \int p dl of a field, N (eq. 2 summed over the cups).
   [[nodiscard]] double TotalLineLoad(const PressureField& f) const {
@@ -50,21 +55,26 @@ class Gripper {
   /// The part of the field due to a unit vacuum level (per unit vl, no load).
   [[nodiscard]] const PressureField& VacuumField() const { return vacuum_field_; }
 
-  /// Largest distance from the lips' length centroid to any lip point, m (a length scale).
+  /// Largest distance from LipCentroid() to any lip point, m: the length scale of the normal
+  /// system's frame.
   [[nodiscard]] double Extent() const { return extent_; }
-  /// Centroid of the stiffness-weighted lip length, m.
+  /// Centroid of the stiffness-weighted lip length, m: the origin of the normal system's frame.
   [[nodiscard]] const Eigen::Vector2d& LipCentroid() const { return lip_centroid_; }
 
  private:
-  [[nodiscard]] PressureField SolveRhs(const Eigen::Vector3d& rhs) const;
+  /// The field about O from the right-hand side in the gripper's frame (rows eq. 17, 18, 19
+  /// about c, the moment rows divided by L), N.
+  [[nodiscard]] PressureField SolveFrame(const Eigen::Vector3d& rhs) const;
   std::vector<Cup> cups_;
   double p_atm_;
   LipMoments moments_;
+  // The normal system in the gripper's frame (about c, lengths in units of L; dl in metres):
+  // rows eq. 17, 18, 19, columns (p0', a', b'), m. Not the matrix of moments about O.
   Eigen::Matrix3d matrix_;
   Eigen::Matrix3d inverse_;
   std::vector<double> areas_;
   std::vector<LipMoments> cup_moments_;  // stiffness-weighted, per cup
-  std::vector<Eigen::Vector2d> centroids_;
+  std::vector<Eigen::Vector2d> centroid_offsets_;  // area centroid minus LipCentroid(), m
   PressureField vacuum_field_;
   Eigen::Vector2d lip_centroid_;
   double extent_ = 0.0;
