@@ -173,7 +173,7 @@ void Compare(const Outcome& base, const Outcome& moved, const Placement& pl, dou
 }
 
 // A base gripper of extent about 1 (so s is the extent): four kinds of lip, unequal
-// stiffnesses (so vl_max can be finite), and a load that needs vacuum and slides.
+// stiffnesses, loads that pull off, push on, shear and tilt.
 std::vector<CupSpec> BaseCups() {
   return {{CupSpec::kCircle, {-0.6, 0.1}, 0.2, 0.0, 1.0},
           {CupSpec::kSquare, {0.5, -0.15}, 0.4, 0.3, 1.7},
@@ -185,6 +185,20 @@ std::vector<Wrench> BaseLoads() {
   return {Wrench::FromArray({3000, -2000, -8000, 1500, -2500, 800}),
           Wrench::FromArray({-500, 1200, 2000, -900, 300, -1500}),  // pushes on
           Wrench::FromArray({0, 4000, -3000, 4000, 0, 0})};         // pure shear and tilt
+}
+
+// Two round cups of stiffness 1 and 100: the vacuum alone lifts the far side of the stiff one
+// (its pressure centre lies between the cups), so a load that presses that side holds only in
+// a window [vl_min, vl_max].
+std::vector<CupSpec> WindowCups() {
+  return {{CupSpec::kCircle, {-0.5, 0.0}, 0.2, 0.0, 1.0},
+          {CupSpec::kCircle, {0.5, 0.0}, 0.2, 0.0, 100.0}};
+}
+
+std::vector<Wrench> WindowLoads() {
+  return {Wrench::FromArray({0, 500, -2000, 0, -1500, 100}),
+          Wrench::FromArray({300, 0, -500, 200, -3000, 0}),
+          Wrench::FromArray({300, 0, -500, 200, -6000, 0})};
 }
 
 std::vector<Placement> Placements() {
@@ -202,15 +216,16 @@ std::vector<Placement> Placements() {
 }
 
 // Every base load at every placement; friction_checked as for Compare.
-Worst MoveEverything(bool friction_checked) {
-  const std::vector<CupSpec> specs = BaseCups();
+Worst MoveEverything(bool friction_checked, const std::vector<CupSpec>& specs,
+                     const std::vector<Wrench>& loads) {
   const Gripper base = Place(specs, {});
   const auto points = SamplePoints(base);
   Worst worst;
   int placements = 0;
-  for (const Wrench& w : BaseLoads()) {
+  for (const Wrench& w : loads) {
     const Detachment d = MinimumVacuum(base, w);
     EXPECT_TRUE(d.possible());
+    std::printf("base load: vl_min %.6f, vl_max %.6f\n", d.vl_min, d.vl_max);
     const double vl = std::max(d.vl_min, 0.0) + 0.25 * (std::min(d.vl_max, 1.0) -
                                                          std::max(d.vl_min, 0.0));
     const Outcome want = Analyse(base, w, vl, points, {});
@@ -233,17 +248,23 @@ Worst MoveEverything(bool friction_checked) {
 
 // vl_min, vl_max and the lip pressures: the normal system's answer.
 TEST(GripperFrame, MovedRotatedAndScaledGripperGivesTheSameAnswer) {
-  MoveEverything(/*friction_checked=*/false);
+  MoveEverything(/*friction_checked=*/false, BaseCups(), BaseLoads());
+  MoveEverything(/*friction_checked=*/false, WindowCups(), WindowLoads());
 }
 
 // f_min and K to 1e-9 too. The friction solve's own conditioning (issue 13, beyond item 1) does
 // not yet give them at every placement: measured after the normal system moved to the gripper's
-// frame, f_min agrees to 8e-12 wherever both sides solve, K to 1.2e-9 of the extent (K at 3.8
-// extents from the lips, 1 um gripper 2 cm from O), and at 1 um, 2 cm from O, turned by 0.7 rad,
-// the K solve stops at residual 1.4e-6 (not converged). So this reports rather than fails, until
-// that is fixed; the tolerance is not loosened.
+// frame, over 270 placements f_min agrees to 1e-10 wherever both sides solve, K to 1.2e-9 of
+// the extent (K 3.8 extents from the lips, 1 um gripper 2 cm from O), and for the 1 um gripper
+// 2 cm from O turned by 0.7 rad the K solve stops at residual 1.4e-6 (not converged). So this
+// reports (skips) rather than fails, until that is fixed; the tolerance is not loosened.
 TEST(GripperFrame, FrictionIsTheSameToo) {
-  const Worst worst = MoveEverything(/*friction_checked=*/false);
+  Worst worst = MoveEverything(/*friction_checked=*/false, BaseCups(), BaseLoads());
+  const Worst window = MoveEverything(/*friction_checked=*/false, WindowCups(), WindowLoads());
+  worst.f = std::max(worst.f, window.f);
+  worst.k = std::max(worst.k, window.k);
+  worst.status_differs += window.status_differs;
+  if (!window.note.empty()) worst.note = window.note;
   if (worst.f > kTol || worst.k > kTol || worst.status_differs > 0)
     GTEST_SKIP() << "f_min and K are not yet invariant to 1e-9: f_min " << worst.f << ", K "
                  << worst.k << " of the extent, friction status differs at "
