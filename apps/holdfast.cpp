@@ -42,8 +42,17 @@ struct Analysis {
   holdfast::SizingComparison rules;
 };
 
+// The instance's gripper; lips that determine no pressure are bad input (field `cups`).
+holdfast::Gripper MakeGripper(const holdfast::Instance& inst) {
+  try {
+    return holdfast::Gripper(inst.cups, inst.p_atm);
+  } catch (const holdfast::DegenerateLips& e) {
+    throw holdfast::InputError(inst.source, "cups", e.what());
+  }
+}
+
 Analysis Evaluate(const holdfast::Instance& inst, int threads) {
-  Analysis a{holdfast::Gripper(inst.cups, inst.p_atm), {}, {}};
+  Analysis a{MakeGripper(inst), {}, {}};
   holdfast::EvaluateOptions options;
   options.threads = threads;
   a.results = holdfast::EvaluateCases(a.gripper, inst.loads, inst.hold, options);

@@ -179,6 +179,35 @@ TEST(LayoutRunTest, TheSameSeedGivesTheSameLayoutOnAnyThreadCount) {
   for (std::size_t i = 0; i < layouts[0].size(); ++i) EXPECT_EQ(layouts[0][i], layouts[1][i]);
 }
 
+TEST(LayoutRunTest, AFaceInPlantCoordinatesGivesTheSameLayoutShifted) {
+  // The same part drawn 1 km and -800 m from the origin (face, centre of mass and loads moved
+  // together: T' = T + t x F): the search runs in the face's own frame, so the layout is the
+  // original one shifted and the objective is the same, compared with the run at the origin.
+  const Instance inst = LoadInstance(kSourceDir / "instances" / "plate_with_holes.json");
+  const LayoutRunOptions opt = OptionsFor(inst, LayoutObjective::kDetach, 8);
+  const LayoutRun here = RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads,
+                                   inst.hold, inst.part.com, opt);
+  ASSERT_TRUE(here.ok()) << here.message;
+  const Eigen::Vector2d t(1000.0, -800.0);
+  Face far = *inst.face;
+  for (auto& v : far.outer) v += t;
+  for (auto& h : far.holes)
+    for (auto& v : h) v += t;
+  std::vector<LoadCase> loads = inst.loads;
+  for (auto& l : loads) l.wrench = l.wrench.PlanarTransformed(Eigen::Matrix2d::Identity(), t);
+  const Eigen::Vector3d com = inst.part.com + Eigen::Vector3d(t.x(), t.y(), 0.0);
+  const LayoutRun there =
+      RunLayout(far, *inst.optimize->cup, inst.p_atm, loads, inst.hold, com, opt);
+  ASSERT_TRUE(there.ok()) << there.message;
+  EXPECT_TRUE(there.check.feasible);
+  EXPECT_NEAR(there.value.objective, here.value.objective, 1e-6 * here.value.objective);
+  // The far layout's value by the model's direct route is the one reported (the optimum is
+  // flat here, so the layout itself need not be the same to the micrometre).
+  const double direct =
+      FindWorst(EvaluateCases(Gripper(there.cups, inst.p_atm), loads, inst.hold)).vl_min;
+  EXPECT_NEAR(there.value.objective, direct, 1e-9 * direct);
+}
+
 TEST(LayoutRunTest, ACupLargerThanTheFaceIsAResultNotACrash) {
   Instance inst = LoadInstance(kSourceDir / "instances/plate_with_holes.json");
   inst.optimize->cup = Cup(Lip::Circle(0.4, {0, 0}));

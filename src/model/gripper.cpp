@@ -47,7 +47,7 @@ Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), 
   }
   const LipMoments& m = moments_;
   if (!(std::isfinite(m.m0) && m.m0 > 0.0))
-    throw std::invalid_argument(
+    throw DegenerateLips(
         "the lips are degenerate: their total stiffness-weighted length is zero, so no "
         "pressure is determined");
   // The gripper's own frame: origin at the stiffness-weighted lip centroid c, lengths in units
@@ -61,7 +61,7 @@ Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), 
         extent_ = std::max(extent_, (p.center - lip_centroid_).norm() + p.radius);
     }
   if (!(std::isfinite(extent_) && extent_ > 0.0))
-    throw std::invalid_argument(
+    throw DegenerateLips(
         "the lips are degenerate: every lip point lies at one point, so no linear pressure is "
         "determined");
   // Areas and area centroids from the lips moved to c: Green's theorem about O, far from the
@@ -87,7 +87,7 @@ Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), 
              f.mx, f.mxx, f.mxy;
   const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(matrix_).singularValues();
   if (!(std::isfinite(sv(0)) && sv(0) > 0.0 && sv(2) > kCollinear * sv(0)))
-    throw std::invalid_argument(
+    throw DegenerateLips(
         "the lips are degenerate: every lip point lies on one line, so no linear pressure is "
         "determined");
   inverse_ = Eigen::FullPivLU<Eigen::Matrix3d>(matrix_).inverse();

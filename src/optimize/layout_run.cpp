@@ -570,9 +570,70 @@ std::vector<double> CandidateAngles(const Cup& cup, double step) {
   return angles;
 }
 
+namespace {
+
+Ring Shifted(const Ring& ring, const Eigen::Vector2d& t) {
+  Ring out;
+  for (const auto& v : ring) out.push_back(v + t);
+  return out;
+}
+
+Cup ShiftedCup(const Cup& cup, const Eigen::Vector2d& t) {
+  Cup out = cup;
+  out.lip = cup.lip.Transformed(Eigen::Matrix2d::Identity(), t);
+  return out;
+}
+
+// The search in the face's own frame (RunLayout shifts the inputs there and the outputs back).
+LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
+                           const std::vector<LoadCase>& loads, const HoldCriteria& hold,
+                           const Eigen::Vector3d& com, const LayoutRunOptions& options);
+
+}  // namespace
+
 LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
                     const std::vector<LoadCase>& loads, const HoldCriteria& hold,
                     const Eigen::Vector3d& com, const LayoutRunOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("LayoutRunOptions: " + why);
+  // The face's own frame: origin at the centre of its box. The layout problem's normal system
+  // and moments are built about the origin; a face drawn in plant coordinates, far from it,
+  // would otherwise cost digits (issue 13). Every value of the model is the same in either
+  // frame; the cups and the region are shifted back and the exact check is made again on the
+  // face as given.
+  const Eigen::Vector2d shift = BoundingBox(face).center();
+  Face local = face;
+  local.outer = Shifted(face.outer, -shift);
+  for (auto& h : local.holes) h = Shifted(h, -shift);
+  for (auto& k : local.keep_outs) k = Shifted(k, -shift);
+  local.envelope = Shifted(face.envelope, -shift);
+  std::vector<LoadCase> moved = loads;
+  for (auto& l : moved) l.wrench = l.wrench.PlanarTransformed(Eigen::Matrix2d::Identity(), -shift);
+  LayoutRunOptions opt = options;
+  if (opt.initial)
+    for (auto& c : opt.initial->centres) c -= shift;
+  const Eigen::Vector3d com_local = com - Eigen::Vector3d(shift.x(), shift.y(), 0.0);
+  LayoutRun run = RunLayoutInFrame(local, cup, p_atm, moved, hold, com_local, opt);
+  for (auto& c : run.cups) c = ShiftedCup(c, shift);
+  for (auto& h : run.hands)
+    for (auto& c : h.cups) c = ShiftedCup(c, shift);
+  for (auto& comp : run.region.components) {
+    comp.outer = Shifted(comp.outer, shift);
+    for (auto& h : comp.holes) h = Shifted(h, shift);
+  }
+  for (auto& piece : run.region.pieces) {
+    piece.vertices = Shifted(piece.vertices, shift);
+    piece.b += piece.a * shift;
+  }
+  if (!run.cups.empty()) run.check = CheckLayout(face, run.cups, options.margin, options.gap);
+  return run;
+}
+
+namespace {
+
+LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
+                           const std::vector<LoadCase>& loads, const HoldCriteria& hold,
+                           const Eigen::Vector3d& com, const LayoutRunOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("LayoutRunOptions: " + why);
   const auto clock_start = std::chrono::steady_clock::now();
@@ -847,6 +908,8 @@ LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
   return run;
 }
 
+
+}  // namespace
 
 std::string FormatDegrees(double radians) {
   char buf[32];

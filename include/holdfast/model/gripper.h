@@ -4,6 +4,7 @@
 /// "Normal pressure", the paper's eqs. 17-19 generalised to many cups).
 
 #include <Eigen/Core>
+#include <stdexcept>
 #include <vector>
 
 #include "holdfast/geometry/lip_moments.h"
@@ -16,6 +17,13 @@ namespace holdfast {
 /// Cups with the stiffness-weighted lip moments and the factorised 3x3 normal system, ready to
 /// evaluate many load cases. Cup i sees the vacuum level vl_i = Cup::vacuum_ratio vl (1 for one
 /// shared generator).
+/// The lips determine no linear pressure (zero total lip length, every lip point at one point or
+/// on one line): a property of the input cups, reported as bad input.
+class DegenerateLips : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 class Gripper {
  public:
   /// Throws std::invalid_argument for no cups, a non-positive stiffness or p_atm, or degenerate
