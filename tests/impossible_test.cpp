@@ -223,6 +223,22 @@ TEST_F(ImpossibleTest, CupsThatFitByAreaButNotByPlaceAreNoLayout) {
   EXPECT_TRUE(fs::is_regular_file(out / "report.md"));
 }
 
+TEST_F(ImpossibleTest, ALoadThatPressesThePartOnHoldsWithoutVacuumAndSaysSo) {
+  // Fz = +500 N presses the part onto the square cup: the detachment root is
+  // vl_min = -500 / (p_atm L^2) = -12.8 % (closed form, one cup under a pure normal load). The
+  // JSON keeps that raw root; the table reads it as "holds without vacuum".
+  const fs::path file = Write("push", OneSquare({0, 0, 500, 0, 0, 0}, 0.5));
+  const RunResult json = RunHoldfast({"analyze", file.string(), "--json"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json doc = nlohmann::json::parse(json.out);
+  const double raw = -500.0 / (kPatm * kSide * kSide);
+  EXPECT_NEAR(doc["worst"]["vl_min"].get<double>(), raw, 1e-12);
+  const RunResult table = RunHoldfast({"analyze", file.string()});
+  EXPECT_EQ(table.exit_code, 0) << table.err;
+  ExpectHas(table.out, "holds without vacuum (the load presses the part on)");
+  ExpectHas(table.out, "worst vl_min " + Pct(raw).substr(0, Pct(raw).size() - 2));
+}
+
 TEST_F(ImpossibleTest, ALayoutThatNoVacuumHoldsIsWrittenAndSaysWhy) {
   // 4 cups of 50 mm hold at most 4 p_atm pi 0.025^2 = 765.8 N; a 500 kg part lifted at 5 m/s^2
   // beyond g weighs 500 (9.81 + 5) = 7405 N: vl_min >= 967 %, whatever the layout.

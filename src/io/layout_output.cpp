@@ -107,7 +107,8 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   if (run.ok())
     os << "Objective `" << ToString(run.objective) << "`: " << Fmt("%.6g", run.value.objective)
        << " (" << run.message << ").\n\n";
-  os << "- worst vl_min " << Percent(w.vl_min) << " (" << w.vl_min_case << ")\n";
+  os << "- worst vl_min " << Percent(w.vl_min) << " (" << w.vl_min_case << ")"
+     << (w.vl_min < 0.0 ? std::string(": every case ") + kPressedOn : std::string()) << "\n";
   if (w.f_min) os << "- worst f_min " << Fmt("%.4f", *w.f_min) << " (" << w.f_min_case << ")\n";
   os << "- vacuum needed " << Percent(w.vl_required) << " (" << w.governs << ", "
      << w.vl_required_case << "); operating level " << Percent(inst.hold.vacuum_level)
@@ -158,7 +159,8 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   os << "## Load cases\n\n| case | vl_min | f_min | vacuum needed | holds |\n"
      << "| --- | --- | --- | --- | --- |\n";
   for (const auto& r : results)
-    os << "| " << r.name << " | " << Percent(r.detachment.vl_min) << " | "
+    os << "| " << r.name << " | " << Percent(r.detachment.vl_min)
+       << (r.detachment.vl_min < 0.0 ? std::string(": ") + kPressedOn : std::string()) << " | "
        << (r.friction.ok() ? Fmt("%.4f", r.friction.f_min) : "-") << " | "
        << Percent(r.needed.required) << " | " << (r.holds() ? "yes" : "NO") << " |\n";
   return os.str();

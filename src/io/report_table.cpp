@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "holdfast/io/verdict.h"
 #include "io/format_number.h"
 
 namespace holdfast {
@@ -45,8 +46,11 @@ void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& o
 
 // The vacuum needed with the safety factors, and the margins to the operating and best levels.
 void Needed(const Instance& inst, const WorstCase& w, std::ostringstream& os) {
-  os << "vacuum needed " << Percent(w.vl_required) << " % (" << w.governs << ", case "
-     << w.vl_required_case << ", safety detach " << inst.hold.safety_detach;
+  os << "vacuum needed " << Percent(w.vl_required) << " % ";
+  if (w.vl_required < 0.0) os << "(none: " << kPressedOn << "; ";
+  else os << "(";
+  os << w.governs << ", case " << w.vl_required_case << ", safety detach "
+     << inst.hold.safety_detach;
   if (inst.hold.friction) os << ", slip " << inst.hold.safety_slip;
   os << "); operating level " << Fmt("%.2f", 100 * inst.hold.vacuum_level) << " %: margin "
      << Percent(inst.hold.vacuum_level - w.vl_required) << " points";
@@ -119,6 +123,8 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     }
     if (r.detaches) note = "detaches";
     else if (r.slips) note = "slips";
+    else if (r.detachment.vl_min < 0.0)
+      note = note.empty() ? std::string(kPressedOn) : std::string(kPressedOn) + "; " + note;
     if (!r.solved()) note = r.failure();
     std::snprintf(line, sizeof line, "%-16s %9s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
                   r.name.c_str(), Percent(r.detachment.vl_min).c_str(),
@@ -129,6 +135,7 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   }
   const WorstCase w = FindWorst(results);
   os << "worst vl_min " << Percent(w.vl_min) << " % at " << w.vl_min_case;
+  if (w.vl_min < 0.0) os << ": every case " << kPressedOn;
   if (w.f_min) os << "; worst f_min " << Fmt("%.4f", *w.f_min) << " at " << w.f_min_case;
   os << "\n";
   for (const auto& r : results)

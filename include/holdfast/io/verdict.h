@@ -24,11 +24,15 @@ namespace holdfast {
 std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const HoldCriteria& hold,
                               std::optional<double> vacuum_max = std::nullopt);
 
-/// One sentence for a run that found no layout (`!run.ok()`, a non-empty region): N cups of
-/// this size with this margin and gap found no place on the face. States when the footprints
-/// alone (with half the gap around each) cover more than the face's area, which proves that
-/// they cannot fit, and whether a hand layout fits; ends with the optimiser's own words.
+/// One sentence for a run that found no layout (`!run.ok()`): N cups of this size with this
+/// margin and gap found no place on the face. "They cannot fit" only with the run's proof;
+/// otherwise what the search tried (starts, packings, the most cups and the largest lip the
+/// packer placed); ends with the optimiser's own words.
 std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOptions& options,
                            const LayoutRun& run);
+
+/// How people read a negative vl_min (the raw root of the detachment condition, kept as it is
+/// in the JSON): no vacuum is needed, the load presses the part onto the cups.
+inline constexpr const char* kPressedOn = "holds without vacuum (the load presses the part on)";
 
 }  // namespace holdfast
