@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <ctime>
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
 #include <string>
+#include "sanitizer_slowdown.h"
 
 namespace holdfast {
 namespace {
@@ -141,12 +144,13 @@ TEST(FaceTest, AMillionVerticesValidateInSeconds) {
   // would take hours. Area against the closed form of the regular n-gon, n r^2 sin(2 pi / n) / 2.
   const int n = 1000000;
   Face face{Circle(n, 1.0), {Circle(1000, 0.1, {0.5, 0})}, {}, "", {}};
-  const auto t0 = std::chrono::steady_clock::now();
+  // Processor time, not the wall clock (a machine busy with the other tests of ctest -j2 or the
+  // sanitizer build must not fail it), with the sanitizers' slowdown allowed, as instance_test.
+  const std::clock_t t0 = std::clock();
   const FaceCheck c = ValidateFace(&face);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
   EXPECT_TRUE(c.ok()) << c.problem;
-  EXPECT_LT(seconds, 20.0);
+  EXPECT_LT(seconds, 20.0 * holdfast_test::kSanitizerSlowdown);
   const double outer = 0.5 * n * std::sin(2 * kPi / n),
                hole = 0.5 * 1000 * 0.01 * std::sin(2 * kPi / 1000);
   EXPECT_NEAR(Area(face), outer - hole, 1e-9);
