@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -245,7 +246,11 @@ int RunOptimize(const OptimizeArgs& args) {
   const holdfast::WorstCase& w = *part.worst;
   std::cout << "layout of " << part.run.cups.size() << " cups (" << part.run.message
             << "): objective " << part.run.value.objective << "; vacuum needed "
-            << 100 * w.vl_required << " % (" << w.governs << ", " << w.vl_required_case << ")\n";
+            << 100 * w.vl_required << " % (" << w.governs << ", " << w.vl_required_case << ")";
+  if (std::isfinite(w.vl_upper))
+    std::cout << ", most vacuum that holds " << 100 * w.vl_upper << " % (" << w.governs_upper
+              << ", " << w.vl_upper_case << ")";
+  std::cout << "\n";
   if (part.status == holdfast::PartStatus::kFailed) {
     std::cerr << "holdfast: error: " << part.message << "\n";
     return PartExit(part.status);

@@ -75,20 +75,20 @@ std::vector<std::string> CsvFields(const std::string& line) {
 }
 
 struct Row {
-  std::string name, status, cups, vl_required, f_min, seconds, message, source;
+  std::string name, status, cups, vl_required, f_min, seconds, message, source, vl_upper;
 };
 
 std::vector<Row> ReadSummary(const fs::path& csv) {
   std::istringstream in(Read(csv));
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "name,status,cups,vl_required,f_min,seconds,message,source");
+  EXPECT_EQ(line, "name,status,cups,vl_required,f_min,seconds,message,source,vl_upper");
   std::vector<Row> rows;
   while (std::getline(in, line)) {
     const auto f = CsvFields(line);
-    EXPECT_EQ(f.size(), 8u) << line;
-    if (f.size() != 8) continue;
-    rows.push_back({f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]});
+    EXPECT_EQ(f.size(), 9u) << line;
+    if (f.size() != 9) continue;
+    rows.push_back({f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8]});
   }
   return rows;
 }
@@ -98,7 +98,7 @@ std::string WithoutSeconds(const fs::path& csv) {
   std::string out;
   for (const Row& r : ReadSummary(csv))
     out += r.name + "," + r.status + "," + r.cups + "," + r.vl_required + "," + r.f_min + "," +
-           r.message + "," + r.source + "\n";
+           r.message + "," + r.source + "," + r.vl_upper + "\n";
   return out;
 }
 

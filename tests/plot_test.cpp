@@ -247,9 +247,9 @@ TEST_F(SweepOutputTest, PaperExampleTiltSweep) {
   const Csv csv = ReadCsv(out / "sweep.csv");
   ASSERT_EQ(csv.rows.size(), 91u);
   for (const auto& row : csv.rows) EXPECT_EQ(row.size(), csv.header.size());
-  EXPECT_EQ(csv.header.size(), 22u + 4u);  // the documented columns and 4 square corners
+  EXPECT_EQ(csv.header.size(), 24u + 4u);  // the documented columns and 4 square corners
   for (int i = 0; i < 4; ++i)
-    EXPECT_EQ(csv.Column("p_corner" + std::to_string(i) + "_cup0"), 22u + i);
+    EXPECT_EQ(csv.Column("p_corner" + std::to_string(i) + "_cup0"), 24u + i);
 
   const auto& row90 = csv.rows.back();
   EXPECT_EQ(row90[csv.Column("case")], "tilt@90");

@@ -309,6 +309,7 @@ std::string RecordJson(const BatchRow& r, const std::string& fingerprint) {
   j["status"] = std::string(ToString(r.status));
   j["cups"] = r.cups;
   j["vl_required"] = OptionalNumber(r.vl_required);
+  j["vl_upper"] = OptionalNumber(r.vl_upper);
   j["vacuum_level"] = OptionalNumber(r.vacuum_level);
   j["f_min"] = OptionalNumber(r.f_min);
   j["mass"] = OptionalNumber(r.mass);
@@ -339,6 +340,7 @@ std::optional<BatchRow> ReadRecord(const fs::path& file, const std::string& fing
     r.status = PartStatusFromString(j.at("status").get<std::string>());
     r.cups = j.at("cups").get<int>();
     r.vl_required = NumberOrNull(j, "vl_required");
+    r.vl_upper = NumberOrNull(j, "vl_upper");
     r.vacuum_level = NumberOrNull(j, "vacuum_level");
     r.f_min = NumberOrNull(j, "f_min");
     r.mass = NumberOrNull(j, "mass");
@@ -570,7 +572,8 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
     row.message = run.message;
     row.cups = static_cast<int>(run.run.cups.size());
     if (run.worst && run.run.ok()) {
-      row.vl_required = run.worst->vl_required;
+      if (run.worst->common_level()) row.vl_required = run.worst->vl_required;
+      if (std::isfinite(run.worst->vl_upper)) row.vl_upper = run.worst->vl_upper;
       row.f_min = run.worst->f_min;
       row.governs = run.worst->governs;
       row.worst_case = run.worst->vl_required_case;
@@ -600,11 +603,12 @@ std::string Opt(const std::optional<double>& v, const char* f) { return v ? Fmt(
 
 std::string SummaryCsv(const BatchResult& r) {
   std::ostringstream os;
-  os << "name,status,cups,vl_required,f_min,seconds,message,source\n";
+  os << "name,status,cups,vl_required,f_min,seconds,message,source,vl_upper\n";
   for (const auto& row : r.rows)
     os << Csv(row.name) << "," << ToString(row.status) << "," << row.cups << ","
        << Opt(row.vl_required, "%.6f") << "," << Opt(row.f_min, "%.6f") << ","
-       << Fmt("%.3f", row.seconds) << "," << Csv(row.message) << "," << Csv(row.source) << "\n";
+       << Fmt("%.3f", row.seconds) << "," << Csv(row.message) << "," << Csv(row.source) << ","
+       << Opt(row.vl_upper, "%.6f") << "\n";
   return os.str();
 }
 
@@ -648,13 +652,25 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
       return *a->vl_required > *b->vl_required;
     });
     worst.resize(std::min<std::size_t>(worst.size(), 10));
-    os << "\n## The worst parts\n\n| part | verdict | vacuum needed | operating level | governs "
-          "| case |\n| --- | --- | --- | --- | --- | --- |\n";
+    os << "\n## The worst parts\n\n| part | verdict | vacuum needed | most vacuum | operating "
+          "level | governs | case |\n| --- | --- | --- | --- | --- | --- | --- |\n";
     for (const auto* row : worst)
       os << "| " << row->name << " | " << ToString(row->status) << " | " << Pct(*row->vl_required)
-         << " | " << (row->vacuum_level ? Pct(*row->vacuum_level) : "-") << " | " << row->governs
+         << " | " << (row->vl_upper ? Pct(*row->vl_upper) : "-") << " | "
+         << (row->vacuum_level ? Pct(*row->vacuum_level) : "-") << " | " << row->governs
          << " | " << row->worst_case << " |\n";
   }
+  // Windows: parts with an upper bound on the vacuum, and parts that no single level holds.
+  std::size_t bounded = 0, apart = 0;
+  for (const auto& row : r.rows) {
+    if (row.vl_upper) ++bounded;
+    if (row.cups > 0 && !row.vl_required) ++apart;
+  }
+  if (bounded + apart > 0)
+    os << "\n## Vacuum windows\n\n" << bounded
+       << " parts hold only up to a most vacuum (above it the vacuum itself lifts a lip, or the "
+          "part slips); "
+       << apart << " parts with a layout have no single level that holds every load case.\n";
   bool header = false;
   for (const auto& row : r.rows) {
     if (row.status == PartStatus::kHolds || row.status == PartStatus::kDoesNotHold) continue;

@@ -111,8 +111,21 @@ std::string Report(const Instance& inst, const LayoutRun& run,
      << (w.vl_min < 0.0 ? std::string(": every case ") + kPressedOn : std::string()) << "\n";
   if (w.f_min) os << "- worst f_min " << Fmt("%.4f", *w.f_min) << " (" << w.f_min_case << ")\n";
   os << "- vacuum needed " << Percent(w.vl_required) << " (" << w.governs << ", "
-     << w.vl_required_case << "); operating level " << Percent(inst.hold.vacuum_level)
-     << ", margin " << Fmt("%.2f", 100 * (inst.hold.vacuum_level - w.vl_required)) << " points\n";
+     << w.vl_required_case << ")";
+  if (std::isfinite(w.vl_upper))
+    os << "; most vacuum that holds " << Percent(w.vl_upper) << " (" << w.governs_upper << ", "
+       << w.vl_upper_case << ")";
+  os << "; operating level " << Percent(inst.hold.vacuum_level);
+  if (!w.common_level()) {
+    os << "; " << NoCommonLevelReason(results, inst.hold) << "\n";
+  } else {
+    os << ", margin " << Fmt("%.2f", 100 * (inst.hold.vacuum_level - w.vl_required))
+       << " points";
+    if (std::isfinite(w.vl_upper))
+      os << " over the need and " << Fmt("%.2f", 100 * (w.vl_upper - inst.hold.vacuum_level))
+         << " points under the most vacuum";
+    os << "\n";
+  }
   if (!run.search.empty()) os << "- search: " << run.search << "\n";
   os << "- exact check (CGAL): " << (run.check.feasible ? "every footprint on the face with the margin, every pair apart by the gap" : "FAILS")
      << "; smallest clearance " << Fmt("%.3f", 1000 * run.check.worst_clearance) << " mm\n\n";

@@ -23,8 +23,6 @@ constexpr std::array<std::pair<PartStatus, std::string_view>, 5> kStatusNames{{
     {PartStatus::kFailed, "failed"},
 }};
 
-std::string Percent(double v) { return detail::Fmt("%.1f %%", 100.0 * v); }
-
 }  // namespace
 
 std::string_view ToString(PartStatus s) {
@@ -153,9 +151,7 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
     if (!r.holds()) part.status = PartStatus::kDoesNotHold;
   }
   if (part.status == PartStatus::kDoesNotHold)
-    part.message = "does not hold: needs " + Percent(part.worst->vl_required) + " vacuum in '" +
-                   part.worst->vl_required_case + "' (" + part.worst->governs + "), " +
-                   Percent(inst.hold.vacuum_level) + " given";
+    part.message = "does not hold: " + DoesNotHoldReason(part.results, inst.hold, inst.vacuum_max);
   return part;
 }
 

@@ -39,25 +39,47 @@ void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& o
     std::snprintf(line, sizeof line, "  %4zu %-16s %12.1f %12.1f %12.1f %22s%s\n", i,
                   inst.cups[i].name.substr(0, 16).c_str(), u.vacuum_force, u.line_load,
                   Tenth(u.p_min.value), at,
-                  static_cast<int>(i) == r->detachment.cup ? "  lifts first" : "");
+                  static_cast<int>(i) == r->detachment.cup
+                      ? "  lifts first"
+                      : (static_cast<int>(i) == r->detachment.upper_cup ? "  lifted by vacuum"
+                                                                        : ""));
     os << line;
   }
 }
 
-// The vacuum needed with the safety factors, and the margins to the operating and best levels.
-void Needed(const Instance& inst, const WorstCase& w, std::ostringstream& os) {
+// The vacuum needed with the safety factors, the most vacuum that still holds, and the margins
+// to the operating and best levels on both sides.
+void Needed(const Instance& inst, const std::vector<CaseResult>& results, const WorstCase& w,
+            std::ostringstream& os) {
   os << "vacuum needed " << Percent(w.vl_required) << " % ";
   if (w.vl_required < 0.0) os << "(none: " << kPressedOn << "; ";
   else os << "(";
   os << w.governs << ", case " << w.vl_required_case << ", safety detach "
      << inst.hold.safety_detach;
   if (inst.hold.friction) os << ", slip " << inst.hold.safety_slip;
-  os << "); operating level " << Fmt("%.2f", 100 * inst.hold.vacuum_level) << " %: margin "
-     << Percent(inst.hold.vacuum_level - w.vl_required) << " points";
-  if (inst.vacuum_max)
-    os << "; generator best " << Fmt("%.2f", 100 * *inst.vacuum_max) << " %: margin "
-       << Percent(*inst.vacuum_max - w.vl_required) << " points";
+  os << ")";
+  if (std::isfinite(w.vl_upper))
+    os << "; holds up to " << Percent(w.vl_upper) << " % (" << w.governs_upper << ", case "
+       << w.vl_upper_case << ")";
   os << "\n";
+  if (!w.common_level()) {
+    os << NoCommonLevelReason(results, inst.hold) << "\n";
+  } else {
+    // Positive margins are safe on both sides.
+    auto margins = [&](const char* what, double level) {
+      os << what << " " << Fmt("%.2f", 100 * level) << " %: margin "
+         << Percent(level - w.vl_required) << " points";
+      if (std::isfinite(w.vl_upper))
+        os << " over the need and " << Percent(w.vl_upper - level)
+           << " points under the upper bound";
+    };
+    margins("operating level", inst.hold.vacuum_level);
+    if (inst.vacuum_max) {
+      os << "; ";
+      margins("generator best", *inst.vacuum_max);
+    }
+    os << "\n";
+  }
   if (!inst.hold.friction) os << "(no part.friction given: slip is not checked)\n";
 }
 
@@ -74,7 +96,15 @@ void Rules(const Instance& inst, const SizingComparison& s, std::ostringstream& 
   for (const auto& r : s.rules) {
     // Appended piece by piece: GCC 12 raises a false -Wrestrict on a chain of + (bug 105329).
     std::string model = "holds";
-    if (!r.model_holds) {
+    if (!r.model_common) {
+      model = "DROPS: no single level holds every case";
+    } else if (r.model_too_much && r.vl_rule >= r.model_needs) {
+      model = "DROPS: too much vacuum in ";
+      model += r.model_upper_case;
+      model += " (holds up to ";
+      model += Percent(r.model_allows);
+      model += " %)";
+    } else if (!r.model_holds) {
       model = "DROPS: ";
       model += r.model_governs == "slip" ? "slips" : "detaches";
       model += " in ";
@@ -105,8 +135,8 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     os << ", safety detach " << inst.hold.safety_detach << " slip " << inst.hold.safety_slip;
   os << "\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-16s %9s %9s %10s %11s %11s %10s %8s %10s %10s %5s  %s\n",
-                "case", "vl_min %", "need %", "p0 N/m", "a N/m2", "b N/m2", "p_min N/m", "f_min",
+  std::snprintf(line, sizeof line, "%-16s %9s %9s %9s %10s %11s %11s %10s %8s %10s %10s %5s  %s\n",
+                "case", "vl_min %", "need %", "upto %", "p0 N/m", "a N/m2", "b N/m2", "p_min N/m", "f_min",
                 "x_K m", "y_K m", "holds", "note");
   os << line;
   for (const auto& r : results) {
@@ -121,14 +151,18 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     } else if (r.friction.status == FrictionStatus::kNoTangentialLoad) {
       note = "no tangential load";
     }
-    if (r.detaches) note = "detaches";
+    if (r.needed.single_level) note = "holds only at one level";
+    else if (!r.needed.open()) note = "no level holds";
+    else if (r.detaches && inst.hold.vacuum_level > r.detachment.vl_max) note = "too much vacuum";
+    else if (r.detaches) note = "detaches";
     else if (r.slips) note = "slips";
     else if (r.detachment.vl_min < 0.0)
       note = note.empty() ? std::string(kPressedOn) : std::string(kPressedOn) + "; " + note;
     if (!r.solved()) note = r.failure();
-    std::snprintf(line, sizeof line, "%-16s %9s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
+    const std::string upto = std::isinf(r.needed.upper) ? "-" : Percent(r.needed.upper);
+    std::snprintf(line, sizeof line, "%-16s %9s %9s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
                   r.name.c_str(), Percent(r.detachment.vl_min).c_str(),
-                  Percent(r.needed.required).c_str(), Tenth(r.field.p0),
+                  Percent(r.needed.required).c_str(), upto.c_str(), Tenth(r.field.p0),
                   Tenth(r.field.a), Tenth(r.field.b), Tenth(r.p_min.value), f.c_str(), xk.c_str(), yk.c_str(),
                   r.holds() ? "yes" : "NO", note.c_str());
     os << line;
@@ -140,7 +174,7 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   os << "\n";
   for (const auto& r : results)
     if (every_case_cups || r.name == w.vl_required_case) CupsOfCase(inst, &r, os);
-  Needed(inst, w, os);
+  Needed(inst, results, w, os);
   if (rules) Rules(inst, *rules, os);
   bool holds = true;
   for (const auto& r : results) holds = holds && r.holds();

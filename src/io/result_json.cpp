@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "holdfast/io/verdict.h"
+
 namespace holdfast {
 namespace {
 
@@ -25,6 +27,15 @@ json NeededToJson(const VacuumNeeded& n) {
   }
   j["required"] = Number(n.required);
   j["governs"] = n.governs;
+  j["detach_upper"] = Number(n.detach_upper);
+  if (n.slip_upper) {
+    j["slip_upper"] = Number(n.slip_upper->vl);
+    j["slip_upper_status"] = std::string(ToString(n.slip_upper->status));
+  }
+  j["upper"] = Number(n.upper);
+  j["governs_upper"] = n.governs_upper.empty() ? json(nullptr) : json(n.governs_upper);
+  j["single_level"] = n.single_level;
+  j["open"] = n.open();
   return j;
 }
 
@@ -42,7 +53,15 @@ json CaseToJson(const CaseResult& r) {
   c["vl_min"] = Number(r.detachment.vl_min);
   if (!std::isfinite(r.detachment.vl_min)) c["vl_min_infinite"] = true;
   c["lifts_first"] = {{"cup", r.detachment.cup}, {"point", Point(r.detachment.point)}};
-  if (std::isfinite(r.detachment.vl_max)) c["vl_max"] = r.detachment.vl_max;
+  if (std::isfinite(r.detachment.vl_max)) {
+    c["vl_max"] = r.detachment.vl_max;
+    c["lifts_first_above"] = {{"cup", r.detachment.upper_cup},
+                              {"point", Point(r.detachment.upper_point)}};
+  }
+  // The levels that hold the case, with the safety factors: [lower, upper] (upper null when
+  // unbounded; both null when no level holds it).
+  c["window"] = r.needed.open() ? json::array({Number(r.needed.required), Number(r.needed.upper)})
+                                : json(nullptr);
   c["f_min"] = r.friction.ok() ? json(r.friction.f_min) : json(nullptr);
   c["K"] = r.friction.has_k() ? Point(r.friction.k) : json(nullptr);
   c["slip"] = {{"status", std::string(ToString(r.friction.status))},
@@ -124,16 +143,35 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
   }
   doc["load_cases"] = cases;
   const WorstCase w = FindWorst(results);
+  // vl_required is a level that holds every case (the least), or null when none does; the
+  // window is the meet of the cases' windows.
+  const bool common = w.common_level();
   doc["worst"] = {{"vl_min", Number(w.vl_min)},
                   {"vl_min_case", w.vl_min_case},
+                  {"vl_max", Number(w.vl_max)},
+                  {"vl_max_case", w.vl_max_case},
                   {"f_min", w.f_min ? json(*w.f_min) : json(nullptr)},
                   {"f_min_case", w.f_min_case},
-                  {"vl_required", Number(w.vl_required)},
+                  {"vl_required", common ? Number(w.vl_required) : json(nullptr)},
                   {"vl_required_case", w.vl_required_case},
-                  {"governs", w.governs}};
-  doc["margins"] = {{"vacuum_level", Number(inst.hold.vacuum_level - w.vl_required)},
-                    {"vacuum_max", inst.vacuum_max ? Number(*inst.vacuum_max - w.vl_required)
-                                                   : json(nullptr)}};
+                  {"governs", w.governs},
+                  {"vl_lower", Number(w.vl_required)},
+                  {"vl_upper", Number(w.vl_upper)},
+                  {"vl_upper_case", w.vl_upper_case},
+                  {"governs_upper", w.governs_upper.empty() ? json(nullptr) : json(w.governs_upper)},
+                  {"common_level", common}};
+  if (!common) doc["worst"]["no_common_level"] = NoCommonLevelReason(results, inst.hold);
+  auto margin = [&](double level) -> json {
+    return common ? Number(level - w.vl_required) : json(nullptr);
+  };
+  auto margin_up = [&](double level) -> json {
+    return common ? Number(w.vl_upper - level) : json(nullptr);
+  };
+  doc["margins"] = {{"vacuum_level", margin(inst.hold.vacuum_level)},
+                    {"vacuum_level_upper", margin_up(inst.hold.vacuum_level)},
+                    {"vacuum_max", inst.vacuum_max ? margin(*inst.vacuum_max) : json(nullptr)},
+                    {"vacuum_max_upper",
+                     inst.vacuum_max ? margin_up(*inst.vacuum_max) : json(nullptr)}};
   if (rules) doc["sizing_rules"] = RulesToJson(*rules);
   doc["holds"] = holds;
   return doc.dump(2);

@@ -115,7 +115,8 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
   // follow in parameter_name and parameter_unit.
   std::string out =
       "case,group,parameter,parameter_name,parameter_unit"
-      ",Fx,Fy,Fz,Tx,Ty,Tz,p0,a,b,p_min,vl_min,f_min,x_K,y_K,sense,holds,vl_required";
+      ",Fx,Fy,Fz,Tx,Ty,Tz,p0,a,b,p_min,vl_min,f_min,x_K,y_K,sense,holds,vl_required,vl_max,"
+      "vl_upper";
   // Cells are appended one by one rather than with "," + cell: fewer temporaries, and GCC 12
   // raises a false -Wrestrict on the latter (GCC bug 105329).
   auto cell = [&out](const std::string& text) {
@@ -141,6 +142,8 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
     cell(has_f ? std::to_string(c.friction.sense) : std::string());
     cell(c.holds() ? "true" : "false");
     cell(Number(c.needed.required));
+    cell(Number(c.detachment.vl_max));
+    cell(Number(c.needed.upper));
     // Corners are the same for every case of one instance; a short list gives empty cells.
     for (std::size_t i = 0; i < corners.size(); ++i)
       cell(i < c.corners.size() ? Number(c.corners[i].p) : std::string());
@@ -230,7 +233,16 @@ std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
     p.series.push_back(level("operating level vl", 100.0 * instance.hold.vacuum_level));
     if (instance.hold.safety_detach != 1.0)
       p.series.push_back(series("S_detach vl_min", [&](const CaseResult& r) {
-        return 100.0 * instance.hold.safety_detach * r.detachment.vl_min;
+        return 100.0 * r.needed.detach;
+      }));
+    // The window's upper bound, where the vacuum itself lifts a lip (cups of different
+    // stiffness): drawn only where some case has one.
+    const bool bounded = std::any_of(results.begin(), results.end(), [](const CaseResult& r) {
+      return std::isfinite(r.detachment.vl_max);
+    });
+    if (bounded)
+      p.series.push_back(series("vl_max (more vacuum lifts a lip)", [](const CaseResult& r) {
+        return std::isfinite(r.detachment.vl_max) ? 100.0 * r.detachment.vl_max : kNaN;
       }));
     plots.emplace_back("vl_min", std::move(p));
   }

@@ -13,57 +13,171 @@ using detail::Fmt;
 
 std::string Percent(double vl) { return Fmt("%.1f %%", 100.0 * vl); }
 
-// The level a case needs; a NaN (a failed search) counts as the worst.
-double Needs(const CaseResult& r) {
-  return std::isnan(r.needed.required) ? INFINITY : r.needed.required;
-}
-
 std::string SafetyNote(double factor) {
   return factor > 1.0 ? Fmt(" with the safety factor %g", factor) : std::string();
 }
 
-std::string DetachReason(const CaseResult& r, const HoldCriteria& hold,
-                         std::optional<double> vacuum_max) {
-  const std::string name = "load case '" + r.name + "'";
-  const double vl_min = r.detachment.vl_min;
-  if (!std::isfinite(vl_min) || !r.detachment.possible())
-    return "no vacuum holds " + name +
+std::string Name(const CaseResult& r) { return "load case '" + r.name + "'"; }
+
+// What happens above the window's upper bound, after "above X %".
+std::string AboveWhat(const CaseResult& r) {
+  if (r.needed.governs_upper == "slip") return "it slips again (the friction it needs rises)";
+  return "the vacuum itself lifts a lip of cup " + std::to_string(r.detachment.upper_cup);
+}
+
+// "it holds between X % and Y %" for a bounded open window, else "".
+std::string HoldsBetween(const VacuumNeeded& n) {
+  if (!n.open() || !std::isfinite(n.upper)) return {};
+  const auto [lo, hi] = PercentApart(std::max(n.required, 0.0), n.upper);
+  return "it holds between " + lo + " and " + hi;
+}
+
+std::string Between(const VacuumNeeded& n) {
+  const std::string s = HoldsBetween(n);
+  return s.empty() ? s : " (" + s + ")";
+}
+
+// The generator's best level, named when it lies in the window; else where the case holds.
+std::string WouldDo(const VacuumNeeded& n, std::optional<double> vacuum_max) {
+  if (vacuum_max && n.Contains(*vacuum_max))
+    return " (the generator's vacuum.max of " + Percent(*vacuum_max) + " would do)";
+  return Between(n);
+}
+
+// The case holds at no level (!needed.open()).
+std::string NoLevelReason(const CaseResult& r, const HoldCriteria& hold) {
+  const VacuumNeeded& n = r.needed;
+  const Detachment& d = r.detachment;
+  if (n.single_level)
+    return Name(r) + " holds only at exactly " + PercentApart(d.vl_min, hold.vacuum_level).first +
+           " vacuum: below it a lip of cup " + std::to_string(d.cup) +
+           " lifts, above it the vacuum itself lifts a lip of cup " + std::to_string(d.upper_cup) +
+           ", and at that level the lips carry no load: it detaches";
+  if (!std::isfinite(d.vl_min) || (!d.possible() && !std::isfinite(d.vl_max)))
+    return "no vacuum holds " + Name(r) +
            ": the load lifts a lip off the part whatever the vacuum level (move the cups under "
            "the load or reduce it)";
-  const double need = hold.safety_detach * vl_min;
+  if (!std::isfinite(n.upper)) {
+    // Unbounded above: only slip can leave no level (or the need exceeds any level searched).
+    return "no vacuum holds " + Name(r) + ": " +
+           (n.slip ? n.slip->message : std::string("no level keeps every lip pressed"));
+  }
+  const auto [lo, hi] = PercentApart(n.required, n.upper);
+  std::string need = "against " + n.governs + " it needs at least " + lo;
+  if (n.governs == "detach" && hold.safety_detach > 1.0)
+    need += " (" + Fmt("%g", hold.safety_detach) + " x " + Percent(d.vl_min) + ")";
+  else if (n.governs == "slip" && hold.safety_slip > 1.0)
+    need += SafetyNote(hold.safety_slip);
+  return "no vacuum level holds " + Name(r) + ": " + need + ", but above " + hi + " " +
+         AboveWhat(r);
+}
+
+// The operating level lies below the window.
+std::string BelowReason(const CaseResult& r, const HoldCriteria& hold,
+                        std::optional<double> vacuum_max) {
+  const double need = r.needed.detach;
   if (need > 1.0)
-    return "no vacuum holds " + name + ": against detachment it needs " + Percent(need) +
-           " vacuum" + SafetyNote(hold.safety_detach) +
+    return "no vacuum holds " + Name(r) + ": against detachment it needs " +
+           PercentApart(need, 1.0).first + " vacuum" + SafetyNote(hold.safety_detach) +
            ", more than a perfect vacuum (100 %); use more or larger cups, or reduce the load";
-  std::string s = name + " detaches: it needs " + Percent(need) + " vacuum" +
-                  SafetyNote(hold.safety_detach) + ", more than vacuum.level " +
-                  Percent(hold.vacuum_level);
-  if (vacuum_max && need <= *vacuum_max)
-    s += " (the generator's vacuum.max of " + Percent(*vacuum_max) + " would do)";
-  return s;
+  const auto [x, y] = PercentApart(need, hold.vacuum_level);
+  return Name(r) + " detaches: it needs " + x + " vacuum" + SafetyNote(hold.safety_detach) +
+         ", more than vacuum.level " + y + WouldDo(r.needed, vacuum_max);
+}
+
+// The operating level lies above the detachment window: the vacuum lifts a lip.
+std::string AboveReason(const CaseResult& r, const HoldCriteria& hold,
+                        std::optional<double> vacuum_max) {
+  const auto [y, x] = PercentApart(hold.vacuum_level, r.detachment.vl_max);
+  return Name(r) + " detaches at vacuum.level " + y + ", too much vacuum: above " + x +
+         " the vacuum itself lifts a lip of cup " + std::to_string(r.detachment.upper_cup) +
+         WouldDo(r.needed, vacuum_max);
 }
 
 std::string SlipReason(const CaseResult& r, const HoldCriteria& hold,
                        std::optional<double> vacuum_max) {
-  const std::string name = "load case '" + r.name + "'";
   const double mu = hold.friction.value_or(0.0);
-  const std::string needs_f = Fmt("%.3g", hold.safety_slip * r.friction.f_min);
-  std::string s = name + " slips: it needs friction " + needs_f + SafetyNote(hold.safety_slip) +
+  const auto [need_f, have_f] = NumberApart(hold.safety_slip * r.friction.f_min, mu);
+  std::string s = Name(r) + " slips: it needs friction " + need_f + SafetyNote(hold.safety_slip) +
                   " at vacuum.level " + Percent(hold.vacuum_level) + " but part.friction is " +
-                  Fmt("%g", mu);
-  if (!r.needed.slip) return s;
-  const double vl = r.needed.slip->vl;
+                  have_f;
+  const VacuumNeeded& n = r.needed;
+  if (!n.slip) return s;
+  const double vl = n.slip->vl;
   if (!std::isfinite(vl)) return s + ", and no vacuum level lowers the need that far";
   if (vl > 1.0)
-    return s + "; no vacuum holds it: it would take " + Percent(vl) +
+    return s + "; no vacuum holds it: it would take " + PercentApart(vl, 1.0).first +
            ", more than a perfect vacuum (100 %)";
-  s += "; it would hold at " + Percent(vl) + " vacuum";
-  if (vacuum_max && vl <= *vacuum_max)
+  if ((!vacuum_max || !n.Contains(*vacuum_max)) && !HoldsBetween(n).empty())
+    return s + "; " + HoldsBetween(n);
+  s += "; it would hold at " + Percent(n.required) + " vacuum";
+  if (vacuum_max && n.Contains(*vacuum_max))
     s += " (the generator's vacuum.max of " + Percent(*vacuum_max) + " would do)";
   return s;
 }
 
+// Which failing case the sentence is about: first one that no level holds, then the one below
+// its window needing the most vacuum, then one above its window, then one that slips.
+int Rank(const CaseResult& r, const HoldCriteria& hold) {
+  if (!r.needed.open() || !std::isfinite(r.detachment.vl_min)) return 0;
+  if (r.detaches && !(r.needed.detach <= hold.vacuum_level)) return 1;
+  if (r.detaches && hold.vacuum_level > r.detachment.vl_max) return 2;
+  if (r.slips) return 3;
+  return 4;
+}
+
+double Needs(const CaseResult& r) {
+  return std::isnan(r.needed.required) ? INFINITY : r.needed.required;
+}
+
 }  // namespace
+
+std::pair<std::string, std::string> PercentApart(double a, double b) {
+  const auto [x, y] = NumberApart(100.0 * a, 100.0 * b, 1);
+  return {x + " %", y + " %"};
+}
+
+std::pair<std::string, std::string> NumberApart(double a, double b, int decimals) {
+  auto show = [](double v, int d) {
+    if (std::isinf(v)) return std::string(v > 0 ? "infinity" : "-infinity");
+    std::string s = Fmt(("%." + std::to_string(d) + "f").c_str(), v);
+    if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
+    return s;
+  };
+  if (decimals < 0) {
+    // %g with 3 significant digits, more when they would print alike.
+    for (int sig = 3; sig <= 12; ++sig) {
+      const std::string f = "%." + std::to_string(sig) + "g";
+      std::string x = Fmt(f.c_str(), a), y = Fmt(f.c_str(), b);
+      if (a == b || x != y || sig == 12) return {x, y};
+    }
+  }
+  int d = decimals;
+  while (d < 9 && a != b && show(a, d) == show(b, d)) ++d;
+  return {show(a, d), show(b, d)};
+}
+
+std::string NoCommonLevelReason(const std::vector<CaseResult>& results, const HoldCriteria& hold) {
+  const WorstCase w = FindWorst(results);
+  if (w.common_level()) return {};
+  auto find = [&](const std::string& name) -> const CaseResult* {
+    for (const auto& r : results)
+      if (r.name == name) return &r;
+    return nullptr;
+  };
+  if (!w.single_level_case.empty()) {
+    if (const CaseResult* r = find(w.single_level_case)) return NoLevelReason(*r, hold);
+  }
+  const CaseResult* low = find(w.vl_required_case);
+  const CaseResult* high = find(w.vl_upper_case);
+  if (!low || !high) return "no single vacuum level holds every load case";
+  if (low == high || !low->needed.open() || !high->needed.open())
+    return NoLevelReason(!low->needed.open() ? *low : *high, hold);
+  const auto [lo, hi] = PercentApart(w.vl_required, w.vl_upper);
+  return "no single vacuum level holds every load case: " + Name(*low) + " needs at least " + lo +
+         " (against " + low->needed.governs + ") but " + Name(*high) + " holds only up to " + hi +
+         " (above it " + AboveWhat(*high) + ")";
+}
 
 std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const HoldCriteria& hold,
                               std::optional<double> vacuum_max) {
@@ -72,17 +186,25 @@ std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const Hold
   for (const auto& r : results) {
     if (r.holds()) continue;
     ++failing;
-    if (!worst || Needs(r) > Needs(*worst)) worst = &r;
+    if (!worst || Rank(r, hold) < Rank(*worst, hold) ||
+        (Rank(r, hold) == Rank(*worst, hold) && Needs(r) > Needs(*worst)))
+      worst = &r;
   }
   if (!worst) return {};
   const CaseResult& r = *worst;
   std::string s;
-  if (r.detaches || !r.detachment.possible() || !std::isfinite(r.detachment.vl_min))
-    s = DetachReason(r, hold, vacuum_max);
-  else if (r.slips)
-    s = SlipReason(r, hold, vacuum_max);
-  else
-    s = "load case '" + r.name + "' does not hold: " + r.friction.message;
+  switch (Rank(r, hold)) {
+    case 0: s = NoLevelReason(r, hold); break;
+    case 1: s = BelowReason(r, hold, vacuum_max); break;
+    case 2: s = AboveReason(r, hold, vacuum_max); break;
+    case 3: s = SlipReason(r, hold, vacuum_max); break;
+    default: s = Name(r) + " does not hold: " + r.friction.message; break;
+  }
+  // Every case has levels that hold it, but no one level holds them all.
+  if (Rank(r, hold) > 0) {
+    const std::string apart = NoCommonLevelReason(results, hold);
+    if (!apart.empty()) s += "; " + apart;
+  }
   if (failing > 1)
     s += " (" + std::to_string(failing) + " of " + std::to_string(results.size()) +
          " load cases do not hold)";

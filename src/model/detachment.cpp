@@ -108,7 +108,12 @@ struct RatioState {
         any = true;
       }
     } else if (pv < 0.0) {
-      d.vl_max = std::min(d.vl_max, -pl / pv);
+      const double vl = -pl / pv;
+      if (vl < d.vl_max) {
+        d.vl_max = vl;
+        d.upper_cup = cup;
+        d.upper_point = pt;
+      }
     } else if (pl < 0.0) {
       d.vl_min = kInf;
       d.cup = cup;

@@ -45,6 +45,8 @@ std::string CaseResult::failure() const {
     return friction.message;
   if (needed.slip && needed.slip->status == SlipVacuumStatus::kFailed)
     return "vacuum against slip: " + needed.slip->message;
+  if (needed.slip_upper && needed.slip_upper->status == SlipVacuumStatus::kFailed)
+    return "most vacuum against slip: " + needed.slip_upper->message;
   return {};
 }
 
@@ -64,36 +66,61 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
                       gripper.CupLineLoad(i, r.field),
                       MinimumPressureOnCup(gripper, i, r.field)});
   }
-  r.friction = SolveFriction(gripper, r.field, load.wrench, options.friction);
-  r.detaches = !(hold.safety_detach * r.detachment.vl_min <= hold.vacuum_level) ||
-               hold.vacuum_level > r.detachment.vl_max ||
+  const double vl_min = r.detachment.vl_min, vl_max = r.detachment.vl_max;
+  VacuumNeeded& need = r.needed;
+  need.single_level = r.detachment.single_level();
+  if (need.single_level) {
+    // The lips are pressed at one level only, and there they carry (next to) no load: no
+    // friction problem is posed, at the operating level or anywhere (a K solve on pressures
+    // that are rounding residues would fail on noise).
+    r.friction.status = FrictionStatus::kLipsUnloaded;
+    r.friction.message = "the lips are pressed only at one vacuum level, where they carry no load";
+  } else {
+    r.friction = SolveFriction(gripper, r.field, load.wrench, options.friction);
+  }
+  r.detaches = !(hold.safety_detach * vl_min <= hold.vacuum_level) ||
+               hold.vacuum_level > vl_max || need.single_level ||
                r.friction.status == FrictionStatus::kLipsUnloaded;
   r.slips = hold.friction.has_value() && r.friction.ok() &&
             hold.safety_slip * r.friction.f_min > *hold.friction;
 
-  const double vl_min = r.detachment.vl_min;
   r.detach_factor = vl_min > 0.0 ? hold.vacuum_level / vl_min : kInf;
   if (hold.friction && r.friction.ok())
     r.slip_factor = r.friction.f_min > 0.0 ? *hold.friction / r.friction.f_min : kInf;
 
-  // The vacuum needed: S_detach vl_min against detachment, and against slip the level at which
-  // S_slip f_min = mu (MODEL.md "Layout optimisation", hold objective).
-  VacuumNeeded& need = r.needed;
-  need.detach = hold.safety_detach * vl_min;
+  // The window of levels that hold the case (VacuumNeeded): against detachment
+  // [S_detach vl_min, vl_max]; against slip the levels at which S_slip f_min = mu (MODEL.md
+  // "Layout optimisation", hold objective), both ends when vl_max bounds it.
+  need.detach = std::max(vl_min, hold.safety_detach * vl_min);
+  need.detach_upper = vl_max;
   need.required = need.detach;
   need.governs = "detach";
+  need.upper = vl_max;
+  if (std::isfinite(vl_max)) need.governs_upper = "detach";
   if (hold.friction && options.vacuum_needed) {
     const double lo = std::max(vl_min, 0.0);
-    const double hi = std::min(r.detachment.vl_max, options.vl_search_max);
-    if (!std::isfinite(vl_min) || lo > hi) {
+    const double hi = std::min(vl_max, options.vl_search_max);
+    const double f_allow = *hold.friction / hold.safety_slip;
+    if (!std::isfinite(vl_min) || lo > hi || need.single_level) {
       SlipVacuum none;
       none.status = SlipVacuumStatus::kUnreachable;
       none.vl = kInf;
-      none.message = "no vacuum level keeps every lip pressed";
+      none.message = need.single_level
+                         ? "the lips are pressed only at one vacuum level, where they carry no load"
+                         : "no vacuum level keeps every lip pressed";
       need.slip = none;
     } else {
-      need.slip = VacuumAgainstSlip(gripper, load.wrench, *hold.friction / hold.safety_slip, lo,
-                                    hi, options.friction);
+      need.slip = VacuumAgainstSlip(gripper, load.wrench, f_allow, lo, hi, options.friction);
+      const bool found = need.slip->status == SlipVacuumStatus::kSolved ||
+                         need.slip->status == SlipVacuumStatus::kNotBinding;
+      if (found && std::isfinite(vl_max) && need.slip->vl < hi) {
+        need.slip_upper = HighestVacuumAgainstSlip(gripper, load.wrench, f_allow,
+                                                   need.slip->vl, hi, options.friction);
+        if (need.slip_upper->status == SlipVacuumStatus::kSolved && need.slip_upper->vl < need.upper) {
+          need.upper = need.slip_upper->vl;
+          need.governs_upper = "slip";
+        }
+      }
     }
     if (need.slip->vl > need.required) {
       need.required = need.slip->vl;
@@ -123,11 +150,23 @@ WorstCase FindWorst(const std::vector<CaseResult>& results) {
       w.vl_min = r.detachment.vl_min;
       w.vl_min_case = r.name;
     }
-    if (first || r.needed.required > w.vl_required) {
-      w.vl_required = r.needed.required;
+    if (r.detachment.vl_max < w.vl_max) {
+      w.vl_max = r.detachment.vl_max;
+      w.vl_max_case = r.name;
+    }
+    // A NaN (a failed search) counts as the worst.
+    const double need = std::isnan(r.needed.required) ? kInf : r.needed.required;
+    if (first || need > w.vl_required) {
+      w.vl_required = need;
       w.vl_required_case = r.name;
       w.governs = r.needed.governs;
     }
+    if (r.needed.upper < w.vl_upper) {
+      w.vl_upper = r.needed.upper;
+      w.vl_upper_case = r.name;
+      w.governs_upper = r.needed.governs_upper;
+    }
+    if (r.needed.single_level && w.single_level_case.empty()) w.single_level_case = r.name;
     first = false;
     if (r.friction.ok() && (!w.f_min || r.friction.f_min > *w.f_min)) {
       w.f_min = r.friction.f_min;

@@ -59,7 +59,11 @@ SizingComparison CompareSizingRules(const Gripper& gripper, const std::vector<Lo
     c.holding_force = force;
     c.vl_rule = force / force_per_level;
     c.rule_holds = out.vacuum_force >= force;
-    c.model_holds = c.vl_rule >= need.vl_required;
+    c.model_common = need.common_level();
+    c.model_too_much = c.vl_rule > need.vl_upper;
+    c.model_allows = need.vl_upper;
+    c.model_upper_case = need.vl_upper_case;
+    c.model_holds = c.model_common && c.vl_rule >= need.vl_required && !c.model_too_much;
     c.model_case = need.vl_required_case;
     c.model_needs = need.vl_required;
     c.model_governs = need.governs;

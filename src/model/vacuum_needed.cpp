@@ -53,10 +53,11 @@ Sample Evaluate(const Gripper& gripper, const Wrench& load, double vl,
   return s;
 }
 
-}  // namespace
-
-SlipVacuum VacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double f_allow,
-                             double vl_low, double vl_high, const FrictionOptions& options) {
+// The level nearest `from`, going towards `to` (either side of it), at which h = 1 / f_min
+// reaches `target`. In the coordinate u = dir vl (dir = +1 upwards, -1 downwards) h stays
+// concave, so the Newton steps of the upward search serve both ways.
+SlipVacuum Search(const Gripper& gripper, const Wrench& load, double f_allow, double from,
+                  double to, const FrictionOptions& options) {
   SlipVacuum out;
   auto fail = [&](double vl, const std::string& why) {
     std::ostringstream os;
@@ -66,22 +67,24 @@ SlipVacuum VacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double 
     out.message = os.str();
     return out;
   };
-  if (!(vl_low <= vl_high) || !std::isfinite(vl_low))
-    throw std::invalid_argument("VacuumAgainstSlip: need a finite vl_low <= vl_high");
-  Sample lo = Evaluate(gripper, load, vl_low, options);
+  const double dir = to >= from ? 1.0 : -1.0;
+  Sample lo = Evaluate(gripper, load, from, options);
   out.iterations = 1;
   if (lo.unloaded) {
-    // At vl_low = vl_min the lips may carry no load at all (f infinite): start just above it.
-    vl_low += 1e-9 * std::max(1.0, std::abs(vl_low));
-    lo = Evaluate(gripper, load, vl_low, options);
+    // At a bound of the window (vl_min or vl_max) the lips may carry no load at all (f
+    // infinite) or a rounding residue below zero: start just inside it.
+    from += dir * 1e-9 * std::max(1.0, std::abs(from));
+    lo = Evaluate(gripper, load, from, options);
     ++out.iterations;
   }
-  if (!lo.ok) return fail(vl_low, lo.message);
+  if (!lo.ok) return fail(from, lo.message);
   const double target = f_allow > 0.0 ? 1.0 / f_allow : std::numeric_limits<double>::infinity();
   if (lo.no_tangential || lo.h >= target) {
     out.status = SlipVacuumStatus::kNotBinding;
-    out.vl = vl_low;
-    out.message = lo.no_tangential ? "no tangential load" : "friction suffices at the lowest level";
+    out.vl = from;
+    out.message = lo.no_tangential ? "no tangential load"
+                                   : (dir > 0 ? "friction suffices at the lowest level"
+                                              : "friction suffices at the highest level");
     return out;
   }
   if (!std::isfinite(target)) {
@@ -90,55 +93,78 @@ SlipVacuum VacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double 
     out.message = "no friction is available and the load has a tangential part";
     return out;
   }
-  // Bracket [a, b] with h(a) < target; b = +inf until some h(b) >= target is seen.
-  double a = vl_low, b = std::numeric_limits<double>::infinity();
-  Sample sa = lo;
+  // In u = dir vl: bracket [a, b] with h(a) < target; b = +inf until some h(b) >= target.
+  const double u_end = dir * to;
+  double a = dir * from, b = std::numeric_limits<double>::infinity();
+  double ha = lo.h, slope_a = dir * lo.slope;
   const double tol = 1e-10 * target;
+  auto level = [&](double u) { return dir * u; };
   for (int it = 0; it < 200; ++it) {
     double next;
-    if (sa.slope > 0.0) {
-      next = a + (target - sa.h) / sa.slope;  // Newton: from below on a concave h
+    if (slope_a > 0.0) {
+      next = a + (target - ha) / slope_a;  // Newton: from below on a concave h
       if (!(next > a) || next >= b) next = std::isfinite(b) ? 0.5 * (a + b) : 2.0 * next;
     } else {
       next = std::isfinite(b) ? 0.5 * (a + b) : a + std::max(1.0, 2.0 * std::abs(a));
     }
-    if (next > vl_high) {
-      if (a >= vl_high) break;
-      next = vl_high;
+    if (next > u_end) {
+      if (a >= u_end) break;
+      next = u_end;
     }
-    const Sample s = Evaluate(gripper, load, next, options);
+    const Sample s = Evaluate(gripper, load, level(next), options);
     ++out.iterations;
-    if (!s.ok) return fail(next, s.message);
+    if (!s.ok) return fail(level(next), s.message);
     if (s.no_tangential || std::abs(s.h - target) <= tol) {
       out.status = SlipVacuumStatus::kSolved;
-      out.vl = next;
+      out.vl = level(next);
       return out;
     }
     if (s.h < target) {
       a = next;
-      sa = s;
-      if (a >= vl_high) break;
+      ha = s.h;
+      slope_a = dir * s.slope;
+      if (a >= u_end) break;
     } else {
       b = next;
     }
     if (std::isfinite(b) && b - a <= 1e-13 * std::max(1.0, std::abs(b))) {
       out.status = SlipVacuumStatus::kSolved;
-      out.vl = b;
+      out.vl = level(b);
       return out;
     }
   }
   if (std::isfinite(b)) {  // 200 steps without meeting the tolerance: report the bracket
     out.status = SlipVacuumStatus::kSolved;
-    out.vl = b;
-    out.message = "bracketed to [" + std::to_string(a) + ", " + std::to_string(b) + "]";
+    out.vl = level(b);
+    out.message = "bracketed to [" + std::to_string(std::min(level(a), level(b))) + ", " +
+                  std::to_string(std::max(level(a), level(b))) + "]";
     return out;
   }
   out.status = SlipVacuumStatus::kUnreachable;
-  out.vl = std::numeric_limits<double>::infinity();
+  out.vl = dir > 0 ? std::numeric_limits<double>::infinity()
+                   : -std::numeric_limits<double>::infinity();
   std::ostringstream os;
-  os << "the friction needed stays above " << f_allow << " up to vl = " << vl_high;
+  os << "the friction needed stays above " << f_allow << " " << (dir > 0 ? "up" : "down")
+     << " to vl = " << to;
   out.message = os.str();
   return out;
+}
+
+}  // namespace
+
+SlipVacuum VacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double f_allow,
+                             double vl_low, double vl_high, const FrictionOptions& options) {
+  if (!(vl_low <= vl_high) || !std::isfinite(vl_low))
+    throw std::invalid_argument("VacuumAgainstSlip: need a finite vl_low <= vl_high");
+  return Search(gripper, load, f_allow, vl_low, vl_high, options);
+}
+
+SlipVacuum HighestVacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double f_allow,
+                                    double vl_low, double vl_high,
+                                    const FrictionOptions& options) {
+  if (!(vl_low <= vl_high) || !std::isfinite(vl_high))
+    throw std::invalid_argument("HighestVacuumAgainstSlip: need vl_low <= a finite vl_high");
+  return Search(gripper, load, f_allow, vl_high, vl_low, options);
 }
 
 }  // namespace holdfast

@@ -110,7 +110,11 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
             EvaluateCases(Gripper(c.run.cups, p_atm), loads, hold, eval);
         bool solved = true;
         for (const auto& r : results) solved = solved && r.solved();
-        if (solved) c.vl_required = FindWorst(results).vl_required;
+        if (solved) {
+          const WorstCase w = FindWorst(results);
+          if (w.common_level()) c.vl_required = w.vl_required;
+          c.vl_upper = w.vl_upper;
+        }
         c.holds = c.vl_required <= options.vacuum_available;
       }
       if (c.holds) holding_count = n;
@@ -165,15 +169,22 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
   design.holds = b.holds;
   const std::string pick = std::to_string(b.count) + " x " + b.cup;
   if (b.holds) {
-    design.message = pick + " holds at " + Percent(options.vacuum_available) + " vacuum (needs " +
-                     Percent(b.vl_required) + ")";
+    if (b.vl_upper < options.vacuum_available)
+      design.message = pick + " holds between " + Percent(b.vl_required) + " and " +
+                       Percent(b.vl_upper) + " vacuum (more lifts a lip; " +
+                       Percent(options.vacuum_available) + " available)";
+    else
+      design.message = pick + " holds at " + Percent(options.vacuum_available) +
+                       " vacuum (needs " + Percent(b.vl_required) + ")";
     if (range) design.message += ": the fewest cups of " + what + " that hold";
   } else {
     design.message = "no layout of " + what + " holds at " +
                      Percent(options.vacuum_available) + " vacuum: the best, " + pick +
                      ", needs " +
-                     (std::isfinite(b.vl_required) ? Percent(b.vl_required)
-                                                   : std::string("more than any vacuum"));
+                     (std::isfinite(b.vl_required)
+                          ? Percent(b.vl_required)
+                          : std::string("more than any vacuum, or no single level holds every "
+                                        "load case"));
   }
   return design;
 }

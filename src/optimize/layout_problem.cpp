@@ -206,6 +206,16 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
       }
     }
   }
+  if (obj == LayoutObjective::kHold && data_.hold.safety_detach > 1.0) {
+    for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < static_cast<int>(critical_[i].size()); ++j) {
+          rows_.push_back({RowKind::kPressureTop, c, i, j});
+        }
+      }
+    }
+    has_top_rows_ = true;
+  }
   if (slip_rows_) {
     for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
       if (tangential_[c]) {
@@ -227,7 +237,8 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
   const int nv = num_variables();
   for (int r = 0; r < num_constraints(); ++r) {
     const Row& row = rows_[r];
-    if (row.kind == RowKind::kPressure || row.kind == RowKind::kSlip) {
+    if (row.kind == RowKind::kPressure || row.kind == RowKind::kPressureTop ||
+        row.kind == RowKind::kSlip) {
       for (int v = 0; v < nv; ++v) {
         structure_.emplace_back(r, v);
       }
@@ -262,7 +273,9 @@ std::string LayoutProblem::RowName(int r) const {
   std::ostringstream os;
   switch (row.kind) {
     case RowKind::kPressure:
-      os << "pressure, case '" << data_.loads[row.load].name << "', cup " << row.cup << ", point "
+    case RowKind::kPressureTop:
+      os << (row.kind == RowKind::kPressure ? "pressure" : "pressure at the level itself")
+         << ", case '" << data_.loads[row.load].name << "', cup " << row.cup << ", point "
          << row.index;
       break;
     case RowKind::kSlip:
@@ -304,6 +317,8 @@ LayoutValue LayoutProblem::EvaluateLayout(const Eigen::VectorXd& centres) const 
   const WorstCase w = FindWorst(results);
   v.vl_min = w.vl_min;
   v.vl_required = w.vl_required;
+  v.common_level = w.common_level();
+  v.common_detach_level = w.common_detach_level();
   v.f_min = w.f_min.value_or(kInf);
   for (const auto& r : results) {
     if (!r.solved()) {
@@ -314,14 +329,15 @@ LayoutValue LayoutProblem::EvaluateLayout(const Eigen::VectorXd& centres) const 
     }
   }
   switch (data_.objective) {
+    // A level that detaches some other case is no answer: no common level, no finite value.
     case LayoutObjective::kDetach:
-      v.objective = v.vl_min;
+      v.objective = v.common_detach_level ? v.vl_min : kInf;
       break;
     case LayoutObjective::kSlip:
       v.objective = v.f_min;
       break;
     case LayoutObjective::kHold:
-      v.objective = v.vl_required;
+      v.objective = v.common_level ? v.vl_required : kInf;
       break;
   }
   return v;
@@ -434,10 +450,13 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
   }
 
   const int nload = static_cast<int>(data_.loads.size());
-  std::vector<Eigen::Vector3d> fields(nload);
-  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> dfields(nload);
+  std::vector<Eigen::Vector3d> fields(nload), fields_top(has_top_rows_ ? nload : 0);
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> dfields(nload),
+      dfields_top(has_top_rows_ ? nload : 0);
   for (int c = 0; c < nload; ++c) {
     fields[c] = field_at(data_.loads[c].wrench, s_press, ds_press, jac ? &dfields[c] : nullptr);
+    if (has_top_rows_)
+      fields_top[c] = field_at(data_.loads[c].wrench, t, 1.0, jac ? &dfields_top[c] : nullptr);
   }
 
   // The rows are independent: the slip rows (a K solve each) dominate and run on OpenMP
@@ -453,8 +472,10 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
   for (int r = 0; r < nrows; ++r) {
     const Row& row = rows_[r];
     switch (row.kind) {
-      case RowKind::kPressure: {
-        const Eigen::Vector3d& f = fields[row.load];
+      case RowKind::kPressure:
+      case RowKind::kPressureTop: {
+        const bool top = row.kind == RowKind::kPressureTop;
+        const Eigen::Vector3d& f = (top ? fields_top : fields)[row.load];
         const Critical& cr = critical_[row.cup][row.index];
         const double k = data_.cups[row.cup].stiffness;
         const Eigen::Vector2d q = cr.q + x.segment<2>(2 * row.cup);
@@ -467,7 +488,7 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
             dp_df(1) -= cr.r * f(1) / norm;
             dp_df(2) -= cr.r * f(2) / norm;
           }
-          Eigen::RowVectorXd row_d = (k / p_scale_) * dp_df * dfields[row.load];
+          Eigen::RowVectorXd row_d = (k / p_scale_) * dp_df * (top ? dfields_top : dfields)[row.load];
           row_d(2 * row.cup) += k * f(1) / p_scale_;
           row_d(2 * row.cup + 1) += k * f(2) / p_scale_;
           jac->row(r) = row_d;

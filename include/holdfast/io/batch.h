@@ -63,7 +63,11 @@ struct BatchRow {
   std::string source;  ///< its file, relative to DIR
   PartStatus status = PartStatus::kFailed;
   int cups = 0;                        ///< cups placed (0 without a layout)
-  std::optional<double> vl_required;   ///< vacuum needed, fraction of p_atm (with a layout)
+  /// Vacuum needed, fraction of p_atm: the least level that holds every case (with a layout;
+  /// empty when no single level holds them all).
+  std::optional<double> vl_required;
+  /// The most vacuum that holds every case, when bounded (cups of different stiffness).
+  std::optional<double> vl_upper;
   std::optional<double> vacuum_level;  ///< the operating vacuum.level, fraction
   std::optional<double> f_min;         ///< friction needed, worst case (with a layout)
   std::optional<double> mass;          ///< kg, when the instance was read

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "holdfast/geometry/face.h"
@@ -14,15 +15,33 @@
 
 namespace holdfast {
 
-/// Empty when every case holds; otherwise one sentence (no newline) about the case that needs
-/// the most vacuum among those that do not hold, with the numbers that decide it: the vacuum it
-/// needs against detachment or slip (with the safety factor) against `hold.vacuum_level`, or
-/// "no vacuum holds" when it needs more than a perfect vacuum (100 %) or no level at all, or
-/// the friction it needs against `hold.friction`; `vacuum_max` (the generator's best level,
-/// fraction of p_atm) is named when it would do. Ends with how many cases fail when more than
-/// one does. Percentages are of atmospheric pressure.
+/// Empty when every case holds; otherwise one sentence (no newline) about one case that does
+/// not hold, with the numbers that decide it. The case is, in this order: one that no level
+/// holds (its window [S_detach vl_min, vl_max], narrowed by slip, is empty or one level: "no
+/// vacuum level holds", "holds only at exactly X %"); the one below its window that needs the
+/// most vacuum ("needs X, more than vacuum.level Y"); one above its window ("detaches at
+/// vacuum.level Y: above X the vacuum itself lifts a lip"); one that slips (the friction it
+/// needs against part.friction). `vacuum_max` (the generator's best level, fraction of p_atm) is
+/// named when it lies in the case's window; otherwise a bounded window is given. When every case
+/// has a window but they do not meet, NoCommonLevelReason follows. Ends with how many cases
+/// fail when more than one does. Percentages are of atmospheric pressure, printed with the
+/// decimals that keep each stated comparison true (PercentApart).
 std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const HoldCriteria& hold,
                               std::optional<double> vacuum_max = std::nullopt);
+
+/// Empty when one vacuum level holds every case (WorstCase::common_level); otherwise one
+/// sentence: "no single vacuum level holds every load case", naming the case that needs the most
+/// vacuum and the case that allows the least (or the one case whose own window is empty or a
+/// single level), with the two bounds.
+std::string NoCommonLevelReason(const std::vector<CaseResult>& results, const HoldCriteria& hold);
+
+/// Two percentages of p_atm (`a`, `b` are fractions) printed with the same decimals, one
+/// unless more are needed for the two to print differently when they differ: a sentence that
+/// says "needs A, more than B" never prints A and B alike.
+std::pair<std::string, std::string> PercentApart(double a, double b);
+/// The same for plain numbers: `decimals` fixed decimals (at least), or with decimals < 0 three
+/// significant digits (%g), more when needed.
+std::pair<std::string, std::string> NumberApart(double a, double b, int decimals = -1);
 
 /// One sentence for a run that found no layout (`!run.ok()`): N cups of this size with this
 /// margin and gap found no place on the face. "They cannot fit" only with the run's proof;

@@ -4,6 +4,8 @@
 /// MODEL.md "Detachment").
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -40,7 +42,18 @@ struct Detachment {
   double vl_max = std::numeric_limits<double>::infinity();
   int cup = -1;                                     ///< the cup that lifts first as vl falls
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  ///< the lip point that lifts first, m
+  int upper_cup = -1;  ///< the cup the vacuum itself lifts first as vl rises past vl_max
+  Eigen::Vector2d upper_point = Eigen::Vector2d::Zero();  ///< where on its lip, m
+  /// Some level keeps every lip pressed: vl_min <= vl_max.
   [[nodiscard]] bool possible() const { return vl_min <= vl_max; }
+  /// The window [vl_min, vl_max] is one level, closed to within rounding (a width of at most
+  /// 1e-9 of the level): at that level the lips carry (next to) no load anywhere.
+  [[nodiscard]] bool single_level() const {
+    return possible() && std::isfinite(vl_max) &&
+           vl_max - vl_min <= kWindowRounding * std::max(std::abs(vl_min), std::abs(vl_max));
+  }
+  /// The relative width below which a window counts as one level.
+  static constexpr double kWindowRounding = 1e-9;
 };
 
 /// p is affine in vl (p = p_load + vl p_vac), so vl_min = max over lip points of

@@ -33,6 +33,13 @@ struct RuleCheck {
   std::string model_case;       ///< the case that needs the most vacuum (model_needs)
   double model_needs = 0.0;     ///< its nominal vacuum need, fraction of p_atm
   std::string model_governs;    ///< "detach" or "slip"
+  /// vl_rule is above the most vacuum some case allows (its window's upper bound, model_allows,
+  /// in model_upper_case): too much vacuum there. With no level common to the cases, false
+  /// and model_holds false.
+  bool model_too_much = false;
+  double model_allows = 0.0;    ///< that upper bound, fraction of p_atm (+infinity: none)
+  std::string model_upper_case;
+  bool model_common = true;     ///< some level holds every case (nominally)
 };
 
 struct SizingComparison {

@@ -21,7 +21,8 @@ std::string_view ToString(SlipVacuumStatus s);
 struct SlipVacuum {
   SlipVacuumStatus status = SlipVacuumStatus::kFailed;
   /// The smallest operating level vl >= vl_low with f_min(vl) <= f_allow (fraction of p_atm,
-  /// not clipped to 1); +infinity when unreachable, NaN when failed.
+  /// not clipped to 1); +infinity when unreachable, NaN when failed. (For
+  /// HighestVacuumAgainstSlip the largest, -infinity when unreachable.)
   double vl = 0.0;
   int iterations = 0;  ///< K solves used
   std::string message;
@@ -39,5 +40,15 @@ struct SlipVacuum {
 /// Stops at |h - 1/f_allow| <= 1e-10 / f_allow.
 SlipVacuum VacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double f_allow,
                              double vl_low, double vl_high, const FrictionOptions& options = {});
+
+/// The other end of the same window: the largest vl in [vl_low, vl_high] with
+/// f_min(vl) <= f_allow, searched down from vl_high (which must keep every lip pressed: at most
+/// the load's vl_max; at vl_high = vl_max the search starts 1e-9 below it). Needed only when
+/// the vacuum alone unloads some lip point (vl_max finite): there h = 1 / f_min may fall again
+/// as vl rises, and being concave it is at least 1 / f_allow on one interval. kNotBinding: the
+/// friction suffices at vl_high already (vl = vl_high); kUnreachable: nowhere in the range.
+SlipVacuum HighestVacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double f_allow,
+                                    double vl_low, double vl_high,
+                                    const FrictionOptions& options = {});
 
 }  // namespace holdfast

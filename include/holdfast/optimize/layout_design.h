@@ -38,10 +38,14 @@ struct LayoutCandidate {
   std::string cup;     ///< the type's name (catalogue id or "cup")
   int count = 0;
   LayoutRun run;
-  /// The worst case's vacuum needed at the optimised layout (fraction of p_atm); +inf when no
-  /// layout was found.
+  /// The least level that holds every case at the optimised layout (fraction of p_atm); +inf
+  /// when no layout was found or no single level holds every case.
   double vl_required = 0.0;
-  bool holds = false;  ///< run.ok() and vl_required <= vacuum_available
+  /// The most vacuum that holds every case (WorstCase::vl_upper; +inf: no bound).
+  double vl_upper = 0.0;
+  /// run.ok() and a level up to vacuum_available holds every case: vl_required <=
+  /// vacuum_available (and vl_required <= vl_upper).
+  bool holds = false;
 };
 
 struct LayoutDesign {

@@ -10,7 +10,9 @@
 /// with the rows of g, each scaled to be of order one:
 ///   - pressure rows, one per load case c, cup i and critical point q of cup i:
 ///       p_ciq(x) / p_scale >= 0  at the vacuum level s(t): s = t (detach), s = t / S_detach
-///       (hold), s = vl (slip). p = k_i (p0 + a Q_x + b Q_y - r sqrt(a^2 + b^2 + eps^2)) with
+///       (hold), s = vl (slip); in hold mode with S_detach > 1 once more at s = t, so that t
+///       lies in every case's window [max(vl_min, S_detach vl_min), vl_max] (evaluate.h,
+///       VacuumNeeded: the vacuum alone may lift a lip above vl_max). p = k_i (p0 + a Q_x + b Q_y - r sqrt(a^2 + b^2 + eps^2)) with
 ///       (p0, a, b) = M(x)^{-1} (rhs_load + s rhs_vac) the normal solve of gripper.h. A critical
 ///       point is a segment start (r = 0, a polygon vertex) or an arc's centre with its radius:
 ///       exact for circles and for convex lips whose arcs join the segments tangentially
@@ -88,7 +90,13 @@ struct LayoutValue {
   double vl_min = 0.0;       ///< worst-case vl_min, fraction of p_atm
   double f_min = 0.0;        ///< worst-case f_min at the operating level (+inf if undefined)
   double vl_required = 0.0;  ///< worst-case required vacuum (hold), fraction of p_atm
-  double objective = 0.0;    ///< the one of the three the objective names
+  /// One level holds every case (WorstCase::common_level); the detachment windows meet
+  /// (WorstCase::common_detach_level).
+  bool common_level = true;
+  bool common_detach_level = true;
+  /// The one of the three the objective names; +infinity for detach or hold when no single
+  /// level holds every case (the windows do not meet: the layout is infeasible).
+  double objective = 0.0;
   bool solved = true;        ///< false when some K solve failed
 };
 
@@ -152,7 +160,8 @@ class LayoutProblem {
   [[nodiscard]] double length_scale() const { return l_scale_; }
 
  private:
-  enum class RowKind { kPressure, kSlip, kRegion, kGap };
+  // kPressureTop: the pressure rows again at s = t (hold with S_detach > 1), the window's top.
+  enum class RowKind { kPressure, kPressureTop, kSlip, kRegion, kGap };
   struct Row {
     RowKind kind;
     int load = -1;   // load case (pressure, slip)
@@ -177,6 +186,7 @@ class LayoutProblem {
   Eigen::VectorXd lower_, upper_;
   double p_scale_ = 1.0, l_scale_ = 1.0, eps_ = 0.0;
   bool has_slip_rows_ = false;
+  bool has_top_rows_ = false;
   bool slip_rows_ = false;
 };
 
