@@ -40,6 +40,7 @@ holdfast_add_test(layout_run_test)
 holdfast_add_test(layout_design_test)
 holdfast_add_test(batch_test nlohmann_json::nlohmann_json)
 holdfast_add_test(impossible_test nlohmann_json::nlohmann_json)
+holdfast_add_test(vacuum_window_test nlohmann_json::nlohmann_json)
 holdfast_add_test(output_safety_test nlohmann_json::nlohmann_json)
 holdfast_add_test(layout_global_test)
 

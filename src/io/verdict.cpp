@@ -49,7 +49,7 @@ std::string NoLevelReason(const CaseResult& r, const HoldCriteria& hold) {
   const VacuumNeeded& n = r.needed;
   const Detachment& d = r.detachment;
   if (n.single_level)
-    return Name(r) + " holds only at exactly " + PercentApart(d.vl_min, hold.vacuum_level).first +
+    return Name(r) + " holds only at exactly " + Percent(d.vl_min) +
            " vacuum: below it a lip of cup " + std::to_string(d.cup) +
            " lifts, above it the vacuum itself lifts a lip of cup " + std::to_string(d.upper_cup) +
            ", and at that level the lips carry no load: it detaches";
@@ -57,6 +57,14 @@ std::string NoLevelReason(const CaseResult& r, const HoldCriteria& hold) {
     return "no vacuum holds " + Name(r) +
            ": the load lifts a lip off the part whatever the vacuum level (move the cups under "
            "the load or reduce it)";
+  if (!std::isfinite(n.required) && n.governs == "slip") {
+    // The friction never suffices: the slip search reached the window's top.
+    std::string s = "no vacuum level holds " + Name(r) + ": it needs more friction than " +
+                    "part.friction " + Fmt("%g", hold.friction.value_or(0.0)) +
+                    SafetyNote(hold.safety_slip) + " at every level";
+    if (std::isfinite(n.upper)) s += " up to " + Percent(n.upper) + ", above which " + AboveWhat(r);
+    return s;
+  }
   if (!std::isfinite(n.upper)) {
     // Unbounded above: only slip can leave no level (or the need exceeds any level searched).
     return "no vacuum holds " + Name(r) + ": " +

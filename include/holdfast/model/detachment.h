@@ -46,11 +46,13 @@ struct Detachment {
   Eigen::Vector2d upper_point = Eigen::Vector2d::Zero();  ///< where on its lip, m
   /// Some level keeps every lip pressed: vl_min <= vl_max.
   [[nodiscard]] bool possible() const { return vl_min <= vl_max; }
-  /// The window [vl_min, vl_max] is one level, closed to within rounding (a width of at most
-  /// 1e-9 of the level): at that level the lips carry (next to) no load anywhere.
+  /// The window [vl_min, vl_max] is one level, to within rounding (the two ends at most 1e-9
+  /// of the level apart, in either order: rounding may leave vl_min just above vl_max): at that
+  /// level the lips carry (next to) no load anywhere.
   [[nodiscard]] bool single_level() const {
-    return possible() && std::isfinite(vl_max) &&
-           vl_max - vl_min <= kWindowRounding * std::max(std::abs(vl_min), std::abs(vl_max));
+    return std::isfinite(vl_min) && std::isfinite(vl_max) &&
+           std::abs(vl_max - vl_min) <=
+               kWindowRounding * std::max(std::abs(vl_min), std::abs(vl_max));
   }
   /// The relative width below which a window counts as one level.
   static constexpr double kWindowRounding = 1e-9;
