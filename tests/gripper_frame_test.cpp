@@ -1,4 +1,4 @@
-// The normal system in the gripper's own frame (issue 13, item 1). Checked against the model
+// The normal system and the K solve in the gripper's own frame. Checked against the model
 // itself by an exact symmetry: the same gripper and load moved rigidly in the plane (x -> s Q x
 // + t, the load moved with it: F' = s^2 R F, T' = s^3 R T + t x F') and scaled (s from 1 um to
 // 10 m of extent, p_atm kept, so vl is unchanged, line pressures scale by s, f_min is unchanged
@@ -151,8 +151,7 @@ void Compare(const Outcome& base, const Outcome& moved, const Placement& pl, dou
   EXPECT_EQ(moved.p_min.cup, base.p_min.cup);
   worst->p = std::max(worst->p, dpmin);
   // The friction solve (f_min, K) is compared where both sides solved; a status that differs
-  // (the solve not converging on one side) is counted, not asserted: its conditioning is the
-  // friction solve's, not the normal system's (FrictionIsTheSameToo reports it).
+  // (the solve not converging on one side) is counted, and asserted by FrictionIsTheSameToo.
   if (base.friction.status != moved.friction.status) {
     ++worst->status_differs;
     worst->note = moved.friction.message;
@@ -252,25 +251,16 @@ TEST(GripperFrame, MovedRotatedAndScaledGripperGivesTheSameAnswer) {
   MoveEverything(/*friction_checked=*/false, WindowCups(), WindowLoads());
 }
 
-// f_min and K to 1e-9 too. The friction solve's own conditioning (issue 13, beyond item 1) does
-// not yet give them at every placement: measured after the normal system moved to the gripper's
-// frame, over 270 placements f_min agrees to 1e-10 wherever both sides solve, K to 1.2e-9 of
-// the extent (K 3.8 extents from the lips, 1 um gripper 2 cm from O), and for the 1 um gripper
-// 2 cm from O turned by 0.7 rad the K solve stops at residual 1.4e-6 (not converged). So this
-// reports (skips) rather than fails, until that is fixed; the tolerance is not loosened.
+// f_min and K to 1e-9 too: the K solve also runs in the gripper's own frame (the lips, the
+// field and the load's torque moved to the lip centroid). Measured over 270 placements:
+// f_min within 1.1e-10, K within 6.3e-10 of the extent, the same status everywhere.
 TEST(GripperFrame, FrictionIsTheSameToo) {
-  Worst worst = MoveEverything(/*friction_checked=*/false, BaseCups(), BaseLoads());
-  const Worst window = MoveEverything(/*friction_checked=*/false, WindowCups(), WindowLoads());
-  worst.f = std::max(worst.f, window.f);
-  worst.k = std::max(worst.k, window.k);
-  worst.status_differs += window.status_differs;
-  if (!window.note.empty()) worst.note = window.note;
-  if (worst.f > kTol || worst.k > kTol || worst.status_differs > 0)
-    GTEST_SKIP() << "f_min and K are not yet invariant to 1e-9: f_min " << worst.f << ", K "
-                 << worst.k << " of the extent, friction status differs at "
-                 << worst.status_differs << " placements (" << worst.note << ")";
-  EXPECT_LE(worst.f, kTol);
-  EXPECT_LE(worst.k, kTol);
+  for (const Worst& worst : {MoveEverything(/*friction_checked=*/true, BaseCups(), BaseLoads()),
+                             MoveEverything(/*friction_checked=*/true, WindowCups(), WindowLoads())}) {
+    EXPECT_EQ(worst.status_differs, 0) << worst.note;
+    EXPECT_LE(worst.f, kTol);
+    EXPECT_LE(worst.k, kTol);
+  }
 }
 
 // The issue's cases, each against the same cups about O at their own size or at 1 m (the

@@ -30,23 +30,27 @@ inline LoadCase Case(const std::string& name, const std::array<double, 6>& w) {
 /// rectangle) and a triangle, each with its reference point at the origin, in a 0.4 m x 0.3 m
 /// box; three loads with tangential parts and moments of both signs; vl = 0.6, mu = 0.5,
 /// S_detach = 1.3, S_slip = 1.5, gap 0.01 m.
-inline LayoutProblemData MixedShapes(LayoutObjective objective) {
+/// `s` scales every length (forces by s^2 and moments by s^3, so that pressures scale by s and
+/// every row of the NLP is unchanged).
+inline LayoutProblemData MixedShapes(LayoutObjective objective, double s = 1.0) {
   LayoutProblemData d;
-  d.cups.emplace_back(Lip::Circle(0.025, {0, 0}));
-  d.cups.emplace_back(Lip::Square(0.04, {0, 0}, 0.3), 1.5);
-  d.cups.emplace_back(Lip::RoundedRectangle({0.06, 0.03}, 0.015, {0, 0}, 0.7));
-  d.cups.emplace_back(Lip::Polygon({{-0.02, -0.015}, {0.025, -0.01}, {0.0, 0.025}}, {0, 0}, 0.0));
-  d.cups[0].rim = 0.005;
+  d.cups.emplace_back(Lip::Circle(0.025 * s, {0, 0}));
+  d.cups.emplace_back(Lip::Square(0.04 * s, {0, 0}, 0.3), 1.5);
+  d.cups.emplace_back(Lip::RoundedRectangle({0.06 * s, 0.03 * s}, 0.015 * s, {0, 0}, 0.7));
+  d.cups.emplace_back(Lip::Polygon(
+      {{-0.02 * s, -0.015 * s}, {0.025 * s, -0.01 * s}, {0.0, 0.025 * s}}, {0, 0}, 0.0));
+  d.cups[0].rim = 0.005 * s;
   d.p_atm = 100000.0;
-  d.loads = {Case("hang", {3, -2, -60, 1.5, -2.0, 0.4}),
-             Case("tilt", {-25, 10, -20, -3.0, 1.0, -0.8}),
-             Case("swing", {15, 30, -40, 2.0, 2.5, 1.2})};
+  const double f = s * s, t = s * s * s;
+  d.loads = {Case("hang", {3 * f, -2 * f, -60 * f, 1.5 * t, -2.0 * t, 0.4 * t}),
+             Case("tilt", {-25 * f, 10 * f, -20 * f, -3.0 * t, 1.0 * t, -0.8 * t}),
+             Case("swing", {15 * f, 30 * f, -40 * f, 2.0 * t, 2.5 * t, 1.2 * t})};
   d.hold.vacuum_level = 0.6;
   d.hold.friction = 0.5;
   d.hold.safety_detach = 1.3;
   d.hold.safety_slip = 1.5;
-  for (int i = 0; i < 4; ++i) d.regions.push_back(Box(-0.2, 0.2, -0.15, 0.15));
-  d.gap = 0.01;
+  for (int i = 0; i < 4; ++i) d.regions.push_back(Box(-0.2 * s, 0.2 * s, -0.15 * s, 0.15 * s));
+  d.gap = 0.01 * s;
   d.objective = objective;
   return d;
 }

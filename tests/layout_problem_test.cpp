@@ -144,6 +144,29 @@ TEST(LayoutProblem, GapAndRegionRowsAgainstClosedForm) {
   EXPECT_NEAR(q.FootprintRadius(2), 0.03, 1e-15);
 }
 
+TEST(LayoutProblem, RowsDoNotDependOnTheSizeOfTheProblem) {
+  // Every row is dimensionless (pressures over p_scale, lengths over l_scale, f), so the same
+  // problem drawn 1e-5 or 1e3 times as large (lengths s, forces s^2, moments s^3) has the same
+  // rows at the same scaled layout: an exact symmetry, to the rounding of the solves.
+  for (const LayoutObjective objective :
+       {LayoutObjective::kDetach, LayoutObjective::kSlip, LayoutObjective::kHold}) {
+    const LayoutProblem one(MixedShapes(objective));
+    Eigen::VectorXd x(9), g1, gs;
+    x << MixedCentres(), 0.4;
+    one.Evaluate(x, &g1, nullptr);
+    for (const double s : {1e-5, 1e3}) {
+      const LayoutProblem scaled(MixedShapes(objective, s));
+      Eigen::VectorXd xs = x;
+      xs.head(8) *= s;
+      scaled.Evaluate(xs, &gs, nullptr);
+      ASSERT_EQ(gs.size(), g1.size());
+      for (int r = 0; r < g1.size(); ++r)
+        EXPECT_NEAR(gs(r), g1(r), 1e-9 * std::max(1.0, std::abs(g1(r))))
+            << one.RowName(r) << " at scale " << s;
+    }
+  }
+}
+
 TEST(LayoutProblem, ThreadsOverRowsChangeNothing) {
   // The same rows, Jacobian and model values, bit for bit, with the rows on 1 or 3 threads.
   for (auto objective : {LayoutObjective::kSlip, LayoutObjective::kHold}) {

@@ -45,9 +45,9 @@ TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField
 
 namespace {
 
-// The chart of the plane xi' . L' = 1: scaled, centred twist coordinates xi' with
-// xi_gripper = M xi', M = T Sc: Sc = diag(1, 1, 1/extent) makes the three components
-// commensurate, T moves the reference point of the translation part to the lip centroid c.
+// The chart of the plane xi' . L' = 1 in the gripper's own frame (origin at the lip centroid
+// c, where the local lips, field and load are given): xi_local = M xi' with
+// M = diag(1, 1, 1/extent), which makes the three components commensurate.
 struct Chart {
   Eigen::Matrix3d m;
   Eigen::Vector3d l;      // L' = M^T L
@@ -55,15 +55,10 @@ struct Chart {
   Eigen::Matrix<double, 3, 2> n;  // orthonormal basis of L'^perp
 };
 
-Chart MakeChart(const Gripper& gripper, const Wrench& load) {
+Chart MakeChart(double ext, const Wrench& local_load) {
   Chart c;
-  const Eigen::Vector2d cen = gripper.LipCentroid();
-  const double ext = gripper.Extent();
-  Eigen::Matrix3d t = Eigen::Matrix3d::Identity();
-  t(0, 2) = cen.y();
-  t(1, 2) = -cen.x();
-  c.m = t * Eigen::Vector3d(1.0, 1.0, 1.0 / ext).asDiagonal();
-  const Eigen::Vector3d lg(load.force.x(), load.force.y(), load.torque.z());
+  c.m = Eigen::Vector3d(1.0, 1.0, 1.0 / ext).asDiagonal();
+  const Eigen::Vector3d lg(local_load.force.x(), local_load.force.y(), local_load.torque.z());
   c.l = c.m.transpose() * lg;
   c.xi0 = c.l / c.l.squaredNorm();
   const Eigen::Vector3d lh = c.l.normalized();
@@ -73,6 +68,22 @@ Chart MakeChart(const Gripper& gripper, const Wrench& load) {
   c.n.col(0) = e1;
   c.n.col(1) = lh.cross(e1);
   return c;
+}
+
+// D, its gradient and Hessian over the local lips (Gripper::LocalLips) under a field about c.
+TwistIntegrals LocalTwistIntegrals(const Gripper& gripper, const PressureField& local_field,
+                                   const Eigen::Vector3d& xi, bool with_hessian) {
+  TwistIntegrals total;
+  const auto& cups = gripper.cups();
+  for (std::size_t i = 0; i < cups.size(); ++i) {
+    const double k = cups[i].stiffness;
+    AffineLinePressure pr;
+    pr.c = k * local_field.p0;
+    pr.g = k * Eigen::Vector2d(local_field.a, local_field.b);
+    for (const auto& piece : gripper.LocalLips()[i].pieces())
+      total += IntegrateTwist(piece, pr, xi, with_hessian);
+  }
+  return total;
 }
 
 struct Eval {
@@ -108,7 +119,16 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
     sol.message = std::move(reason);
     return sol;
   }
-  const Chart chart = MakeChart(gripper, load);
+  // Solved in the gripper's own frame (origin at the lip centroid c): the lips, the field and
+  // the load's torque moved to c, so that velocities |v(P)| near K and the integrals do not
+  // cancel terms of order |c| (a small gripper drawn far from O).
+  const Eigen::Vector2d cen = gripper.LipCentroid();
+  const double ext = gripper.Extent();
+  const PressureField local_field{field.p0 + field.a * cen.x() + field.b * cen.y(), field.a,
+                                  field.b};
+  Wrench local_load = load;
+  local_load.torque.z() -= cen.x() * load.force.y() - cen.y() * load.force.x();
+  const Chart chart = MakeChart(ext, local_load);
   // No tangential load: |(Fx, Fy, Tz/extent)| negligible next to the normal line load.
   if (!(chart.l.norm() > 1e-14 * n_total)) {
     sol.status = FrictionStatus::kNoTangentialLoad;
@@ -118,7 +138,7 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
   auto evaluate = [&](const Eigen::Vector2d& z, bool with_h) {
     Eval e;
     e.xi_prime = chart.xi0 + chart.n * z;
-    e.t = GripperTwistIntegrals(gripper, field, chart.m * e.xi_prime, with_h);
+    e.t = LocalTwistIntegrals(gripper, local_field, chart.m * e.xi_prime, with_h);
     e.phi = e.t.d;
     const Eigen::Vector3d gp = chart.m.transpose() * e.t.g;
     e.grad = chart.n.transpose() * gp;
@@ -178,20 +198,19 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
   sol.iterations = it;
   sol.residual = cur.residual;
   sol.f_min = 1.0 / cur.phi;
-  const Eigen::Vector3d xi = chart.m * cur.xi_prime;  // gripper frame
-  const double ext = gripper.Extent();
-  const Eigen::Vector3d scaled(xi.x(), xi.y(), xi.z() * ext);
-  sol.twist = scaled.normalized();
+  const Eigen::Vector3d xi = chart.m * cur.xi_prime;  // about c
+  // The twist about O: v(O) = v(c) + omega z x (O - c).
+  const Eigen::Vector3d xi_o(xi.x() + xi.z() * cen.y(), xi.y() - xi.z() * cen.x(), xi.z());
+  sol.twist = Eigen::Vector3d(xi_o.x(), xi_o.y(), xi_o.z() * ext).normalized();
   // Translation when the turning part of the velocity over the lips is below 1e-12 of the
   // sliding part: K lies more than 1e12 extents away.
-  const Eigen::Vector2d cen = gripper.LipCentroid();
-  const Eigen::Vector2d v_at_c(xi.x() - xi.z() * cen.y(), xi.y() + xi.z() * cen.x());
+  const Eigen::Vector2d v_at_c(xi.x(), xi.y());
   if (std::abs(xi.z()) * ext <= 1e-12 * v_at_c.norm()) {
     sol.translation = true;
     sol.sense = 0;
   } else {
     sol.translation = false;
-    sol.k = Eigen::Vector2d(-xi.y() / xi.z(), xi.x() / xi.z());
+    sol.k = cen + Eigen::Vector2d(-xi.y() / xi.z(), xi.x() / xi.z());
     sol.sense = xi.z() > 0 ? 1 : -1;
   }
   if (cur.residual <= options.tolerance || (stalled && cur.residual <= options.accept_tolerance)) {

@@ -70,6 +70,7 @@ Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), 
     const Lip local = cup.lip.Transformed(Eigen::Matrix2d::Identity(), -lip_centroid_);
     areas_.push_back(local.Area());
     centroid_offsets_.push_back(local.AreaCentroid());
+    local_lips_.push_back(local);
   }
   // Moments about c of coordinates in units of the extent, computed from the pieces moved to
   // the frame (no cancellation of large moments about O); dl stays in metres (Scaled by k L).

@@ -68,6 +68,9 @@ class Gripper {
   [[nodiscard]] double Extent() const { return extent_; }
   /// Centroid of the stiffness-weighted lip length, m: the origin of the normal system's frame.
   [[nodiscard]] const Eigen::Vector2d& LipCentroid() const { return lip_centroid_; }
+  /// Each cup's lip moved by -LipCentroid() (m): the lips in the gripper's own frame, where
+  /// their coordinates are of the order of the extent wherever the gripper is drawn.
+  [[nodiscard]] const std::vector<Lip>& LocalLips() const { return local_lips_; }
 
  private:
   /// The field about O from the right-hand side in the gripper's frame (rows eq. 17, 18, 19
@@ -83,6 +86,7 @@ class Gripper {
   std::vector<double> areas_;
   std::vector<LipMoments> cup_moments_;  // stiffness-weighted, per cup
   std::vector<Eigen::Vector2d> centroid_offsets_;  // area centroid minus LipCentroid(), m
+  std::vector<Lip> local_lips_;
   PressureField vacuum_field_;
   Eigen::Vector2d lip_centroid_;
   double extent_ = 0.0;
