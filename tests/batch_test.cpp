@@ -127,11 +127,17 @@ int ExpectedExit(const std::vector<Row>& rows) {
   return code;
 }
 
+// The tests that run parts of the shared part library skip, with one line, in a clone that
+// stands alone (CI has the library beside the repository and runs them).
+#define REQUIRE_REAL_PARTS()                                                              \
+  if (!fs::is_directory(kRealParts))                                                      \
+  GTEST_SKIP() << "the part library (or-datasets) is not beside the repository at "       \
+               << kRealParts.lexically_normal().string()
+
 class BatchTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_TRUE(fs::is_regular_file(kBinary)) << kBinary << " is not built";
-    ASSERT_TRUE(fs::is_directory(kRealParts)) << kRealParts << " (the shared part library) is missing";
     tmp_ = fs::temp_directory_path() /
            ("holdfast_batch_test_" + std::to_string(getpid()) + "_" +
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -158,7 +164,10 @@ class BatchTest : public ::testing::Test {
 // The batch's own bad input: exit 2 and one line on stderr naming the file and the field.
 TEST_F(BatchTest, BadDefaultsGiveOneLineNamingFileAndField) {
   const fs::path dir = kSourceDir / "tests" / "bad_defaults";
-  CopyReal("ALBANO/dxf", 1, tmp_ / "parts");
+  // One bundled drawing (any DXF face: the defaults are refused before it is read).
+  fs::create_directories(tmp_ / "parts");
+  fs::copy_file(kSourceDir / "instances" / "library" / "sheet_metal" / "hexagon_blank_350.dxf",
+                tmp_ / "parts" / "hexagon_blank_350.dxf");
   int checked = 0;
   for (const std::vector<std::string>& line : ManifestLines(dir / "MANIFEST", 3)) {
     const std::string &file = line[0], &field = line[1], &substring = line[2];
@@ -260,6 +269,7 @@ TEST_F(BatchTest, BundledDefaultsAreCleanAndRun) {
 // over their edges): one row per part found,
 // each with a verdict and, without a layout, its reason; the exit status from the rows.
 TEST_F(BatchTest, LibraryAndRealPartsGiveOneRowEach) {
+  REQUIRE_REAL_PARTS();
   const fs::path parts = tmp_ / "parts";
   fs::create_directories(parts / "library");
   fs::copy(kSourceDir / "instances" / "library", parts / "library", fs::copy_options::recursive);
@@ -345,6 +355,7 @@ TEST_F(BatchTest, LibraryAndRealPartsGiveOneRowEach) {
 // A broken part is a row with its one-line reason; the others run; files that are not parts
 // (the data sets' own JSON) are listed, not run.
 TEST_F(BatchTest, BadPartIsARowAndOthersContinue) {
+  REQUIRE_REAL_PARTS();
   const fs::path parts = tmp_ / "parts";
   CopyReal("ALBANO/dxf", 1, parts);
   fs::copy_file(kSourceDir / "tests" / "dxf" / "open_loop.dxf", parts / "open_loop.dxf");
@@ -396,6 +407,7 @@ TEST_F(BatchTest, InstanceContradictingTheDefaultsWins) {
 // a rerun skips it, and a redrawn file makes it run again with the new face (its mass, from the
 // defaults' areal density, changes with the area).
 TEST_F(BatchTest, RedrawnDrawingOfAJsonInstanceRunsAgain) {
+  REQUIRE_REAL_PARTS();
   std::vector<fs::path> real;
   for (const auto& e : fs::directory_iterator(kRealParts / "ALBANO" / "dxf"))
     if (e.path().extension() == ".dxf") real.push_back(e.path());
@@ -470,6 +482,7 @@ Stamp StampOf(const fs::path& p) {
 // bytes), and the summary is the one of an uninterrupted run (seconds aside, which the resumed
 // run takes from the records).
 TEST_F(BatchTest, SigkillThenResumeLosesAndRecomputesNothing) {
+  REQUIRE_REAL_PARTS();
   const fs::path parts = tmp_ / "parts";
   CopyReal("ALBANO/dxf", 6, parts);
   const fs::path out = tmp_ / "out", reference = tmp_ / "reference";
