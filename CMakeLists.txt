@@ -40,3 +40,25 @@ endif()
 if(HOLDFAST_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# cmake --install: the layers' static libraries, the public headers, the command line and a
+# CMake package (find_package(holdfast CONFIG), target holdfast::holdfast).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS holdfast holdfast_geometry holdfast_model holdfast_optimize holdfast_io
+                holdfast_runs
+        EXPORT holdfastTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS holdfast_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/holdfast DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(HOLDFAST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/holdfast)
+install(EXPORT holdfastTargets NAMESPACE holdfast:: DESTINATION ${HOLDFAST_CMAKE_DIR})
+configure_package_config_file(cmake/holdfastConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/holdfastConfig.cmake
+                              INSTALL_DESTINATION ${HOLDFAST_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/holdfastConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/holdfastConfig.cmake
+              ${PROJECT_BINARY_DIR}/holdfastConfigVersion.cmake
+        DESTINATION ${HOLDFAST_CMAKE_DIR})

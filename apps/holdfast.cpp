@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "holdfast/io/batch.h"
+#include "holdfast/runs/batch.h"
 #include "holdfast/io/catalog.h"
 #include "holdfast/io/gripper_picture.h"
 #include "holdfast/io/instance.h"
 #include "holdfast/io/layout_output.h"
-#include "holdfast/io/part_run.h"
+#include "holdfast/runs/part_run.h"
 #include "holdfast/io/report_table.h"
 #include "holdfast/io/result_json.h"
 #include "holdfast/io/sweep_output.h"

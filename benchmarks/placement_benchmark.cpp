@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "holdfast/geometry/placement_region.h"
+#include "holdfast/model/cup.h"
 
 namespace {
 

@@ -1,12 +1,45 @@
-# One library, sources listed by stage of the data flow:
-# geometry -> model -> io.
-add_library(holdfast
+# The library as its layers, bottom up, one static library each:
+#   geometry -> model -> optimize -> io -> runs
+# (the runs: one part optimised with its outputs and verdict, a batch over a part library).
+# Each layer compiles against a folder of links to its own headers and those of the layers
+# below it (public headers under include/holdfast/<layer>, internal ones under src/<layer>), so
+# an #include that climbs a layer does not compile. holdfast::holdfast is all of them.
+set(HOLDFAST_LAYERS geometry model optimize io runs)
+
+# holdfast_layer(NAME SOURCES...): the library holdfast_NAME on the layers below it.
+function(holdfast_layer name)
+  set(stage ${PROJECT_BINARY_DIR}/layers/${name})
+  file(MAKE_DIRECTORY ${stage}/include/holdfast ${stage}/src)
+  list(FIND HOLDFAST_LAYERS ${name} top)
+  foreach(i RANGE ${top})
+    list(GET HOLDFAST_LAYERS ${i} below)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/include/holdfast/${below})
+      file(CREATE_LINK ${PROJECT_SOURCE_DIR}/include/holdfast/${below}
+           ${stage}/include/holdfast/${below} SYMBOLIC)
+    endif()
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${below} ${stage}/src/${below} SYMBOLIC)
+  endforeach()
+  add_library(holdfast_${name} STATIC ${ARGN})
+  add_library(holdfast::${name} ALIAS holdfast_${name})
+  target_compile_features(holdfast_${name} PUBLIC cxx_std_20)
+  target_compile_options(holdfast_${name} PRIVATE ${HOLDFAST_WARNINGS})
+  target_include_directories(holdfast_${name}
+    PUBLIC $<BUILD_INTERFACE:${stage}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${stage}/src)
+  set_target_properties(holdfast_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
+                                                   EXPORT_NAME ${name})
+endfunction()
+
+holdfast_layer(geometry
   geometry/lip.cpp
   geometry/lip_moments.cpp
   geometry/face.cpp
   geometry/face_cgal.cpp
   geometry/placement_region.cpp
-  geometry/region_query.cpp
+  geometry/region_query.cpp)
+target_link_libraries(holdfast_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
+
+holdfast_layer(model
   model/wrench.cpp
   model/load_case.cpp
   model/motion.cpp
@@ -17,14 +50,27 @@ add_library(holdfast
   model/friction_convex.cpp
   model/evaluate.cpp
   model/vacuum_needed.cpp
-  model/sizing_rule.cpp
+  model/sizing_rule.cpp)
+target_link_libraries(holdfast_model PUBLIC holdfast_geometry
+                      PRIVATE PkgConfig::IPOPT OpenMP::OpenMP_CXX)
+
+holdfast_layer(optimize
   optimize/layout_problem.cpp
   optimize/ipopt_layout.cpp
   optimize/nlopt_layout.cpp
   optimize/layout_optimizer.cpp
   optimize/packing.cpp
   optimize/layout_run.cpp
-  optimize/layout_design.cpp
+  optimize/layout_design.cpp)
+target_link_libraries(holdfast_optimize PUBLIC holdfast_model
+                      PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT OpenMP::OpenMP_CXX)
+
+# The cup catalogue, compiled in so that the binary needs no data file at run time.
+set(HOLDFAST_CATALOG_FILE ${PROJECT_SOURCE_DIR}/instances/catalog/cups.json)
+file(READ ${HOLDFAST_CATALOG_FILE} HOLDFAST_CATALOG_JSON)
+configure_file(io/builtin_catalog.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HOLDFAST_CATALOG_FILE})
+holdfast_layer(io
   io/atomic_file.cpp
   io/input_error.cpp
   io/input_file.cpp
@@ -39,28 +85,22 @@ add_library(holdfast
   io/gripper_picture.cpp
   io/sweep_output.cpp
   io/layout_output.cpp
-  io/part_run.cpp
-  io/batch.cpp
-  io/verdict.cpp
-)
-add_library(holdfast::holdfast ALIAS holdfast)
-
-# The cup catalogue, compiled in so that the binary needs no data file at run time.
-set(HOLDFAST_CATALOG_FILE ${PROJECT_SOURCE_DIR}/instances/catalog/cups.json)
-file(READ ${HOLDFAST_CATALOG_FILE} HOLDFAST_CATALOG_JSON)
-configure_file(io/builtin_catalog.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HOLDFAST_CATALOG_FILE})
-target_compile_features(holdfast PUBLIC cxx_std_20)
-target_compile_options(holdfast PRIVATE ${HOLDFAST_WARNINGS})
-target_include_directories(holdfast PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                    PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(holdfast PUBLIC HOLDFAST_VERSION="${PROJECT_VERSION}")
-target_link_libraries(holdfast
-  PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json PkgConfig::IPOPT PkgConfig::NLOPT PkgConfig::CAIRO OpenMP::OpenMP_CXX)
-target_link_libraries(holdfast PRIVATE CGAL::CGAL)
+  io/verdict.cpp)
+target_compile_definitions(holdfast_io PUBLIC HOLDFAST_VERSION="${PROJECT_VERSION}")
 # dxflib (Debian libdxflib-dev) ships no CMake config: one header directory and one library.
 find_path(DXFLIB_INCLUDE_DIR dxflib/dl_dxf.h REQUIRED)
 find_library(DXFLIB_LIBRARY dxflib REQUIRED)
-target_include_directories(holdfast SYSTEM PRIVATE ${DXFLIB_INCLUDE_DIR})
-target_link_libraries(holdfast PRIVATE ${DXFLIB_LIBRARY})
+target_include_directories(holdfast_io SYSTEM PRIVATE ${DXFLIB_INCLUDE_DIR})
+target_link_libraries(holdfast_io PUBLIC holdfast_optimize
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO ${DXFLIB_LIBRARY})
+
+holdfast_layer(runs
+  runs/part_run.cpp
+  runs/batch.cpp)
+target_link_libraries(holdfast_runs PUBLIC holdfast_io
+                      PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+
+add_library(holdfast INTERFACE)
+target_link_libraries(holdfast INTERFACE holdfast_runs)
+set_target_properties(holdfast PROPERTIES EXPORT_NAME holdfast)
+add_library(holdfast::holdfast ALIAS holdfast)

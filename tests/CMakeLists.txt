@@ -48,3 +48,30 @@ holdfast_add_test(layout_global_test)
 add_executable(attack_no_layout tools/attack_no_layout.cpp)
 target_compile_options(attack_no_layout PRIVATE ${HOLDFAST_WARNINGS})
 target_link_libraries(attack_no_layout PRIVATE holdfast::holdfast nlohmann_json::nlohmann_json)
+
+# The layers' include boundaries (src/CMakeLists.txt): a file that includes a header of a layer
+# above its own does not compile against that layer's include path (the compiler finds no such
+# header), and one that stays within its layer compiles (the control).
+function(holdfast_layer_test name layer)
+  add_test(NAME layers.${name}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+            -I${PROJECT_BINARY_DIR}/layers/${layer}/include
+            -I${PROJECT_BINARY_DIR}/layers/${layer}/src
+            "-I$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+            ${CMAKE_CURRENT_SOURCE_DIR}/layers/${name}.cpp
+    COMMAND_EXPAND_LISTS)
+  if(ARGN)
+    set_tests_properties(layers.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${ARGN}: No such file")
+  endif()
+endfunction()
+holdfast_layer_test(climbs_geometry_to_model geometry "holdfast/model/cup.h")
+holdfast_layer_test(climbs_model_to_optimize model "holdfast/optimize/layout_problem.h")
+holdfast_layer_test(climbs_optimize_to_io_internal optimize "io/format_number.h")
+holdfast_layer_test(climbs_io_to_runs io "holdfast/runs/part_run.h")
+holdfast_layer_test(stays_in_model model)
+
+# Another CMake project builds against this build installed (cmake --install) and runs.
+add_test(NAME install.downstream_program
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/downstream_work)
+set_tests_properties(install.downstream_program PROPERTIES TIMEOUT 600)

@@ -22,6 +22,7 @@
 
 #include "canonical_problems.h"
 #include "holdfast/geometry/placement_region.h"
+#include "holdfast/model/cup.h"
 
 namespace holdfast {
 namespace {

@@ -1,6 +1,7 @@
 // Placement regions and the exact layout check: closed forms of insets and grown holes, and
 // CheckLayout (exact distances) as the independent reference for sampled positions.
 #include "holdfast/geometry/placement_region.h"
+#include "holdfast/model/cup.h"
 
 #include <gtest/gtest.h>
 

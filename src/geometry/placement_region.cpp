@@ -424,7 +424,7 @@ Relation Relate(const Shape& a, double ra, const Shape& b, double rb, double nee
   return r;
 }
 
-std::string CupLabel(const std::vector<Cup>& cups, size_t i) {
+std::string CupLabel(const std::vector<Footprint>& cups, size_t i) {
   std::string s = "cup " + std::to_string(i);
   if (!cups[i].name.empty()) s += " (" + cups[i].name + ")";
   return s;
@@ -456,21 +456,19 @@ bool PlacementRegion::Contains(const Eigen::Vector2d& p, double slack) const {
   return false;
 }
 
-Cup PlaceCup(const Cup& cup, const Eigen::Vector2d& position, double angle) {
+Lip PlaceLip(const Lip& lip, const Eigen::Vector2d& position, double angle) {
   const Eigen::Matrix2d q = detail::Rotation(angle);
-  Cup placed = cup;
-  placed.lip = cup.lip.Transformed(q, position - q * cup.lip.center());
-  return placed;
+  return lip.Transformed(q, position - q * lip.center());
 }
 
-double FootprintBoundingRadius(const Cup& cup) {
+double FootprintBoundingRadius(const Footprint& cup) {
   const detail::Core core = detail::FootprintCore(cup.lip, cup.rim);
   double r = 0.0;
   for (const auto& p : core.points) r = std::max(r, (p - cup.lip.center()).norm());
   return r + core.radius;
 }
 
-ConvexPiece PairExclusionZone(const Cup& a, double angle_a, const Cup& b, double angle_b,
+ConvexPiece PairExclusionZone(const Footprint& a, double angle_a, const Footprint& b, double angle_b,
                               double gap, const PlacementOptions& options) {
   using namespace detail;
   std::string why;
@@ -493,7 +491,7 @@ ConvexPiece PairExclusionZone(const Cup& a, double angle_a, const Cup& b, double
   return MakePiece(std::vector<Point>(polygon.vertices_begin(), polygon.vertices_end()));
 }
 
-PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double angle,
+PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, double angle,
                                        double margin, const PlacementOptions& options) {
   using namespace detail;
   std::string why;
@@ -505,7 +503,7 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
   if (face.outer.size() < 3) throw std::invalid_argument("face outline needs >= 3 vertices");
 
   // The footprint with the margin, reference point at the origin, turned by the angle.
-  const Cup at_origin = PlaceCup(cup, Eigen::Vector2d::Zero(), angle);
+  const Footprint at_origin = PlaceCup(cup, Eigen::Vector2d::Zero(), angle);
   const Core core = FootprintCore(at_origin.lip, at_origin.rim);
   const double grow = core.radius + margin;
   PlacementRegion region;
@@ -620,7 +618,8 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double 
   return region;
 }
 
-LayoutCheck CheckLayout(const Face& face, const std::vector<Cup>& cups, double margin, double gap) {
+LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, double margin,
+                        double gap) {
   using namespace detail;
   if (!(std::isfinite(margin) && margin >= 0.0 && std::isfinite(gap) && gap >= 0.0))
     throw std::invalid_argument("margin and gap must be finite and >= 0 m");

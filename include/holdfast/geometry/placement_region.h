@@ -42,7 +42,7 @@
 #include <vector>
 
 #include "holdfast/geometry/face.h"
-#include "holdfast/model/cup.h"
+#include "holdfast/geometry/footprint.h"
 
 namespace holdfast {
 
@@ -104,16 +104,24 @@ struct PlacementRegion {
   [[nodiscard]] bool Contains(const Eigen::Vector2d& p, double slack = 0.0) const;
 };
 
-/// The cup moved so that its lip centre is `position` (m) and turned by `angle` (rad) about that
-/// centre, relative to the cup as given: x -> position + R(angle) (x - cup.lip.center()).
-Cup PlaceCup(const Cup& cup, const Eigen::Vector2d& position, double angle);
+/// The lip moved so that its centre is `position` (m) and turned by `angle` (rad) about that
+/// centre, relative to the lip as given: x -> position + R(angle) (x - lip.center()).
+Lip PlaceLip(const Lip& lip, const Eigen::Vector2d& position, double angle);
+
+/// A footprint, or a Cup or anything else built on one, moved by PlaceLip (the rest kept).
+template <class F>
+F PlaceCup(const F& cup, const Eigen::Vector2d& position, double angle) {
+  F placed = cup;
+  placed.lip = PlaceLip(cup.lip, position, angle);
+  return placed;
+}
 
 /// Radius (m) of the smallest disc about the lip centre holding the footprint (lip grown by rim).
 /// Two cups whose centres are at least FootprintBoundingRadius(a) + FootprintBoundingRadius(b) +
 /// gap apart keep the gap whatever their angles: the smooth constraint |c_a - c_b|^2 >= (R_a +
 /// R_b + g)^2 for the optimiser. For round cups R is the lip radius plus the rim and the
 /// constraint is exact; for others it is conservative (CheckLayout is the exact test).
-double FootprintBoundingRadius(const Cup& cup);
+double FootprintBoundingRadius(const Footprint& cup);
 
 /// The exclusion zone of two cups at fixed angles, for a linear gap constraint between non-round
 /// cups: with d = c_a - c_b the difference of their centres (m), the footprints of `a` turned by
@@ -123,7 +131,7 @@ double FootprintBoundingRadius(const Cup& cup);
 /// N-gon within PlacementOptions::tolerance), so it holds Z: any row k with
 /// a.row(k) d >= b(k) is a sufficient linear constraint (choose one row per pair, as one piece per
 /// cup for containment). For two round cups Z is the disc |d| < R_a + R_b + gap.
-ConvexPiece PairExclusionZone(const Cup& a, double angle_a, const Cup& b, double angle_b,
+ConvexPiece PairExclusionZone(const Footprint& a, double angle_a, const Footprint& b, double angle_b,
                               double gap, const PlacementOptions& options = {});
 
 /// The region of `cup`'s reference point, turned by `angle` (rad) about its centre, where its
@@ -132,7 +140,7 @@ ConvexPiece PairExclusionZone(const Cup& a, double angle_a, const Cup& b, double
 /// taken counter-clockwise for the sums). An empty region is data (with a
 /// message); negative margin or invalid options throw std::invalid_argument, a lip that is not
 /// of the core-plus-disc form throws GeometryError.
-PlacementRegion ComputePlacementRegion(const Face& face, const Cup& cup, double angle,
+PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, double angle,
                                        double margin, const PlacementOptions& options = {});
 
 /// Result of CheckLayout.
@@ -163,6 +171,12 @@ struct LayoutCheck {
 /// and inclusion tests. Shapes whose cores touch count as overlapping, so with zero margin, gap
 /// and rim a polygon lip touching the outline (or another polygon lip) is reported although it
 /// keeps the required distance 0.
-LayoutCheck CheckLayout(const Face& face, const std::vector<Cup>& cups, double margin, double gap);
+LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, double margin,
+                        double gap);
+/// The same for cups (or anything built on a Footprint).
+template <class F>
+LayoutCheck CheckLayout(const Face& face, const std::vector<F>& cups, double margin, double gap) {
+  return CheckLayout(face, std::vector<Footprint>(cups.begin(), cups.end()), margin, gap);
+}
 
 }  // namespace holdfast

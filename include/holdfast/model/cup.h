@@ -1,31 +1,26 @@
 #pragma once
 /// @file
-/// A suction cup: its lip, its relative lip stiffness and its vacuum circuit.
+/// A suction cup: its footprint (lip and rim), its relative lip stiffness and its vacuum circuit.
 
 #include <string>
 #include <utility>
 
-#include "holdfast/geometry/lip.h"
+#include "holdfast/geometry/footprint.h"
 
 namespace holdfast {
 
-struct Cup {
+/// A cup: its footprint (lip, rim, name) with its physics.
+struct Cup : Footprint {
   /// A cup on the shared generator with no rim.
   Cup(Lip lip_in, double stiffness_in = 1.0, std::string name_in = {})
-      : lip(std::move(lip_in)), stiffness(stiffness_in), name(std::move(name_in)) {}
+      : Footprint(std::move(lip_in), 0.0, std::move(name_in)), stiffness(stiffness_in) {}
 
-  Lip lip;                 ///< placed in the gripper frame
   double stiffness = 1.0;  ///< relative lip stiffness k_i (> 0); all equal is the paper's case
-  std::string name;        ///< for reports; may be empty
   /// This cup's vacuum level relative to the gripper's operating level: vl_i = vacuum_ratio vl
   /// (MODEL.md "Normal pressure"). 1 for every cup on one shared generator (the default); a cup
   /// on its own circuit at level vl_i has vl_i / vl. vl_min and the vacuum needed are then the
   /// operating level at which the cups, every circuit scaled in proportion, start to lift.
   double vacuum_ratio = 1.0;
-  /// Width of the cup's body beyond its lip, m: the footprint that must lie on the part's face is
-  /// the lip grown by `rim` (0: the lip itself). A catalogue cup's outer diameter minus its lip
-  /// (effective) diameter, halved.
-  double rim = 0.0;
   /// The catalogue entry this cup came from, empty for a cup given by its geometry.
   std::string catalog_id;
 };

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "holdfast/io/part_run.h"
+#include "holdfast/runs/part_run.h"
 
 namespace holdfast {
 

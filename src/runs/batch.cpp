@@ -1,4 +1,4 @@
-#include "holdfast/io/batch.h"
+#include "holdfast/runs/batch.h"
 
 #include <omp.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "holdfast/io/part_run.h"
+#include "holdfast/runs/part_run.h"
 
 #include <algorithm>
 #include <array>
