@@ -1,4 +1,4 @@
-// The holdfast command line (INTERFACE.md): analyze, sweep, catalog, optimize, batch.
+// The holdfast command line (docs/outputs.md): analyze, sweep, catalog, optimize, batch.
 //
 // Exit status: 0 the design holds; 1 it does not (the report is still written); 2 bad input,
 // one line on stderr naming the file, the field and the problem; 3 internal or solver failure.
@@ -173,7 +173,7 @@ struct OptimizeArgs {
   std::string fault;  // hidden: nan | throw | nan-nlopt | nan-ipopt (tests of the failure paths)
 };
 
-// The exit status of a part's verdict (INTERFACE.md).
+// The exit status of a part's verdict (docs/outputs.md).
 int PartExit(holdfast::PartStatus s) {
   switch (s) {
     case holdfast::PartStatus::kHolds:

@@ -50,7 +50,8 @@ holdfast_layer(model
   model/friction_convex.cpp
   model/evaluate.cpp
   model/vacuum_needed.cpp
-  model/sizing_rule.cpp)
+  model/sizing_rule.cpp
+  model/pressure_fence.cpp)
 target_link_libraries(holdfast_model PUBLIC holdfast_geometry
                       PRIVATE PkgConfig::IPOPT OpenMP::OpenMP_CXX)
 

@@ -1,4 +1,4 @@
-// `holdfast batch` (INTERFACE.md) through the real binary on real DXF faces of
+// `holdfast batch` (docs/outputs.md) through the real binary on real DXF faces of
 // ../shared/parts/or-datasets and the project's instances/library: one row per part found, the
 // verdicts and masses against closed forms, resume after SIGKILL against an uninterrupted run,
 // bad defaults against the one-line error contract (tests/bad_defaults/MANIFEST), and a
@@ -116,7 +116,7 @@ std::vector<std::vector<std::string>> ManifestLines(const fs::path& file, std::s
   return lines;
 }
 
-// The exit status INTERFACE.md gives a batch, from the statuses of its rows.
+// The exit status docs/outputs.md gives a batch, from the statuses of its rows.
 int ExpectedExit(const std::vector<Row>& rows) {
   int code = 0;
   for (const Row& r : rows) {

@@ -1,5 +1,5 @@
 #pragma once
-// Canonical problems shared by the tests (STYLE.md: one header every back end reuses).
+// Canonical problems shared by the tests (one header every back end reuses).
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -9,7 +9,7 @@
 
 namespace holdfast::testing {
 
-/// The paper's example (section 3, MODEL.md "Reproducing the paper"): square cup L = 0.2 m at O,
+/// The paper's example (section 3, docs/model.md "Reproducing the paper"): square cup L = 0.2 m at O,
 /// G = (0.162, 0, -0.424) m, Mg = 333 N, p_atm = 97 500 Pa, vl = 0.64, tilt about X.
 struct PaperExample {
   static constexpr double kSide = 0.2;
@@ -32,7 +32,7 @@ struct PaperExample {
     pose.angle_deg = beta_deg;
     return MakePoseCase("tilt", Part(), pose, kG);
   }
-  /// Eq. 33 with MODEL.md's reading: vl_min = (Mg/L^2)[3(|z_G sin b| + |x_G cos b|)/L + |cos b|] / p_atm.
+  /// Eq. 33 with docs/model.md's reading: vl_min = (Mg/L^2)[3(|z_G sin b| + |x_G cos b|)/L + |cos b|] / p_atm.
   static double Eq33(double beta_deg) {
     const double b = beta_deg * std::numbers::pi / 180.0, L = kSide;
     return kWeight / (L * L) *

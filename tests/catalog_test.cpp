@@ -96,7 +96,7 @@ TEST(CatalogTest, InstanceCupFromTheCatalogIsPlacedAndTurned) {
 }
 
 TEST(CatalogTest, PerCupVacuumLevelIsARatioToTheOperatingLevel) {
-  // MODEL.md: F_V,i = vl_i p_atm A_i; a cup with its own level 0.3 at an operating level 0.6
+  // docs/model.md: F_V,i = vl_i p_atm A_i; a cup with its own level 0.3 at an operating level 0.6
   // has vacuum_ratio 0.5 and half the force of its twin on the shared generator.
   const Instance inst = ParseInstance(R"({"environment": {"p_atm": 100000},
       "cups": [{"shape": "circle", "diameter": 0.05, "center": [-0.1, 0]},

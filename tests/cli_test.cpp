@@ -1,6 +1,6 @@
-// The `holdfast` command against INTERFACE.md's contract: exit codes, the one-line error on bad
+// The `holdfast` command against docs/outputs.md's contract: exit codes, the one-line error on bad
 // input (tests/bad_input/MANIFEST), and the `analyze --json` document of the paper's example
-// checked against MODEL.md's "Reproducing the paper" numbers.
+// checked against docs/model.md's "Reproducing the paper" numbers.
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <sys/wait.h>
@@ -186,9 +186,9 @@ TEST_F(CliTest, PaperExampleJsonMatchesModelNumbers) {
          {"name", "wrench", "p0", "a", "b", "p_min", "vl_min", "f_min", "K", "holds"})
       EXPECT_TRUE(c.contains(key)) << c.value("name", "?") << " lacks '" << key << "'";
 
-  // MODEL.md "Reproducing the paper", beta = 90 deg at vl = 0.64: p0 = 3120 N/m,
+  // docs/model.md "Reproducing the paper", beta = 90 deg at vl = 0.64: p0 = 3120 N/m,
   // b = -26 474 N/m^2, lower corner pressure 473 N/m; f = 0.290 and K = (-0.080, -0.072) m from
-  // both the K solve and the convex check. Tolerances: the digits MODEL.md quotes.
+  // both the K solve and the convex check. Tolerances: the digits docs/model.md quotes.
   const nlohmann::json* c90 = FindCase(doc, "tilt@90");
   ASSERT_NE(c90, nullptr);
   const auto& t90 = *c90;
@@ -204,16 +204,16 @@ TEST_F(CliTest, PaperExampleJsonMatchesModelNumbers) {
   ASSERT_TRUE(t90["K"].is_array() && t90["K"].size() == 2u) << t90["K"];
   EXPECT_NEAR(t90["K"][0].get<double>(), -0.080, 0.001);
   EXPECT_NEAR(t90["K"][1].get<double>(), -0.072, 0.001);
-  EXPECT_NEAR(t90["vl_min"].get<double>(), 0.543, 0.001);  // INTERFACE.md's example
+  EXPECT_NEAR(t90["vl_min"].get<double>(), 0.543, 0.001);  // docs/outputs.md's example
   EXPECT_EQ(t90["holds"], true);
 
-  // beta = 0: the weight only pulls off, no tangential load: f = 0 and no K (MODEL.md).
+  // beta = 0: the weight only pulls off, no tangential load: f = 0 and no K (docs/model.md).
   const nlohmann::json* c0 = FindCase(doc, "tilt@0");
   ASSERT_NE(c0, nullptr);
   ASSERT_TRUE((*c0)["f_min"].is_number()) << (*c0)["f_min"];
   EXPECT_EQ((*c0)["f_min"].get<double>(), 0.0);
   EXPECT_TRUE((*c0)["K"].is_null()) << (*c0)["K"];
-  EXPECT_NEAR((*c0)["p0"].get<double>(), 2704.0, 1.0);  // MODEL.md: 2704 N/m (paper: 2710)
+  EXPECT_NEAR((*c0)["p0"].get<double>(), 2704.0, 1.0);  // docs/model.md: 2704 N/m (paper: 2710)
 
   // vl_min (eq. 33) peaks at 61.6 % near beta = 61.7 deg: tilt@62 on the 1 deg grid.
   ASSERT_TRUE(doc.contains("worst") && doc["worst"].is_object());

@@ -107,7 +107,7 @@ std::string Describe(const Lip& lip, const Wrench& w, double vl) {
 }
 
 TEST(FrictionConvexTest, PaperExampleAtNinetyDegrees) {
-  // MODEL.md "Reproducing the paper": with Mg = 333 N the model gives f = 0.290 and
+  // docs/model.md "Reproducing the paper": with Mg = 333 N the model gives f = 0.290 and
   // K = (-0.080, -0.072) m at beta = 90, vl = 0.64 (the paper's 0.306 and (-0.078, -0.074)
   // correspond to Mg of about 347 N); and the K solve to 1e-4 relative.
   const Gripper g = PaperExample::MakeGripper();
@@ -421,7 +421,7 @@ TEST(FrictionConvexTest, AgreesWithKSolveOnMultiCupGrippers) {
 }
 
 TEST(FrictionConvexTest, NoTangentialLoad) {
-  // Fx = Fy = Tz = 0: f = 0 without calling Ipopt (MODEL.md "Known cases").
+  // Fx = Fy = Tz = 0: f = 0 without calling Ipopt (docs/model.md "Known cases").
   const Gripper g = PaperExample::MakeGripper();
   const Wrench w = PaperExample::Tilt(0).wrench;
   const ConvexFrictionResult c = SolveFrictionConvex(g, g.Solve(w, PaperExample::kVl), w);

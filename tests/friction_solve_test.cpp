@@ -75,7 +75,7 @@ TEST(FrictionSolveTest, DetachedLipIsReported) {
 }
 
 TEST(FrictionSolveTest, PaperExampleAtNinetyDegrees) {
-  // MODEL.md: f = 0.290 and K = (-0.080, -0.072) m (1 mm) with Mg = 333 N; the paper prints
+  // docs/model.md: f = 0.290 and K = (-0.080, -0.072) m (1 mm) with Mg = 333 N; the paper prints
   // 0.306 and (-0.078, -0.074), which correspond to Mg of about 347 N (see README).
   const Gripper g = PaperExample::MakeGripper();
   const Wrench w = PaperExample::Tilt(90).wrench;
@@ -89,7 +89,7 @@ TEST(FrictionSolveTest, PaperExampleAtNinetyDegrees) {
 }
 
 // The dissipation of a twist by 80 000 plain Gauss points: independent of the solver's closed
-// forms. Any twist xi gives the lower bound f_min >= xi . L / D(xi) (the dual of MODEL.md's convex
+// forms. Any twist xi gives the lower bound f_min >= xi . L / D(xi) (the dual of docs/model.md's convex
 // statement), with equality at the optimum.
 double DenseLowerBound(const Gripper& g, const PressureField& f, const Wrench& w,
                        const Eigen::Vector3d& xi) {

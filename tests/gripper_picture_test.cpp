@@ -166,7 +166,7 @@ LoadCase MixedLoad(double mass) {
 }
 
 TEST(FencePolyline, PaperCaseIsLongerOnTheHighPressureSide) {
-  // MODEL.md "Reproducing the paper": at vl = 0.64, beta = 90, p = 5767 N/m along y = -0.1 and
+  // docs/model.md "Reproducing the paper": at vl = 0.64, beta = 90, p = 5767 N/m along y = -0.1 and
   // 473 N/m along y = +0.1 (a = 0); 1 N/m is the rounding of those figures.
   const PaperCase c;
   const double scale = 1e-5;  // m per N/m
@@ -250,7 +250,7 @@ TEST(FencePolyline, NegativePressureGoesInward) {
 
 TEST(FrictionDirection, BalancesTheTangentialLoad) {
   // The arrows drawn are f p t(P): integrated over the lips they must balance the tangential
-  // load, Fx + f \int p t_x dl = 0 and Fy + f \int p t_y dl = 0 (MODEL.md "Slip"). Checked for
+  // load, Fx + f \int p t_x dl = 0 and Fy + f \int p t_y dl = 0 (docs/model.md "Slip"). Checked for
   // the paper's case (K inside the lip) and the mixed gripper, by Gauss sampling of the lips
   // (the pressure is smooth, t has a kink only at K: 1e-4 of |Ft| covers the quadrature).
   const PaperCase paper;

@@ -205,7 +205,7 @@ TEST(GripperTest, OneCupAnywhereEqualsTheSingleCupModel) {
 }
 
 TEST(GripperTest, OneSquareCupClosedForms) {
-  // MODEL.md "Normal pressure" and "Detachment" for one square cup of side L centred at O: the
+  // docs/model.md "Normal pressure" and "Detachment" for one square cup of side L centred at O: the
   // lips' wrench on the part is F_Z = -4 p0 L, T_X = -(2/3) b L^3, T_Y = (2/3) a L^3, which
   // under the load alone (vl = 0) balances it: p0 = Fz / (4 L), b = 3 Tx / (2 L^3),
   // a = -3 Ty / (2 L^3). The vacuum adds vl p_atm L^2 / (4 L) to p0 (eq. 17), and

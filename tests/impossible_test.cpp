@@ -1,4 +1,4 @@
-// Impossible designs are results (issue 6 item 2, INTERFACE.md exit 1): a vacuum too weak for
+// Impossible designs are results (issue 6 item 2, docs/outputs.md exit 1): a vacuum too weak for
 // the load, a load that pulls harder than any vacuum, friction that no vacuum makes enough, and
 // cups that do not fit on the face. Each runs the real binary and expects exit 1, the report
 // (table, JSON or report.md) still written, and one sentence with the deciding numbers. The

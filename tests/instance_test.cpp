@@ -1,4 +1,4 @@
-// The instance file of INTERFACE.md: values read back, unit scaling, sweep expansion, and one
+// The instance file of docs/outputs.md: values read back, unit scaling, sweep expansion, and one
 // InputError with the right field for each class of bad input.
 #include "holdfast/io/instance.h"
 
@@ -77,7 +77,7 @@ class TempDir {
 };
 
 TEST(InstanceTest, PaperExampleValues) {
-  // The numbers of instances/paper_example.json (MODEL.md "Reproducing the paper").
+  // The numbers of instances/paper_example.json (docs/model.md "Reproducing the paper").
   const Instance inst = LoadInstance(kSourceDir / "instances" / "paper_example.json");
   EXPECT_EQ(inst.name, "paper-example");
   EXPECT_DOUBLE_EQ(inst.length_unit, 1.0);
@@ -102,7 +102,7 @@ TEST(InstanceTest, PaperExampleValues) {
   EXPECT_TRUE(inst.warnings.empty());
 
   ASSERT_EQ(inst.loads.size(), 91u);
-  // beta = 90: F = (0, -Mg, 0), T = (Mg z_G, 0, -Mg x_G) (MODEL.md; INTERFACE.md's example).
+  // beta = 90: F = (0, -Mg, 0), T = (Mg z_G, 0, -Mg x_G) (docs/model.md; docs/outputs.md's example).
   const LoadCase& last = inst.loads.back();
   EXPECT_EQ(last.name, "tilt@90");
   EXPECT_NEAR(last.wrench.force.x(), 0.0, 1e-12);
@@ -801,7 +801,7 @@ TEST(InstanceTest, AMillionVertexFaceLoadsInSeconds) {
   EXPECT_NEAR(Area(*inst.face), 0.5 * n * std::sin(2 * kPi / n), 1e-9);
 }
 
-// part.areal_density / density with thickness instead of mass and com (INTERFACE.md `batch`),
+// part.areal_density / density with thickness instead of mass and com (docs/outputs.md `batch`),
 // checked against the closed form of a 500 x 400 mm plate with a 100 x 100 mm hole whose
 // centre is at (150, 100) mm: area 0.2 - 0.01 = 0.19 m^2; centroid (0 * 0.2 - 0.15 * 0.01) /
 // 0.19 = -0.0078947 m in x and likewise -0.0052632 m in y.

@@ -1,6 +1,6 @@
 #pragma once
-// Canonical layout problems shared by layout_problem_test and layout_optimizer_test (STYLE.md:
-// one header every back end reuses).
+// Canonical layout problems shared by layout_problem_test and layout_optimizer_test (one header
+// every back end reuses).
 #include <array>
 #include <string>
 

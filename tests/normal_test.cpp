@@ -14,7 +14,7 @@ namespace {
 using testing::PaperExample;
 
 TEST(NormalTest, PaperTable1AtNinetyDegrees) {
-  // MODEL.md's checked numbers (paper Table 1): p0 = 3120 N/m, a = 0, b = -26 474 N/m^2 (0.2 %),
+  // docs/model.md's checked numbers (paper Table 1): p0 = 3120 N/m, a = 0, b = -26 474 N/m^2 (0.2 %),
   // corner pressures 5767 and 473 N/m (0.5 %).
   const Gripper g = PaperExample::MakeGripper();
   const PressureField f = g.Solve(PaperExample::Tilt(90).wrench, PaperExample::kVl);
@@ -33,13 +33,13 @@ TEST(NormalTest, PaperTable1AtNinetyDegrees) {
 }
 
 TEST(NormalTest, PaperP0AtZeroDegrees) {
-  // Paper: p0 = 2710 N/m at beta = 0; the model with Mg = 333 N: 2704 N/m (MODEL.md).
+  // Paper: p0 = 2710 N/m at beta = 0; the model with Mg = 333 N: 2704 N/m (docs/model.md).
   const Gripper g = PaperExample::MakeGripper();
   EXPECT_NEAR(g.Solve(PaperExample::Tilt(0).wrench, PaperExample::kVl).p0, 2704.0, 0.5);
 }
 
 TEST(NormalTest, GravityWrenchSigns) {
-  // MODEL.md: F = (0, -Mg sin b, -Mg cos b), T = (Mg z_G sin b, Mg x_G cos b, -Mg x_G sin b);
+  // docs/model.md: F = (0, -Mg sin b, -Mg cos b), T = (Mg z_G sin b, Mg x_G cos b, -Mg x_G sin b);
   // the paper's printed eq. 30 has the opposite sign of T_X.
   const double b = 0.7;
   PoseSpec pose;
@@ -55,7 +55,7 @@ TEST(NormalTest, GravityWrenchSigns) {
 }
 
 TEST(NormalTest, VlMinEqualsEq33AtEveryAngle) {
-  // Eq. 33 (MODEL.md's reading) at every degree, 1e-9 relative; peak 61.6 % near 61.7 deg, and
+  // Eq. 33 (docs/model.md's reading) at every degree, 1e-9 relative; peak 61.6 % near 61.7 deg, and
   // 61.2 % at the paper's 69 deg.
   const Gripper g = PaperExample::MakeGripper();
   double best = 0, best_beta = 0;
@@ -65,7 +65,7 @@ TEST(NormalTest, VlMinEqualsEq33AtEveryAngle) {
     if (vl > best) { best = vl; best_beta = beta; }
   }
   // Closed-form peak of eq. 33 on [0, 90]: (Mg / (L^2 p_atm)) |(3 z_G / L, 3 x_G / L + 1)| =
-  // 0.61698 at tan(beta) = 3 |z_G| / (3 x_G + L) (61.66 deg). MODEL.md's "61.6 %" is this value
+  // 0.61698 at tan(beta) = 3 |z_G| / (3 x_G + L) (61.66 deg). docs/model.md's "61.6 %" is this value
   // truncated; to the nearest tenth it is 61.7 %.
   const double L = PaperExample::kSide;
   const double peak = PaperExample::kWeight / (L * L * PaperExample::kPatm) *
@@ -78,7 +78,7 @@ TEST(NormalTest, VlMinEqualsEq33AtEveryAngle) {
 }
 
 TEST(NormalTest, CircleMinimumPressureClosedForm) {
-  // MODEL.md: over a circle of radius r at c the minimum is k (p0 + a c_x + b c_y - r |(a, b)|).
+  // docs/model.md: over a circle of radius r at c the minimum is k (p0 + a c_x + b c_y - r |(a, b)|).
   const double r = 0.04, k = 1.7;
   const Eigen::Vector2d c(0.03, -0.02);
   const Gripper g({Cup{Lip::Circle(r, c), k, ""}}, 1e5);

@@ -104,7 +104,7 @@ inline RunResult RunHoldfast(const std::vector<std::string>& args, const RunOpti
   return r;
 }
 
-// INTERFACE.md: bad input gives exactly one line on stderr.
+// docs/outputs.md: bad input gives exactly one line on stderr.
 inline void ExpectOneLine(const std::string& err) {
   EXPECT_FALSE(err.empty());
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;

@@ -238,7 +238,7 @@ Wrench BalancedBy(const std::vector<Cup>& cups, double x) {
     const Eigen::Vector2d at = c.lip.AreaCentroid();
     fz -= f;  // Fz + sum F_V = 0 ...
     tx -= f * at.y();  // Tx + sum F_V y_i = 0
-    ty += f * at.x();  // Ty - sum F_V x_i = 0 (MODEL.md "Normal pressure")
+    ty += f * at.x();  // Ty - sum F_V x_i = 0 (docs/model.md "Normal pressure")
   }
   return Wrench::FromArray({0.2, 0.1, fz, tx, ty, 0.01});
 }
@@ -324,7 +324,7 @@ TEST(VacuumWindow, NumbersPrintedApartKeepTheirOrder) {
 
 TEST(VacuumWindow, SlipSentenceStatesTheFrictionItNeedsAndAHoldingLevel) {
   // One square cup of side L pushed sideways by F: pure translation, f_min = F / (vl p_atm L^2)
-  // (MODEL.md, eq. 8); it holds from vl = F / (mu p_atm L^2) with mu = 0.5.
+  // (docs/model.md, eq. 8); it holds from vl = F / (mu p_atm L^2) with mu = 0.5.
   HoldCriteria hold = Level(0.3);
   hold.friction = 0.5;
   const CaseResult r = OneSquare("side", {1000, 0, 0, 0, 0, 0}, hold);

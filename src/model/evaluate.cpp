@@ -89,7 +89,7 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
     r.slip_factor = r.friction.f_min > 0.0 ? *hold.friction / r.friction.f_min : kInf;
 
   // The window of levels that hold the case (VacuumNeeded): against detachment
-  // [S_detach vl_min, vl_max]; against slip the levels at which S_slip f_min = mu (MODEL.md
+  // [S_detach vl_min, vl_max]; against slip the levels at which S_slip f_min = mu (docs/model.md
   // "Layout optimisation", hold objective), both ends when vl_max bounds it.
   need.detach = std::max(vl_min, hold.safety_detach * vl_min);
   need.detach_upper = vl_max;

@@ -418,7 +418,7 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
   const double ext = gripper.Extent();
   const auto& cups = gripper.cups();
 
-  // The cone |tau| <= f p requires p >= 0 (MODEL.md "Detachment"): with a lip point lifted
+  // The cone |tau| <= f p requires p >= 0 (docs/model.md "Detachment"): with a lip point lifted
   // there is no friction problem to solve. Same threshold as SolveFriction. N is exact from the
   // stiffness-weighted lip moments (eq. 17's \int p dl).
   const double n_total = gripper.TotalLineLoad(field);  // N

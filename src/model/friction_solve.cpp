@@ -226,4 +226,16 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
   return sol;
 }
 
+Eigen::Vector2d FrictionDirection(const FrictionSolution& friction, const Eigen::Vector2d& point) {
+  if (friction.status != FrictionStatus::kSolved) return Eigen::Vector2d::Zero();
+  if (friction.translation) {
+    const Eigen::Vector2d slide(friction.twist.x(), friction.twist.y());
+    return slide.norm() > 0.0 ? Eigen::Vector2d(-slide.normalized()) : Eigen::Vector2d::Zero();
+  }
+  const Eigen::Vector2d d = point - friction.k;
+  const double r = d.norm();
+  if (!(r > 0.0)) return Eigen::Vector2d::Zero();
+  return friction.sense * Eigen::Vector2d(d.y(), -d.x()) / r;
+}
+
 }  // namespace holdfast

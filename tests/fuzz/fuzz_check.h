@@ -1,5 +1,5 @@
 #pragma once
-// What every parser target checks of a rejection: INTERFACE.md's one line naming the file.
+// What every parser target checks of a rejection: docs/outputs.md's one line naming the file.
 #include <cstdio>
 #include <cstdlib>
 #include <string>

@@ -1,6 +1,6 @@
 // libFuzzer target: the instance parser (ParseInstance) on arbitrary bytes.
 //
-// The contract checked (INTERFACE.md, instance.h): every input either parses or throws
+// The contract checked (docs/outputs.md, instance.h): every input either parses or throws
 // holdfast::InputError whose message is one line starting with the source name. Any other
 // exception escapes and libFuzzer reports it (it would be exit 3, "internal error", instead of
 // exit 2); ASan and UBSan report memory errors and undefined behaviour. Relative DXF and

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The part's face: the surface the cups hold, a polygon with holes in the gripper frame's XY
-/// plane (MODEL.md "Layout optimisation"), with keep-out zones the lips must not touch.
+/// plane (docs/model.md "Layout optimisation"), with keep-out zones the lips must not touch.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

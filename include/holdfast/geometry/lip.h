@@ -4,7 +4,7 @@
 ///
 /// A lip is a closed chain of pieces, each a straight segment or a circular arc, in the gripper
 /// frame (metres), oriented counter-clockwise so that it encloses a positive area. Every shape
-/// of MODEL.md ("Lips") maps onto this form: a circle is one arc, a square, a rectangle or a
+/// of docs/model.md ("Lips") maps onto this form: a circle is one arc, a square, a rectangle or a
 /// polygon are segments, a rounded rectangle (oval, slot cup) is four segments and four arcs.
 
 #include <Eigen/Core>
@@ -42,7 +42,7 @@ struct LipPiece {
   [[nodiscard]] Eigen::Vector2d PointAt(double t) const;
 };
 
-/// The named lip shapes of INTERFACE.md.
+/// The named lip shapes of docs/outputs.md.
 enum class LipShape { kCircle, kSquare, kRectangle, kRoundedRectangle, kPolygon };
 
 /// "circle", "square", "rectangle", "rounded_rectangle", "polygon".
@@ -79,7 +79,7 @@ class Lip {
   [[nodiscard]] double Length() const;
   /// Enclosed area A (m^2), on which the vacuum acts.
   [[nodiscard]] double Area() const;
-  /// Centroid of the enclosed area, m: where the vacuum force acts (MODEL.md).
+  /// Centroid of the enclosed area, m: where the vacuum force acts (docs/model.md).
   [[nodiscard]] Eigen::Vector2d AreaCentroid() const;
   /// Largest distance from the area centroid to the lip, m: a length scale of the cup.
   [[nodiscard]] double Radius() const;

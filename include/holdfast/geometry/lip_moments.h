@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Line moments of a lip: the integrals the normal model needs (MODEL.md "Normal pressure").
+/// Line moments of a lip: the integrals the normal model needs (docs/model.md "Normal pressure").
 
 #include "holdfast/geometry/lip.h"
 

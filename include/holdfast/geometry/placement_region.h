@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Where a cup may go on the part's face (issue 4 item 2, MODEL.md "Layout optimisation"), and the
+/// Where a cup may go on the part's face (docs/model.md "Layout optimisation"), and the
 /// exact check that a layout keeps every footprint on the face and the footprints apart.
 ///
 /// Conventions (all lengths in metres, angles in radians):

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The part's face from a DXF drawing (INTERFACE.md `part.face.dxf`, `batch` DXF faces), read
+/// The part's face from a DXF drawing (docs/outputs.md `part.face.dxf`, `batch` DXF faces), read
 /// with dxflib: closed LWPOLYLINE / POLYLINE (bulges are arcs), chains of LINE, ARC and open
 /// polylines joined end to end into closed loops, CIRCLE. The largest closed loop (by area) is
 /// the outline, the loops inside it are holes; a loop outside the outline is an error (one part

@@ -3,7 +3,7 @@
 /// The picture of a gripper under one load case: the paper's Fig. 16 for many cups.
 ///
 /// Every lip is drawn true to scale in the gripper's XY plane (equal axes, mm). Around each lip
-/// the normal line pressure at the operating level, p(x, y) = k_i (p0 + a x + b y) (MODEL.md
+/// the normal line pressure at the operating level, p(x, y) = k_i (p0 + a x + b y) (docs/model.md
 /// "Normal pressure"), is drawn as a fence: the offset curve P + s p(P) n(P), with n(P) the
 /// outward unit normal of the lip and one scale s (m per N/m) for all cups, filled with a colour
 /// map of p (colour bar in N/m). Negative pressure (the lip lifts) goes inward, in a warning
@@ -23,6 +23,7 @@
 #include "holdfast/geometry/placement_region.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/gripper.h"
+#include "holdfast/model/pressure_fence.h"
 #include "holdfast/model/pressure_field.h"
 
 namespace holdfast {
@@ -53,29 +54,6 @@ struct GripperPictureOptions {
   /// Says which field is wrong and why.
   bool IsValid(std::string* why) const;
 };
-
-/// One point of a pressure fence.
-struct FencePoint {
-  Eigen::Vector2d base = Eigen::Vector2d::Zero();    ///< the lip point P, m
-  Eigen::Vector2d normal = Eigen::Vector2d::Zero();  ///< outward unit normal n(P)
-  double p = 0.0;                                    ///< k (p0 + a x + b y) at P, N/m
-  Eigen::Vector2d tip = Eigen::Vector2d::Zero();     ///< P + scale p n, m
-};
-
-/// The fence of one lip in model coordinates: tip = P + scale k (p0 + a x + b y) n(P) at lip
-/// points P taken counter-clockwise, piece by piece (`samples_per_piece` points on each piece,
-/// ends included, as in GripperPictureOptions). At a corner, where n jumps, the corner point is
-/// repeated with n turning through the normal cone in 8 steps, so that the fence is the round
-/// offset curve of the polygon. The polyline is closed: the last point joins the first.
-/// `scale` is in m per N/m; a negative p puts the tip inside the lip.
-std::vector<FencePoint> FencePolyline(const Lip& lip, const PressureField& field, double k,
-                                      double scale, int samples_per_piece = 48);
-
-/// Unit direction t(P) of the friction on the part at lip point P (m) at incipient slip
-/// (MODEL.md "Slip"): s (P - K)^perp / |P - K| with (u, v)^perp = (v, -u) about K, or against
-/// the sliding direction for a translation. Zero when `friction` has no slip solution (not
-/// kSolved) or P is K.
-Eigen::Vector2d FrictionDirection(const FrictionSolution& friction, const Eigen::Vector2d& point);
 
 /// Writes the picture of `result` (one load case evaluated on `gripper` at operating vacuum
 /// level `vacuum_level`, fraction of p_atm) to `file`: SVG for ".svg", PNG for ".png" (any

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Bad input: the one-line error of INTERFACE.md (exit 2) naming the file, the field and what is
+/// Bad input: the one-line error of docs/outputs.md (exit 2) naming the file, the field and what is
 /// wrong.
 
 #include <stdexcept>

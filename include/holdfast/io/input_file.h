@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Reading an input file whole, with the errors of INTERFACE.md ("FILE: cannot read file: ...").
+/// Reading an input file whole, with the errors of docs/outputs.md ("FILE: cannot read file: ...").
 
 #include <cstdint>
 #include <filesystem>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The instance file of INTERFACE.md: part, cups, vacuum, load cases, safety factors.
+/// The instance file of docs/outputs.md: part, cups, vacuum, load cases, safety factors.
 
 #include <filesystem>
 #include <optional>
@@ -43,7 +43,7 @@ struct Instance {
   /// from `dxf` (ReadDxfFace, `scale` m per drawing unit) plus `keep_out` (file units). Unset
   /// when the file gives no face.
   std::optional<Face> face;
-  /// The `optimize` block: what `holdfast optimize` places (INTERFACE.md).
+  /// The `optimize` block: what `holdfast optimize` places (docs/outputs.md).
   struct OptimizeSpec {
     std::optional<Cup> cup;        ///< optimize.cup: an instance cup (catalogue or geometry)
     /// optimize.cup as an array: the cup types to choose from (one type: {cup}).

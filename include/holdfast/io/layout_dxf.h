@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The gripper layout for CAD (issue 4 item 5, `layout.dxf`): the face and the cups as a DXF
+/// The gripper layout for CAD (`layout.dxf`): the face and the cups as a DXF
 /// drawing in millimetres, one layer per kind of curve.
 
 #include <filesystem>
@@ -15,6 +15,7 @@ namespace holdfast {
 /// $INSUNITS = 4, every coordinate in mm (1000 x the model's metres), z = 0. Layers:
 /// - FACE: the outline, a closed LWPOLYLINE (`face` may be null: no FACE, HOLES or KEEP_OUT);
 /// - HOLES, KEEP_OUT: one closed LWPOLYLINE per ring;
+/// - ENVELOPE: the gripper envelope's closed LWPOLYLINE, when the face has one;
 /// - LIPS: per cup a CIRCLE for a circle lip (one full arc), else a closed LWPOLYLINE with one
 ///   vertex per piece start and bulge tan(sweep/4) on arc pieces (0 on segments);
 /// - FOOTPRINT: per cup with rim > 0 the lip grown by the rim (Minkowski sum with the disc of

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The outputs of `holdfast optimize` (INTERFACE.md): layout.json, layout.dxf, layout.svg and
+/// The outputs of `holdfast optimize` (docs/outputs.md): layout.json, layout.dxf, layout.svg and
 /// report.md.
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The `analyze --json` document of INTERFACE.md.
+/// The `analyze --json` document of docs/outputs.md.
 
 #include <string>
 #include <vector>

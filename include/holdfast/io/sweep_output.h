@@ -15,7 +15,7 @@ namespace holdfast {
 ///   "time", "acceleration.z", ...), parameter_unit ("deg", "s", "m/s^2"), Fx..Tz, p0, a, b,
 ///   p_min, vl_min, f_min, x_K, y_K, sense, holds, vl_required (the vacuum the case needs with
 ///   the safety factors: its window's lower bound), vl_max (above it the vacuum itself lifts a
-///   lip; empty when unbounded), vl_upper (the window's upper bound, with slip), then one
+///   lip; "inf" when unbounded), vl_upper (the window's upper bound, with slip), then one
 ///   column per lip corner pressure;
 /// - `vl_min.svg|png` (Fig. 12, with vl_max where some case has one), `pressure.svg|png` (p0 and corner pressures, Fig. 13),
 ///   `k.svg|png` (x_K, y_K, Fig. 14), `f_min.svg|png` (Fig. 15), against the sweep parameter,

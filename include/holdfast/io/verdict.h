@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Why a design does not hold, or why no layout was found, in one sentence a designer reads
-/// (INTERFACE.md exit 1: "the report is still written" with the reason).
+/// (docs/outputs.md exit 1: "the report is still written" with the reason).
 
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Detachment: the minimum of the lip pressure and the minimum vacuum level (paper eqs. 24-26,
-/// MODEL.md "Detachment").
+/// docs/model.md "Detachment").
 
 #include <Eigen/Core>
 #include <algorithm>

@@ -16,7 +16,7 @@
 
 namespace holdfast {
 
-/// What the design must meet (MODEL.md "Layout optimisation"; INTERFACE.md "Exit status").
+/// What the design must meet (docs/model.md "Layout optimisation"; docs/outputs.md "Exit status").
 struct HoldCriteria {
   double vacuum_level = 0.64;      ///< operating vacuum level vl, fraction of p_atm
   std::optional<double> friction;  ///< available static friction mu of the cup/part pair

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The independent check of f_min: MODEL.md's convex statement ("Slip") solved as a
+/// The independent check of f_min: docs/model.md's convex statement ("Slip") solved as a
 /// second-order cone program with Ipopt on a fine sampling of the lips,
 ///   min f  s.t.  sum_j tau_j = -(Fx, Fy),  sum_j P_j x tau_j = -Tz,
 ///                |tau_j| <= f p_j w_j,  f >= 0,

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The lip integrals of the friction model (paper eqs. 12-14, MODEL.md "Slip").
+/// The lip integrals of the friction model (paper eqs. 12-14, docs/model.md "Slip").
 ///
 /// A twist xi = (vx, vy, omega) describes the part's incipient motion relative to the gripper:
 /// the velocity of the part at lip point P is v(P) = (vx - omega y, vy + omega x) = J(P) xi.

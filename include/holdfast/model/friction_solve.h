@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Slip: the rotation point K and the minimum friction coefficient f (paper eqs. 12-16, 20;
-/// MODEL.md "Slip").
+/// docs/model.md "Slip").
 ///
 /// Method. The paper's three equations (15), (16), (20) in (x_K, y_K, f) are the stationarity
 /// conditions of a convex problem in the twist xi = (vx, vy, omega) of friction_integrals.h:
@@ -81,5 +81,11 @@ double FrictionResidual(const Gripper& gripper, const PressureField& field, cons
 /// frame): the building block of the solver, exposed for tests.
 TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField& field,
                                      const Eigen::Vector3d& xi, bool with_hessian);
+
+/// Unit direction t(P) of the friction on the part at lip point P (m) at incipient slip
+/// (docs/model.md "Slip"): s (P - K)^perp / |P - K| with (u, v)^perp = (v, -u) about K, or against
+/// the sliding direction for a translation. Zero when `friction` has no slip solution (not
+/// kSolved) or P is K.
+Eigen::Vector2d FrictionDirection(const FrictionSolution& friction, const Eigen::Vector2d& point);
 
 }  // namespace holdfast

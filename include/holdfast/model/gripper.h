@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// A gripper: cups on one rigid body sharing one load, and its normal model (MODEL.md
+/// A gripper: cups on one rigid body sharing one load, and its normal model (docs/model.md
 /// "Normal pressure", the paper's eqs. 17-19 generalised to many cups).
 
 #include <Eigen/Core>

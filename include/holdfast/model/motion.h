@@ -3,7 +3,7 @@
 /// The part in motion: the gripper's orientation in three forms, the d'Alembert load of a rigid
 /// part rigidly held by the gripper, and the trapezoidal velocity profile of a straight move.
 ///
-/// MODEL.md "Frames and signs": the load on the part is everything but the cups, reduced to the
+/// docs/model.md "Frames and signs": the load on the part is everything but the cups, reduced to the
 /// gripper origin O in gripper axes: weight and, in motion, -m a_G and -(I_G alpha +
 /// omega x I_G omega) at G.
 
@@ -17,7 +17,7 @@
 
 namespace holdfast {
 
-/// Mass properties of the part (MODEL.md "Frames and signs").
+/// Mass properties of the part (docs/model.md "Frames and signs").
 struct PartProperties {
   double mass = 0.0;                                  ///< kg
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass G, m, gripper frame

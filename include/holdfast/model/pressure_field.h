@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The linear normal line pressure of the lips (paper eq. 1, MODEL.md "Normal pressure").
+/// The linear normal line pressure of the lips (paper eq. 1, docs/model.md "Normal pressure").
 
 #include <Eigen/Core>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The usual catalogue rules for sizing vacuum cups, beside the model (issue 3): they ignore the
+/// The usual catalogue rules for sizing vacuum cups, beside the model: they ignore the
 /// moments of the load, and this shows where that would let the part drop.
 ///
 /// Rules (cup makers' handbooks): the cups' vacuum force must reach the holding force

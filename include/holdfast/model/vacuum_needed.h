@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The vacuum a load case needs against slip: the level at which the friction needed falls to
-/// what is available (MODEL.md "Layout optimisation", the `hold` objective).
+/// what is available (docs/model.md "Layout optimisation", the `hold` objective).
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The external load on the part, reduced to the gripper origin O (MODEL.md "Frames and signs").
+/// The external load on the part, reduced to the gripper origin O (docs/model.md "Frames and signs").
 
 #include <Eigen/Core>
 #include <array>
@@ -13,7 +13,7 @@ struct Wrench {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< (Fx, Fy, Fz), N
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  ///< (Tx, Ty, Tz) about O, N m
 
-  /// From [Fx, Fy, Fz, Tx, Ty, Tz] (N, N m), the order of INTERFACE.md.
+  /// From [Fx, Fy, Fz, Tx, Ty, Tz] (N, N m), the order of docs/outputs.md.
   static Wrench FromArray(const std::array<double, 6>& v);
   [[nodiscard]] std::array<double, 6> ToArray() const;
 
@@ -29,7 +29,7 @@ Eigen::Matrix3d AxisAngleRotation(const Eigen::Vector3d& axis, double angle);
 /// The load of a rigid part of mass m (kg) with centre of mass r_G (m, gripper frame), held in
 /// the pose R (gripper frame to world), moving with linear acceleration a_G (m/s^2, world frame),
 /// under gravity g_world (m/s^2, world frame; (0, 0, -9.81) is "down"):
-///   F = m R^T (g_world - a_G),  T = r_G x F   (MODEL.md; the paper's eqs. 27-32 for a tilt
+///   F = m R^T (g_world - a_G),  T = r_G x F   (docs/model.md; the paper's eqs. 27-32 for a tilt
 ///   about X, with T_X = +Mg z_G sin(beta), not the paper's printed minus sign of eq. 30).
 Wrench GravityWrench(double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& pose,
                      const Eigen::Vector3d& g_world,

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The design question above one layout (MODEL.md "Layout optimisation", issue 4 item 3): which
+/// The design question above one layout (docs/model.md "Layout optimisation"): which
 /// cup type of a set, and how many cups of a range, hold the part. Each (type, count) is one
 /// RunLayout; the answer is the smallest count at which some type holds at the available
 /// vacuum, and at that count the type whose layout needs the least (the objective).

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The layout solvers (issue 4 item 4): a local solve of LayoutProblem's NLP by Ipopt or by
+/// The layout solvers: a local solve of LayoutProblem's NLP by Ipopt or by
 /// NLopt (SLSQP), both with the problem's exact first derivatives, and a global phase by
 /// multistart: deterministic starts drawn from a seed, centres sampled in each cup's region,
 /// solved in parallel over OpenMP threads, the best kept with a deterministic tie-break.
@@ -27,7 +27,7 @@ std::string_view ToString(LayoutSolver s);
 /// Inverse of ToString; throws std::invalid_argument listing the valid names.
 LayoutSolver LayoutSolverFromString(std::string_view name);
 
-/// A fault injected into the solvers' callbacks, to test the failure paths (issue 6): the
+/// A fault injected into the solvers' callbacks, to test the failure paths: the
 /// rows come back NaN, or the callback throws. Not for production use (the CLI's hidden
 /// `--inject-fault`).
 struct InjectedFault {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The layout problem (MODEL.md "Layout optimisation", issue 4 item 3): where to put the centres
+/// The layout problem (docs/model.md "Layout optimisation"): where to put the centres
 /// of N cups of given shapes so that the gripper holds best over all load cases.
 ///
 /// Variables x = (c_0x, c_0y, ..., c_{N-1}x, c_{N-1}y, t) (m, and t in the objective's unit):
@@ -44,7 +44,7 @@
 
 namespace holdfast {
 
-/// What the layout optimiser minimises (MODEL.md "Layout optimisation").
+/// What the layout optimiser minimises (docs/model.md "Layout optimisation").
 enum class LayoutObjective {
   kDetach,  ///< worst-case vl_min over the load cases (fraction of p_atm)
   kSlip,    ///< worst-case f_min at the operating level HoldCriteria::vacuum_level

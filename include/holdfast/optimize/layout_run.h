@@ -48,7 +48,7 @@ struct HandLayout {
   LayoutValue value;             ///< when feasible
 };
 
-/// How the layout was searched (issue 12 item 5): what the report states.
+/// How the layout was searched: what the report states.
 struct SearchStats {
   int packings = 0;             ///< distinct packings of the whole region used as starts
   std::string packing;          ///< the packer's own account (passes, relaxations)
@@ -106,7 +106,7 @@ std::vector<double> CandidateAngles(const Cup& cup, double step);
 std::string FormatDegrees(double radians);
 
 /// Places `options.count` copies of `cup` (its lip centred anywhere; it is moved) on `face`: a
-/// global search over the whole allowed region (issue 12).
+/// global search over the whole allowed region.
 /// 1. The allowed region of the cup at each angle (CGAL), and packings of the N footprints on
 ///    the whole of it (PackCentres): many diverse feasible layouts.
 /// 2. Starts: the user's layout (options.initial), the two hand layouts ("inset corners", "ring

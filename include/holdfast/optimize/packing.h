@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Feasibility on the whole allowed region (issue 12 item 1): N cup centres placed in a placement
+/// Feasibility on the whole allowed region: N cup centres placed in a placement
 /// region (non-convex, with holes, in several components), pairwise at least a distance apart.
 /// Many diverse packings, cheaply, as the starts of the global layout search.
 ///

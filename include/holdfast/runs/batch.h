@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// `holdfast batch` (INTERFACE.md): the optimiser over a folder of parts, resumable, with a
+/// `holdfast batch` (docs/outputs.md): the optimiser over a folder of parts, resumable, with a
 /// summary. Every `*.json` instance (a JSON object with a `part` field) and every `*.dxf` face
 /// under DIR (recursively, sorted by path) is a part. A DXF face takes everything else from the
 /// defaults file; a JSON instance is merged over it (the instance wins, field by field).
