@@ -403,6 +403,30 @@ TEST_F(BatchTest, InstanceContradictingTheDefaultsWins) {
   EXPECT_NE(rec["status"], "bad_input") << rec["message"];
 }
 
+// A list of cup types in the defaults (m) is converted to the instance's units (mm) type by
+// type, as one type is: 0.04 m and 0.05 m become 40 and 50.
+TEST_F(BatchTest, DefaultCupTypesAreConvertedToTheInstancesUnits) {
+  Json defaults = Json::parse(Read(kSteel));
+  defaults["optimize"]["cup"] = Json::array({{{"shape", "circle"}, {"diameter", 0.04}},
+                                             {{"shape", "circle"}, {"diameter", 0.05}}});
+  Write(tmp_ / "defaults.json", defaults.dump(2));
+  Json plate = Json::parse(Read(kSourceDir / "instances" / "plate_with_holes.json"));
+  ASSERT_EQ(plate["units"]["length"], "mm");
+  plate["optimize"].erase("cup");
+  Write(tmp_ / "parts" / "plate.json", plate.dump(2));
+  const fs::path out = tmp_ / "out";
+  const RunResult r = RunHoldfast({"batch", (tmp_ / "parts").string(), "--out", out.string(),
+                                   "--defaults", (tmp_ / "defaults.json").string(), "--starts",
+                                   "1"});
+  const Json run = Json::parse(Read(out / "plate" / "instance.json"));
+  ASSERT_TRUE(run["optimize"]["cup"].is_array()) << run["optimize"].dump();
+  EXPECT_NEAR(run["optimize"]["cup"][0]["diameter"].get<double>(), 40.0, 1e-12);
+  EXPECT_NEAR(run["optimize"]["cup"][1]["diameter"].get<double>(), 50.0, 1e-12);
+  const Json rec = Json::parse(Read(out / "plate" / "record.json"));
+  EXPECT_NE(rec["status"], "bad_input") << rec["message"];
+  EXPECT_NE(rec["status"], "failed") << rec["message"];
+}
+
 // A JSON instance that names its drawing (part.face.dxf, relative to the instance, outside DIR):
 // a rerun skips it, and a redrawn file makes it run again with the new face (its mass, from the
 // defaults' areal density, changes with the area).

@@ -196,7 +196,8 @@ void ScaleNumbers(Json& v, double f) {
 }
 
 // The defaults' lengths in the units of the instance merged over them: part.thickness and
-// part.com, optimize.margin and optimize.gap, and the sizes of optimize.cup. Loads that carry
+// part.com, optimize.margin and optimize.gap, and the sizes of optimize.cup (one type or a
+// list). Loads that carry
 // lengths (rotation_center, trajectories) are not converted: with other units they are an error.
 void ToUnitsOf(const Json& inst, const std::string& defaults_file, Json* doc) {
   const double from = LengthUnit(*doc), to = LengthUnit(inst);
@@ -209,9 +210,16 @@ void ToUnitsOf(const Json& inst, const std::string& defaults_file, Json* doc) {
     Json& o = (*doc)["optimize"];
     for (const char* k : {"margin", "gap"})
       if (o.contains(k)) ScaleNumbers(o[k], f);
-    if (o.contains("cup") && o["cup"].is_object())
+    // One cup type, or a list of them (each converted).
+    auto cup_lengths = [f](Json& cup) {
+      if (!cup.is_object()) return;
       for (const char* k : {"diameter", "radius", "side", "size", "corner_radius", "lip", "center"})
-        if (o["cup"].contains(k)) ScaleNumbers(o["cup"][k], f);
+        if (cup.contains(k)) ScaleNumbers(cup[k], f);
+    };
+    if (o.contains("cup") && o["cup"].is_array())
+      for (Json& cup : o["cup"]) cup_lengths(cup);
+    else if (o.contains("cup"))
+      cup_lengths(o["cup"]);
   }
   if (doc->contains("loads") && !inst.contains("loads")) {
     const std::string dump = (*doc)["loads"].dump();
