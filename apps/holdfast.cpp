@@ -10,6 +10,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -164,8 +165,35 @@ int RunSweep(const std::string& file, const std::string& out_dir, int threads) {
   return Verdict(inst, results, std::cout);
 }
 
+// The enum options' words, for CLI11's transformers (the value is the enum itself).
+const std::map<std::string, holdfast::LayoutObjective> kObjectives = {
+    {"detach", holdfast::LayoutObjective::kDetach},
+    {"slip", holdfast::LayoutObjective::kSlip},
+    {"hold", holdfast::LayoutObjective::kHold}};
+const std::map<std::string, holdfast::LayoutSolver> kSolvers = {
+    {"nlopt", holdfast::LayoutSolver::kNlopt}, {"ipopt", holdfast::LayoutSolver::kIpopt}};
+
+// An enum option: one of the words of `names` (CLI11's transformer turns it into the enum's
+// number, which CLI11 then reads into the enum); anything else, the enum's numbers too, is a
+// parse error naming the words.
+template <class E>
+void EnumWords(CLI::Option* option, const std::map<std::string, E>& names) {
+  std::string words;
+  for (const auto& [word, value] : names) words += (words.empty() ? "" : ", ") + word;
+  option->transform(CLI::Validator(
+      [names, words](std::string& in) -> std::string {
+        const auto it = names.find(in);
+        if (it == names.end()) return "'" + in + "' is not one of " + words;
+        in = std::to_string(static_cast<int>(it->second));
+        return {};
+      },
+      words));
+}
+
 struct OptimizeArgs {
-  std::string file, out, objective, cups, solver = "nlopt";
+  std::string file, out, cups;
+  std::optional<holdfast::LayoutObjective> objective;  // empty: optimize.objective
+  holdfast::LayoutSolver solver = holdfast::LayoutSolver::kNlopt;
   int threads = 1;
   unsigned long seed = 1;
   int starts = 16;
@@ -195,12 +223,7 @@ int RunOptimize(const OptimizeArgs& args) {
   using holdfast::InputError;
   holdfast::PartRunOptions opt;
   opt.objective = args.objective;
-  try {
-    if (!opt.objective.empty()) holdfast::LayoutObjectiveFromString(opt.objective);
-    opt.optimize.solver = holdfast::LayoutSolverFromString(args.solver);
-  } catch (const std::invalid_argument& e) {
-    throw InputError("command line", "--objective/--solver", e.what());
-  }
+  opt.optimize.solver = args.solver;
   holdfast::CheckOptimizable(inst, opt.objective);
   if (!args.cups.empty()) {
     std::string why;
@@ -261,7 +284,9 @@ int RunOptimize(const OptimizeArgs& args) {
 
 struct BatchArgs {
   holdfast::BatchOptions options;
-  std::string objective, solver = "nlopt", progress = "auto", cups;
+  std::optional<holdfast::LayoutObjective> objective;  // empty: optimize.objective
+  holdfast::LayoutSolver solver = holdfast::LayoutSolver::kNlopt;
+  std::string progress = "auto", cups;
   std::vector<std::string> scales;
 };
 
@@ -278,13 +303,8 @@ int BatchExit(const holdfast::BatchResult& r) {
 int RunBatchCommand(BatchArgs& args) {
   using holdfast::InputError;
   holdfast::BatchOptions& o = args.options;
-  try {
-    if (!args.objective.empty()) holdfast::LayoutObjectiveFromString(args.objective);
-    o.part.objective = args.objective;
-    o.part.optimize.solver = holdfast::LayoutSolverFromString(args.solver);
-  } catch (const std::invalid_argument& e) {
-    throw InputError("command line", "--objective/--solver", e.what());
-  }
+  o.part.objective = args.objective;
+  o.part.optimize.solver = args.solver;
   if (!args.cups.empty()) {
     std::string why;
     if (!holdfast::ParseCupCount(args.cups, &o.part.count_min, &o.part.count_max, &why))
@@ -376,7 +396,7 @@ int main(int argc, char** argv) {
   auto* optimize = app.add_subcommand("optimize", "Place the cups on the part's face (layout.json, layout.svg, report.md)");
   optimize->add_option("FILE", oa.file, "Instance file (JSON) with part.face and optimize.cup")->required();
   optimize->add_option("--out", oa.out, "Output folder")->required();
-  optimize->add_option("--objective", oa.objective, "detach, slip or hold (default: optimize.objective)");
+  EnumWords(optimize->add_option("--objective", oa.objective, "detach, slip or hold (default: optimize.objective)"), kObjectives);
   optimize->add_option("--cups", oa.cups, "Number of cups (default: optimize.count)");
   optimize->add_option("--threads", oa.threads, "Threads across starts")->check(CLI::Range(1, 1024));
   optimize->add_option("--seed", oa.seed, "Seed of the multistart");
@@ -385,7 +405,7 @@ int main(int argc, char** argv) {
                        "Evaluations of a global phase (NLopt ISRES) before the local starts (default 0: none)")
       ->check(CLI::Range(0, 10000000));
   optimize->add_option("--inject-fault", oa.fault, "")->group("");  // tests only
-  optimize->add_option("--solver", oa.solver, "nlopt (SLSQP, default) or ipopt");
+  EnumWords(optimize->add_option("--solver", oa.solver, "nlopt (SLSQP, default) or ipopt"), kSolvers);
 
   BatchArgs ba;
   ba.options.part.optimize.starts = 16;
@@ -397,14 +417,14 @@ int main(int argc, char** argv) {
   batch->add_option("--scale", ba.scales, "FOLDER=M: DXF faces under a folder FOLDER are in M metres per unit (repeatable)");
   batch->add_option("--ignore-layer", ba.options.ignored_layer_prefixes,
                     "PREFIX: entities on DXF layers whose name starts with it are not read (repeatable; e.g. zone_)");
-  batch->add_option("--objective", ba.objective, "detach, slip or hold (default: optimize.objective)");
+  EnumWords(batch->add_option("--objective", ba.objective, "detach, slip or hold (default: optimize.objective)"), kObjectives);
   batch->add_option("--cups", ba.cups, "Number of cups N or MIN..MAX (default: optimize.count)");
   batch->add_option("--starts", ba.options.part.optimize.starts, "Packings of each face the global search starts from (default 16)")->check(CLI::Range(1, 10000));
   batch->add_option("--seed", ba.options.part.optimize.seed, "Seed of the multistart");
   batch->add_option("--global", ba.options.part.optimize.global_evaluations,
                     "Evaluations of a global phase (NLopt ISRES) per part before its local starts (default 0: none)")
       ->check(CLI::Range(0, 10000000));
-  batch->add_option("--solver", ba.solver, "nlopt (SLSQP, default) or ipopt");
+  EnumWords(batch->add_option("--solver", ba.solver, "nlopt (SLSQP, default) or ipopt"), kSolvers);
   batch->add_option("--progress", ba.progress, "auto (a bar on a terminal, else lines), bar, lines or none");
 
   try {

@@ -146,7 +146,12 @@ TEST_F(CliTest, HelpAndVersionExit0) {
 TEST_F(CliTest, CommandLineErrorsExit2WithOneLine) {
   const std::string file = (kSourceDir / "instances" / "paper_example.json").string();
   const std::vector<std::vector<std::string>> cases = {
-      {"frobnicate"}, {"--frobnicate"}, {"analyze", file, "--frobnicate"}, {}, {"analyze"}};
+      {"frobnicate"}, {"--frobnicate"}, {"analyze", file, "--frobnicate"}, {}, {"analyze"},
+      // Enum options take their words only (not the enum's numbers).
+      {"optimize", file, "--out", "unused", "--objective", "cheapest"},
+      {"optimize", file, "--out", "unused", "--objective", "0"},
+      {"optimize", file, "--out", "unused", "--solver", "simplex"},
+      {"batch", "instances", "--out", "unused", "--objective", "2"}};
   for (const auto& args : cases) {
     std::string joined;
     for (const auto& a : args) joined += a + " ";
@@ -155,7 +160,11 @@ TEST_F(CliTest, CommandLineErrorsExit2WithOneLine) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(r.out, "");
     ExpectOneLine(r.err);
+    if (args.size() > 4) {
+      EXPECT_NE(r.err.find("is not one of"), std::string::npos) << r.err;
+    }
   }
+  EXPECT_FALSE(std::filesystem::exists("unused"));
 }
 
 // The case named `name` in the document's load_cases.

@@ -49,8 +49,10 @@ void ExpectNoPartialFiles(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     EXPECT_EQ(name.find(".tmp"), std::string::npos) << "temporary left behind: " << name;
-    if (e.path().extension() == ".json")
-      EXPECT_NO_THROW({ const auto doc = nlohmann::json::parse(ReadAll(e.path())); (void)doc; }) << name << " is partial";
+    if (e.path().extension() == ".json") {
+      EXPECT_NO_THROW({ const auto doc = nlohmann::json::parse(ReadAll(e.path())); (void)doc; })
+          << name << " is partial";
+    }
   }
 }
 
@@ -76,8 +78,11 @@ TEST(OutputSafetyTest, AFullDiskGivesExit2AndKeepsTheOldReport) {
   ExpectNoPartialFiles(out);
   std::map<std::string, std::string> after;
   for (const auto& e : fs::directory_iterator(out)) after[e.path().filename()] = ReadAll(e.path());
-  for (const auto& [name, bytes] : before)
-    if (bytes.size() > 2048) EXPECT_EQ(after[name], bytes) << name << " was overwritten";
+  for (const auto& [name, bytes] : before) {
+    if (bytes.size() > 2048) {
+      EXPECT_EQ(after[name], bytes) << name << " was overwritten";
+    }
+  }
   fs::remove_all(out);
 }
 

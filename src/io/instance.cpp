@@ -1226,10 +1226,13 @@ class InstanceParser {
     if (const Json* a = Find(o, "angle_step_deg"))
       spec.angle_step_deg = InRange(*a, "optimize.angle_step_deg", 0, 360);
     if (const Json* ob = Find(o, "objective")) {
-      spec.objective = String(*ob, "optimize.objective");
-      if (spec.objective != "detach" && spec.objective != "slip" && spec.objective != "hold")
-        Fail("optimize.objective", "unknown objective '" + Printable(spec.objective) +
-                                       "' (valid: detach, slip, hold)");
+      const std::string name = String(*ob, "optimize.objective");
+      try {
+        spec.objective = LayoutObjectiveFromString(name);
+      } catch (const std::invalid_argument&) {
+        Fail("optimize.objective",
+             "unknown objective '" + Printable(name) + "' (valid: detach, slip, hold)");
+      }
     }
     if (const Json* m = Find(o, "margin")) spec.margin = unit_ * InRange(*m, "optimize.margin", 0, kMaxLength / unit_);
     if (const Json* g = Find(o, "gap")) spec.gap = unit_ * InRange(*g, "optimize.gap", 0, kMaxLength / unit_);

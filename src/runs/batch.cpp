@@ -773,7 +773,9 @@ BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
   if (ec) throw InputError(o.out.string(), "--out", "cannot create the folder: " + ec.message());
 
   // What else a record depends on: the options every part is run with.
-  const std::string options_key = std::string(HOLDFAST_VERSION) + "|" + o.part.objective + "|" +
+  const std::string objective =
+      o.part.objective ? std::string(ToString(*o.part.objective)) : std::string();
+  const std::string options_key = std::string(HOLDFAST_VERSION) + "|" + objective + "|" +
                                   std::to_string(o.part.count_min) + ".." +
                                   std::to_string(o.part.count_max) + "|" +
                                   std::to_string(o.part.optimize.global_evaluations) + "|" +

@@ -45,15 +45,13 @@ bool PartRunOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!objective.empty() && objective != "detach" && objective != "slip" && objective != "hold")
-    return fail("objective: unknown objective '" + objective + "' (valid: detach, slip, hold)");
   if ((count_min != 0 || count_max != 0) &&
       !(count_min >= 1 && count_min <= count_max && count_max <= 64))
     return fail("count: must be 1 <= count_min <= count_max <= 64");
   return optimize.IsValid(why);
 }
 
-void CheckOptimizable(const Instance& inst, const std::string& objective) {
+void CheckOptimizable(const Instance& inst, std::optional<LayoutObjective> objective) {
   const std::string& file = inst.source;
   if (!inst.face) throw InputError(file, "part.face", "is required to place cups");
   if (!inst.optimize || !inst.optimize->cup)
@@ -62,9 +60,10 @@ void CheckOptimizable(const Instance& inst, const std::string& objective) {
   if (!inst.has_part)
     throw InputError(file, "part.com",
                      "is required to place cups (or part.areal_density and part.thickness)");
-  const std::string& o = objective.empty() ? inst.optimize->objective : objective;
-  if (o != "detach" && !inst.hold.friction)
-    throw InputError(file, "part.friction", "is required for the '" + o + "' objective");
+  const LayoutObjective o = objective.value_or(inst.optimize->objective);
+  if (o != LayoutObjective::kDetach && !inst.hold.friction)
+    throw InputError(file, "part.friction",
+                     "is required for the '" + std::string(ToString(o)) + "' objective");
 }
 
 PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
@@ -75,8 +74,7 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
   LayoutRunOptions opt;
   opt.margin = inst.optimize->margin;
   opt.gap = inst.optimize->gap;
-  opt.objective = LayoutObjectiveFromString(
-      options.objective.empty() ? inst.optimize->objective : options.objective);
+  opt.objective = options.objective.value_or(inst.optimize->objective);
   opt.optimize = options.optimize;
   LayoutDesignOptions design;
   design.count_min = options.count_min > 0 ? options.count_min : inst.optimize->count;

@@ -13,6 +13,7 @@
 #include "holdfast/model/cup.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/load_case.h"
+#include "holdfast/optimize/layout_problem.h"
 
 namespace holdfast {
 
@@ -57,7 +58,7 @@ struct Instance {
     /// optimize.angle_step_deg: step of the angles tried for cups that are not round, deg
     /// (0: each at its own angle). Default 30.
     double angle_step_deg = 30.0;
-    std::string objective = "hold";  ///< detach | slip | hold
+    LayoutObjective objective = LayoutObjective::kHold;  ///< optimize.objective
     double margin = 0.005;         ///< optimize.margin, m: footprint to face edges and holes
     double gap = 0.005;            ///< optimize.gap, m: between footprints
   };

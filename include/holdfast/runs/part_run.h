@@ -21,8 +21,8 @@ namespace holdfast {
 
 /// What the command line may change of the instance's `optimize` block.
 struct PartRunOptions {
-  /// "detach", "slip" or "hold"; empty: optimize.objective.
-  std::string objective;
+  /// The objective; empty: optimize.objective.
+  std::optional<LayoutObjective> objective;
   /// Cups to place: the fewest and most tried, in [1, 64] (ParseCupCount); 0: optimize.count
   /// and optimize.count_max.
   int count_min = 0;
@@ -66,7 +66,7 @@ struct PartRun {
 /// cups needs: part.face, optimize.cup, load cases, part.mass and part.com (or the material),
 /// and part.friction for the slip and hold objectives (`objective` overrides optimize.objective
 /// when not empty).
-void CheckOptimizable(const Instance& inst, const std::string& objective = {});
+void CheckOptimizable(const Instance& inst, std::optional<LayoutObjective> objective = {});
 
 /// Places the cups on the part's face and evaluates them: DesignLayout with optimize's cup
 /// types, count range, margin, gap, envelope and angle step (the counts overridden by
