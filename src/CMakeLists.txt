@@ -56,6 +56,7 @@ target_link_libraries(holdfast_model PUBLIC holdfast_geometry
                       PRIVATE PkgConfig::IPOPT OpenMP::OpenMP_CXX)
 
 holdfast_layer(optimize
+  optimize/layout_objective.cpp
   optimize/layout_problem.cpp
   optimize/ipopt_layout.cpp
   optimize/nlopt_layout.cpp

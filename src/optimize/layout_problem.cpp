@@ -96,28 +96,6 @@ std::vector<Eigen::Vector2d> RegionPolygon(const LinearRegion& r) {
 
 }  // namespace
 
-std::string_view ToString(LayoutObjective o) {
-  switch (o) {
-    case LayoutObjective::kDetach:
-      return "detach";
-    case LayoutObjective::kSlip:
-      return "slip";
-    case LayoutObjective::kHold:
-      return "hold";
-  }
-  return "?";
-}
-
-LayoutObjective LayoutObjectiveFromString(std::string_view name) {
-  for (auto o : {LayoutObjective::kDetach, LayoutObjective::kSlip, LayoutObjective::kHold}) {
-    if (name == ToString(o)) {
-      return o;
-    }
-  }
-  throw std::invalid_argument("unknown objective '" + std::string(name) +
-                              "': expected detach, slip or hold");
-}
-
 LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
     : data_(std::move(data)), friction_(friction) {
   const int n = num_cups();

@@ -26,6 +26,7 @@ add_library(holdfast_fuzz_parsers STATIC
   ${S}/model/friction_solve.cpp
   ${S}/model/vacuum_needed.cpp
   ${S}/model/evaluate.cpp
+  ${S}/optimize/layout_objective.cpp  # optimize.objective's words
   ${S}/io/input_error.cpp
   ${S}/io/input_file.cpp
   ${S}/io/instance.cpp

@@ -13,7 +13,7 @@
 #include "holdfast/model/cup.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/load_case.h"
-#include "holdfast/optimize/layout_problem.h"
+#include "holdfast/optimize/layout_objective.h"
 
 namespace holdfast {
 

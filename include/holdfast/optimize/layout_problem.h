@@ -41,19 +41,10 @@
 #include "holdfast/model/friction_solve.h"
 #include "holdfast/model/gripper.h"
 #include "holdfast/model/load_case.h"
+#include "holdfast/optimize/layout_objective.h"
 
 namespace holdfast {
 
-/// What the layout optimiser minimises (docs/model.md "Layout optimisation").
-enum class LayoutObjective {
-  kDetach,  ///< worst-case vl_min over the load cases (fraction of p_atm)
-  kSlip,    ///< worst-case f_min at the operating level HoldCriteria::vacuum_level
-  kHold,    ///< the vacuum needed, max over cases of max(S_detach vl_min, vl_slip)
-};
-/// "detach", "slip", "hold".
-std::string_view ToString(LayoutObjective o);
-/// Inverse of ToString; throws std::invalid_argument listing the valid names.
-LayoutObjective LayoutObjectiveFromString(std::string_view name);
 
 /// A convex region of a cup's centre: a c <= b row by row (a in 1, b in m). To be fed from
 /// geometry/placement_region.h's ConvexPiece.
