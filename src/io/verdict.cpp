@@ -116,12 +116,10 @@ std::string SlipReason(const CaseResult& r, const HoldCriteria& hold,
   if (vl > 1.0)
     return s + "; no vacuum holds it: it would take " + PercentApart(vl, 1.0).first +
            ", more than a perfect vacuum (100 %)";
-  if ((!vacuum_max || !n.Contains(*vacuum_max)) && !HoldsBetween(n).empty())
-    return s + "; " + HoldsBetween(n);
-  s += "; it would hold at " + Percent(n.required) + " vacuum";
-  if (vacuum_max && n.Contains(*vacuum_max))
-    s += " (the generator's vacuum.max of " + Percent(*vacuum_max) + " would do)";
-  return s;
+  const std::string between = HoldsBetween(n);
+  if ((!vacuum_max || !n.Contains(*vacuum_max)) && !between.empty()) return s + "; " + between;
+  // Here WouldDo names vacuum.max when it lies in the window, and adds nothing otherwise.
+  return s + "; it would hold at " + Percent(n.required) + " vacuum" + WouldDo(n, vacuum_max);
 }
 
 // Which failing case the sentence is about: first one that no level holds, then the one below

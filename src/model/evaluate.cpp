@@ -10,6 +10,8 @@ namespace holdfast {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr const char* kOneLevel =
+    "the lips are pressed only at one vacuum level, where they carry no load";
 }  // namespace
 
 bool HoldCriteria::IsValid(std::string* why) const {
@@ -74,7 +76,7 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
     // friction problem is posed, at the operating level or anywhere (a K solve on pressures
     // that are rounding residues would fail on noise).
     r.friction.status = FrictionStatus::kLipsUnloaded;
-    r.friction.message = "the lips are pressed only at one vacuum level, where they carry no load";
+    r.friction.message = kOneLevel;
   } else {
     r.friction = SolveFriction(gripper, r.field, load.wrench, options.friction);
   }
@@ -105,9 +107,7 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
       SlipVacuum none;
       none.status = SlipVacuumStatus::kUnreachable;
       none.vl = kInf;
-      none.message = need.single_level
-                         ? "the lips are pressed only at one vacuum level, where they carry no load"
-                         : "no vacuum level keeps every lip pressed";
+      none.message = need.single_level ? kOneLevel : "no vacuum level keeps every lip pressed";
       need.slip = none;
     } else {
       need.slip = VacuumAgainstSlip(gripper, load.wrench, f_allow, lo, hi, options.friction);

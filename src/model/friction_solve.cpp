@@ -30,17 +30,30 @@ std::string_view ToString(FrictionStatus s) {
   return "?";
 }
 
-TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField& field,
-                                     const Eigen::Vector3d& xi, bool with_hessian) {
+namespace {
+
+// D, its gradient and Hessian summed over the cups' lips as given (about O) or moved to the
+// lip centroid (Gripper::LocalLips, with a field about the centroid).
+TwistIntegrals SumTwistIntegrals(const Gripper& gripper, bool local, const PressureField& field,
+                                 const Eigen::Vector3d& xi, bool with_hessian) {
   TwistIntegrals total;
-  for (const auto& cup : gripper.cups()) {
-    const double k = cup.stiffness;
+  const auto& cups = gripper.cups();
+  for (std::size_t i = 0; i < cups.size(); ++i) {
+    const double k = cups[i].stiffness;
     AffineLinePressure pr;
     pr.c = k * field.p0;
     pr.g = k * Eigen::Vector2d(field.a, field.b);
-    for (const auto& piece : cup.lip.pieces()) total += IntegrateTwist(piece, pr, xi, with_hessian);
+    const Lip& lip = local ? gripper.LocalLips()[i] : cups[i].lip;
+    for (const auto& piece : lip.pieces()) total += IntegrateTwist(piece, pr, xi, with_hessian);
   }
   return total;
+}
+
+}  // namespace
+
+TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField& field,
+                                     const Eigen::Vector3d& xi, bool with_hessian) {
+  return SumTwistIntegrals(gripper, false, field, xi, with_hessian);
 }
 
 namespace {
@@ -68,22 +81,6 @@ Chart MakeChart(double ext, const Wrench& local_load) {
   c.n.col(0) = e1;
   c.n.col(1) = lh.cross(e1);
   return c;
-}
-
-// D, its gradient and Hessian over the local lips (Gripper::LocalLips) under a field about c.
-TwistIntegrals LocalTwistIntegrals(const Gripper& gripper, const PressureField& local_field,
-                                   const Eigen::Vector3d& xi, bool with_hessian) {
-  TwistIntegrals total;
-  const auto& cups = gripper.cups();
-  for (std::size_t i = 0; i < cups.size(); ++i) {
-    const double k = cups[i].stiffness;
-    AffineLinePressure pr;
-    pr.c = k * local_field.p0;
-    pr.g = k * Eigen::Vector2d(local_field.a, local_field.b);
-    for (const auto& piece : gripper.LocalLips()[i].pieces())
-      total += IntegrateTwist(piece, pr, xi, with_hessian);
-  }
-  return total;
 }
 
 struct Eval {
@@ -138,7 +135,7 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
   auto evaluate = [&](const Eigen::Vector2d& z, bool with_h) {
     Eval e;
     e.xi_prime = chart.xi0 + chart.n * z;
-    e.t = LocalTwistIntegrals(gripper, local_field, chart.m * e.xi_prime, with_h);
+    e.t = SumTwistIntegrals(gripper, true, local_field, chart.m * e.xi_prime, with_h);
     e.phi = e.t.d;
     const Eigen::Vector3d gp = chart.m.transpose() * e.t.g;
     e.grad = chart.n.transpose() * gp;
