@@ -19,4 +19,6 @@ target_link_libraries(optimizer_benchmark PRIVATE holdfast::holdfast benchmark::
 
 add_executable(packing_benchmark packing_benchmark.cpp)
 target_compile_options(packing_benchmark PRIVATE ${HOLDFAST_WARNINGS})
+# The packing and region queries are internal headers (src/).
+target_include_directories(packing_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(packing_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)

@@ -13,9 +13,9 @@
 
 #include "holdfast/geometry/face.h"
 #include "holdfast/geometry/placement_region.h"
-#include "holdfast/geometry/region_query.h"
+#include "geometry/region_query.h"
 #include "holdfast/model/cup.h"
-#include "holdfast/optimize/packing.h"
+#include "optimize/packing.h"
 
 namespace {
 

@@ -60,6 +60,7 @@ holdfast_layer(optimize
   optimize/layout_problem.cpp
   optimize/ipopt_layout.cpp
   optimize/nlopt_layout.cpp
+  optimize/injected_fault.cpp
   optimize/layout_optimizer.cpp
   optimize/packing.cpp
   optimize/layout_run.cpp
@@ -97,8 +98,10 @@ target_link_libraries(holdfast_io PUBLIC holdfast_optimize
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO ${DXFLIB_LIBRARY})
 
 holdfast_layer(runs
+  runs/analyze_run.cpp
   runs/part_run.cpp
-  runs/batch.cpp)
+  runs/batch.cpp
+  runs/commands.cpp)
 target_link_libraries(holdfast_runs PUBLIC holdfast_io
                       PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
 

@@ -6,6 +6,8 @@ function(holdfast_add_test name)
   add_executable(${name} ${name}.cpp)
   target_compile_options(${name} PRIVATE ${HOLDFAST_WARNINGS})
   target_link_libraries(${name} PRIVATE holdfast::holdfast GTest::gtest_main ${ARGN})
+  # Unit tests also reach the internal headers (src/<layer>/*.h).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${name} PRIVATE
     HOLDFAST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HOLDFAST_BINARY="$<TARGET_FILE:holdfast_cli>")

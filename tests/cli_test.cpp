@@ -379,21 +379,22 @@ TEST_F(CliTest, OptimizeCupRangeAndTypesChooseTheFewestThatHold) {
 }
 
 TEST_F(CliTest, SolverFailureOnEveryAttemptExits3WithTheReportWritten) {
-  // Issue 6: NaN rows injected into both solvers' callbacks (the hidden --inject-fault): exit 3,
+  // NaN rows injected into both solvers' callbacks (the test hook HOLDFAST_INJECT_FAULT): exit 3,
   // one line naming the failure, report.md still written; NaN in SLSQP alone: Ipopt takes
   // over and the run succeeds.
   const auto out = std::filesystem::temp_directory_path() /
                    ("holdfast_cli_fault_" + std::to_string(::getpid()));
   const RunResult r = RunHoldfast({"optimize", SourcePath("instances/plate_with_holes.json"),
-                                   "--out", out.string(), "--starts", "2", "--inject-fault", "nan"});
+                                   "--out", out.string(), "--starts", "2"},
+                                  {.env = {{"HOLDFAST_INJECT_FAULT", "nan"}}});
   EXPECT_EQ(r.exit_code, 3) << r.err << r.out;
   ExpectOneLine(r.err);
   EXPECT_NE(r.err.find("solver failure"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("not finite"), std::string::npos) << r.err;
   EXPECT_TRUE(std::filesystem::is_regular_file(out / "report.md"));
   const RunResult one = RunHoldfast({"optimize", SourcePath("instances/plate_with_holes.json"),
-                                     "--out", out.string(), "--starts", "2", "--inject-fault",
-                                     "nan-nlopt"});
+                                     "--out", out.string(), "--starts", "2"},
+                                    {.env = {{"HOLDFAST_INJECT_FAULT", "nan-nlopt"}}});
   EXPECT_EQ(one.exit_code, 0) << one.err << one.out;
   std::filesystem::remove_all(out);
 }

@@ -1,7 +1,7 @@
 // The convex check of f_min (SOCP by Ipopt): against the paper's example, the closed forms of
 // eqs. 8 and 9, loads built from a prescribed twist, and the K solve (SolveFriction) on random
 // single cups and multi-cup grippers.
-#include "holdfast/model/friction_convex.h"
+#include "model/friction_convex.h"
 
 #include <gtest/gtest.h>
 

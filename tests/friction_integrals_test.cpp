@@ -1,7 +1,7 @@
 // The friction integrals: the closed forms on segments and full circles against quadrature, the
 // arc rules against a dense fixed rule and a graded one, and G and H against finite differences
 // of D and G.
-#include "holdfast/model/friction_integrals.h"
+#include "model/friction_integrals.h"
 
 #include <gtest/gtest.h>
 

@@ -23,7 +23,7 @@
 #include "canonical_problems.h"
 #include "holdfast/model/detachment.h"
 #include "holdfast/model/evaluate.h"
-#include "holdfast/model/friction_convex.h"
+#include "model/friction_convex.h"
 #include "holdfast/model/friction_solve.h"
 #include "holdfast/model/vacuum_needed.h"
 

@@ -6,12 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "layout_examples.h"
+#include "optimize/injected_fault.h"
 
 namespace holdfast {
 namespace {
 
+using internal::InjectedFault;
 using testing::MixedCentres;
 using testing::MixedShapes;
 using testing::Rectangle;
@@ -215,8 +218,10 @@ TEST(LayoutOptimizer, InjectedFaultsAreMappedAndDoNotSinkTheRun) {
     const OptimizeResult clean = OptimizeLayout(p, o);
     ASSERT_TRUE(clean.ok()) << clean.message;
     for (auto kind : {InjectedFault::Kind::kNanRows, InjectedFault::Kind::kThrow}) {
-      o.fault.kind = kind;
-      o.fault.starts = {0, 2};
+      InjectedFault fault;
+      fault.kind = kind;
+      fault.starts = {0, 2};
+      std::optional<internal::ScopedFault> hit(std::in_place, fault);
       const OptimizeResult r = OptimizeLayout(p, o);
       ASSERT_TRUE(r.ok()) << r.message;
       EXPECT_FALSE(r.solver_failed());
@@ -231,14 +236,14 @@ TEST(LayoutOptimizer, InjectedFaultsAreMappedAndDoNotSinkTheRun) {
       for (int s : {1, 3}) EXPECT_EQ(r.starts[s].centres, clean.starts[s].centres);
       EXPECT_NE(r.best_start % 2, 0);
       // Every start hit: no feasible start, and the failure is the solver's.
-      o.fault.starts.clear();
+      fault.starts.clear();
+      hit.emplace(fault);
       const OptimizeResult all = OptimizeLayout(p, o);
       EXPECT_FALSE(all.ok());
       EXPECT_TRUE(all.solver_failed()) << all.message;
     }
     // The iteration limit: from all four cups on one point (every gap row violated), two
     // iterations end short of feasibility.
-    o.fault = {};
     o.starts = 1;
     o.initial = Eigen::VectorXd::Zero(8);
     o.max_iterations = 2;

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "holdfast/io/instance.h"
 #include "holdfast/optimize/layout_design.h"
+#include "optimize/injected_fault.h"
 
 namespace holdfast {
 namespace {
@@ -72,14 +74,12 @@ TEST(LayoutRunTest, OneSolverFailingFallsBackOnTheOther) {
   const LayoutRun clean = RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads,
                                     inst.hold, inst.part.com, opt);
   ASSERT_TRUE(clean.ok()) << clean.message;
-  opt.optimize.fault.kind = InjectedFault::Kind::kNanRows;
-  opt.optimize.fault.only_solver = true;
-  opt.optimize.fault.solver = LayoutSolver::kNlopt;
+  std::optional<internal::ScopedFault> fault(std::in_place, internal::FaultFromWord("nan-nlopt"));
   const LayoutRun fallback = RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads,
                                        inst.hold, inst.part.com, opt);
   ASSERT_TRUE(fallback.ok()) << fallback.message;
   EXPECT_NEAR(fallback.value.objective, clean.value.objective, 1e-4 * clean.value.objective);
-  opt.optimize.fault.only_solver = false;
+  fault.emplace(internal::FaultFromWord("nan"));
   const LayoutRun failed = RunLayout(*inst.face, *inst.optimize->cup, inst.p_atm, inst.loads,
                                      inst.hold, inst.part.com, opt);
   EXPECT_FALSE(failed.ok());

@@ -1,7 +1,7 @@
 // The packer (optimize/packing.h): every packing it returns is checked here independently
 // (centres inside the region by the signed distance, pairs apart by the distance), and on
 // regions whose best packing is known in closed form it finds one where one exists.
-#include "holdfast/optimize/packing.h"
+#include "optimize/packing.h"
 
 #include <gtest/gtest.h>
 

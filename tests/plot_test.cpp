@@ -1,6 +1,6 @@
 // Plots (io/plot.h) and the sweep output (io/sweep_output.h): files that exist, parse as what
 // their extension says, fail loudly, and carry the model's numbers without loss.
-#include "holdfast/io/plot.h"
+#include "io/plot.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -1,7 +1,7 @@
 // Region queries (geometry/region_query.h): the signed distance and the convex piece of free
 // space grown about a point, checked against closed forms on regions whose geometry is known,
 // and against an independent brute-force test (sampled points of the piece lie in the region).
-#include "holdfast/geometry/region_query.h"
+#include "geometry/region_query.h"
 
 #include <gtest/gtest.h>
 

@@ -10,9 +10,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace holdfast_test {
@@ -25,6 +27,9 @@ struct RunOptions {
   /// Largest file the process may write, bytes (RLIMIT_FSIZE, with SIGXFSZ ignored so that a
   /// write beyond it fails with EFBIG): a full disk, for root too. 0: no limit.
   rlim_t file_size_limit = 0;
+  /// Environment variables set in the child (NAME, value), e.g. the solvers' fault hook
+  /// HOLDFAST_INJECT_FAULT (src/optimize/injected_fault.h).
+  std::vector<std::pair<std::string, std::string>> env;
 };
 
 struct RunResult {
@@ -54,6 +59,7 @@ inline RunResult RunHoldfast(const std::vector<std::string>& args, const RunOpti
       const rlimit limit{options.file_size_limit, options.file_size_limit};
       setrlimit(RLIMIT_FSIZE, &limit);
     }
+    for (const auto& [name, value] : options.env) setenv(name.c_str(), value.c_str(), 1);
     dup2(out_pipe[1], STDOUT_FILENO);
     dup2(err_pipe[1], STDERR_FILENO);
     close(out_pipe[0]);

@@ -1,4 +1,4 @@
-#include "holdfast/geometry/region_query.h"
+#include "geometry/region_query.h"
 
 #include <algorithm>
 #include <cmath>

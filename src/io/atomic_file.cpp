@@ -1,4 +1,4 @@
-#include "holdfast/io/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>

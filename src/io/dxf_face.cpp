@@ -14,7 +14,7 @@
 #include <string_view>
 
 #include "holdfast/io/input_error.h"
-#include "holdfast/io/input_file.h"
+#include "io/input_file.h"
 
 namespace holdfast {
 namespace detail {

@@ -20,7 +20,7 @@
 #include "holdfast/geometry/face.h"
 #include "holdfast/io/catalog.h"
 #include "holdfast/io/dxf_face.h"
-#include "holdfast/io/input_file.h"
+#include "io/input_file.h"
 
 namespace holdfast {
 namespace {

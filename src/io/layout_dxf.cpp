@@ -16,7 +16,7 @@
 #include <string>
 #include <system_error>
 
-#include "holdfast/io/atomic_file.h"
+#include "io/atomic_file.h"
 
 namespace holdfast {
 namespace {

@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "holdfast/io/atomic_file.h"
+#include "io/atomic_file.h"
 #include "holdfast/io/gripper_picture.h"
-#include "holdfast/io/input_file.h"
+#include "io/input_file.h"
 #include "holdfast/io/layout_dxf.h"
 #include "holdfast/io/verdict.h"
 #include "io/format_number.h"

@@ -1,6 +1,6 @@
-#include "holdfast/io/plot.h"
+#include "io/plot.h"
 
-#include "holdfast/io/atomic_file.h"
+#include "io/atomic_file.h"
 #include "io/cairo_util.h"
 
 #include <cairo-svg.h>

@@ -1,6 +1,6 @@
 #include "holdfast/io/sweep_output.h"
 
-#include "holdfast/io/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <unistd.h>
 
@@ -19,7 +19,7 @@
 #include <system_error>
 #include <unordered_map>
 
-#include "holdfast/io/plot.h"
+#include "io/plot.h"
 
 namespace holdfast {
 namespace {

@@ -1,4 +1,4 @@
-#include "holdfast/model/friction_convex.h"
+#include "model/friction_convex.h"
 
 #include <algorithm>
 #include <cassert>

@@ -1,4 +1,4 @@
-#include "holdfast/model/friction_integrals.h"
+#include "model/friction_integrals.h"
 
 #include <algorithm>
 #include <array>

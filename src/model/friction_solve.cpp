@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "holdfast/model/detachment.h"
+#include "model/friction_integrals.h"
 
 namespace holdfast {
 

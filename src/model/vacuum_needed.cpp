@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "model/friction_integrals.h"
+
 namespace holdfast {
 
 std::string_view ToString(SlipVacuumStatus s) {

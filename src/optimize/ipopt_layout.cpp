@@ -35,7 +35,7 @@ class LayoutNlp : public Ipopt::TNLP {
         n_(problem->num_variables()),
         m_(problem->num_constraints()),
         lock_(lock) {}
-  void set_fault(InjectedFault::Kind k) { fault_ = k; }
+  void set_fault(internal::InjectedFault::Kind k) { fault_ = k; }
 
   struct Outcome {
     bool finalized = false;
@@ -201,8 +201,8 @@ class LayoutNlp : public Ipopt::TNLP {
         if (!valid_) {
           error_ = why;
         }
-        if (fault_ == InjectedFault::Kind::kThrow) throw std::runtime_error("injected fault");
-        if (fault_ == InjectedFault::Kind::kNanRows) g_(0) = std::numeric_limits<double>::quiet_NaN();
+        if (fault_ == internal::InjectedFault::Kind::kThrow) throw std::runtime_error("injected fault");
+        if (fault_ == internal::InjectedFault::Kind::kNanRows) g_(0) = std::numeric_limits<double>::quiet_NaN();
         // A NaN row is a failed evaluation: Ipopt shortens its step, and stops if it cannot.
         if (!g_.allFinite() || !jac_.allFinite()) {
           valid_ = false;
@@ -228,7 +228,7 @@ class LayoutNlp : public Ipopt::TNLP {
   Eigen::VectorXd x0_;
   Index n_, m_;
   std::unique_lock<std::mutex>* lock_;  // held by SolveWithIpopt around Ipopt's work
-  InjectedFault::Kind fault_ = InjectedFault::Kind::kNone;
+  internal::InjectedFault::Kind fault_ = internal::InjectedFault::Kind::kNone;
   Eigen::VectorXd g_;
   Eigen::MatrixXd jac_;
   bool have_ = false, valid_ = false, callback_failed_ = false;
@@ -239,7 +239,7 @@ class LayoutNlp : public Ipopt::TNLP {
 }  // namespace
 
 LocalResult SolveWithIpopt(const LayoutProblem& problem, const Eigen::VectorXd& x0,
-                           const OptimizeOptions& options) {
+                           const OptimizeOptions& options, internal::InjectedFault::Kind fault) {
   LocalResult result;
   std::unique_lock<std::mutex> lock(ipopt_mutex);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -259,7 +259,7 @@ LocalResult SolveWithIpopt(const LayoutProblem& problem, const Eigen::VectorXd& 
   }
   // The SmartPtr owns the adapter; `adapter` only reads its outcome while `nlp` is alive.
   auto* adapter = new LayoutNlp(&problem, x0, &lock);
-  adapter->set_fault(options.fault.kind);
+  adapter->set_fault(fault);
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = adapter;
   const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
   const auto& out = adapter->outcome();

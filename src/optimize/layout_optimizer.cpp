@@ -11,6 +11,7 @@
 
 #include <nlopt.hpp>
 
+#include "optimize/injected_fault.h"
 #include "optimize/local_solvers.h"
 
 namespace holdfast {
@@ -74,11 +75,6 @@ std::string_view ToString(OptimizeStatus s) {
       return "no_feasible";
   }
   return "?";
-}
-
-bool InjectedFault::Hits(LayoutSolver s, int start) const {
-  if (kind == Kind::kNone || (only_solver && s != solver)) return false;
-  return starts.empty() || std::find(starts.begin(), starts.end(), start) != starts.end();
 }
 
 bool OptimizeResult::solver_failed() const {
@@ -162,8 +158,11 @@ Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions
   return c;
 }
 
-LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& centres0,
-                       const OptimizeOptions& options) {
+namespace {
+
+// SolveLocal with the callbacks' injected fault `fault` (internal::InjectedFault).
+LocalResult SolveLocalWith(const LayoutProblem& problem, const Eigen::VectorXd& centres0,
+                           const OptimizeOptions& options, internal::InjectedFault::Kind fault) {
   std::string why;
   if (!options.IsValid(&why)) {
     throw std::invalid_argument("OptimizeOptions: " + why);
@@ -175,8 +174,8 @@ LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& cent
   LocalResult r;
   try {
     const Eigen::VectorXd x0 = problem.StartPoint(centres0);
-    r = options.solver == LayoutSolver::kIpopt ? detail::SolveWithIpopt(problem, x0, options)
-                                               : detail::SolveWithNlopt(problem, x0, options);
+    r = options.solver == LayoutSolver::kIpopt ? detail::SolveWithIpopt(problem, x0, options, fault)
+                                               : detail::SolveWithNlopt(problem, x0, options, fault);
     r.start = centres0;
     if (r.centres.size() != centres0.size()) {
       return r;  // the solver did not run
@@ -203,6 +202,14 @@ LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& cent
     r.start = centres0;
   }
   return r;
+}
+
+}  // namespace
+
+LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& centres0,
+                       const OptimizeOptions& options) {
+  return SolveLocalWith(problem, centres0, options,
+                        internal::ActiveFault().For(options.solver, 0));
 }
 
 namespace {
@@ -323,6 +330,7 @@ OptimizeResult OptimizeLayout(const LayoutProblem& problem, const OptimizeOption
   }
   const int total = options.starts + (global ? 1 : 0);
   result.starts.resize(total);
+  const internal::InjectedFault fault = internal::ActiveFault();
   // No more threads than starts: with one start the threads go to the rows of each evaluation
   // instead (LayoutProblemData::threads).
   const int threads =
@@ -333,9 +341,7 @@ OptimizeResult OptimizeLayout(const LayoutProblem& problem, const OptimizeOption
   for (int s = 0; s < total; ++s) {
     try {
       const Eigen::VectorXd c0 = s < options.starts ? StartCentres(problem, options, s) : *global;
-      OptimizeOptions local = options;
-      if (!options.fault.Hits(options.solver, s)) local.fault.kind = InjectedFault::Kind::kNone;
-      result.starts[s] = SolveLocal(problem, c0, local);
+      result.starts[s] = SolveLocalWith(problem, c0, options, fault.For(options.solver, s));
     } catch (const std::exception& e) {
       result.starts[s].status = LocalStatus::kFailed;
       result.starts[s].message = e.what();

@@ -11,8 +11,8 @@
 #include <stdexcept>
 
 #include "holdfast/geometry/lip_moments.h"
-#include "holdfast/geometry/region_query.h"
-#include "holdfast/model/friction_integrals.h"
+#include "geometry/region_query.h"
+#include "model/friction_integrals.h"
 
 namespace holdfast {
 namespace {

@@ -13,8 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "holdfast/geometry/region_query.h"
-#include "holdfast/optimize/packing.h"
+#include "geometry/region_query.h"
+#include "optimize/packing.h"
 
 namespace holdfast {
 

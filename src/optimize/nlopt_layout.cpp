@@ -25,7 +25,7 @@ struct NloptContext {
   bool have = false;
   int evaluations = 0;
   std::string error;  // the last failed K solve or exception
-  InjectedFault::Kind fault = InjectedFault::Kind::kNone;
+  internal::InjectedFault::Kind fault = internal::InjectedFault::Kind::kNone;
 
   void Update(const double* xp, unsigned n) {
     if (have && std::equal(x.begin(), x.end(), xp)) {
@@ -40,8 +40,8 @@ struct NloptContext {
       error = why;
     }
     have = true;
-    if (fault == InjectedFault::Kind::kThrow) throw std::runtime_error("injected fault");
-    if (fault == InjectedFault::Kind::kNanRows) g(0) = std::numeric_limits<double>::quiet_NaN();
+    if (fault == internal::InjectedFault::Kind::kThrow) throw std::runtime_error("injected fault");
+    if (fault == internal::InjectedFault::Kind::kNanRows) g(0) = std::numeric_limits<double>::quiet_NaN();
     // SLSQP cannot step around a NaN: stop with the row named.
     if (!g.allFinite() || !jac.allFinite()) {
       for (int r = 0; r < g.size(); ++r)
@@ -87,11 +87,11 @@ void Constraints(unsigned m, double* result, unsigned n, const double* x, double
 }  // namespace
 
 LocalResult SolveWithNlopt(const LayoutProblem& problem, const Eigen::VectorXd& x0,
-                           const OptimizeOptions& options) {
+                           const OptimizeOptions& options, internal::InjectedFault::Kind fault) {
   LocalResult result;
   const unsigned n = static_cast<unsigned>(problem.num_variables());
   const unsigned m = static_cast<unsigned>(problem.num_constraints());
-  NloptContext ctx{&problem, {}, {}, {}, false, 0, {}, options.fault.kind};
+  NloptContext ctx{&problem, {}, {}, {}, false, 0, {}, fault};
   std::vector<double> x(x0.data(), x0.data() + n);
   double value = 0.0;
   std::ostringstream os;

@@ -1,4 +1,4 @@
-#include "holdfast/optimize/packing.h"
+#include "optimize/packing.h"
 
 #include <algorithm>
 #include <cmath>

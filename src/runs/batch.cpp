@@ -17,10 +17,10 @@
 #include <sstream>
 
 #include "holdfast/geometry/face.h"
-#include "holdfast/io/atomic_file.h"
+#include "io/atomic_file.h"
 #include "holdfast/io/input_error.h"
-#include "holdfast/io/input_file.h"
-#include "holdfast/io/plot.h"
+#include "io/input_file.h"
+#include "io/plot.h"
 #include "io/format_number.h"
 
 namespace holdfast {

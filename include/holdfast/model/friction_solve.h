@@ -4,7 +4,7 @@
 /// docs/model.md "Slip").
 ///
 /// Method. The paper's three equations (15), (16), (20) in (x_K, y_K, f) are the stationarity
-/// conditions of a convex problem in the twist xi = (vx, vy, omega) of friction_integrals.h:
+/// conditions of a convex problem in the twist xi = (vx, vy, omega) (the lip integrals of src/model/friction_integrals.h):
 ///   minimise D(xi) = \int p |v(P)| dl  subject to  xi . L = 1,  L = (Fx, Fy, Tz),
 /// whose minimiser satisfies G(xi) = D L, i.e. L = f G(xi) with f = 1 / D (limit-surface theory:
 /// Goyal, Ruina and Papadopoulos 1991). Working on the plane xi . L = 1 rather than in
@@ -18,7 +18,6 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "holdfast/model/friction_integrals.h"
 #include "holdfast/model/gripper.h"
 
 namespace holdfast {
@@ -76,11 +75,6 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
 /// |L - f G(xi)| / |L| with L = (Fx, Fy, Tz / extent). For checks and tests.
 double FrictionResidual(const Gripper& gripper, const PressureField& field, const Wrench& load,
                         const FrictionSolution& solution);
-
-/// The dissipation D, its gradient and Hessian summed over all lips for twist xi (gripper
-/// frame): the building block of the solver, exposed for tests.
-TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField& field,
-                                     const Eigen::Vector3d& xi, bool with_hessian);
 
 /// Unit direction t(P) of the friction on the part at lip point P (m) at incipient slip
 /// (docs/model.md "Slip"): s (P - K)^perp / |P - K| with (u, v)^perp = (v, -u) about K, or against

@@ -27,18 +27,6 @@ std::string_view ToString(LayoutSolver s);
 /// Inverse of ToString; throws std::invalid_argument listing the valid names.
 LayoutSolver LayoutSolverFromString(std::string_view name);
 
-/// A fault injected into the solvers' callbacks, to test the failure paths: the
-/// rows come back NaN, or the callback throws. Not for production use (the CLI's hidden
-/// `--inject-fault`).
-struct InjectedFault {
-  enum class Kind { kNone, kNanRows, kThrow };
-  Kind kind = Kind::kNone;
-  bool only_solver = false;                 ///< hit only `solver`; else both
-  LayoutSolver solver = LayoutSolver::kNlopt;
-  std::vector<int> starts;                  ///< the starts it hits (OptimizeLayout); empty: all
-  [[nodiscard]] bool Hits(LayoutSolver s, int start) const;
-};
-
 struct OptimizeOptions {
   /// Local solver of every start. SLSQP by default: on every bundled instance it reaches the
   /// same optimum as Ipopt 3 to 7 times faster, and where the optimum sits on the kink of a
@@ -67,8 +55,6 @@ struct OptimizeOptions {
   /// by `seed`) on the model's objective over the centres with the region and gap rows as its
   /// constraints; its best feasible point is one more local start, after the others. 0: none.
   int global_evaluations = 0;
-  /// For tests of the failure paths only.
-  InjectedFault fault;
   /// Says which field is wrong and why.
   bool IsValid(std::string* why) const;
 };

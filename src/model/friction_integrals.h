@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "holdfast/geometry/lip.h"
+#include "holdfast/model/gripper.h"
 
 namespace holdfast {
 
@@ -85,5 +86,10 @@ TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& p
 /// Convert integrals about K to the twist form for a twist with omega != 0 and rotation point K:
 /// D = |omega| R, G = s (-W_y, W_x, R + K . W), H = B S B^T / |omega|, B = [I; (-y_K, x_K)].
 TwistIntegrals TwistFromPoint(const PointIntegrals& pi, const Eigen::Vector2d& k, double omega);
+
+/// The dissipation D, its gradient and Hessian summed over all lips for twist xi (gripper
+/// frame): the building block of SolveFriction (model/friction_solve.h), here for its tests.
+TwistIntegrals GripperTwistIntegrals(const Gripper& gripper, const PressureField& field,
+                                     const Eigen::Vector3d& xi, bool with_hessian);
 
 }  // namespace holdfast

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "holdfast/geometry/placement_region.h"
-#include "holdfast/geometry/region_query.h"
+#include "geometry/region_query.h"
 
 namespace holdfast {
 

@@ -1,0 +1,80 @@
+#pragma once
+/// @file
+/// `holdfast analyze` and `holdfast sweep` as runs: the instance's cups evaluated on every load
+/// case with the sizing rules, the verdict and its sentence, the table or JSON document, the
+/// sweep's files and the gripper picture (docs/command_line.md).
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "holdfast/io/instance.h"
+#include "holdfast/model/evaluate.h"
+#include "holdfast/model/gripper.h"
+#include "holdfast/model/sizing_rule.h"
+#include "holdfast/runs/exit_status.h"
+
+namespace holdfast {
+
+/// Every load case of an instance evaluated, with the sizing rules.
+struct Analysis {
+  Gripper gripper;
+  std::vector<CaseResult> results;
+  SizingComparison rules;
+};
+
+/// The instance of `file`, which must give cups and load cases (else InputError naming `cups`
+/// or `loads`).
+Instance LoadAnalyzable(const std::filesystem::path& file);
+
+/// Every load case of `inst` evaluated on `threads` threads (0: OpenMP's default), with the
+/// sizing rules. Lips that determine no pressure are an InputError naming `cups`.
+Analysis Analyze(const Instance& inst, int threads = 1);
+
+/// A verdict and its sentence.
+struct CaseVerdict {
+  ExitStatus status = ExitStatus::kHolds;
+  /// kDoesNotHold: "does not hold: <reason>"; kFailure: "load case '<name>': <failure>";
+  /// empty when it holds.
+  std::string message;
+};
+
+/// kFailure when some case's K solve failed; else kDoesNotHold when some case does not hold or,
+/// with `check_face`, the instance's cups do not lie on its face; else kHolds.
+CaseVerdict JudgeCases(const Instance& inst, const std::vector<CaseResult>& results,
+                       bool check_face = true);
+
+/// The gripper with its lip pressure in the case that needs the most vacuum (.svg or .png);
+/// a file that cannot be written is an InputError naming `option`.
+void WriteWorstCasePicture(const Instance& inst, const Analysis& analysis,
+                           const std::filesystem::path& file,
+                           const std::string& option = "--picture");
+
+struct AnalyzeOptions {
+  int threads = 1;     ///< threads over the load cases (the results do not depend on it)
+  bool json = false;   ///< print exactly one JSON document (the reason goes to `err`)
+  bool per_cup = false;  ///< the table also gives each cup's forces for every case
+  std::filesystem::path picture;  ///< also draw the worst case here; empty: no picture
+  bool IsValid(std::string* why) const;
+};
+
+/// `holdfast analyze FILE`: the table (or JSON document) on `out`, warnings and errors on
+/// `err`. Bad input throws InputError.
+ExitStatus RunAnalyze(const std::filesystem::path& file, const AnalyzeOptions& options,
+                      std::ostream& out, std::ostream& err);
+
+struct SweepOptions {
+  std::filesystem::path out_dir;  ///< sweep.csv, the plots and the gripper picture
+  int threads = 1;
+  bool IsValid(std::string* why) const;
+};
+
+/// `holdfast sweep FILE --out DIR`: the files written, the table and the verdict on `out`.
+ExitStatus RunSweep(const std::filesystem::path& file, const SweepOptions& options,
+                    std::ostream& out, std::ostream& err);
+
+/// The instance's warnings on `err`, one line each.
+void PrintWarnings(const Instance& inst, std::ostream& err);
+
+}  // namespace holdfast

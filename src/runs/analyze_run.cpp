@@ -1,0 +1,179 @@
+#include "holdfast/runs/analyze_run.h"
+
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <utility>
+
+#include "holdfast/geometry/placement_region.h"
+#include "holdfast/io/gripper_picture.h"
+#include "holdfast/io/input_error.h"
+#include "holdfast/io/report_table.h"
+#include "holdfast/io/result_json.h"
+#include "holdfast/io/sweep_output.h"
+#include "holdfast/io/verdict.h"
+
+namespace holdfast {
+namespace {
+
+// The instance's gripper; lips that determine no pressure are bad input (field `cups`).
+Gripper MakeGripper(const Instance& inst) {
+  try {
+    return Gripper(inst.cups, inst.p_atm);
+  } catch (const DegenerateLips& e) {
+    throw InputError(inst.source, "cups", e.what());
+  }
+}
+
+// The verdict's sentence on `out`, or its failure on `err`; the status.
+ExitStatus Report(const CaseVerdict& v, std::ostream& out, std::ostream& err) {
+  if (v.status == ExitStatus::kFailure)
+    err << "holdfast: error: " << v.message << "\n";
+  else if (!v.message.empty())
+    out << v.message << "\n";
+  return v.status;
+}
+
+}  // namespace
+
+void PrintWarnings(const Instance& inst, std::ostream& err) {
+  for (const auto& w : inst.warnings) err << "holdfast: warning: " << w << "\n";
+}
+
+Instance LoadAnalyzable(const std::filesystem::path& file) {
+  Instance inst = LoadInstance(file);
+  if (inst.cups.empty()) throw InputError(file.string(), "cups", "no cups to evaluate");
+  if (inst.loads.empty()) throw InputError(file.string(), "loads", "no load cases");
+  return inst;
+}
+
+Analysis Analyze(const Instance& inst, int threads) {
+  Analysis a{MakeGripper(inst), {}, {}};
+  EvaluateOptions options;
+  options.threads = threads;
+  a.results = EvaluateCases(a.gripper, inst.loads, inst.hold, options);
+  a.rules = CompareSizingRules(a.gripper, inst.loads, a.results, inst.hold, options);
+  return a;
+}
+
+CaseVerdict JudgeCases(const Instance& inst, const std::vector<CaseResult>& results,
+                       bool check_face) {
+  bool holds = true;
+  for (const auto& r : results) {
+    if (!r.solved()) return {ExitStatus::kFailure, "load case '" + r.name + "': " + r.failure()};
+    holds = holds && r.holds();
+  }
+  // Cups given with a face must lie on it, apart: a cup off the part holds nothing.
+  std::string off_face;
+  if (check_face && inst.face) {
+    const LayoutCheck on_face = CheckLayout(*inst.face, inst.cups, 0.0, 0.0);
+    if (!on_face.feasible) {
+      off_face = "the cups do not fit on part.face: " + on_face.violations.front();
+      if (on_face.violations.size() > 1)
+        off_face += " (and " + std::to_string(on_face.violations.size() - 1) + " more)";
+    }
+  }
+  if (holds && off_face.empty()) return {};
+  std::string why = "does not hold: ";
+  if (off_face.empty())
+    why += DoesNotHoldReason(results, inst.hold, inst.vacuum_max);
+  else if (holds)
+    why += "every load case holds, but " + off_face;
+  else
+    why += off_face + "; and " + DoesNotHoldReason(results, inst.hold, inst.vacuum_max);
+  return {ExitStatus::kDoesNotHold, why};
+}
+
+void WriteWorstCasePicture(const Instance& inst, const Analysis& a,
+                           const std::filesystem::path& file, const std::string& option) {
+  const WorstCase w = FindWorst(a.results);
+  for (const auto& r : a.results) {
+    if (r.name != w.vl_required_case) continue;
+    std::optional<Eigen::Vector3d> com;
+    if (inst.has_part) com = inst.part.com;
+    try {
+      WriteGripperPicture(file, a.gripper, r, inst.hold.vacuum_level, com);
+    } catch (const std::runtime_error& e) {
+      throw InputError(file.string(), option, e.what());
+    } catch (const std::invalid_argument& e) {
+      throw InputError(file.string(), option, e.what());
+    }
+    return;
+  }
+}
+
+bool AnalyzeOptions::IsValid(std::string* why) const {
+  if (threads < 0) {
+    if (why) *why = "threads must be >= 0 (0: OpenMP's default)";
+    return false;
+  }
+  return true;
+}
+
+bool SweepOptions::IsValid(std::string* why) const {
+  if (out_dir.empty()) {
+    if (why) *why = "out_dir is empty";
+    return false;
+  }
+  if (threads < 0) {
+    if (why) *why = "threads must be >= 0 (0: OpenMP's default)";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+// The options checked, the instance loaded (its warnings on `err`) and analysed.
+template <class Options>
+std::pair<Instance, Analysis> LoadAndAnalyze(const std::filesystem::path& file,
+                                             const Options& options, const char* what,
+                                             std::ostream& err) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument(std::string(what) + ": " + why);
+  Instance inst = LoadAnalyzable(file);
+  PrintWarnings(inst, err);
+  Analysis a = Analyze(inst, options.threads);
+  return {std::move(inst), std::move(a)};
+}
+
+}  // namespace
+
+ExitStatus RunAnalyze(const std::filesystem::path& file, const AnalyzeOptions& options,
+                      std::ostream& out, std::ostream& err) {
+  const auto [inst, a] = LoadAndAnalyze(file, options, "AnalyzeOptions", err);
+  if (!options.picture.empty()) WriteWorstCasePicture(inst, a, options.picture);
+  const CaseVerdict verdict = JudgeCases(inst, a.results);
+  if (options.json) {
+    out << AnalysisToJson(inst, a.results, &a.rules) << "\n";
+    // stdout holds exactly the document: the reason goes to stderr.
+    if (verdict.status == ExitStatus::kDoesNotHold) {
+      err << "holdfast: " << verdict.message << "\n";
+      return verdict.status;
+    }
+    return Report(verdict, out, err);
+  }
+  out << AnalysisTable(inst, a.results, &a.rules, options.per_cup);
+  return Report(verdict, out, err);
+}
+
+ExitStatus RunSweep(const std::filesystem::path& file, const SweepOptions& options,
+                    std::ostream& out, std::ostream& err) {
+  const auto [inst, a] = LoadAndAnalyze(file, options, "SweepOptions", err);
+  std::vector<std::filesystem::path> written;
+  try {
+    written = WriteSweep(inst, a.results, options.out_dir);
+  } catch (const std::runtime_error& e) {
+    throw InputError(options.out_dir.string(), "--out", e.what());
+  }
+  for (const char* ext : {".svg", ".png"}) {
+    const std::filesystem::path pic = options.out_dir / (std::string("gripper") + ext);
+    WriteWorstCasePicture(inst, a, pic);
+    written.push_back(pic);
+  }
+  out << AnalysisTable(inst, a.results, &a.rules);
+  for (const auto& p : written) out << "wrote " << p.string() << "\n";
+  return Report(JudgeCases(inst, a.results), out, err);
+}
+
+}  // namespace holdfast
