@@ -1,20 +1,26 @@
 // The gripper picture (io/gripper_picture.h): the fence geometry against the hand formula
 // P + s p(P) n(P), the paper's Fig. 16 case, files that exist and parse as what their extension
-// says, and loud failures.
+// says, what the SVG draws where (each lip at its coordinates, the lowest-pressure mark at the
+// argmin of the linear pressure, both read back from cairo's paths), and loud failures.
 #include "holdfast/io/gripper_picture.h"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -163,6 +169,493 @@ LoadCase MixedLoad(double mass) {
       AxisAngleRotation(Eigen::Vector3d(1, 0.4, 0).normalized(), 60.0 * std::numbers::pi / 180.0),
       Eigen::Vector3d(0, 0, -9.81));
   return load;
+}
+
+// ---- reading back what the SVG draws ------------------------------------------------------
+//
+// cairo's SVG surface writes each stroke or fill as one <path> with a style attribute
+// ("stroke:rgb(0%,0%,0%);...") and path data of absolute M, L, C and Z commands in px; glyphs
+// are <symbol>s in <defs> placed by <use>; groups (<g>) carry clips and may carry a transform.
+// The reader below takes every <path> outside <defs> with the transforms of its groups and its
+// own applied, and the end points of its segments (the points cairo was given; a C segment's
+// control points are not on the curve and are left out).
+
+using Vec2 = Eigen::Vector2d;
+
+// An affine map of SVG user space: x' = a x + c y + e, y' = b x + d y + f (SVG 1.1, 7.4).
+struct SvgMatrix {
+  double a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
+  [[nodiscard]] Vec2 operator()(const Vec2& p) const {
+    return {a * p.x() + c * p.y() + e, b * p.x() + d * p.y() + f};
+  }
+  // This map after `m`: p -> this(m(p)), as a group's transform over an inner element's.
+  [[nodiscard]] SvgMatrix Of(const SvgMatrix& m) const {
+    return {a * m.a + c * m.b, b * m.a + d * m.b, a * m.c + c * m.d,
+            b * m.c + d * m.d, a * m.e + c * m.f + e, b * m.e + d * m.f + f};
+  }
+};
+
+struct SvgPath {
+  std::string style;                        // "key:value;..." as written
+  std::vector<std::vector<Vec2>> subpaths;  // the points of each subpath, px
+  std::vector<bool> closed;                 // per subpath: ended by Z
+  [[nodiscard]] std::string Style(const std::string& key) const {
+    for (std::size_t at = 0; at < style.size();) {
+      const std::size_t end = std::min(style.find(';', at), style.size());
+      const std::string item = style.substr(at, end - at);
+      if (item.rfind(key + ":", 0) == 0) return item.substr(key.size() + 1);
+      at = end + 1;
+    }
+    return "";
+  }
+};
+
+struct SvgDrawing {
+  std::vector<SvgPath> paths;
+  std::string error;  // what could not be read; empty when all was
+};
+
+// The value of attribute `name` in the text of a tag, "" when absent.
+std::string Attribute(const std::string& tag, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const std::size_t at = tag.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + key.size();
+  return tag.substr(from, tag.find('"', from) - from);
+}
+
+// Numbers separated by spaces and commas.
+std::vector<double> Numbers(const std::string& s) {
+  std::vector<double> out;
+  const char* p = s.c_str();
+  while (*p) {
+    if (*p == ' ' || *p == ',' || *p == '\n' || *p == '\t') {
+      ++p;
+      continue;
+    }
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    if (end == p) break;
+    out.push_back(v);
+    p = end;
+  }
+  return out;
+}
+
+// A transform attribute: a list of matrix(), translate() and scale(), applied right to left.
+bool ParseTransform(const std::string& s, SvgMatrix* m) {
+  *m = {};
+  for (std::size_t at = s.find_first_not_of(' '); at != std::string::npos && at < s.size();
+       at = s.find_first_not_of(" ,", at)) {
+    const std::size_t open = s.find('(', at), close = s.find(')', at);
+    if (open == std::string::npos || close == std::string::npos) return false;
+    const std::string kind = s.substr(at, open - at);
+    const std::vector<double> v = Numbers(s.substr(open + 1, close - open - 1));
+    SvgMatrix t;
+    if (kind == "matrix" && v.size() == 6) {
+      t = {v[0], v[1], v[2], v[3], v[4], v[5]};
+    } else if (kind == "translate" && (v.size() == 1 || v.size() == 2)) {
+      t.e = v[0];
+      t.f = v.size() == 2 ? v[1] : 0.0;
+    } else if (kind == "scale" && (v.size() == 1 || v.size() == 2)) {
+      t.a = v[0];
+      t.d = v.size() == 2 ? v[1] : v[0];
+    } else {
+      return false;
+    }
+    *m = m->Of(t);
+    at = close + 1;
+  }
+  return true;
+}
+
+// Path data of absolute M, L, C and Z (all cairo writes); anything else is an error.
+bool ParsePathData(const std::string& d, const SvgMatrix& m, SvgPath* path) {
+  char command = 0;
+  std::vector<double> args;
+  auto need = [](char c) { return c == 'M' || c == 'L' ? 2u : (c == 'C' ? 6u : 0u); };
+  for (std::size_t i = 0; i < d.size();) {
+    const char ch = d[i];
+    if (ch == ' ' || ch == ',' || ch == '\n' || ch == '\t') {
+      ++i;
+      continue;
+    }
+    if (std::isalpha(static_cast<unsigned char>(ch)) && ch != 'e' && ch != 'E') {
+      if (ch != 'M' && ch != 'L' && ch != 'C' && ch != 'Z') return false;
+      if (!args.empty()) return false;  // a command cut short
+      command = ch;
+      ++i;
+      if (ch == 'Z') {
+        if (path->subpaths.empty()) return false;
+        path->closed.back() = true;
+      }
+      continue;
+    }
+    char* end = nullptr;
+    const double v = std::strtod(d.c_str() + i, &end);
+    if (end == d.c_str() + i || need(command) == 0) return false;
+    i = static_cast<std::size_t>(end - d.c_str());
+    args.push_back(v);
+    if (args.size() < need(command)) continue;
+    const Vec2 p = m(Vec2(args[args.size() - 2], args.back()));
+    if (command == 'M') {
+      path->subpaths.push_back({p});
+      path->closed.push_back(false);
+      command = 'L';  // later pairs are line-tos (SVG 1.1, 8.3.2)
+    } else {
+      if (path->subpaths.empty()) return false;
+      path->subpaths.back().push_back(p);
+    }
+    args.clear();
+  }
+  return args.empty();
+}
+
+SvgDrawing ReadSvgPaths(const std::string& s) {
+  SvgDrawing out;
+  std::vector<SvgMatrix> groups{SvgMatrix{}};  // the transform in force, per open <g>
+  int defs = 0;
+  for (std::size_t i = s.find('<'); i != std::string::npos; i = s.find('<', i + 1)) {
+    const std::size_t end = s.find('>', i);
+    if (end == std::string::npos) {
+      out.error = "unterminated tag";
+      return out;
+    }
+    const std::string tag = s.substr(i, end - i);  // from '<', without '>'
+    const bool self_closing = tag.back() == '/';
+    auto is = [&](const char* name) {
+      const std::string n = std::string("<") + name;
+      return tag.rfind(n, 0) == 0 &&
+             (tag.size() == n.size() || tag[n.size()] == ' ' || tag[n.size()] == '/');
+    };
+    if (is("defs") && !self_closing) ++defs;
+    if (is("/defs")) --defs;
+    if (is("g") && !self_closing) {
+      SvgMatrix t;
+      if (!ParseTransform(Attribute(tag, "transform"), &t)) out.error = "transform " + tag;
+      groups.push_back(groups.back().Of(t));
+    }
+    if (is("/g") && groups.size() > 1) groups.pop_back();
+    if (is("path") && defs == 0) {
+      SvgMatrix t;
+      if (!ParseTransform(Attribute(tag, "transform"), &t)) out.error = "transform " + tag;
+      SvgPath path;
+      path.style = Attribute(tag, "style");
+      if (!ParsePathData(Attribute(tag, "d"), groups.back().Of(t), &path))
+        out.error = "path data " + tag.substr(0, 300);
+      // The lone point cairo writes after each Z (the pen's place) is no subpath to draw.
+      for (std::size_t k = path.subpaths.size(); k-- > 0;)
+        if (path.subpaths[k].size() < 2) {
+          path.subpaths.erase(path.subpaths.begin() + static_cast<long>(k));
+          path.closed.erase(path.closed.begin() + static_cast<long>(k));
+        }
+      if (!path.subpaths.empty()) out.paths.push_back(std::move(path));
+    }
+  }
+  return out;
+}
+
+// Whether a style value is the colour (r, g, b) (components in [0, 1]): cairo writes
+// "rgb(R%,G%,B%)" with six decimals.
+bool IsColour(const std::string& value, double r, double g, double b) {
+  if (value.rfind("rgb(", 0) != 0) return false;
+  std::string inner = value.substr(4, value.find(')') - 4);
+  std::replace(inner.begin(), inner.end(), '%', ' ');
+  const std::vector<double> v = Numbers(inner);
+  return v.size() == 3 && std::abs(v[0] / 100 - r) < 1e-4 && std::abs(v[1] / 100 - g) < 1e-4 &&
+         std::abs(v[2] / 100 - b) < 1e-4;
+}
+
+// A cup as a test gives it: a circle of `radius` or, when the radius is 0, a rectangle of `size`
+// (its own x and y) turned by `angle` (rad), at `centre` (m), of `stiffness`.
+struct GivenLip {
+  double radius;
+  Vec2 size;
+  Vec2 centre;
+  double angle;
+  double stiffness;
+  const char* name;
+  [[nodiscard]] std::vector<Vec2> Corners() const {  // counter-clockwise
+    const Eigen::Rotation2Dd turn(angle);
+    std::vector<Vec2> c;
+    for (const Vec2& s : {Vec2(1, -1), Vec2(1, 1), Vec2(-1, 1), Vec2(-1, -1)})
+      c.push_back(centre + turn * (0.5 * s.cwiseProduct(size)));
+    return c;
+  }
+  // `n` points spread evenly round the lip (for a rectangle n / 4 per side, corners included).
+  [[nodiscard]] std::vector<Vec2> Sample(int n) const {
+    std::vector<Vec2> out;
+    if (radius > 0) {
+      for (int i = 0; i < n; ++i) {
+        const double t = 2 * std::numbers::pi * i / n;
+        out.push_back(centre + radius * Vec2(std::cos(t), std::sin(t)));
+      }
+      return out;
+    }
+    const std::vector<Vec2> c = Corners();
+    for (int side = 0; side < 4; ++side)
+      for (int i = 0; i < n / 4; ++i)
+        out.push_back(c[side] + (c[(side + 1) % 4] - c[side]) * (static_cast<double>(i) / (n / 4)));
+    return out;
+  }
+  [[nodiscard]] Cup MakeCup() const {
+    if (radius > 0) return Cup(Lip::Circle(radius, centre), stiffness, name);
+    if (size.x() == size.y()) return Cup(Lip::Square(size.x(), centre, angle), stiffness, name);
+    return Cup(Lip::Rectangle(size, centre, angle), stiffness, name);
+  }
+};
+
+// A round, a square and a rectangular cup about O, turned and of three stiffnesses.
+std::vector<GivenLip> ThreeLips() {
+  return {{0.04, {0, 0}, {-0.13, 0.07}, 0.0, 1.0, "round"},
+          {0.0, {0.07, 0.07}, {0.12, 0.08}, 0.3, 1.4, "square"},
+          {0.0, {0.12, 0.05}, {0.02, -0.10}, -0.2, 0.8, "rectangle"}};
+}
+
+Gripper GripperOf(const std::vector<GivenLip>& lips) {
+  std::vector<Cup> cups;
+  for (const GivenLip& l : lips) cups.push_back(l.MakeCup());
+  return Gripper(std::move(cups), 101325.0);
+}
+
+// The plot's map, model m -> px: x_px = ox + k x, y_px = oy - k y (pixel y points down).
+struct PixelMap {
+  double ox = 0, oy = 0, k = 0;  // O's pixel, px per m
+  Vec2 box_lo, box_hi;           // the plot box, px: the grid's extent
+  [[nodiscard]] Vec2 operator()(const Vec2& p) const { return {ox + k * p.x(), oy - k * p.y()}; }
+  [[nodiscard]] bool InBox(const Vec2& q) const {
+    return (q - box_lo).minCoeff() >= 0 && (box_hi - q).minCoeff() >= 0;
+  }
+};
+
+// Equal in cairo's output, which rounds to 1/256 px.
+constexpr double kSvgRounding = 0.01;
+
+// The centres of the cross-hairs (the centroid marks): a horizontal then a vertical stroke of one
+// length, under 40 px, sharing their midpoint.
+std::vector<Vec2> CrossHairs(const SvgDrawing& svg) {
+  std::vector<Vec2> out;
+  for (const SvgPath& p : svg.paths) {
+    if (p.subpaths.size() != 2 || p.subpaths[0].size() != 2 || p.subpaths[1].size() != 2) continue;
+    const auto &h = p.subpaths[0], &v = p.subpaths[1];
+    const double len = (h[1] - h[0]).norm();
+    if (h[0].y() != h[1].y() || v[0].x() != v[1].x() || len >= 40.0 ||
+        std::abs((v[1] - v[0]).norm() - len) > kSvgRounding ||
+        (0.5 * (h[0] + h[1]) - 0.5 * (v[0] + v[1])).norm() > kSvgRounding)
+      continue;
+    out.push_back(0.5 * (h[0] + h[1]));
+  }
+  return out;
+}
+
+double LargestDistance(const std::vector<Vec2>& pts) {
+  double d = 0;
+  for (const Vec2& a : pts)
+    for (const Vec2& b : pts) d = std::max(d, (a - b).norm());
+  return d;
+}
+
+// The map as the picture's axes show it, read from what is drawn, not from the library's view:
+//  - the grid (light grey lines, one per tick, at whole multiples of the tick step) and the
+//    dashed axes through O (a darker grey) give O's pixel and the pixels per step; both are drawn
+//    on pixel centres (floor + 1/2), so a least-squares line through the grid is good to half a
+//    pixel; one slope for x and y (the axes are equal);
+//  - the step is 1, 2 or 5 times a power of ten (mm); the tick labels, glyphs in the SVG, would
+//    say which; instead the spacing of the centroid marks against that of the given centres
+//    (a rough px per m) picks the candidate: they are a factor of 2 or more apart, so the marks
+//    only choose among them and the grid gives the scale.
+std::optional<PixelMap> MapFromAxes(const SvgDrawing& svg, const std::vector<GivenLip>& lips,
+                                    std::string* why) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  PixelMap m;
+  m.box_lo = Vec2(kInf, kInf);
+  m.box_hi = -m.box_lo;
+  std::vector<double> xs, ys;  // the grid: x of its vertical lines, y of its horizontal ones
+  std::optional<double> x_o, y_o;
+  for (const SvgPath& p : svg.paths) {
+    const bool dashed = !p.Style("stroke-dasharray").empty();
+    const bool grid = IsColour(p.Style("stroke"), 0.9, 0.9, 0.9) && !dashed;
+    const bool axes = IsColour(p.Style("stroke"), 0.7, 0.7, 0.7) && dashed;
+    for (const auto& s : p.subpaths) {
+      if ((!grid && !axes) || s.size() != 2) continue;
+      const bool vertical = s[0].x() == s[1].x(), horizontal = s[0].y() == s[1].y();
+      if (axes) {
+        if (vertical) x_o = s[0].x();
+        if (horizontal) y_o = s[0].y();
+        continue;
+      }
+      if (vertical) xs.push_back(s[0].x());
+      if (horizontal) ys.push_back(s[0].y());
+      m.box_lo = m.box_lo.cwiseMin(s[0].cwiseMin(s[1]));
+      m.box_hi = m.box_hi.cwiseMax(s[0].cwiseMax(s[1]));
+    }
+  }
+  if (!x_o || !y_o || xs.size() < 2 || ys.size() < 2) {
+    *why = "no grid or no axes through O in the SVG";
+    return std::nullopt;
+  }
+  // Each grid line's index in steps from O (up for y), by the spacing over the whole grid (the
+  // median gap, rounded to whole pixels, counts the steps); the line at 0 is the one under the
+  // axis.
+  auto index = [&](std::vector<double> v, double o, double sign,
+                   std::vector<std::pair<double, double>>* tv) {
+    std::sort(v.begin(), v.end());
+    std::vector<double> gaps;
+    for (std::size_t i = 1; i < v.size(); ++i) gaps.push_back(v[i] - v[i - 1]);
+    std::nth_element(gaps.begin(), gaps.begin() + gaps.size() / 2, gaps.end());
+    const double span = v.back() - v.front();
+    const double d = span / std::max(1.0, std::round(span / gaps[gaps.size() / 2]));
+    bool zero = false;
+    for (double x : v) {
+      const double j = std::round(sign * (x - o) / d);
+      if (std::abs(sign * (x - o) - j * d) > 1.5) return false;  // not on a uniform grid
+      zero = zero || (j == 0 && x == o);
+      tv->push_back({j, sign * x});
+    }
+    return zero;
+  };
+  std::vector<std::pair<double, double>> tx, ty;  // (index, +x) and (index, -y)
+  if (!index(xs, *x_o, 1.0, &tx) || !index(ys, *y_o, -1.0, &ty)) {
+    *why = "the grid lines are not evenly spaced about the axes through O";
+    return std::nullopt;
+  }
+  // Least squares, one slope D (px per step) and an intercept per axis.
+  auto mean = [](const std::vector<std::pair<double, double>>& tv) {
+    Vec2 s = Vec2::Zero();
+    for (const auto& [t, v] : tv) s += Vec2(t, v);
+    return Vec2(s / static_cast<double>(tv.size()));
+  };
+  const Vec2 mx = mean(tx), my = mean(ty);
+  double num = 0, den = 0;
+  for (const auto* tv : {&tx, &ty}) {
+    const Vec2 c = tv == &tx ? mx : my;
+    for (const auto& [t, v] : *tv) {
+      num += (t - c.x()) * (v - c.y());
+      den += (t - c.x()) * (t - c.x());
+    }
+  }
+  const double px_per_step = num / den;
+  m.ox = mx.y() - px_per_step * mx.x();
+  m.oy = -(my.y() - px_per_step * my.x());
+
+  std::vector<Vec2> marks, centres;
+  for (const Vec2& q : CrossHairs(svg))
+    if (m.InBox(q)) marks.push_back(q);
+  for (const GivenLip& l : lips) centres.push_back(l.centre);
+  if (marks.size() != lips.size() || lips.size() < 2) {
+    *why = std::to_string(marks.size()) + " centroid marks in the plot for " +
+           std::to_string(lips.size()) + " cups";
+    return std::nullopt;
+  }
+  const double rough = LargestDistance(marks) / LargestDistance(centres);  // px per m
+  double best = kInf;
+  for (int e = -7; e <= 3; ++e)
+    for (double mult : {1.0, 2.0, 5.0}) {
+      const double step = mult * std::pow(10.0, e);  // m
+      const double miss = std::abs(std::log(px_per_step / step / rough));
+      if (miss < best) {
+        best = miss;
+        m.k = px_per_step / step;
+      }
+    }
+  if (best > std::log(1.25)) {
+    *why = "no 1-2-5 step matches the centroid marks' spacing";
+    return std::nullopt;
+  }
+  return m;
+}
+
+// Whether the points trace the lip as mapped: each within `tol` px of it, and all of it covered
+// (a circle: no gap over 30 degrees between points; a rectangle: a point at each corner).
+bool TracesLip(const std::vector<Vec2>& pts, const GivenLip& lip, const PixelMap& m, double tol) {
+  if (pts.size() < 8) return false;
+  if (lip.radius > 0) {
+    const Vec2 c = m(lip.centre);
+    std::vector<double> angles;
+    for (const Vec2& q : pts) {
+      if (std::abs((q - c).norm() - m.k * lip.radius) > tol) return false;
+      angles.push_back(std::atan2(q.y() - c.y(), q.x() - c.x()));
+    }
+    std::sort(angles.begin(), angles.end());
+    double gap = angles.front() + 2 * std::numbers::pi - angles.back();
+    for (std::size_t i = 1; i < angles.size(); ++i) gap = std::max(gap, angles[i] - angles[i - 1]);
+    return gap < std::numbers::pi / 6;
+  }
+  std::vector<Vec2> corners;
+  for (const Vec2& c : lip.Corners()) corners.push_back(m(c));
+  for (const Vec2& q : pts) {
+    double d = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 4; ++i) {
+      const Vec2 a = corners[i], ab = corners[(i + 1) % 4] - a;
+      const double t = std::clamp((q - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      d = std::min(d, (q - (a + t * ab)).norm());
+    }
+    if (d > tol) return false;
+  }
+  for (const Vec2& c : corners)
+    if (std::none_of(pts.begin(), pts.end(), [&](const Vec2& q) { return (q - c).norm() <= tol; }))
+      return false;
+  return true;
+}
+
+// The lowest-pressure marks (DrawMarker's kMinimum): closed triangles filled with the marker's
+// orange (1, 0.5, 0.05), apex down, drawn about (x, y) with size r as (x, y + r),
+// (x - 0.95 r, y - 0.65 r), (x + 0.95 r, y - 0.65 r); returned is (x, y).
+std::vector<Vec2> MinimumMarks(const SvgDrawing& svg) {
+  std::vector<Vec2> out;
+  for (const SvgPath& p : svg.paths) {
+    if (!IsColour(p.Style("fill"), 1.0, 0.5, 0.05)) continue;
+    for (std::size_t k = 0; k < p.subpaths.size(); ++k) {
+      std::vector<Vec2> t = p.subpaths[k];
+      if (!p.closed[k] || t.size() != 3) continue;
+      std::sort(t.begin(), t.end(), [](const Vec2& a, const Vec2& b) { return a.y() > b.y(); });
+      const double r = (t[0].y() - t[1].y()) / 1.65;
+      if (!(r > 0) || std::abs(t[1].y() - t[2].y()) > kSvgRounding ||
+          std::abs(t[1].x() + t[2].x() - 2 * t[0].x()) > kSvgRounding)
+        continue;
+      out.push_back(Vec2(t[0].x(), t[0].y() - r));
+    }
+  }
+  return out;
+}
+
+TEST(SvgReader, ReadsCairosPathsWithTheirGroupsTransforms) {
+  // The reader the picture tests rely on, against a hand-written SVG in cairo's form: glyphs in
+  // <defs> skipped, M/L/C/Z end points, the lone point after Z dropped, a group's matrix and a
+  // path's translate composed (group outside), and the style's values and colours.
+  const std::string svg = R"svg(<?xml version="1.0" encoding="UTF-8"?>
+<svg xmlns="http://www.w3.org/2000/svg" width="100px" height="80px" viewBox="0 0 100 80">
+<defs><g><symbol overflow="visible" id="glyph0-0">
+<path style="stroke:none;" d="M 0.5 2 L 6.25 -8 Z M 0.5 2 "/></symbol></g></defs>
+<g id="surface1">
+<path style="fill:none;stroke-width:2.2;stroke:rgb(0%,0%,0%);"
+ d="M 10 20 L 30 20 L 30 40 Z M 10 20 "/>
+<g transform="matrix(2,0,0,-2,5,70)">
+<path style="fill:rgb(100%,50%,5%);stroke:none;" transform="translate(1,1)"
+ d="M 1 1 C 2 2 3 3 4 5 "/>
+</g>
+</g>
+</svg>)svg";
+  const SvgDrawing d = ReadSvgPaths(svg);
+  ASSERT_EQ(d.error, "");
+  ASSERT_EQ(d.paths.size(), 2u);
+  ASSERT_EQ(d.paths[0].subpaths.size(), 1u);
+  EXPECT_TRUE(d.paths[0].closed[0]);
+  ASSERT_EQ(d.paths[0].subpaths[0].size(), 3u);
+  EXPECT_EQ(d.paths[0].subpaths[0][2], Vec2(30, 40));
+  EXPECT_EQ(d.paths[0].Style("stroke-width"), "2.2");
+  EXPECT_TRUE(IsColour(d.paths[0].Style("stroke"), 0, 0, 0));
+  // (1, 1) + (1, 1) = (2, 2) -> (2 * 2 + 5, -2 * 2 + 70); the C's end (4, 5) -> (5, 6) -> (15, 58).
+  ASSERT_EQ(d.paths[1].subpaths[0].size(), 2u);
+  EXPECT_FALSE(d.paths[1].closed[0]);
+  EXPECT_EQ(d.paths[1].subpaths[0][0], Vec2(9, 66));
+  EXPECT_EQ(d.paths[1].subpaths[0][1], Vec2(15, 58));
+  EXPECT_TRUE(IsColour(d.paths[1].Style("fill"), 1.0, 0.5, 0.05));
+  EXPECT_FALSE(IsColour(d.paths[1].Style("fill"), 1.0, 0.5, 0.06));
+  // What it cannot read is an error, not a silent guess.
+  EXPECT_NE(ReadSvgPaths(R"svg(<path style="" d="M 1 1 l 2 2 "/>)svg").error, "");
+  EXPECT_NE(ReadSvgPaths(R"svg(<g transform="rotate(30)"><path d="M 1 1 L 2 2"/></g>)svg").error,
+            "");
 }
 
 TEST(FencePolyline, PaperCaseIsLongerOnTheHighPressureSide) {
@@ -403,6 +896,130 @@ TEST_F(GripperPictureTest, AllowedRegionIsDrawnWithItsHolesLeftOut) {
   // face's colour, not tinted.
   const auto [mx, my] = px({0.12, 0.058});
   EXPECT_EQ(a.At(mx, my), b.At(mx, my));
+}
+
+// The three-lip gripper under the mixed load, drawn as the command draws it: alone (the picture
+// of `analyze`), over the part's face with the allowed region of the round cup's centres (the
+// options of layout.svg, layout_output.cpp), and on a smaller canvas at half the vacuum level
+// the case needs, where a lip lifts (p < 0).
+class PictureGeometryTest : public GripperPictureTest {
+ protected:
+  struct Scenario {
+    std::string stem;
+    CaseResult result;
+    double vl;
+    GripperPictureOptions options;
+  };
+
+  void SetUp() override {
+    GripperPictureTest::SetUp();
+    face_.outer = {{-0.30, -0.20}, {0.30, -0.20}, {0.30, 0.20}, {-0.30, 0.20}};
+    region_ = ComputePlacementRegion(face_, lips_[0].MakeCup(), 0.0, 0.005);
+    ASSERT_FALSE(region_.components.empty()) << region_.message;
+    HoldCriteria hold;
+    const CaseResult holding = EvaluateCase(gripper_, MixedLoad(8.0), hold);
+    ASSERT_GT(holding.p_min.value, 0.0);
+    GripperPictureOptions on_face;
+    on_face.face = &face_;
+    on_face.region = &region_;
+    HoldCriteria low;
+    low.vacuum_level = 0.5 * holding.detachment.vl_min;
+    const CaseResult lifting = EvaluateCase(gripper_, MixedLoad(8.0), low);
+    ASSERT_LT(lifting.p_min.value, 0.0);
+    GripperPictureOptions small;
+    small.width_px = 640;
+    small.height_px = 480;
+    scenarios_ = {{"alone", holding, hold.vacuum_level, {}},
+                  {"on_face", holding, hold.vacuum_level, on_face},
+                  {"small_lifting", lifting, low.vacuum_level, small}};
+  }
+
+  // Writes the SVG of `sc`, reads its paths back and the map of its axes.
+  void Draw(const Scenario& sc, SvgDrawing* svg, PixelMap* m) {
+    const fs::path file = dir_ / (sc.stem + ".svg");
+    WriteGripperPicture(file, gripper_, sc.result, sc.vl, Eigen::Vector3d(0.05, -0.03, -0.20),
+                        sc.options);
+    *svg = ReadSvgPaths(ReadAll(file));
+    ASSERT_EQ(svg->error, "") << file;
+    std::string why;
+    const std::optional<PixelMap> map = MapFromAxes(*svg, lips_, &why);
+    ASSERT_TRUE(map) << why << " in " << file;
+    *m = *map;
+  }
+
+  // The tolerance of a position, px: the map read from the axes is good to half a pixel (they
+  // are drawn on pixel centres), the points cairo writes to 1/256 px.
+  static constexpr double kTolPx = 1.0;
+
+  const std::vector<GivenLip> lips_ = ThreeLips();
+  const Gripper gripper_ = GripperOf(lips_);
+  Face face_;
+  PlacementRegion region_;
+  std::vector<Scenario> scenarios_;
+};
+
+TEST_F(PictureGeometryTest, EachLipIsDrawnAtItsGivenCoordinates) {
+  // Checked against the cup geometry given (ThreeLips: circle radius and centre, rectangle size,
+  // centre and angle), mapped to pixels by the axes as drawn (MapFromAxes): for every cup
+  // exactly one stroked closed path whose points all lie on its circle or rectangle within a
+  // pixel, all round it; and its centroid mark (the cross-hair) at its centre.
+  for (const Scenario& sc : scenarios_) {
+    SCOPED_TRACE(sc.stem);
+    SvgDrawing svg;
+    PixelMap m;
+    ASSERT_NO_FATAL_FAILURE(Draw(sc, &svg, &m));
+    const std::vector<Vec2> marks = CrossHairs(svg);
+    for (const GivenLip& lip : lips_) {
+      int tracing = 0;
+      for (const SvgPath& p : svg.paths) {
+        const std::string stroke = p.Style("stroke");
+        if (stroke.empty() || stroke == "none") continue;
+        for (std::size_t k = 0; k < p.subpaths.size(); ++k)
+          if (p.closed[k] && TracesLip(p.subpaths[k], lip, m, kTolPx)) ++tracing;
+      }
+      EXPECT_EQ(tracing, 1) << lip.name << " at (" << lip.centre.transpose()
+                            << ") m: closed paths on its lip, expected centred at ("
+                            << m(lip.centre).transpose() << ") px, " << m.k << " px/m";
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vec2& q : marks) nearest = std::min(nearest, (q - m(lip.centre)).norm());
+      EXPECT_LE(nearest, kTolPx) << lip.name << ": centroid mark off its centre";
+    }
+  }
+}
+
+TEST_F(PictureGeometryTest, LowestPressureMarkIsAtTheArgminOfTheLinearPressure) {
+  // Checked against an independent argmin: p = k_i (p0 + a x + b y) by the case's field (the
+  // model's public PressureField::At) at 7200 points round each given lip (corners included),
+  // not the model's MinimumPressure; its pixel by the axes as drawn. Exactly one
+  // lowest-pressure mark is in the plot box, at that pixel (the legend's sample is outside).
+  for (const Scenario& sc : scenarios_) {
+    SCOPED_TRACE(sc.stem);
+    SvgDrawing svg;
+    PixelMap m;
+    ASSERT_NO_FATAL_FAILURE(Draw(sc, &svg, &m));
+    Vec2 lowest = Vec2::Zero();
+    double p_lowest = std::numeric_limits<double>::infinity();
+    for (const GivenLip& lip : lips_)
+      for (const Vec2& q : lip.Sample(7200))
+        if (const double p = sc.result.field.At(q, lip.stiffness); p < p_lowest) {
+          p_lowest = p;
+          lowest = q;
+        }
+    std::vector<Vec2> in_plot;
+    int in_legend = 0;
+    for (const Vec2& q : MinimumMarks(svg)) {
+      if (m.InBox(q)) {
+        in_plot.push_back(q);
+      } else {
+        ++in_legend;
+      }
+    }
+    EXPECT_EQ(in_legend, 1);
+    ASSERT_EQ(in_plot.size(), 1u);
+    EXPECT_LE((in_plot[0] - m(lowest)).norm(), kTolPx)
+        << "mark at (" << in_plot[0].transpose() << ") px, lowest p " << p_lowest << " N/m at ("
+        << lowest.transpose() << ") m, i.e. (" << m(lowest).transpose() << ") px";
+  }
 }
 
 TEST_F(GripperPictureTest, UnwritablePathThrowsRuntimeErrorNamingTheFile) {

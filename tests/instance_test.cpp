@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -312,6 +313,22 @@ struct BadCase {
   const char* field;
   const char* substring;
 };
+
+// One line per case for gtest's messages (else a byte dump of the struct): its name, the field
+// and the words the error must name, and the instance text, control characters escaped.
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << "'" << c.what << "': field '" << c.field << "', problem containing '" << c.substring
+      << "', text ";
+  for (const char ch : c.text) {
+    if (ch == '\n') {
+      *os << "\\n";
+    } else if (std::iscntrl(static_cast<unsigned char>(ch))) {
+      *os << "\\x" << std::hex << static_cast<int>(static_cast<unsigned char>(ch)) << std::dec;
+    } else {
+      *os << ch;
+    }
+  }
+}
 
 class InstanceErrorTest : public ::testing::TestWithParam<BadCase> {};
 
