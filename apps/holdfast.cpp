@@ -69,7 +69,8 @@ struct BatchArgs {
 // --cups N or MIN..MAX onto the part options.
 void MapCups(const std::string& cups, holdfast::PartRunOptions* options) {
   std::string why;
-  if (!cups.empty() && !holdfast::ParseCupCount(cups, &options->count_min, &options->count_max, &why))
+  if (!cups.empty() &&
+      !holdfast::ParseCupCount(cups, &options->count_min, &options->count_max, &why))
     throw holdfast::InputError("command line", "--cups", why);
 }
 
@@ -78,7 +79,8 @@ holdfast::ExitStatus RunBatch(BatchArgs& args) {
   for (const std::string& s : args.scales) {
     holdfast::FolderScale fs;
     std::string why;
-    if (!holdfast::ParseFolderScale(s, &fs, &why)) throw holdfast::InputError("command line", "--scale", why);
+    if (!holdfast::ParseFolderScale(s, &fs, &why))
+      throw holdfast::InputError("command line", "--scale", why);
     args.options.scales.push_back(fs);
   }
   return holdfast::RunBatchCommand(args.options, std::cout, std::cerr);
@@ -97,61 +99,98 @@ int main(int argc, char** argv) {
   analyze->add_option("FILE", analyze_file, "Instance file (JSON)")->required();
   analyze->add_flag("--json", analyze_json, "Print exactly one JSON document");
   std::string analyze_picture;
-  analyze->add_option("--picture", analyze_picture,
-                      "Also draw the gripper with its lip pressure in the worst case (.svg or .png)");
+  analyze->add_option(
+      "--picture", analyze_picture,
+      "Also draw the gripper with its lip pressure in the worst case (.svg or .png)");
   bool analyze_per_cup = false;
   analyze->add_flag("--per-cup", analyze_per_cup,
                     "Print each cup's vacuum force, line load and lowest pressure for every case");
   int threads = 1;
-  analyze->add_option("--threads", threads, "Threads over the load cases (results do not depend on it)")
+  analyze
+      ->add_option("--threads", threads,
+                   "Threads over the load cases (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
 
   std::string sweep_file, sweep_out;
-  auto* sweep = app.add_subcommand("sweep", "vl_min, f_min, p0, corner pressures and K against the sweep parameter");
+  auto* sweep = app.add_subcommand(
+      "sweep", "vl_min, f_min, p0, corner pressures and K against the sweep parameter");
   sweep->add_option("FILE", sweep_file, "Instance file (JSON)")->required();
   sweep->add_option("--out", sweep_out, "Output folder for sweep.csv and the plots")->required();
-  sweep->add_option("--threads", threads, "Threads over the load cases (results do not depend on it)")
+  sweep
+      ->add_option("--threads", threads,
+                   "Threads over the load cases (results do not depend on it)")
       ->check(CLI::Range(1, 1024));
 
   std::string catalog_file;
   bool catalog_json = false;
-  auto* catalog = app.add_subcommand("catalog", "List the cup catalogue (instances/catalog/cups.json)");
+  auto* catalog =
+      app.add_subcommand("catalog", "List the cup catalogue (instances/catalog/cups.json)");
   catalog->add_option("--file", catalog_file, "Another catalogue file to list and check");
   catalog->add_flag("--json", catalog_json, "Print exactly one JSON document");
 
   OptimizeArgs oa;
-  auto* optimize = app.add_subcommand("optimize", "Place the cups on the part's face (layout.json, layout.svg, report.md)");
-  optimize->add_option("FILE", oa.file, "Instance file (JSON) with part.face and optimize.cup")->required();
+  auto* optimize = app.add_subcommand(
+      "optimize", "Place the cups on the part's face (layout.json, layout.svg, report.md)");
+  optimize->add_option("FILE", oa.file, "Instance file (JSON) with part.face and optimize.cup")
+      ->required();
   optimize->add_option("--out", oa.out, "Output folder")->required();
   oa.options.optimize.starts = 16;
-  EnumWords(optimize->add_option("--objective", oa.options.objective, "detach, slip or hold (default: optimize.objective)"), kObjectives);
+  EnumWords(optimize->add_option("--objective", oa.options.objective,
+                                 "detach, slip or hold (default: optimize.objective)"),
+            kObjectives);
   optimize->add_option("--cups", oa.cups, "Number of cups (default: optimize.count)");
-  optimize->add_option("--threads", oa.options.optimize.threads, "Threads across starts")->check(CLI::Range(1, 1024));
+  optimize->add_option("--threads", oa.options.optimize.threads, "Threads across starts")
+      ->check(CLI::Range(1, 1024));
   optimize->add_option("--seed", oa.options.optimize.seed, "Seed of the multistart");
-  optimize->add_option("--starts", oa.options.optimize.starts, "Packings of the whole face the global search starts from (default 16)")->check(CLI::Range(1, 10000));
-  optimize->add_option("--global", oa.options.optimize.global_evaluations,
-                       "Evaluations of a global phase (NLopt ISRES) before the local starts (default 0: none)")
+  optimize
+      ->add_option("--starts", oa.options.optimize.starts,
+                   "Packings of the whole face the global search starts from (default 16)")
+      ->check(CLI::Range(1, 10000));
+  optimize
+      ->add_option(
+          "--global", oa.options.optimize.global_evaluations,
+          "Evaluations of a global phase (NLopt ISRES) before the local starts (default 0: none)")
       ->check(CLI::Range(0, 10000000));
-  EnumWords(optimize->add_option("--solver", oa.options.optimize.solver, "nlopt (SLSQP, default) or ipopt"), kSolvers);
+  EnumWords(optimize->add_option("--solver", oa.options.optimize.solver,
+                                 "nlopt (SLSQP, default) or ipopt"),
+            kSolvers);
 
   BatchArgs ba;
   ba.options.part.optimize.starts = 16;
-  auto* batch = app.add_subcommand("batch", "Optimise every part of a folder (*.json instances, *.dxf faces); resumable");
+  auto* batch = app.add_subcommand(
+      "batch", "Optimise every part of a folder (*.json instances, *.dxf faces); resumable");
   batch->add_option("DIR", ba.options.dir, "Folder of parts (searched recursively)")->required();
-  batch->add_option("--out", ba.options.out, "Output folder: one folder per part, summary.csv, summary.md")->required();
-  batch->add_option("--defaults", ba.options.defaults, "Defaults file: an instance without a face (instances/defaults/)");
-  batch->add_option("--threads", ba.options.threads, "Parts solved at once")->check(CLI::Range(1, 1024));
-  batch->add_option("--scale", ba.scales, "FOLDER=M: DXF faces under a folder FOLDER are in M metres per unit (repeatable)");
+  batch
+      ->add_option("--out", ba.options.out,
+                   "Output folder: one folder per part, summary.csv, summary.md")
+      ->required();
+  batch->add_option("--defaults", ba.options.defaults,
+                    "Defaults file: an instance without a face (instances/defaults/)");
+  batch->add_option("--threads", ba.options.threads, "Parts solved at once")
+      ->check(CLI::Range(1, 1024));
+  batch->add_option(
+      "--scale", ba.scales,
+      "FOLDER=M: DXF faces under a folder FOLDER are in M metres per unit (repeatable)");
   batch->add_option("--ignore-layer", ba.options.ignored_layer_prefixes,
-                    "PREFIX: entities on DXF layers whose name starts with it are not read (repeatable; e.g. zone_)");
-  EnumWords(batch->add_option("--objective", ba.options.part.objective, "detach, slip or hold (default: optimize.objective)"), kObjectives);
+                    "PREFIX: entities on DXF layers whose name starts with it are not read "
+                    "(repeatable; e.g. zone_)");
+  EnumWords(batch->add_option("--objective", ba.options.part.objective,
+                              "detach, slip or hold (default: optimize.objective)"),
+            kObjectives);
   batch->add_option("--cups", ba.cups, "Number of cups N or MIN..MAX (default: optimize.count)");
-  batch->add_option("--starts", ba.options.part.optimize.starts, "Packings of each face the global search starts from (default 16)")->check(CLI::Range(1, 10000));
+  batch
+      ->add_option("--starts", ba.options.part.optimize.starts,
+                   "Packings of each face the global search starts from (default 16)")
+      ->check(CLI::Range(1, 10000));
   batch->add_option("--seed", ba.options.part.optimize.seed, "Seed of the multistart");
-  batch->add_option("--global", ba.options.part.optimize.global_evaluations,
-                    "Evaluations of a global phase (NLopt ISRES) per part before its local starts (default 0: none)")
+  batch
+      ->add_option("--global", ba.options.part.optimize.global_evaluations,
+                   "Evaluations of a global phase (NLopt ISRES) per part before its local starts "
+                   "(default 0: none)")
       ->check(CLI::Range(0, 10000000));
-  EnumWords(batch->add_option("--solver", ba.options.part.optimize.solver, "nlopt (SLSQP, default) or ipopt"), kSolvers);
+  EnumWords(batch->add_option("--solver", ba.options.part.optimize.solver,
+                              "nlopt (SLSQP, default) or ipopt"),
+            kSolvers);
   EnumWords(batch->add_option("--progress", ba.options.progress,
                               "auto (a bar on a terminal, else lines), bar, lines or none"),
             kProgress);

@@ -86,7 +86,11 @@ void BM_PolygonCup(benchmark::State& state) {
   RunFullEvaluation(state, Lip::Polygon(v, {0, 0}, 0));
   state.SetComplexityN(n);
 }
-BENCHMARK(BM_PolygonCup)->RangeMultiplier(2)->Range(4, 256)->Complexity()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PolygonCup)
+    ->RangeMultiplier(2)
+    ->Range(4, 256)
+    ->Complexity()
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -11,9 +11,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/region_query.h"
 #include "holdfast/geometry/face.h"
 #include "holdfast/geometry/placement_region.h"
-#include "geometry/region_query.h"
 #include "holdfast/model/cup.h"
 #include "optimize/packing.h"
 

@@ -3,6 +3,7 @@
 // verdicts and masses against closed forms, resume after SIGKILL against an uninterrupted run,
 // bad defaults against the one-line error contract (tests/bad_defaults/MANIFEST), and a
 // defaults file that the instance contradicts.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -12,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -129,9 +129,9 @@ int ExpectedExit(const std::vector<Row>& rows) {
 
 // The tests that run parts of the shared part library skip, with one line, in a clone that
 // stands alone (CI has the library beside the repository and runs them).
-#define REQUIRE_REAL_PARTS()                                                              \
-  if (!fs::is_directory(kRealParts))                                                      \
-  GTEST_SKIP() << "the part library (or-datasets) is not beside the repository at "       \
+#define REQUIRE_REAL_PARTS()                                                        \
+  if (!fs::is_directory(kRealParts))                                                \
+  GTEST_SKIP() << "the part library (or-datasets) is not beside the repository at " \
                << kRealParts.lexically_normal().string()
 
 class BatchTest : public ::testing::Test {
@@ -173,8 +173,9 @@ TEST_F(BatchTest, BadDefaultsGiveOneLineNamingFileAndField) {
     const std::string &file = line[0], &field = line[1], &substring = line[2];
     SCOPED_TRACE(file);
     const fs::path defaults = dir / file;
-    const RunResult r = RunHoldfast({"batch", (tmp_ / "parts").string(), "--out",
-                                     (tmp_ / ("out_" + file)).string(), "--defaults", defaults.string()});
+    const RunResult r =
+        RunHoldfast({"batch", (tmp_ / "parts").string(), "--out", (tmp_ / ("out_" + file)).string(),
+                     "--defaults", defaults.string()});
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(defaults.string()), std::string::npos) << r.err;
@@ -188,7 +189,8 @@ TEST_F(BatchTest, BadDefaultsGiveOneLineNamingFileAndField) {
   EXPECT_EQ(checked, 9);  // every line of the MANIFEST
 
   // A DXF face without a defaults file cannot be run: the batch says so before it starts.
-  const RunResult r = RunHoldfast({"batch", (tmp_ / "parts").string(), "--out", (tmp_ / "o").string()});
+  const RunResult r =
+      RunHoldfast({"batch", (tmp_ / "parts").string(), "--out", (tmp_ / "o").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("--defaults"), std::string::npos) << r.err;
@@ -202,8 +204,8 @@ TEST_F(BatchTest, DefaultsContradictedByTheInstanceGiveOneLineOrAWarning) {
   const fs::path dir = kSourceDir / "tests" / "bad_defaults" / "contradicting";
   int checked = 0;
   for (const std::vector<std::string>& line : ManifestLines(dir / "MANIFEST", 6)) {
-    const std::string &instance = line[0], &defaults = line[1], &expect = line[2],
-                      &names = line[3], &field = line[4], &substring = line[5];
+    const std::string &instance = line[0], &defaults = line[1], &expect = line[2], &names = line[3],
+                      &field = line[4], &substring = line[5];
     SCOPED_TRACE(instance);
     const fs::path parts = tmp_ / ("parts_" + instance), out = tmp_ / ("out_" + instance);
     fs::create_directories(parts);
@@ -248,16 +250,20 @@ TEST_F(BatchTest, BundledDefaultsAreCleanAndRun) {
     // One part: the 400 x 300 mm blank with four 12 mm holes of instances/library.
     const fs::path parts = tmp_ / name;
     fs::create_directories(parts);
-    fs::copy_file(kSourceDir / "instances" / "library" / "sheet_metal" / "blank_400x300_corner_holes.dxf",
-                  parts / "blank.dxf");
-    const RunResult r = RunHoldfast({"batch", parts.string(), "--out", (tmp_ / (std::string(name) + "_out")).string(),
-                                     "--defaults", defaults.string(), "--starts", "1"});
+    fs::copy_file(
+        kSourceDir / "instances" / "library" / "sheet_metal" / "blank_400x300_corner_holes.dxf",
+        parts / "blank.dxf");
+    const RunResult r = RunHoldfast({"batch", parts.string(), "--out",
+                                     (tmp_ / (std::string(name) + "_out")).string(), "--defaults",
+                                     defaults.string(), "--starts", "1"});
     EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
-    const Json rec = Json::parse(Read(tmp_ / (std::string(name) + "_out") / "blank" / "record.json"));
+    const Json rec =
+        Json::parse(Read(tmp_ / (std::string(name) + "_out") / "blank" / "record.json"));
     // Closed form: (0.4 * 0.3 - 4 pi 0.006^2) m^2 times density * thickness; the hole polygons
     // contain the true holes (dxf_face.h), within 2e-6 m^2 at the 1e-5 m chord tolerance.
     const double area = 0.4 * 0.3 - 4 * std::numbers::pi * 0.006 * 0.006;
-    const double areal = doc["part"]["density"].get<double>() * doc["part"]["thickness"].get<double>();
+    const double areal =
+        doc["part"]["density"].get<double>() * doc["part"]["thickness"].get<double>();
     EXPECT_NEAR(rec["mass"].get<double>(), areal * area, areal * 2e-6);
     EXPECT_TRUE(kStatuses.count(rec["status"].get<std::string>()));
     EXPECT_NE(rec["status"], "bad_input") << rec["message"];
@@ -285,8 +291,9 @@ TEST_F(BatchTest, LibraryAndRealPartsGiveOneRowEach) {
   for (const auto& e : fs::recursive_directory_iterator(parts))
     if (e.path().extension() == ".dxf" || e.path().extension() == ".json") ++found;
   const fs::path out = tmp_ / "out";
-  const RunResult r = RunHoldfast({"batch", parts.string(), "--out", out.string(), "--defaults",
-                                   kSteel.string(), "--threads", "2", "--scale", "DAGLI=0.01", "--ignore-layer", "zone_"});
+  const RunResult r =
+      RunHoldfast({"batch", parts.string(), "--out", out.string(), "--defaults", kSteel.string(),
+                   "--threads", "2", "--scale", "DAGLI=0.01", "--ignore-layer", "zone_"});
   const std::vector<Row> rows = ReadSummary(out / "summary.csv");
   EXPECT_EQ(rows.size(), found) << r.err;
   EXPECT_GE(found, 41u);  // 29 parts of instances/library and 12 real ones
@@ -335,19 +342,22 @@ TEST_F(BatchTest, LibraryAndRealPartsGiveOneRowEach) {
     const Json rec = Json::parse(Read(out / name / "record.json"));
     const std::string stem = fs::path(name).filename().string();
     ASSERT_TRUE(dagli_area.count(stem)) << stem;
-    EXPECT_NEAR(rec["mass"].get<double>(), 15.7 * dagli_area[stem] * 1e-4, 1e-9 * rec["mass"].get<double>() + 1e-9);
+    EXPECT_NEAR(rec["mass"].get<double>(), 15.7 * dagli_area[stem] * 1e-4,
+                1e-9 * rec["mass"].get<double>() + 1e-9);
     ++dagli_checked;
   }
   EXPECT_EQ(dagli_checked, 5);
   // The summary counts the same parts, and draws the histogram when any part has a layout.
   const std::string md = Read(out / "summary.md");
   EXPECT_NE(md.find(std::to_string(rows.size()) + " parts"), std::string::npos) << md;
-  const auto holds = std::count_if(rows.begin(), rows.end(), [](const Row& x) { return x.status == "holds"; });
+  const auto holds =
+      std::count_if(rows.begin(), rows.end(), [](const Row& x) { return x.status == "holds"; });
   EXPECT_NE(md.find("| holds | " + std::to_string(holds) + " |"), std::string::npos) << md;
   EXPECT_TRUE(fs::is_regular_file(out / "vacuum_needed.svg"));
   // Not a terminal: one plain progress line per part.
   std::size_t lines = 0;
-  for (std::size_t p = r.err.find("holdfast batch: ["); p != std::string::npos; p = r.err.find("holdfast batch: [", p + 1))
+  for (std::size_t p = r.err.find("holdfast batch: ["); p != std::string::npos;
+       p = r.err.find("holdfast batch: [", p + 1))
     ++lines;
   EXPECT_EQ(lines, found) << r.err;
 }
@@ -369,9 +379,11 @@ TEST_F(BatchTest, BadPartIsARowAndOthersContinue) {
   std::map<std::string, Row> by;
   for (const Row& row : rows) by[row.name] = row;
   EXPECT_EQ(by["open_loop"].status, "bad_input");
-  EXPECT_NE(by["open_loop"].message.find("not closed"), std::string::npos) << by["open_loop"].message;
+  EXPECT_NE(by["open_loop"].message.find("not closed"), std::string::npos)
+      << by["open_loop"].message;
   EXPECT_EQ(by["broken"].status, "bad_input");
-  EXPECT_NE(by["broken"].message.find("broken.json: malformed JSON"), std::string::npos) << by["broken"].message;
+  EXPECT_NE(by["broken"].message.find("broken.json: malformed JSON"), std::string::npos)
+      << by["broken"].message;
   EXPECT_TRUE(by.count("i_0"));
   EXPECT_TRUE(by["i_0"].status != "bad_input" && by["i_0"].status != "failed") << by["i_0"].message;
   EXPECT_EQ(r.exit_code, 2);  // some part's file is bad, nothing failed
@@ -383,7 +395,7 @@ TEST_F(BatchTest, BadPartIsARowAndOthersContinue) {
 // defaults' material; the defaults' lengths (m) are converted to the instance's units (mm).
 TEST_F(BatchTest, InstanceContradictingTheDefaultsWins) {
   Json plate = Json::parse(Read(kSourceDir / "instances" / "plate_with_holes.json"));
-  plate["part"]["friction"] = 0.3;  // the defaults say 0.5
+  plate["part"]["friction"] = 0.3;    // the defaults say 0.5
   plate["optimize"].erase("margin");  // from the defaults: 0.005 m, i.e. 5 in this mm file
   plate.erase("loads");               // from the defaults
   Write(tmp_ / "parts" / "plate.json", plate.dump(2));
@@ -391,11 +403,14 @@ TEST_F(BatchTest, InstanceContradictingTheDefaultsWins) {
   const RunResult r = RunHoldfast({"batch", (tmp_ / "parts").string(), "--out", out.string(),
                                    "--defaults", kSteel.string(), "--starts", "1"});
   const Json rec = Json::parse(Read(out / "plate" / "record.json"));
-  EXPECT_EQ(rec["mass"].get<double>(), plate["part"]["mass"].get<double>());  // not 15.7 kg/m^2 * area
+  EXPECT_EQ(rec["mass"].get<double>(),
+            plate["part"]["mass"].get<double>());  // not 15.7 kg/m^2 * area
   const std::string warnings = rec["warnings"].dump();
   EXPECT_NE(warnings.find("the defaults' part.density is not used"), std::string::npos) << warnings;
-  EXPECT_NE(warnings.find("the defaults' part.thickness is not used"), std::string::npos) << warnings;
-  EXPECT_NE(warnings.find("the instance's part.friction replaces the defaults'"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("the defaults' part.thickness is not used"), std::string::npos)
+      << warnings;
+  EXPECT_NE(warnings.find("the instance's part.friction replaces the defaults'"), std::string::npos)
+      << warnings;
   const Json run = Json::parse(Read(out / "plate" / "instance.json"));
   EXPECT_EQ(run["part"]["friction"].get<double>(), 0.3);
   EXPECT_NEAR(run["optimize"]["margin"].get<double>(), 5.0, 1e-12);
@@ -407,17 +422,17 @@ TEST_F(BatchTest, InstanceContradictingTheDefaultsWins) {
 // type, as one type is: 0.04 m and 0.05 m become 40 and 50.
 TEST_F(BatchTest, DefaultCupTypesAreConvertedToTheInstancesUnits) {
   Json defaults = Json::parse(Read(kSteel));
-  defaults["optimize"]["cup"] = Json::array({{{"shape", "circle"}, {"diameter", 0.04}},
-                                             {{"shape", "circle"}, {"diameter", 0.05}}});
+  defaults["optimize"]["cup"] = Json::array(
+      {{{"shape", "circle"}, {"diameter", 0.04}}, {{"shape", "circle"}, {"diameter", 0.05}}});
   Write(tmp_ / "defaults.json", defaults.dump(2));
   Json plate = Json::parse(Read(kSourceDir / "instances" / "plate_with_holes.json"));
   ASSERT_EQ(plate["units"]["length"], "mm");
   plate["optimize"].erase("cup");
   Write(tmp_ / "parts" / "plate.json", plate.dump(2));
   const fs::path out = tmp_ / "out";
-  const RunResult r = RunHoldfast({"batch", (tmp_ / "parts").string(), "--out", out.string(),
-                                   "--defaults", (tmp_ / "defaults.json").string(), "--starts",
-                                   "1"});
+  const RunResult r =
+      RunHoldfast({"batch", (tmp_ / "parts").string(), "--out", out.string(), "--defaults",
+                   (tmp_ / "defaults.json").string(), "--starts", "1"});
   const Json run = Json::parse(Read(out / "plate" / "instance.json"));
   ASSERT_TRUE(run["optimize"]["cup"].is_array()) << run["optimize"].dump();
   EXPECT_NEAR(run["optimize"]["cup"][0]["diameter"].get<double>(), 40.0, 1e-12);
@@ -443,8 +458,9 @@ TEST_F(BatchTest, RedrawnDrawingOfAJsonInstanceRunsAgain) {
   Write(tmp_ / "parts" / "bracket.json",
         R"({"name": "bracket", "part": {"face": {"dxf": "../drawings/face.dxf"}}})");
   const fs::path out = tmp_ / "out";
-  const std::vector<std::string> args = {"batch", (tmp_ / "parts").string(), "--out", out.string(),
-                                         "--defaults", kSteel.string(), "--starts", "1"};
+  const std::vector<std::string> args = {
+      "batch",      (tmp_ / "parts").string(), "--out",    out.string(),
+      "--defaults", kSteel.string(),           "--starts", "1"};
   const RunResult first = RunHoldfast(args);
   ASSERT_TRUE(fs::is_regular_file(out / "bracket" / "record.json")) << first.err;
   const Json before = Json::parse(Read(out / "bracket" / "record.json"));
@@ -538,8 +554,8 @@ TEST_F(BatchTest, SigkillThenResumeLosesAndRecomputesNothing) {
   auto records = [&] {
     std::vector<fs::path> found;
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(out, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec))
+    for (auto it = fs::recursive_directory_iterator(out, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
       if (it->path().filename() == "record.json") found.push_back(it->path());
     return found;
   };

@@ -9,8 +9,8 @@
 
 namespace holdfast::testing {
 
-/// The paper's example (section 3, docs/model.md "Reproducing the paper"): square cup L = 0.2 m at O,
-/// G = (0.162, 0, -0.424) m, Mg = 333 N, p_atm = 97 500 Pa, vl = 0.64, tilt about X.
+/// The paper's example (section 3, docs/model.md "Reproducing the paper"): square cup L = 0.2 m at
+/// O, G = (0.162, 0, -0.424) m, Mg = 333 N, p_atm = 97 500 Pa, vl = 0.64, tilt about X.
 struct PaperExample {
   static constexpr double kSide = 0.2;
   static constexpr double kWeight = 333.0;  // N
@@ -19,7 +19,9 @@ struct PaperExample {
   static constexpr double kVl = 0.64;
   static constexpr double kXg = 0.162, kZg = -0.424;
 
-  static Gripper MakeGripper() { return Gripper({Cup{Lip::Square(kSide, {0, 0}, 0), 1.0, "paper"}}, kPatm); }
+  static Gripper MakeGripper() {
+    return Gripper({Cup{Lip::Square(kSide, {0, 0}, 0), 1.0, "paper"}}, kPatm);
+  }
   static PartProperties Part() {
     PartProperties p;
     p.mass = kWeight / kG;
@@ -32,12 +34,14 @@ struct PaperExample {
     pose.angle_deg = beta_deg;
     return MakePoseCase("tilt", Part(), pose, kG);
   }
-  /// Eq. 33 with docs/model.md's reading: vl_min = (Mg/L^2)[3(|z_G sin b| + |x_G cos b|)/L + |cos b|] / p_atm.
+  /// Eq. 33 with docs/model.md's reading: vl_min = (Mg/L^2)[3(|z_G sin b| + |x_G cos b|)/L + |cos
+  /// b|] / p_atm.
   static double Eq33(double beta_deg) {
     const double b = beta_deg * std::numbers::pi / 180.0, L = kSide;
     return kWeight / (L * L) *
            (3.0 * (std::abs(kZg * std::sin(b)) + std::abs(kXg * std::cos(b))) / L +
-            std::abs(std::cos(b))) / kPatm;
+            std::abs(std::cos(b))) /
+           kPatm;
   }
 };
 
@@ -46,9 +50,12 @@ inline Lip RandomLip(std::mt19937& rng, double size, const Eigen::Vector2d& cent
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double angle = 2 * std::numbers::pi * u(rng);
   switch (std::uniform_int_distribution<int>(0, 5)(rng)) {
-    case 0: return Lip::Circle(size * (0.3 + 0.7 * u(rng)), center);
-    case 1: return Lip::Square(size * (0.5 + u(rng)), center, angle);
-    case 2: return Lip::Rectangle(size * Eigen::Vector2d(0.4 + u(rng), 0.4 + u(rng)), center, angle);
+    case 0:
+      return Lip::Circle(size * (0.3 + 0.7 * u(rng)), center);
+    case 1:
+      return Lip::Square(size * (0.5 + u(rng)), center, angle);
+    case 2:
+      return Lip::Rectangle(size * Eigen::Vector2d(0.4 + u(rng), 0.4 + u(rng)), center, angle);
     case 3: {
       const Eigen::Vector2d s = size * Eigen::Vector2d(0.4 + u(rng), 0.4 + u(rng));
       return Lip::RoundedRectangle(s, 0.5 * s.minCoeff() * u(rng), center, angle);

@@ -50,7 +50,8 @@ TEST(CatalogTest, BuiltinEqualsTheFileAndEveryEntryItsNumbers) {
     if (j["shape"] == "circle") {
       const double r = 0.5e-3 * j["diameter"].get<double>();
       EXPECT_NEAR(e.cup.lip.Area(), kPi * r * r, 1e-12 * r * r);
-      EXPECT_NEAR(e.cup.rim, 0.5e-3 * (j["outer_diameter"].get<double>() - j["diameter"].get<double>()),
+      EXPECT_NEAR(e.cup.rim,
+                  0.5e-3 * (j["outer_diameter"].get<double>() - j["diameter"].get<double>()),
                   1e-15);
     } else {
       // Oval: a rectangle with half-disc ends, w x h with h < w: area = (w - h) h + pi h^2 / 4.
@@ -79,7 +80,8 @@ TEST(CatalogTest, InstanceCupFromTheCatalogIsPlacedAndTurned) {
       "cups": [{"catalog": "flat-50", "center": [100, -20]},
                {"catalog": "oval-60x20", "center": [0, 50], "angle_deg": 90, "name": "slot"}],
       "vacuum": {"level": 0.6},
-      "loads": [{"wrench": [0, 0, -10, 0, 0, 0]}]})", "cat.json");
+      "loads": [{"wrench": [0, 0, -10, 0, 0, 0]}]})",
+                                      "cat.json");
   ASSERT_EQ(inst.cups.size(), 2u);
   const Cup& round = inst.cups[0];
   EXPECT_EQ(round.name, "flat-50");
@@ -102,7 +104,8 @@ TEST(CatalogTest, PerCupVacuumLevelIsARatioToTheOperatingLevel) {
       "cups": [{"shape": "circle", "diameter": 0.05, "center": [-0.1, 0]},
                {"shape": "circle", "diameter": 0.05, "center": [0.1, 0], "vacuum_level": 0.3}],
       "vacuum": {"level": 0.6},
-      "loads": [{"wrench": [0, 0, -10, 0, 0, 0]}]})", "v.json");
+      "loads": [{"wrench": [0, 0, -10, 0, 0, 0]}]})",
+                                      "v.json");
   EXPECT_DOUBLE_EQ(inst.cups[0].vacuum_ratio, 1.0);
   EXPECT_DOUBLE_EQ(inst.cups[1].vacuum_ratio, 0.5);
   const Gripper g(inst.cups, inst.p_atm);
@@ -125,11 +128,13 @@ void ExpectError(const std::string& text, const std::string& field, const std::s
 
 std::string WithCup(const std::string& cup, const std::string& extra = {}) {
   return R"({"cups": [)" + cup + R"(], "vacuum": {"level": 0.6},
-            "loads": [{"wrench": [0, 0, -10, 0, 0, 0]}])" + extra + "}";
+            "loads": [{"wrench": [0, 0, -10, 0, 0, 0]}])" +
+         extra + "}";
 }
 
 TEST(CatalogTest, BadCatalogueCupsNameTheField) {
-  ExpectError(WithCup(R"({"catalog": "flat-49"})"), "cups[0].catalog", "unknown catalogue cup 'flat-49'");
+  ExpectError(WithCup(R"({"catalog": "flat-49"})"), "cups[0].catalog",
+              "unknown catalogue cup 'flat-49'");
   ExpectError(WithCup(R"({"catalog": 50})"), "cups[0].catalog", "expected a string");
   ExpectError(WithCup(R"({"catalog": "flat-50", "shape": "circle"})"), "cups[0]", "not both");
   ExpectError(WithCup(R"({"catalog": "flat-50", "vacuum_level": 1.5})"), "cups[0].vacuum_level",
@@ -160,9 +165,9 @@ class CatalogFile : public ::testing::Test {
 TEST_F(CatalogFile, InstanceMayNameItsOwnCatalogue) {
   Write("mine.json", R"({"name": "mine", "cups": [{"id": "big", "shape": "square", "side": 0.3,
                           "outer_size": [0.32, 0.32], "stiffness": 2}]})");
-  const Instance inst = ParseInstance(WithCup(R"({"catalog": "big", "center": [1, 0]})",
-                                              R"(, "catalog": "mine.json")"),
-                                      "test.json", dir_);
+  const Instance inst = ParseInstance(
+      WithCup(R"({"catalog": "big", "center": [1, 0]})", R"(, "catalog": "mine.json")"),
+      "test.json", dir_);
   EXPECT_NEAR(inst.cups[0].lip.Area(), 0.09, 1e-15);
   EXPECT_DOUBLE_EQ(inst.cups[0].stiffness, 2.0);
   EXPECT_NEAR(inst.cups[0].rim, 0.01, 1e-15);
@@ -171,20 +176,27 @@ TEST_F(CatalogFile, InstanceMayNameItsOwnCatalogue) {
 }
 
 TEST_F(CatalogFile, BadCatalogueFilesNameTheFileAndField) {
-  struct Case { const char* text; const char* field; const char* substring; };
+  struct Case {
+    const char* text;
+    const char* field;
+    const char* substring;
+  };
   const Case cases[] = {
       {R"({"cups": []})", "cups", "no cups"},
       {R"({"name": "x"})", "cups", "is required"},
       {R"({"cups": [{"shape": "circle", "diameter": 0.05}]})", "cups[0].id", "is required"},
-      {R"({"cups": [{"id": "", "shape": "circle", "diameter": 0.05}]})", "cups[0].id", "must not be empty"},
+      {R"({"cups": [{"id": "", "shape": "circle", "diameter": 0.05}]})", "cups[0].id",
+       "must not be empty"},
       {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05},
-                    {"id": "a", "shape": "circle", "diameter": 0.06}]})", "cups[1].id", "listed twice"},
+                    {"id": "a", "shape": "circle", "diameter": 0.06}]})",
+       "cups[1].id", "listed twice"},
       {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "outer_diameter": 0.04}]})",
        "cups[0].outer_diameter", "smaller than the lip"},
       {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "center": [0, 0]}]})",
        "cups[0].center", "does not belong in a catalogue entry"},
       {R"({"cups": [{"id": "a", "shape": "hexagon"}]})", "cups[0].shape", "unknown shape"},
-      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": -1}]})", "cups[0].diameter", "positive"},
+      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": -1}]})", "cups[0].diameter",
+       "positive"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);

@@ -90,9 +90,10 @@ TEST_F(CliTest, BadInputCorpusGivesOneLineNamingFileAndField) {
     const std::string path = (kBadInputDir / m.file).string();
     ASSERT_TRUE(std::filesystem::exists(path));
     std::filesystem::remove_all(out);
-    const RunResult r = m.command == "optimize"
-                            ? RunHoldfast({"optimize", path, "--out", out.string(), "--starts", "1"})
-                            : RunHoldfast({"analyze", path});
+    const RunResult r =
+        m.command == "optimize"
+            ? RunHoldfast({"optimize", path, "--out", out.string(), "--starts", "1"})
+            : RunHoldfast({"analyze", path});
     EXPECT_EQ(r.exit_code, m.exit_code) << r.err;
     ExpectOneLine(r.err);
     if (m.exit_code == 0) {
@@ -128,7 +129,9 @@ void ExpectCannotRead(const std::string& path) {
   EXPECT_NE(r.err.find("cannot read file"), std::string::npos) << r.err;
 }
 
-TEST_F(CliTest, MissingFileExits2) { ExpectCannotRead((kBadInputDir / "no_such_file.json").string()); }
+TEST_F(CliTest, MissingFileExits2) {
+  ExpectCannotRead((kBadInputDir / "no_such_file.json").string());
+}
 
 TEST_F(CliTest, DirectoryExits2) { ExpectCannotRead(kBadInputDir.string()); }
 
@@ -146,7 +149,11 @@ TEST_F(CliTest, HelpAndVersionExit0) {
 TEST_F(CliTest, CommandLineErrorsExit2WithOneLine) {
   const std::string file = (kSourceDir / "instances" / "paper_example.json").string();
   const std::vector<std::vector<std::string>> cases = {
-      {"frobnicate"}, {"--frobnicate"}, {"analyze", file, "--frobnicate"}, {}, {"analyze"},
+      {"frobnicate"},
+      {"--frobnicate"},
+      {"analyze", file, "--frobnicate"},
+      {},
+      {"analyze"},
       // Enum options take their words only (not the enum's numbers).
       {"optimize", file, "--out", "unused", "--objective", "cheapest"},
       {"optimize", file, "--out", "unused", "--objective", "0"},
@@ -262,7 +269,8 @@ TEST_F(CliTest, CatalogCommandListsEveryCupOfTheFile) {
   ASSERT_EQ(doc["cups"].size(), file["cups"].size());
   for (std::size_t i = 0; i < doc["cups"].size(); ++i)
     EXPECT_EQ(doc["cups"][i]["id"], file["cups"][i]["id"]);
-  const RunResult bad = RunHoldfast({"catalog", "--file", SourcePath("tests/bad_input/malformed.json")});
+  const RunResult bad =
+      RunHoldfast({"catalog", "--file", SourcePath("tests/bad_input/malformed.json")});
   EXPECT_EQ(bad.exit_code, 2);
   ExpectOneLine(bad.err);
 }
@@ -316,8 +324,8 @@ TEST_F(CliTest, PictureIsWrittenAndABadPictureExits2) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::file_size(pic) > 1000);
   std::filesystem::remove(pic);
-  const RunResult bad = RunHoldfast(
-      {"analyze", SourcePath("instances/four_cups.json"), "--picture", "/tmp/x.jpg"});
+  const RunResult bad =
+      RunHoldfast({"analyze", SourcePath("instances/four_cups.json"), "--picture", "/tmp/x.jpg"});
   EXPECT_EQ(bad.exit_code, 2);
   ExpectOneLine(bad.err);
 }
@@ -327,8 +335,8 @@ TEST_F(CliTest, PictureIsWrittenAndABadPictureExits2) {
 namespace {
 
 TEST_F(CliTest, OptimizeWritesALayoutThatAnalyzeReads) {
-  const auto out = std::filesystem::temp_directory_path() /
-                   ("holdfast_cli_opt_" + std::to_string(::getpid()));
+  const auto out =
+      std::filesystem::temp_directory_path() / ("holdfast_cli_opt_" + std::to_string(::getpid()));
   const RunResult r = RunHoldfast({"optimize", SourcePath("instances/plate_with_holes.json"),
                                    "--out", out.string(), "--threads", "2", "--starts", "2"});
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
@@ -339,8 +347,8 @@ TEST_F(CliTest, OptimizeWritesALayoutThatAnalyzeReads) {
   const nlohmann::json doc = ParseOne(again);
   ASSERT_EQ(doc["cups"].size(), 4u);
   for (const auto& c : doc["cups"]) EXPECT_EQ(c["catalog"], "flat-40");
-  const RunResult bad = RunHoldfast({"optimize", SourcePath("instances/paper_example.json"),
-                                     "--out", out.string()});
+  const RunResult bad =
+      RunHoldfast({"optimize", SourcePath("instances/paper_example.json"), "--out", out.string()});
   EXPECT_EQ(bad.exit_code, 2);  // no part.face to place cups on
   ExpectOneLine(bad.err);
   std::filesystem::remove_all(out);
@@ -350,8 +358,8 @@ TEST_F(CliTest, OptimizeCupRangeAndTypesChooseTheFewestThatHold) {
   // sheet_cup_choice.json: three catalogue types, 2..6 cups, an envelope. The chosen layout is
   // re-read by analyze, whose own vacuum-needed figure must be within vacuum.max (80 %), and
   // the report lists every candidate tried.
-  const auto out = std::filesystem::temp_directory_path() /
-                   ("holdfast_cli_range_" + std::to_string(::getpid()));
+  const auto out =
+      std::filesystem::temp_directory_path() / ("holdfast_cli_range_" + std::to_string(::getpid()));
   const RunResult r = RunHoldfast({"optimize", SourcePath("instances/sheet_cup_choice.json"),
                                    "--out", out.string(), "--threads", "2", "--starts", "2"});
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
@@ -362,10 +370,12 @@ TEST_F(CliTest, OptimizeCupRangeAndTypesChooseTheFewestThatHold) {
   ASSERT_GE(doc["cups"].size(), 2u);
   ASSERT_LE(doc["cups"].size(), 6u);
   double needed = 0.0;
-  for (const auto& c : doc["load_cases"]) needed = std::max(needed, c["vacuum_needed"]["required"].get<double>());
+  for (const auto& c : doc["load_cases"])
+    needed = std::max(needed, c["vacuum_needed"]["required"].get<double>());
   EXPECT_LE(needed, 0.8);
   std::ifstream report(out / "report.md");
-  const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  const std::string text((std::istreambuf_iterator<char>(report)),
+                         std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("## Cup types and counts tried"), std::string::npos);
   EXPECT_NE(text.find("(chosen)"), std::string::npos);
   for (const char* bad : {"5..2", "0..3", "2..x"}) {
@@ -382,8 +392,8 @@ TEST_F(CliTest, SolverFailureOnEveryAttemptExits3WithTheReportWritten) {
   // NaN rows injected into both solvers' callbacks (the test hook HOLDFAST_INJECT_FAULT): exit 3,
   // one line naming the failure, report.md still written; NaN in SLSQP alone: Ipopt takes
   // over and the run succeeds.
-  const auto out = std::filesystem::temp_directory_path() /
-                   ("holdfast_cli_fault_" + std::to_string(::getpid()));
+  const auto out =
+      std::filesystem::temp_directory_path() / ("holdfast_cli_fault_" + std::to_string(::getpid()));
   const RunResult r = RunHoldfast({"optimize", SourcePath("instances/plate_with_holes.json"),
                                    "--out", out.string(), "--starts", "2"},
                                   {.env = {{"HOLDFAST_INJECT_FAULT", "nan"}}});
@@ -407,8 +417,8 @@ namespace {
 // that many small 25-gons on a grid inside it), one square cup on it and one wrench, written
 // into the working directory (the build tree) at test time: 30 MB is too much to commit.
 std::filesystem::path WriteHugeFace(const std::string& stem, int n, int holes, bool cross) {
-  const auto path = std::filesystem::current_path() /
-                    (stem + "_" + std::to_string(::getpid()) + ".json");
+  const auto path =
+      std::filesystem::current_path() / (stem + "_" + std::to_string(::getpid()) + ".json");
   std::ofstream out(path);
   out.precision(17);
   // The cup lies on the face, above the grid of holes.

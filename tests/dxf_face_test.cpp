@@ -175,8 +175,7 @@ TEST(DxfFaceTest, EachBadDrawingGivesOneLine) {
            // it ask for 16 EiB): negative, beyond what the file can hold, not a number.
            {"LWPOLYLINE\n8\n0\n90\n-4\n70\n1\n10\n0\n20\n0",
             "line 10: the LWPOLYLINE count of group code 90 must be a whole number from 0 to 18"},
-           {"LWPOLYLINE\n8\n0\n90\n2147483647\n70\n1\n10\n0\n20\n0",
-            "found '2147483647'"},
+           {"LWPOLYLINE\n8\n0\n90\n2147483647\n70\n1\n10\n0\n20\n0", "found '2147483647'"},
            {"LWPOLYLINE\n8\n0\n90\n111111111111111111111111111111111111111114\n10\n0\n20\n0",
             "(what a file of this size can hold), found '1111111111"},
            {"SPLINE\n8\n0\n73\n-1\n10\n0\n20\n0", "the SPLINE count of group code 73"}}) {
@@ -300,7 +299,6 @@ TEST(DxfFaceTest, RealPartLibraryAgreesWithItsJsonPolygons) {
   EXPECT_EQ(agree + refused, parts);
 }
 
-
 // Material area of a JSON ring list by horizontal scan lines, independent of CGAL: the outline
 // less the union of the holes. Between two consecutive vertex heights of any ring every edge is
 // a straight line x(y), so the material's width is linear in y except where one ring's edge
@@ -344,7 +342,8 @@ double ScanlineArea(const nlohmann::json& outer, const nlohmann::json& holes, in
     std::vector<std::pair<double, double>> cut;  // the holes' intervals, merged
     for (std::size_t r = 1; r < xs.size(); ++r) {
       std::sort(xs[r].begin(), xs[r].end());
-      for (std::size_t j = 0; j + 1 < xs[r].size(); j += 2) cut.emplace_back(xs[r][j], xs[r][j + 1]);
+      for (std::size_t j = 0; j + 1 < xs[r].size(); j += 2)
+        cut.emplace_back(xs[r][j], xs[r][j + 1]);
     }
     std::sort(cut.begin(), cut.end());
     std::vector<std::pair<double, double>> merged;
@@ -371,9 +370,9 @@ double ScanlineArea(const nlohmann::json& outer, const nlohmann::json& holes, in
 }
 
 // With subtract_holes (what `batch --defaults sheet_steel_2mm.json` does), every one of the 97
-// BALDACCI hides (o_*.dxf) imports although its defects cross its outline. The material read (the piece kept
-// plus the pieces left out) equals the JSON outline less the union of the JSON defects by scan
-// lines (ScanlineArea, 16 bands between vertex heights): relative 1e-6. The scan lines' own
+// BALDACCI hides (o_*.dxf) imports although its defects cross its outline. The material read (the
+// piece kept plus the pieces left out) equals the JSON outline less the union of the JSON defects
+// by scan lines (ScanlineArea, 16 bands between vertex heights): relative 1e-6. The scan lines' own
 // error on these hides is below 1e-7 (16 against 64 bands), and the smallest defect is 2e-5 of
 // its hide, so a defect missed or cut twice fails. The 1 um pinch separations change areas by
 // about 1e-12 m^2.
@@ -414,13 +413,15 @@ TEST(DxfFaceTest, EveryBaldacciHideImportsWithItsDefectsCutOut) {
 }
 
 // subtract_holes: a 100 x 100 mm square with a 20 mm circle centred on its right edge. As drawn
-// it is an error (the circle's first point lies outside the outline); cut out, the face is the square less the half disc:
-// 10000 - pi 10^2 / 2 mm^2, less by at most the polygonised circle's excess (its polygon
-// contains the circle; 0.01 mm chord tolerance on a 31 mm half circle: under 0.5 mm^2).
+// it is an error (the circle's first point lies outside the outline); cut out, the face is the
+// square less the half disc: 10000 - pi 10^2 / 2 mm^2, less by at most the polygonised circle's
+// excess (its polygon contains the circle; 0.01 mm chord tolerance on a 31 mm half circle: under
+// 0.5 mm^2).
 TEST(DxfFaceTest, SubtractHolesCutsAHoleOverTheEdge) {
   const std::string text =
       "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n8\n0\n90\n4\n70\n1\n10\n0\n20\n0\n10\n100\n20\n0\n"
-      "10\n100\n20\n100\n10\n0\n20\n100\n0\nCIRCLE\n8\n0\n10\n100\n20\n50\n30\n0\n40\n10\n0\nENDSEC\n0\nEOF\n";
+      "10\n100\n20\n100\n10\n0\n20\n100\n0\nCIRCLE\n8\n0\n10\n100\n20\n50\n30\n0\n40\n10\n0\nENDSEC"
+      "\n0\nEOF\n";
   ExpectTextError(text, "1 closed loop lies outside the outline");
   DxfFaceOptions options;
   options.subtract_holes = true;
@@ -430,7 +431,8 @@ TEST(DxfFaceTest, SubtractHolesCutsAHoleOverTheEdge) {
   EXPECT_GT(Area(d.face), exact - 0.5e-6);
   EXPECT_TRUE(d.face.holes.empty());
   ASSERT_FALSE(d.warnings.empty());
-  EXPECT_NE(d.warnings.back().find("cut out of the outline"), std::string::npos) << d.warnings.back();
+  EXPECT_NE(d.warnings.back().find("cut out of the outline"), std::string::npos)
+      << d.warnings.back();
   // A face that is valid as drawn is not touched by the option.
   const std::string plain = text.substr(0, text.find("0\nCIRCLE")) + "0\nENDSEC\n0\nEOF\n";
   EXPECT_NEAR(Area(ParseDxfFace(plain, "plain.dxf", options).face), 0.01, 1e-15);

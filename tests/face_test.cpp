@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <ctime>
-
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 #include <string>
+
 #include "sanitizer_slowdown.h"
 
 namespace holdfast {
@@ -93,7 +93,8 @@ TEST(FaceTest, HolesMustLieInsideTheOutlineAndApart) {
   ExpectFault({outer, {Rect(2, 2, 3, 3)}, {}, "", {}}, "holes[0]", "hole lies outside the outline");
   ExpectFault({outer, {Rect(0.8, 0.4, 1.2, 0.6)}, {}, "", {}}, "holes[0]",
               "hole crosses the outline at (1, ");
-  ExpectFault({outer, {Rect(0.8, 0.4, 1.0, 0.6)}, {}, "", {}}, "holes[0]", "hole touches the outline");
+  ExpectFault({outer, {Rect(0.8, 0.4, 1.0, 0.6)}, {}, "", {}}, "holes[0]",
+              "hole touches the outline");
   ExpectFault({outer, {Rect(0.1, 0.1, 0.3, 0.3), Rect(0.2, 0.2, 0.4, 0.4)}, {}, "", {}}, "holes[1]",
               "hole crosses holes[0] at (");
   ExpectFault({outer, {Rect(0.1, 0.1, 0.5, 0.5), Rect(0.2, 0.2, 0.3, 0.3)}, {}, "", {}}, "holes[1]",
@@ -110,10 +111,12 @@ TEST(FaceTest, HolesOfAConcaveOutlineAreLocatedByTheRingNotItsBox) {
   // box but outside it; holes in the arms start at y = 1, the height of the notch's bottom edge
   // and two outline vertices, where a ray test must count each crossing once.
   const Ring u = {{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
-  ExpectFault({u, {Rect(1.2, 1.5, 1.8, 2)}, {}, "", {}}, "holes[0]", "hole lies outside the outline");
+  ExpectFault({u, {Rect(1.2, 1.5, 1.8, 2)}, {}, "", {}}, "holes[0]",
+              "hole lies outside the outline");
   ExpectFault({u, {Rect(0.2, 1, 0.8, 1.5), Rect(1.2, 1.5, 1.8, 2)}, {}, "", {}}, "holes[1]",
               "hole lies outside the outline");
-  Face arms{u, {Rect(0.2, 1, 0.8, 1.5), Rect(2.2, 1, 2.8, 1.5), Rect(1.2, 0.2, 1.8, 0.8)}, {}, "", {}};
+  Face arms{
+      u, {Rect(0.2, 1, 0.8, 1.5), Rect(2.2, 1, 2.8, 1.5), Rect(1.2, 0.2, 1.8, 0.8)}, {}, "", {}};
   EXPECT_TRUE(ValidateFace(&arms).ok());
   // A hole in a hole's box but not in the hole (an L-shaped hole and a square in its corner).
   const Ring l = {{0.5, 0.5}, {2.5, 0.5}, {2.5, 0.7}, {0.7, 0.7}, {0.7, 2.5}, {0.5, 2.5}};
@@ -161,7 +164,6 @@ TEST(FaceTest, AMillionVerticesValidateInSeconds) {
   EXPECT_FALSE(b.ok());
   EXPECT_NE(b.problem.find("is self-intersecting"), std::string::npos) << b.problem;
 }
-
 
 // SubtractHoles against areas by hand: a 10 x 10 square less a 4 x 2 hole whose half lies
 // outside (area 100 - 2 * 2 = 96), and less a band from edge to edge at 3 <= x <= 5 (pieces of

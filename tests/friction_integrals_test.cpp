@@ -26,8 +26,8 @@ TEST(FrictionIntegralsTest, SegmentClosedFormMatchesQuadrature) {
   // R and W are smooth off the segment, so this is exact to rounding for K away from it).
   const LipPiece seg = Segment({-0.03, 0.01}, {0.05, 0.04});
   const AffineLinePressure pr{1500.0, {-8000.0, 12000.0}};
-  const std::vector<Eigen::Vector2d> ks = {{0.0, 0.0},   {0.01, 0.03},  {0.2, -0.1},
-                                           {-0.5, 0.7},  {0.01, 0.0226}, {0.09, 0.055}};
+  const std::vector<Eigen::Vector2d> ks = {{0.0, 0.0},  {0.01, 0.03},   {0.2, -0.1},
+                                           {-0.5, 0.7}, {0.01, 0.0226}, {0.09, 0.055}};
   for (const auto& k : ks) {
     const PointIntegrals cf = SegmentIntegralsAboutPoint(seg, pr, k, true);
     const PointIntegrals qd = QuadratureIntegralsAboutPoint(seg, pr, k, 400, 8);
@@ -52,14 +52,14 @@ TEST(FrictionIntegralsTest, SegmentThroughK) {
   const double h = 1e-10;
   const PointIntegrals near = SegmentIntegralsAboutPoint(seg, pr, {0.03, h}, false);
   // With p = p_K + p' s along the piece (p_K = 1150 N/m, p' = 5000 N/m^2, s from -0.03 to 0.07):
-  // W_n = h int (p_K + p' s) / r ds, exactly -(h p_K (asinh(0.07/h) + asinh(0.03/h)) + h p' (r2 - r1))
-  // (n points to -y here, so h = -1e-10 along n).
+  // W_n = h int (p_K + p' s) / r ds, exactly -(h p_K (asinh(0.07/h) + asinh(0.03/h)) + h p' (r2 -
+  // r1)) (n points to -y here, so h = -1e-10 along n).
   const double wn = -h * (1150.0 * (std::asinh(0.07 / h) + std::asinh(0.03 / h)) +
                           5000.0 * (std::hypot(0.07, h) - std::hypot(0.03, h)));
   EXPECT_NEAR(near.w.y(), wn, 1e-9 * std::abs(wn));
   // Closed form on the line: R = int p |x - 0.03| dx, W_x = int p sign(x - 0.03) dx.
   auto p = [](double x) { return 1000.0 + 5000.0 * x; };
-  auto P = [](double x) { return 1000.0 * x + 2500.0 * x * x; };               // int p
+  auto P = [](double x) { return 1000.0 * x + 2500.0 * x * x; };                  // int p
   auto Q = [](double x) { return 1000.0 * x * x / 2 + 5000.0 * x * x * x / 3; };  // int p x
   (void)p;
   const double k = 0.03;
@@ -71,7 +71,8 @@ TEST(FrictionIntegralsTest, SegmentThroughK) {
 }
 
 // Dense fixed quadrature of D and G for a twist, straight from the definitions.
-TwistIntegrals DenseTwist(const LipPiece& piece, const AffineLinePressure& pr, const Eigen::Vector3d& xi) {
+TwistIntegrals DenseTwist(const LipPiece& piece, const AffineLinePressure& pr,
+                          const Eigen::Vector3d& xi) {
   TwistIntegrals t;
   std::vector<double> x, w;
   GaussLegendre01(8, &x, &w);
@@ -84,7 +85,8 @@ TwistIntegrals DenseTwist(const LipPiece& piece, const AffineLinePressure& pr, c
       const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
       const double n = v.norm();
       t.d += dl * n;
-      if (n > 0) t.g += dl * Eigen::Vector3d(v.x() / n, v.y() / n, (p.x() * v.y() - p.y() * v.x()) / n);
+      if (n > 0)
+        t.g += dl * Eigen::Vector3d(v.x() / n, v.y() / n, (p.x() * v.y() - p.y() * v.x()) / n);
     }
   return t;
 }
@@ -96,11 +98,11 @@ TEST(FrictionIntegralsTest, CircleMatchesDenseQuadrature) {
   const LipPiece& arc = circle.pieces()[0];
   const AffineLinePressure pr{2000.0, {-9000.0, 4000.0}};
   const std::vector<Eigen::Vector3d> xis = {
-      {0.0, 0.0, 1.0},                       // K = origin (inside)
-      {-0.02, 0.04, 1.0},                    // K = (-0.04, -0.02): on the circle
-      {0.02, -0.041, -1.0},                  // K = (-0.041, -0.02): 1 mm outside
-      {1.0, 0.3, 0.0},                       // translation
-      {0.5, 0.2, 1e-3},                      // K far away
+      {0.0, 0.0, 1.0},       // K = origin (inside)
+      {-0.02, 0.04, 1.0},    // K = (-0.04, -0.02): on the circle
+      {0.02, -0.041, -1.0},  // K = (-0.041, -0.02): 1 mm outside
+      {1.0, 0.3, 0.0},       // translation
+      {0.5, 0.2, 1e-3},      // K far away
   };
   for (const auto& xi : xis) {
     const TwistIntegrals a = IntegrateTwist(arc, pr, xi, false);
@@ -113,7 +115,8 @@ TEST(FrictionIntegralsTest, CircleMatchesDenseQuadrature) {
 // G = dD/dxi and H = dG/dxi of the sum over `pieces` against central differences (step 1e-6
 // relative) of D and G.
 void ExpectDerivativesMatchFiniteDifferences(const std::vector<LipPiece>& pieces,
-                                             const AffineLinePressure& pr, const Eigen::Vector3d& xi) {
+                                             const AffineLinePressure& pr,
+                                             const Eigen::Vector3d& xi) {
   auto total = [&](const Eigen::Vector3d& x, bool h) {
     TwistIntegrals t;
     for (const auto& p : pieces) t += IntegrateTwist(p, pr, x, h);
@@ -140,7 +143,8 @@ TEST(FrictionIntegralsTest, GradientAndHessianMatchFiniteDifferences) {
   std::mt19937 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);
   for (int trial = 0; trial < 20; ++trial)
-    ExpectDerivativesMatchFiniteDifferences(pieces, pr, Eigen::Vector3d(n(rng), n(rng), 10.0 * n(rng)));
+    ExpectDerivativesMatchFiniteDifferences(pieces, pr,
+                                            Eigen::Vector3d(n(rng), n(rng), 10.0 * n(rng)));
 }
 
 TEST(FrictionIntegralsTest, CircleDerivativesMatchFiniteDifferencesInEveryRegime) {
@@ -150,9 +154,11 @@ TEST(FrictionIntegralsTest, CircleDerivativesMatchFiniteDifferencesInEveryRegime
   const LipPiece& arc = circle.pieces()[0];
   const AffineLinePressure pr{2500.0, {-12000.0, 7000.0}};
   for (double rel : {0.0, 0.05, 0.5, 0.95, 1.05, 3.0, 300.0}) {
-    const Eigen::Vector2d k = arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(1.0), std::sin(1.0));
+    const Eigen::Vector2d k =
+        arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(1.0), std::sin(1.0));
     const double omega = -2.0;
-    ExpectDerivativesMatchFiniteDifferences({arc}, pr, Eigen::Vector3d(omega * k.y(), -omega * k.x(), omega));
+    ExpectDerivativesMatchFiniteDifferences({arc}, pr,
+                                            Eigen::Vector3d(omega * k.y(), -omega * k.x(), omega));
   }
   ExpectDerivativesMatchFiniteDifferences({arc}, pr, Eigen::Vector3d(0.7, -0.4, 0.0));
 }
@@ -196,7 +202,8 @@ std::vector<GradedNode> GradedArcNodes(const LipPiece& arc, const Eigen::Vector2
     auto panel = [&](double v0, double v1) {
       for (int i = 0; i < 16; ++i) {
         const double off = (b - a) * (v0 + (v1 - v0) * x[i]);
-        nodes.push_back({a + off, (a - th_k) + off, arc.radius * std::abs(b - a) * (v1 - v0) * w[i]});
+        nodes.push_back(
+            {a + off, (a - th_k) + off, arc.radius * std::abs(b - a) * (v1 - v0) * w[i]});
       }
     };
     for (int j = 0; j <= 50; ++j) {
@@ -214,12 +221,14 @@ TwistIntegrals GradedArcReference(const LipPiece& arc, const AffineLinePressure&
   const Eigen::Vector2d k(-xi.y() / xi.z(), xi.x() / xi.z());
   TwistIntegrals t;
   for (const GradedNode& node : GradedArcNodes(arc, k)) {
-    const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(node.th), std::sin(node.th));
+    const Eigen::Vector2d p =
+        arc.center + arc.radius * Eigen::Vector2d(std::cos(node.th), std::sin(node.th));
     const double dl = node.weight * pr.At(p);
     const Eigen::Vector2d v(xi.x() - xi.z() * p.y(), xi.y() + xi.z() * p.x());
     const double n = v.norm();
     t.d += dl * n;
-    if (n > 0) t.g += dl * Eigen::Vector3d(v.x() / n, v.y() / n, (p.x() * v.y() - p.y() * v.x()) / n);
+    if (n > 0)
+      t.g += dl * Eigen::Vector3d(v.x() / n, v.y() / n, (p.x() * v.y() - p.y() * v.x()) / n);
   }
   return t;
 }
@@ -234,7 +243,8 @@ PointIntegrals GradedPointReference(const LipPiece& arc, const AffineLinePressur
   const Eigen::Vector2d e = dc / rho, n(-e.y(), e.x());
   PointIntegrals out;
   for (const GradedNode& node : GradedArcNodes(arc, k)) {
-    const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(node.th), std::sin(node.th));
+    const Eigen::Vector2d p =
+        arc.center + arc.radius * Eigen::Vector2d(std::cos(node.th), std::sin(node.th));
     const double dl = node.weight * pr.At(p);
     const double half = std::sin(0.5 * node.t);
     const Eigen::Vector2d dk =
@@ -262,9 +272,11 @@ TEST(FrictionIntegralsTest, CircleClosedFormMatchesGradedReference) {
   const LipPiece& arc = circle.pieces()[0];
   const AffineLinePressure pr{2500.0, {-12000.0, 7000.0}};
   const double load = 2.0 * std::numbers::pi * arc.radius * pr.At(arc.center);  // \int p dl
-  for (double rel : {0.2, 0.35, 0.6, 0.9, 0.99, 0.999999, 1.0, 1.000001, 1.01, 1.2, 2.0, 7.0, 30.0, 100.0})
+  for (double rel :
+       {0.2, 0.35, 0.6, 0.9, 0.99, 0.999999, 1.0, 1.000001, 1.01, 1.2, 2.0, 7.0, 30.0, 100.0})
     for (double ang : {0.0, 1.1, 2.5, 4.0, 5.9}) {
-      const Eigen::Vector2d k = arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(ang), std::sin(ang));
+      const Eigen::Vector2d k =
+          arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(ang), std::sin(ang));
       const PointIntegrals cf = CircleIntegralsAboutPoint(arc, pr, k, true);
       const PointIntegrals ref = GradedPointReference(arc, pr, k);
       EXPECT_NEAR(cf.r, ref.r, 1e-13 * ref.r) << rel << " " << ang;
@@ -290,9 +302,11 @@ TEST(FrictionIntegralsTest, ArcRulesMatchGradedReference) {
   for (const auto& p : slot.pieces())
     if (p.kind == LipPiece::Kind::kArc) arcs.push_back(p);
   for (const auto& arc : arcs)
-    for (double rel : {0.0, 0.05, 0.3, 0.6, 0.9, 0.95, 0.999, 1.0, 1.0001, 1.05, 1.2, 1.7, 3.0, 20.0, 150.0, 1000.0})
+    for (double rel : {0.0, 0.05, 0.3, 0.6, 0.9, 0.95, 0.999, 1.0, 1.0001, 1.05, 1.2, 1.7, 3.0,
+                       20.0, 150.0, 1000.0})
       for (double ang : {0.3, 2.0, 4.4}) {
-        const Eigen::Vector2d k = arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(ang), std::sin(ang));
+        const Eigen::Vector2d k =
+            arc.center + rel * arc.radius * Eigen::Vector2d(std::cos(ang), std::sin(ang));
         const double omega = 1.3;
         const Eigen::Vector3d xi(omega * k.y(), -omega * k.x(), omega);  // rotation about k
         const TwistIntegrals a = IntegrateTwist(arc, pr, xi, false);

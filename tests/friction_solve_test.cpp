@@ -53,7 +53,8 @@ TEST(FrictionSolveTest, Eq8TangentialForceThroughCentre) {
     EXPECT_TRUE(s.translation);
     EXPECT_FALSE(s.has_k());
     // Sliding along the force.
-    EXPECT_NEAR(s.twist.head<2>().normalized().dot(Eigen::Vector2d(30, -45).normalized()), 1.0, 1e-10);
+    EXPECT_NEAR(s.twist.head<2>().normalized().dot(Eigen::Vector2d(30, -45).normalized()), 1.0,
+                1e-10);
   }
 }
 
@@ -89,8 +90,8 @@ TEST(FrictionSolveTest, PaperExampleAtNinetyDegrees) {
 }
 
 // The dissipation of a twist by 80 000 plain Gauss points: independent of the solver's closed
-// forms. Any twist xi gives the lower bound f_min >= xi . L / D(xi) (the dual of docs/model.md's convex
-// statement), with equality at the optimum.
+// forms. Any twist xi gives the lower bound f_min >= xi . L / D(xi) (the dual of docs/model.md's
+// convex statement), with equality at the optimum.
 double DenseLowerBound(const Gripper& g, const PressureField& f, const Wrench& w,
                        const Eigen::Vector3d& xi) {
   double d = 0.0;
@@ -120,7 +121,10 @@ TEST(FrictionSolveTest, PaperSweepShapeAndItsMaximum) {
       EXPECT_GT(s.f_min, prev) << beta;
     }
     prev = s.f_min;
-    if (s.f_min > best) { best = s.f_min; best_beta = beta; }
+    if (s.f_min > best) {
+      best = s.f_min;
+      best_beta = beta;
+    }
     EXPECT_LT(s.k.x(), 0.0);
     EXPECT_LT(s.k.y(), 0.0);
     const Eigen::Vector3d xi(s.twist.x(), s.twist.y(), s.twist.z() / g.Extent());
@@ -179,7 +183,8 @@ TEST(FrictionSolveTest, InvariantUnderRotationTranslationAndMirroring) {
     ASSERT_EQ(base.s.status, FrictionStatus::kSolved);
     Eigen::Matrix2d mirror;
     mirror << -1, 0, 0, 1;
-    const Eigen::Matrix2d rot = Eigen::Rotation2Dd(2 * std::numbers::pi * u(rng)).toRotationMatrix();
+    const Eigen::Matrix2d rot =
+        Eigen::Rotation2Dd(2 * std::numbers::pi * u(rng)).toRotationMatrix();
     for (const Eigen::Matrix2d& q : {rot, mirror, Eigen::Matrix2d(rot * mirror)}) {
       const Eigen::Vector2d t(0.5 * u(rng) - 0.25, 0.5 * u(rng) - 0.25);
       const Moved m = SolveMoved(lip, w, vl, q, t);

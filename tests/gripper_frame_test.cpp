@@ -34,9 +34,7 @@ struct Placement {
   double s = 1.0;
   double theta = 0.0;
   Eigen::Vector2d t = Eigen::Vector2d::Zero();
-  [[nodiscard]] Eigen::Matrix2d Q() const {
-    return Eigen::Rotation2Dd(theta).toRotationMatrix();
-  }
+  [[nodiscard]] Eigen::Matrix2d Q() const { return Eigen::Rotation2Dd(theta).toRotationMatrix(); }
   [[nodiscard]] Eigen::Vector2d Map(const Eigen::Vector2d& x) const { return s * (Q() * x) + t; }
 };
 
@@ -45,8 +43,8 @@ struct Placement {
 struct CupSpec {
   enum Kind { kCircle, kSquare, kSlot, kTriangle } kind;
   Eigen::Vector2d center;
-  double size;    // radius, side, or slot length, m
-  double angle;   // rad
+  double size;   // radius, side, or slot length, m
+  double angle;  // rad
   double stiffness;
 };
 
@@ -54,16 +52,18 @@ Lip PlaceLip(const CupSpec& c, const Placement& pl) {
   const Eigen::Vector2d centre = pl.Map(c.center);
   const double angle = c.angle + pl.theta;
   switch (c.kind) {
-    case CupSpec::kCircle: return Lip::Circle(pl.s * c.size, centre);
-    case CupSpec::kSquare: return Lip::Square(pl.s * c.size, centre, angle);
+    case CupSpec::kCircle:
+      return Lip::Circle(pl.s * c.size, centre);
+    case CupSpec::kSquare:
+      return Lip::Square(pl.s * c.size, centre, angle);
     case CupSpec::kSlot:
       return Lip::RoundedRectangle(pl.s * Eigen::Vector2d(c.size, 0.4 * c.size),
                                    pl.s * 0.15 * c.size, centre, angle);
     case CupSpec::kTriangle:
-      return Lip::Polygon({pl.s * Eigen::Vector2d(-0.5, -0.3) * c.size,
-                           pl.s * Eigen::Vector2d(0.6, -0.2) * c.size,
-                           pl.s * Eigen::Vector2d(0.1, 0.5) * c.size},
-                          centre, angle);
+      return Lip::Polygon(
+          {pl.s * Eigen::Vector2d(-0.5, -0.3) * c.size, pl.s * Eigen::Vector2d(0.6, -0.2) * c.size,
+           pl.s * Eigen::Vector2d(0.1, 0.5) * c.size},
+          centre, angle);
   }
   throw std::logic_error("unknown cup kind");
 }
@@ -108,8 +108,7 @@ Outcome Analyse(const Gripper& g, const Wrench& w, double vl,
   Outcome o;
   o.detachment = MinimumVacuum(g, w);
   const PressureField f = g.Solve(w, vl);
-  for (const auto& [cup, x] : base_points)
-    o.p.push_back(f.At(pl.Map(x), g.cups()[cup].stiffness));
+  for (const auto& [cup, x] : base_points) o.p.push_back(f.At(pl.Map(x), g.cups()[cup].stiffness));
   o.p_min = MinimumPressure(g, f);
   o.friction = SolveFriction(g, f, w);
   return o;
@@ -127,8 +126,7 @@ void Compare(const Outcome& base, const Outcome& moved, const Placement& pl, dou
              Worst* worst, bool friction_checked) {
   const double vl_scale = std::max(1.0, std::abs(base.detachment.vl_min));
   const double dvl = std::abs(moved.detachment.vl_min - base.detachment.vl_min) / vl_scale;
-  EXPECT_LE(dvl, kTol) << "vl_min " << base.detachment.vl_min << " vs "
-                       << moved.detachment.vl_min;
+  EXPECT_LE(dvl, kTol) << "vl_min " << base.detachment.vl_min << " vs " << moved.detachment.vl_min;
   worst->vl = std::max(worst->vl, dvl);
   EXPECT_EQ(std::isfinite(base.detachment.vl_max), std::isfinite(moved.detachment.vl_max));
   if (std::isfinite(base.detachment.vl_max)) {
@@ -166,8 +164,7 @@ void Compare(const Outcome& base, const Outcome& moved, const Placement& pl, dou
   worst->k = std::max(worst->k, dk);
   if (friction_checked) {
     EXPECT_LE(df, kTol) << "f_min " << base.friction.f_min << " vs " << moved.friction.f_min;
-    EXPECT_LE(dk, kTol) << "K " << base.friction.k.transpose() << " vs "
-                        << k_back.transpose();
+    EXPECT_LE(dk, kTol) << "K " << base.friction.k.transpose() << " vs " << k_back.transpose();
   }
 }
 
@@ -225,23 +222,23 @@ Worst MoveEverything(bool friction_checked, const std::vector<CupSpec>& specs,
     const Detachment d = MinimumVacuum(base, w);
     EXPECT_TRUE(d.possible());
     std::printf("base load: vl_min %.6f, vl_max %.6f\n", d.vl_min, d.vl_max);
-    const double vl = std::max(d.vl_min, 0.0) + 0.25 * (std::min(d.vl_max, 1.0) -
-                                                         std::max(d.vl_min, 0.0));
+    const double vl =
+        std::max(d.vl_min, 0.0) + 0.25 * (std::min(d.vl_max, 1.0) - std::max(d.vl_min, 0.0));
     const Outcome want = Analyse(base, w, vl, points, {});
     EXPECT_TRUE(want.friction.ok()) << want.friction.message;
     for (const Placement& pl : Placements()) {
-      SCOPED_TRACE("s " + std::to_string(pl.s) + " theta " + std::to_string(pl.theta) +
-                   " t (" + std::to_string(pl.t.x()) + ", " + std::to_string(pl.t.y()) + ")");
+      SCOPED_TRACE("s " + std::to_string(pl.s) + " theta " + std::to_string(pl.theta) + " t (" +
+                   std::to_string(pl.t.x()) + ", " + std::to_string(pl.t.y()) + ")");
       const Gripper g = Place(specs, pl);
       Compare(want, Analyse(g, PlaceLoad(w, pl), vl, points, pl), pl, base.Extent(), &worst,
               friction_checked);
       ++placements;
     }
   }
-  std::printf("%d placements: worst relative discrepancy vl_min %.2e, vl_max %.2e, lip "
-              "pressure %.2e, f_min %.2e, K %.2e (of the extent); friction status differs in %d\n",
-              placements, worst.vl, worst.vl_max, worst.p, worst.f, worst.k,
-              worst.status_differs);
+  std::printf(
+      "%d placements: worst relative discrepancy vl_min %.2e, vl_max %.2e, lip "
+      "pressure %.2e, f_min %.2e, K %.2e (of the extent); friction status differs in %d\n",
+      placements, worst.vl, worst.vl_max, worst.p, worst.f, worst.k, worst.status_differs);
   return worst;
 }
 
@@ -255,8 +252,9 @@ TEST(GripperFrame, MovedRotatedAndScaledGripperGivesTheSameAnswer) {
 // field and the load's torque moved to the lip centroid). Measured over 270 placements:
 // f_min within 1.1e-10, K within 6.3e-10 of the extent, the same status everywhere.
 TEST(GripperFrame, FrictionIsTheSameToo) {
-  for (const Worst& worst : {MoveEverything(/*friction_checked=*/true, BaseCups(), BaseLoads()),
-                             MoveEverything(/*friction_checked=*/true, WindowCups(), WindowLoads())}) {
+  for (const Worst& worst :
+       {MoveEverything(/*friction_checked=*/true, BaseCups(), BaseLoads()),
+        MoveEverything(/*friction_checked=*/true, WindowCups(), WindowLoads())}) {
     EXPECT_EQ(worst.status_differs, 0) << worst.note;
     EXPECT_LE(worst.f, kTol);
     EXPECT_LE(worst.k, kTol);
@@ -308,9 +306,10 @@ TEST(GripperFrame, TheIssuesCasesSolve) {
     Worst worst;
     Compare(Analyse(g0, c.load, vl, points, {}), Analyse(*g, PlaceLoad(c.load, pl), vl, points, pl),
             pl, g0.Extent(), &worst, /*friction_checked=*/true);
-    std::printf("%s: vl_min %.6f, worst relative discrepancy vl_min %.2e, lip pressure %.2e, "
-                "f_min %.2e, K %.2e\n",
-                c.name, d0.vl_min, worst.vl, worst.p, worst.f, worst.k);
+    std::printf(
+        "%s: vl_min %.6f, worst relative discrepancy vl_min %.2e, lip pressure %.2e, "
+        "f_min %.2e, K %.2e\n",
+        c.name, d0.vl_min, worst.vl, worst.p, worst.f, worst.k);
   }
 }
 

@@ -190,7 +190,7 @@ struct SvgMatrix {
   }
   // This map after `m`: p -> this(m(p)), as a group's transform over an inner element's.
   [[nodiscard]] SvgMatrix Of(const SvgMatrix& m) const {
-    return {a * m.a + c * m.b, b * m.a + d * m.b, a * m.c + c * m.d,
+    return {a * m.a + c * m.b, b * m.a + d * m.b,     a * m.c + c * m.d,
             b * m.c + d * m.d, a * m.e + c * m.f + e, b * m.e + d * m.f + f};
   }
 };

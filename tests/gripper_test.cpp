@@ -23,9 +23,9 @@
 #include "canonical_problems.h"
 #include "holdfast/model/detachment.h"
 #include "holdfast/model/evaluate.h"
-#include "model/friction_convex.h"
 #include "holdfast/model/friction_solve.h"
 #include "holdfast/model/vacuum_needed.h"
+#include "model/friction_convex.h"
 
 namespace holdfast {
 namespace {
@@ -181,11 +181,12 @@ TEST(GripperTest, OneCupAnywhereEqualsTheSingleCupModel) {
   const std::vector<Lip> at_origin = {
       Lip::Square(PaperExample::kSide, {0, 0}, 0), Lip::Circle(0.125, {0, 0}),
       Lip::Rectangle({0.25, 0.15}, {0, 0}, 0), Lip::RoundedRectangle({0.3, 0.2}, 0.05, {0, 0}, 0),
-      Lip::Polygon({{0.1, 0}, {0.05, 0.12}, {-0.1, 0.08}, {-0.04, -0.02}, {-0.08, -0.1}}, {0, 0}, 0)};
-  const std::vector<Lip> placed = {
-      Lip::Square(PaperExample::kSide, c, theta), Lip::Circle(0.125, c),
-      Lip::Rectangle({0.25, 0.15}, c, theta), Lip::RoundedRectangle({0.3, 0.2}, 0.05, c, theta),
-      at_origin[4].Transformed(q, c)};
+      Lip::Polygon({{0.1, 0}, {0.05, 0.12}, {-0.1, 0.08}, {-0.04, -0.02}, {-0.08, -0.1}}, {0, 0},
+                   0)};
+  const std::vector<Lip> placed = {Lip::Square(PaperExample::kSide, c, theta),
+                                   Lip::Circle(0.125, c), Lip::Rectangle({0.25, 0.15}, c, theta),
+                                   Lip::RoundedRectangle({0.3, 0.2}, 0.05, c, theta),
+                                   at_origin[4].Transformed(q, c)};
   std::mt19937 rng(3);
   std::vector<Wrench> loads;
   for (double beta : {0.0, 30.0, 61.7, 90.0}) loads.push_back(PaperExample::Tilt(beta).wrench);
@@ -227,7 +228,8 @@ TEST(GripperTest, OneSquareCupClosedForms) {
                                    3 * tx / (2 * std::pow(side, 3))};
     const PressureField want = load_field + PressureField{p_atm * side / 4, 0.0, 0.0} * vl;
     const double p_scale = std::abs(want.p0) + side * std::hypot(want.a, want.b);
-    const double vl_min = (3 * (std::abs(tx) + std::abs(ty)) / std::pow(side, 3) - fz / (side * side)) / p_atm;
+    const double vl_min =
+        (3 * (std::abs(tx) + std::abs(ty)) / std::pow(side, 3) - fz / (side * side)) / p_atm;
     for (const bool moved : {false, true}) {
       SCOPED_TRACE(moved ? "placed at c" : "at O");
       const Gripper& g = moved ? gripper : single;
@@ -336,7 +338,8 @@ std::vector<Sample> SampleLips(const Gripper& g) {
   std::vector<Sample> out;
   for (const Cup& cup : g.cups())
     for (const LipPiece& piece : cup.lip.pieces())
-      for (int i = 0; i <= kSamples; ++i) out.push_back({piece.PointAt(double(i) / kSamples), cup.stiffness});
+      for (int i = 0; i <= kSamples; ++i)
+        out.push_back({piece.PointAt(double(i) / kSamples), cup.stiffness});
   return out;
 }
 
@@ -351,7 +354,8 @@ double SamplingBound(const Gripper& g, const PressureField& f) {
     for (const LipPiece& piece : cup.lip.pieces())
       if (piece.kind == LipPiece::Kind::kArc) {
         const double delta = std::abs(piece.sweep) / kSamples;
-        bound = std::max(bound, cup.stiffness * piece.radius * std::hypot(f.a, f.b) * delta * delta / 8);
+        bound = std::max(bound,
+                         cup.stiffness * piece.radius * std::hypot(f.a, f.b) * delta * delta / 8);
       }
   return bound;
 }
@@ -383,7 +387,8 @@ void ExpectSampledDetachment(const RandomCase& rc) {
   EXPECT_LE(sampled_vl_min, d.vl_min + 1e-12 * std::max(1.0, std::abs(d.vl_min)));
   EXPECT_GE(sampled_vl_min, d.vl_min - eps);
   const PressureField at = g.Solve(rc.load, d.vl_min);
-  const double p_scale = std::abs(at.p0) + (g.Extent() + g.LipCentroid().norm()) * std::hypot(at.a, at.b);
+  const double p_scale =
+      std::abs(at.p0) + (g.Extent() + g.LipCentroid().norm()) * std::hypot(at.a, at.b);
   const double at_min = SampledMinimum(samples, at);
   EXPECT_GE(at_min, -1e-12 * p_scale);
   EXPECT_LE(at_min, SamplingBound(g, at) + 1e-12 * p_scale);
@@ -437,12 +442,12 @@ TEST(GripperTest, RigidMotionChangesOnlyTheFrame) {
     const Wrench w = drawn.load.PlanarTransformed(id, to_near);
     Eigen::Matrix2d q = Rotation(2 * kPi * u(rng));
     if (i % 4 == 3) q.col(0) *= -1.0;
-    const Eigen::Vector2d t = 3 * ext * Eigen::Vector2d(u(rng) - 0.5, u(rng) - 0.5) * std::sqrt(2.0);
+    const Eigen::Vector2d t =
+        3 * ext * Eigen::Vector2d(u(rng) - 0.5, u(rng) - 0.5) * std::sqrt(2.0);
     const Gripper moved = Moved(g, q, t);
-    ExpectMovedOutcome(g, Analyse(g, w, drawn.vl),
-                       Analyse(moved, w.PlanarTransformed(q, t), drawn.vl), q, t,
-                       MotionTolerance(g, moved),
-                       "gripper " + std::to_string(i) + ": " + drawn.what);
+    ExpectMovedOutcome(
+        g, Analyse(g, w, drawn.vl), Analyse(moved, w.PlanarTransformed(q, t), drawn.vl), q, t,
+        MotionTolerance(g, moved), "gripper " + std::to_string(i) + ": " + drawn.what);
   }
 }
 
@@ -494,10 +499,10 @@ TEST(GripperTest, VacuumForceOfACupOnItsOwnCircuit) {
   // F_V,i = r_i vl p_atm A_i with the closed-form areas of a circle, a square, a rectangle and a
   // rounded rectangle (sx sy - (4 - pi) rc^2); 1e-14 relative (a few roundings).
   const double p_atm = 97500.0, vl = 0.55;
-  std::vector<Cup> cups = {Cup{Lip::Circle(0.02, {0, 0}), 1.0, ""},
-                           Cup{Lip::Square(0.05, {0.1, 0}, 0.3), 2.0, ""},
-                           Cup{Lip::Rectangle({0.06, 0.03}, {0, 0.1}, 1.1), 1.0, ""},
-                           Cup{Lip::RoundedRectangle({0.08, 0.04}, 0.01, {0.1, 0.1}, -0.4), 1.0, ""}};
+  std::vector<Cup> cups = {
+      Cup{Lip::Circle(0.02, {0, 0}), 1.0, ""}, Cup{Lip::Square(0.05, {0.1, 0}, 0.3), 2.0, ""},
+      Cup{Lip::Rectangle({0.06, 0.03}, {0, 0.1}, 1.1), 1.0, ""},
+      Cup{Lip::RoundedRectangle({0.08, 0.04}, 0.01, {0.1, 0.1}, -0.4), 1.0, ""}};
   const double areas[] = {kPi * 0.02 * 0.02, 0.05 * 0.05, 0.06 * 0.03,
                           0.08 * 0.04 - (4 - kPi) * 0.01 * 0.01};
   const double ratios[] = {0.0, 0.35, 1.0, 1.4};
@@ -537,18 +542,21 @@ TEST(GripperTest, CupsOnOwnCircuitsBalanceTheLoad) {
       const double missing = (1.0 - c.vacuum_ratio) * vl * p_atm * c.lip.Area();
       const Eigen::Vector2d at = c.lip.AreaCentroid();
       shared_load.force.z() -= missing;
-      shared_load.torque += Eigen::Vector3d(at.x(), at.y(), 0.0).cross(Eigen::Vector3d(0, 0, -missing));
+      shared_load.torque +=
+          Eigen::Vector3d(at.x(), at.y(), 0.0).cross(Eigen::Vector3d(0, 0, -missing));
       c.vacuum_ratio = 1.0;
     }
     const Gripper shared(cups, p_atm);
     SCOPED_TRACE("gripper " + std::to_string(i) + ": " + rc.what);
     const PressureField f = g.Solve(rc.load, vl), fs = shared.Solve(shared_load, vl);
-    const double p_scale = std::abs(f.p0) + (g.Extent() + g.LipCentroid().norm()) * std::hypot(f.a, f.b);
+    const double p_scale =
+        std::abs(f.p0) + (g.Extent() + g.LipCentroid().norm()) * std::hypot(f.a, f.b);
     EXPECT_NEAR(fs.p0, f.p0, 1e-12 * p_scale);
     EXPECT_NEAR(fs.a * g.Extent(), f.a * g.Extent(), 1e-12 * p_scale);
     EXPECT_NEAR(fs.b * g.Extent(), f.b * g.Extent(), 1e-12 * p_scale);
     if (MinimumPressure(g, f).value > 0.0) {
-      const FrictionSolution s = SolveFriction(g, f, rc.load), ss = SolveFriction(shared, fs, shared_load);
+      const FrictionSolution s = SolveFriction(g, f, rc.load),
+                             ss = SolveFriction(shared, fs, shared_load);
       ASSERT_EQ(s.status, ss.status);
       EXPECT_NEAR(ss.f_min, s.f_min, 1e-12 * s.f_min);
     }
@@ -668,7 +676,8 @@ TEST(GripperTest, VacuumAgainstSlipIsTheSmallestLevelThatHolds) {
     SCOPED_TRACE("gripper " + std::to_string(i) + ": " + rc.what);
     const Detachment d = MinimumVacuum(g, rc.load);
     const double vl_low = std::max(d.vl_min, 0.0), vl_high = std::min(d.vl_max, 1000.0);
-    const double vl_a = vl_low + (std::min(vl_high, vl_low + 2.0) - vl_low) * (0.05 + 0.95 * u(rng));
+    const double vl_a =
+        vl_low + (std::min(vl_high, vl_low + 2.0) - vl_low) * (0.05 + 0.95 * u(rng));
     auto f_at = [&](double vl) {
       const FrictionSolution s = SolveFriction(g, g.Solve(rc.load, vl), rc.load);
       EXPECT_EQ(s.status, FrictionStatus::kSolved) << "vl " << vl << ": " << s.message;
@@ -696,17 +705,21 @@ TEST(GripperTest, VacuumAgainstSlipIsTheSmallestLevelThatHolds) {
 
 // --- (g) Threads.
 
-bool SameBits(double x, double y) { return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y); }
+bool SameBits(double x, double y) {
+  return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+}
 
 TEST(GripperTest, EvaluateCasesDoesNotDependOnTheThreads) {
   // Each case is computed by the same code on its own: results for 1, 2 and 3 threads must be
   // bitwise equal (f_min, K, vl_min, field, vacuum needed), on 50 load cases of a four-cup
   // gripper: a tilt sweep of a scaled version of the paper's part.
-  const Gripper g({Cup{Lip::Circle(0.025, {-0.05, -0.05}), 1.0, ""},
-                   Cup{Lip::Square(0.05, {0.05, -0.05}, 0.2), 1.2, ""},
-                   Cup{Lip::RoundedRectangle({0.07, 0.04}, 0.02, {0.05, 0.05}, 0.5), 0.8, ""},
-                   Cup{Lip::Polygon({{0.03, 0}, {0, 0.03}, {-0.03, 0}, {0, -0.02}}, {-0.05, 0.05}, 0), 1.0, ""}},
-                  101325.0);
+  const Gripper g(
+      {Cup{Lip::Circle(0.025, {-0.05, -0.05}), 1.0, ""},
+       Cup{Lip::Square(0.05, {0.05, -0.05}, 0.2), 1.2, ""},
+       Cup{Lip::RoundedRectangle({0.07, 0.04}, 0.02, {0.05, 0.05}, 0.5), 0.8, ""},
+       Cup{Lip::Polygon({{0.03, 0}, {0, 0.03}, {-0.03, 0}, {0, -0.02}}, {-0.05, 0.05}, 0), 1.0,
+           ""}},
+      101325.0);
   PartProperties part;
   part.mass = 4.0;
   part.com = Eigen::Vector3d(0.03, -0.01, -0.1);

@@ -106,9 +106,11 @@ TEST_F(ImpossibleTest, ALoadHarderThanAnyVacuumSaysNoVacuumHolds) {
   const fs::path file = Write("pull", OneSquare({0, 0, -10000, 0, 0, 0}, 0.64));
   const RunResult r = RunHoldfast({"analyze", file.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  ExpectHas(r.out, "does not hold: no vacuum holds load case 'load': against detachment it "
-                       "needs " + Pct(10000.0 / (kPatm * kSide * kSide)) +
-                       " vacuum, more than a perfect vacuum (100 %)");
+  ExpectHas(r.out,
+            "does not hold: no vacuum holds load case 'load': against detachment it "
+            "needs " +
+                Pct(10000.0 / (kPatm * kSide * kSide)) +
+                " vacuum, more than a perfect vacuum (100 %)");
   ExpectOneSentence(r.out, "does not hold: ");
 }
 
@@ -123,8 +125,8 @@ TEST_F(ImpossibleTest, FrictionTooLowSaysTheFrictionAndTheVacuumThatWouldHold) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   char f[16];
   std::snprintf(f, sizeof f, "%.3g", 1000.0 / (0.4 * kPatm * kSide * kSide));
-  ExpectHas(r.out, std::string("does not hold: load case 'load' slips: it needs friction ") +
-                       f + " at vacuum.level 40.0 % but part.friction is 0.5; it would hold at " +
+  ExpectHas(r.out, std::string("does not hold: load case 'load' slips: it needs friction ") + f +
+                       " at vacuum.level 40.0 % but part.friction is 0.5; it would hold at " +
                        Pct(1000.0 / (0.5 * kPatm * kSide * kSide)) +
                        " vacuum (the generator's vacuum.max of 80.0 % would do)");
 }
@@ -145,18 +147,21 @@ TEST_F(ImpossibleTest, CupsOffTheFaceOrOverlappingDoNotHold) {
   // A 0.3 m square face: a 0.2 m cup centred 0.1 m off reaches x = 0.2 > 0.15 (off the face);
   // two 0.1 m cups 0.09 m apart overlap by 10 mm. The model alone says both hold.
   nlohmann::json inst = OneSquare({0, 0, -100, 0, 0, 0}, 0.64);
-  inst["part"] = {{"face", {{"outer", {{-0.15, -0.15}, {0.15, -0.15}, {0.15, 0.15}, {-0.15, 0.15}}}}}};
+  inst["part"] = {
+      {"face", {{"outer", {{-0.15, -0.15}, {0.15, -0.15}, {0.15, 0.15}, {-0.15, 0.15}}}}}};
   inst["cups"][0]["center"] = {0.1, 0};
   const RunResult off = RunHoldfast({"analyze", Write("off_face", inst).string()});
   EXPECT_EQ(off.exit_code, 1) << off.err;
-  ExpectHas(off.out, "does not hold: every load case holds, but the cups do not fit on "
-                     "part.face: cup 0 crosses or leaves the outline");
+  ExpectHas(off.out,
+            "does not hold: every load case holds, but the cups do not fit on "
+            "part.face: cup 0 crosses or leaves the outline");
   inst["cups"] = {{{"shape", "square"}, {"side", 0.1}, {"center", {-0.06, 0}}},
                   {{"shape", "square"}, {"side", 0.1}, {"center", {0.03, 0}}}};
   const RunResult overlap = RunHoldfast({"analyze", Write("overlap", inst).string(), "--json"});
   EXPECT_EQ(overlap.exit_code, 1) << overlap.err;
-  ExpectHas(overlap.err, "holdfast: does not hold: every load case holds, but the cups do not "
-                         "fit on part.face: cups 0 and 1 overlap");
+  ExpectHas(overlap.err,
+            "holdfast: does not hold: every load case holds, but the cups do not "
+            "fit on part.face: cups 0 and 1 overlap");
   // Moved apart and onto the face, the same cups hold.
   inst["cups"][1]["center"] = {0.06, 0};
   EXPECT_EQ(RunHoldfast({"analyze", Write("apart", inst).string()}).exit_code, 0);
@@ -171,8 +176,10 @@ nlohmann::json SquareFace(double side, int count, double vl, double mass) {
             {"friction", 0.5},
             {"face", {{"outer", {{0, 0}, {side, 0}, {side, side}, {0, side}}}}}}},
           {"vacuum", {{"level", vl}}},
-          {"loads", {{{"name", "lift"}, {"pose", {{"axis", "x"}, {"angle_deg", 0}}},
-                      {"acceleration", {0, 0, 5}}}}},
+          {"loads",
+           {{{"name", "lift"},
+             {"pose", {{"axis", "x"}, {"angle_deg", 0}}},
+             {"acceleration", {0, 0, 5}}}}},
           {"optimize",
            {{"cup", {{"shape", "circle"}, {"diameter", 0.05}}},
             {"count", count},
@@ -217,9 +224,10 @@ TEST_F(ImpossibleTest, CupsThatFitByAreaButNotByPlaceAreNoLayout) {
   // (144 cm^2). The verdict says "cannot fit" with that proof.
   const fs::path out = OutDir("packed");
   const RunResult r = Optimize(Write("packed", SquareFace(0.12, 5, 0.6, 1.0)), out);
-  ExpectHas(r.out, "no layout: no place found for 5 cups of 50 mm across on the face with "
-                       "margin 5 mm and gap 5 mm: they cannot fit, the region of the cup centres "
-                       "holds at most 4 centres 55 mm apart");
+  ExpectHas(r.out,
+            "no layout: no place found for 5 cups of 50 mm across on the face with "
+            "margin 5 mm and gap 5 mm: they cannot fit, the region of the cup centres "
+            "holds at most 4 centres 55 mm apart");
   EXPECT_TRUE(fs::is_regular_file(out / "report.md"));
 }
 
@@ -244,8 +252,9 @@ TEST_F(ImpossibleTest, ALayoutThatNoVacuumHoldsIsWrittenAndSaysWhy) {
   // beyond g weighs 500 (9.81 + 5) = 7405 N: vl_min >= 967 %, whatever the layout.
   const fs::path out = OutDir("heavy");
   const RunResult r = Optimize(Write("heavy", SquareFace(0.4, 4, 0.6, 500.0)), out);
-  ExpectHas(r.out, "does not hold: no vacuum holds load case 'lift': against detachment it "
-                       "needs ");
+  ExpectHas(r.out,
+            "does not hold: no vacuum holds load case 'lift': against detachment it "
+            "needs ");
   const double bound = 500.0 * (9.81 + 5.0) / (4 * kPatm * 3.14159265358979 * 0.025 * 0.025);
   const auto at = r.out.find("it needs ");
   ASSERT_NE(at, std::string::npos);

@@ -103,7 +103,8 @@ TEST(InstanceTest, PaperExampleValues) {
   EXPECT_TRUE(inst.warnings.empty());
 
   ASSERT_EQ(inst.loads.size(), 91u);
-  // beta = 90: F = (0, -Mg, 0), T = (Mg z_G, 0, -Mg x_G) (docs/model.md; docs/outputs.md's example).
+  // beta = 90: F = (0, -Mg, 0), T = (Mg z_G, 0, -Mg x_G) (docs/model.md; docs/outputs.md's
+  // example).
   const LoadCase& last = inst.loads.back();
   EXPECT_EQ(last.name, "tilt@90");
   EXPECT_NEAR(last.wrench.force.x(), 0.0, 1e-12);
@@ -421,8 +422,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "must be in [0, 1]"},
         BadCase{"safety", R"({"safety": {"slip": 0.5}})", "safety.slip", ">= 1 (got 0.5)"},
         BadCase{"loads type", R"({"loads": 3})", "loads", "expected an array, got number"},
-        BadCase{"load type unknown", Loads(R"({"spline": []})"), "loads[1]",
-                "unknown load type"},
+        BadCase{"load type unknown", Loads(R"({"spline": []})"), "loads[1]", "unknown load type"},
         BadCase{"load two types",
                 Loads(R"({"wrench": [0, 0, 0, 0, 0, 0], "pose": {"angle_deg": 0}})"), "loads[1]",
                 "has 'wrench' and 'pose'"},
@@ -466,15 +466,15 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected N or MIN..MAX"},
         BadCase{"count range array", R"({"optimize": {"count": [3, 100]}})", "optimize.count[1]",
                 "must be in [1, 64] (got 100)"},
-        BadCase{"cup list empty", R"({"optimize": {"cup": []}})", "optimize.cup",
-                "empty list"},
-        BadCase{"cup list item", R"({"optimize": {"cup": [{"catalog": "flat-40"}, {"shape": "blob"}]}})",
+        BadCase{"cup list empty", R"({"optimize": {"cup": []}})", "optimize.cup", "empty list"},
+        BadCase{"cup list item",
+                R"({"optimize": {"cup": [{"catalog": "flat-40"}, {"shape": "blob"}]}})",
                 "optimize.cup[1].shape", "unknown shape"},
         BadCase{"envelope crossed",
                 R"({"optimize": {"envelope": [[0, 0], [1, 1], [1, 0], [0, 1]]}})",
                 "optimize.envelope", "intersect"},
-        BadCase{"angle step", R"({"optimize": {"angle_step_deg": -5}})",
-                "optimize.angle_step_deg", "must be in [0, 360] (got -5)"}),
+        BadCase{"angle step", R"({"optimize": {"angle_step_deg": -5}})", "optimize.angle_step_deg",
+                "must be in [0, 360] (got -5)"}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string name = info.param.what;
       for (char& c : name)
@@ -482,14 +482,14 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-
 TEST(InstanceTest, OptimizeTakesCupTypesACountRangeAndAnEnvelope) {
   // The fields as written, in mm: types in order, the range's ends, the envelope scaled to m and
   // made counter-clockwise (given clockwise), the angle step.
   const Instance inst = ParseInstance(R"({"units": {"length": "mm"}, "optimize": {
       "cup": [{"catalog": "flat-40"}, {"shape": "circle", "diameter": 30}],
       "count": "2..5", "angle_step_deg": 15,
-      "envelope": [[0, 0], [0, 100], [200, 100], [200, 0]]}})", "o.json");
+      "envelope": [[0, 0], [0, 100], [200, 100], [200, 0]]}})",
+                                      "o.json");
   ASSERT_TRUE(inst.optimize);
   ASSERT_EQ(inst.optimize->types.size(), 2u);
   EXPECT_EQ(inst.optimize->types[0].name, "flat-40");
@@ -632,9 +632,9 @@ TEST(InstanceTest, TrajectoryWaypointsAndStraightMove) {
   EXPECT_EQ(inst.loads[3].name, "move@t=0");
   EXPECT_EQ(inst.loads[13].name, "move@t=2.5");
   EXPECT_EQ(inst.loads[13].parameter_unit, "s");
-  EXPECT_NEAR(inst.loads[3].wrench.force.z(), -2.0 * 11.0, 1e-12);   // accelerating up
-  EXPECT_NEAR(inst.loads[8].wrench.force.z(), -2.0 * 10.0, 1e-12);   // cruising
-  EXPECT_NEAR(inst.loads[13].wrench.force.z(), -2.0 * 9.0, 1e-12);   // braking
+  EXPECT_NEAR(inst.loads[3].wrench.force.z(), -2.0 * 11.0, 1e-12);  // accelerating up
+  EXPECT_NEAR(inst.loads[8].wrench.force.z(), -2.0 * 10.0, 1e-12);  // cruising
+  EXPECT_NEAR(inst.loads[13].wrench.force.z(), -2.0 * 9.0, 1e-12);  // braking
 }
 
 TEST(InstanceTest, HandlingCycleInstance) {
@@ -654,8 +654,8 @@ TEST(InstanceTest, MotionLoadErrorsNameTheField) {
                    "is not a rotation matrix: it is not orthonormal");
   ExpectInputError(Loads(R"({"pose": {"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}})"),
                    "loads[1].pose.matrix", "determinant -1");
-  ExpectInputError(Loads(R"({"pose": {"matrix": [[1, 0, 0], [0, 1, 0]]}})"),
-                   "loads[1].pose.matrix", "got an array of 2 elements");
+  ExpectInputError(Loads(R"({"pose": {"matrix": [[1, 0, 0], [0, 1, 0]]}})"), "loads[1].pose.matrix",
+                   "got an array of 2 elements");
   ExpectInputError(Loads(R"({"pose": {"rpy_deg": [0, 90]}})"), "loads[1].pose.rpy_deg",
                    "expected [roll, pitch, yaw] in deg, got an array of 2 elements");
   ExpectInputError(Loads(R"({"pose": {"rpy_deg": [0, 0, 0], "angle_deg": 3}})"), "loads[1].pose",
@@ -701,18 +701,18 @@ TEST(InstanceTest, MotionLoadErrorsNameTheField) {
                    "loads[1].acceleration", "give it in each waypoint");
   ExpectInputError(Loads(R"({"trajectory": [{"name": "a"}, {"name": "a"}]})"),
                    "loads[1].trajectory[1].name", "waypoint 'a' is already named by");
-  ExpectInputError(Loads(R"({"trajectory": [{"axis": "y"}]})"),
-                   "loads[1].trajectory[0].angle_deg", "is required with 'axis'");
+  ExpectInputError(Loads(R"({"trajectory": [{"axis": "y"}]})"), "loads[1].trajectory[0].angle_deg",
+                   "is required with 'axis'");
   ExpectInputError(Loads(R"({"trajectory": [{}]})", R"("x": 0)"), "loads[1].trajectory",
                    "a trajectory load needs part.mass and part.com");
   const std::string straight = R"({"trajectory": {"straight": {"from": [0, 0, 0], "to": [1, 0, 0],
                                    "v_max": 1, "a_max": 1, )";
   ExpectInputError(Loads(straight + R"("samples": 0}}})"), "loads[1].trajectory.straight.samples",
                    "must be a whole number in [2, 100000] (got 0)");
-  ExpectInputError(Loads(straight + R"("samples": 1e9}}})"),
-                   "loads[1].trajectory.straight.samples", "(got 1e+09)");
-  ExpectInputError(Loads(straight + R"("samples": 2.5}}})"),
-                   "loads[1].trajectory.straight.samples", "whole number");
+  ExpectInputError(Loads(straight + R"("samples": 1e9}}})"), "loads[1].trajectory.straight.samples",
+                   "(got 1e+09)");
+  ExpectInputError(Loads(straight + R"("samples": 2.5}}})"), "loads[1].trajectory.straight.samples",
+                   "whole number");
   ExpectInputError(Loads(R"({"trajectory": {"straight": {"from": [0, 0, 0], "to": [1, 0, 0],
                               "v_max": 0, "a_max": 1}}})"),
                    "loads[1].trajectory.straight.v_max", "must be a positive number (got 0)");
@@ -738,7 +738,7 @@ TEST(InstanceTest, FaceIsValidatedAndKept) {
       "face.json");
   ASSERT_TRUE(inst.face.has_value());
   const Face& f = *inst.face;
-  EXPECT_EQ(f.outer.size(), 4u);  // the closing repeat dropped
+  EXPECT_EQ(f.outer.size(), 4u);      // the closing repeat dropped
   EXPECT_GT(SignedArea(f.outer), 0);  // given clockwise, now counter-clockwise
   EXPECT_LT(SignedArea(f.holes[0]), 0);
   EXPECT_NEAR(Area(f), 0.6 * 0.4 - 0.05 * 0.05, 1e-15);
@@ -811,7 +811,8 @@ TEST(InstanceTest, AMillionVertexFaceLoadsInSeconds) {
   // Processor time, not the wall clock: a machine busy with other builds (or the sanitizer
   // build's own parallel tests) stretches the latter, not the work done.
   const std::clock_t t0 = std::clock();
-  const Instance inst = ParseInstance(R"({"part": {"face": {"outer": )" + outer + "}}}", "big.json");
+  const Instance inst =
+      ParseInstance(R"({"part": {"face": {"outer": )" + outer + "}}}", "big.json");
   const double seconds = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
   EXPECT_LT(seconds, 30.0 * holdfast_test::kSanitizerSlowdown);
   ASSERT_TRUE(inst.face.has_value());
@@ -853,12 +854,15 @@ TEST(InstanceTest, MaterialErrorsNameTheField) {
   const std::string face = R"("face": {"outer": [[0, 0], [1, 0], [1, 1], [0, 1]]})";
   ExpectInputError(R"({"part": {)" + face + R"(, "areal_density": 15.7}})", "part.thickness",
                    "is required");
-  ExpectInputError(R"({"part": {)" + face + R"(, "mass": 2, "areal_density": 15.7, "thickness": 0.002}})",
-                   "part.areal_density", "contradicts part.mass");
-  ExpectInputError(R"({"part": {)" + face + R"(, "com": [0, 0, 0], "density": 7850, "thickness": 0.002}})",
-                   "part.density", "contradicts part.com");
-  ExpectInputError(R"({"part": {)" + face + R"(, "areal_density": 1, "density": 7850, "thickness": 0.002}})",
-                   "part.density", "not both");
+  ExpectInputError(
+      R"({"part": {)" + face + R"(, "mass": 2, "areal_density": 15.7, "thickness": 0.002}})",
+      "part.areal_density", "contradicts part.mass");
+  ExpectInputError(
+      R"({"part": {)" + face + R"(, "com": [0, 0, 0], "density": 7850, "thickness": 0.002}})",
+      "part.density", "contradicts part.com");
+  ExpectInputError(
+      R"({"part": {)" + face + R"(, "areal_density": 1, "density": 7850, "thickness": 0.002}})",
+      "part.density", "not both");
   ExpectInputError(R"({"part": {)" + face + R"(, "areal_density": -1, "thickness": 0.002}})",
                    "part.areal_density", "positive");
   ExpectInputError(R"({"part": {)" + face + R"(, "density": 7850, "thickness": 0}})",

@@ -78,8 +78,8 @@ TEST(LayoutDesignTest, FewestCupsThatHoldUnderAPull) {
   const double r = 0.02, area = kPi * r * r;
   const double force = 2.1 * area * kPatm / 1.5;
   const Pull pull = PullOf(force);
-  const LayoutDesign d = DesignLayout(Plate(), {Round(r, "flat-40")}, kPatm, pull.loads,
-                                      pull.hold, {0, 0, -0.01}, Options(1, 6));
+  const LayoutDesign d = DesignLayout(Plate(), {Round(r, "flat-40")}, kPatm, pull.loads, pull.hold,
+                                      {0, 0, -0.01}, Options(1, 6));
   ASSERT_TRUE(d.best()) << d.message;
   EXPECT_TRUE(d.holds) << d.message;
   EXPECT_EQ(d.best()->count, 3) << d.message;
@@ -108,8 +108,8 @@ TEST(LayoutDesignTest, NoCountInTheRangeHoldsIsAResultWithTheBest) {
   // S F / (A p_atm) = 4: even 4 cups need 1.0 > 0.8 by the bound.
   const double r = 0.02, area = kPi * r * r;
   const Pull pull = PullOf(4.0 * area * kPatm / 1.5);
-  const LayoutDesign d = DesignLayout(Plate(), {Round(r, "flat-40")}, kPatm, pull.loads,
-                                      pull.hold, {0, 0, -0.01}, Options(2, 4));
+  const LayoutDesign d = DesignLayout(Plate(), {Round(r, "flat-40")}, kPatm, pull.loads, pull.hold,
+                                      {0, 0, -0.01}, Options(2, 4));
   ASSERT_TRUE(d.best());
   EXPECT_FALSE(d.holds);
   EXPECT_EQ(d.tried.size(), 3u);
@@ -123,9 +123,8 @@ TEST(LayoutDesignTest, TypeChoiceTakesTheSmallestCountThenTheLeastVacuum) {
   // 0.7 (20/15)^2 = 1.24 > 0.8 by the bound, the 20 mm one 0.7: the 20 mm type at 3 cups.
   const double area = kPi * 0.02 * 0.02;
   const Pull pull = PullOf(2.1 * area * kPatm / 1.5);
-  const LayoutDesign d =
-      DesignLayout(Plate(), {Round(0.015, "flat-30"), Round(0.02, "flat-40")}, kPatm, pull.loads,
-                   pull.hold, {0, 0, -0.01}, Options(2, 5));
+  const LayoutDesign d = DesignLayout(Plate(), {Round(0.015, "flat-30"), Round(0.02, "flat-40")},
+                                      kPatm, pull.loads, pull.hold, {0, 0, -0.01}, Options(2, 5));
   ASSERT_TRUE(d.best()) << d.message;
   EXPECT_TRUE(d.holds);
   EXPECT_EQ(d.best()->count, 3);
@@ -134,8 +133,8 @@ TEST(LayoutDesignTest, TypeChoiceTakesTheSmallestCountThenTheLeastVacuum) {
   // Both types at a count where both hold: the one needing less vacuum is chosen.
   const Pull light = PullOf(0.5 * area * kPatm / 1.5);
   const LayoutDesign both =
-      DesignLayout(Plate(), {Round(0.015, "flat-30"), Round(0.025, "flat-50")}, kPatm,
-                   light.loads, light.hold, {0, 0, -0.01}, Options(3, 3));
+      DesignLayout(Plate(), {Round(0.015, "flat-30"), Round(0.025, "flat-50")}, kPatm, light.loads,
+                   light.hold, {0, 0, -0.01}, Options(3, 3));
   ASSERT_TRUE(both.best());
   ASSERT_EQ(both.tried.size(), 2u);
   EXPECT_TRUE(both.tried[0].holds && both.tried[1].holds);
@@ -153,8 +152,9 @@ TEST(LayoutDesignTest, CandidateAnglesFollowTheShapesSymmetry) {
   EXPECT_EQ(CandidateAngles(Round(0.02, "c"), kPi / 6).size(), 1u);
   EXPECT_EQ(CandidateAngles(Oval(), kPi / 6).size(), 6u);  // half turn in 30 deg steps
   EXPECT_EQ(CandidateAngles(Cup(Lip::Square(0.05, {0, 0}, 0.0)), kPi / 6).size(), 3u);
-  EXPECT_EQ(CandidateAngles(Cup(Lip::Polygon({{0, 0}, {0.04, 0}, {0, 0.03}}, {0, 0}, 0.0)),
-                            kPi / 6).size(), 12u);
+  EXPECT_EQ(CandidateAngles(Cup(Lip::Polygon({{0, 0}, {0.04, 0}, {0, 0.03}}, {0, 0}, 0.0)), kPi / 6)
+                .size(),
+            12u);
   EXPECT_EQ(CandidateAngles(Oval(), 0.0).size(), 1u);
 }
 
@@ -214,8 +214,8 @@ TEST(LayoutDesignTest, EnvelopeHoldsEveryFootprint) {
   const Pull pull = PullOf(60.0);
   LayoutRunOptions o = Options(4, 4).run;
   o.count = 4;
-  const LayoutRun run = RunLayout(face, Round(0.02, "c"), kPatm, pull.loads, pull.hold,
-                                  {0, 0, -0.01}, o);
+  const LayoutRun run =
+      RunLayout(face, Round(0.02, "c"), kPatm, pull.loads, pull.hold, {0, 0, -0.01}, o);
   ASSERT_TRUE(run.ok()) << run.message;
   const LayoutCheck check = CheckLayout(face, run.cups, o.margin, o.gap);
   EXPECT_TRUE(check.feasible) << (check.violations.empty() ? "" : check.violations.front());
@@ -225,8 +225,9 @@ TEST(LayoutDesignTest, EnvelopeHoldsEveryFootprint) {
 TEST(LayoutDesignTest, InvalidOptionsThrow) {
   const Pull pull = PullOf(10.0);
   LayoutDesignOptions o = Options(3, 2);
-  EXPECT_THROW(DesignLayout(Plate(), {Round(0.02, "c")}, kPatm, pull.loads, pull.hold, {0, 0, 0}, o),
-               std::invalid_argument);
+  EXPECT_THROW(
+      DesignLayout(Plate(), {Round(0.02, "c")}, kPatm, pull.loads, pull.hold, {0, 0, 0}, o),
+      std::invalid_argument);
   EXPECT_THROW(DesignLayout(Plate(), {}, kPatm, pull.loads, pull.hold, {0, 0, 0}, Options(1, 1)),
                std::invalid_argument);
 }

@@ -106,7 +106,7 @@ Face TestFace() {
   }
   face.holes.push_back(hole);
   face.keep_outs.push_back(Rect(0.25, 0.15, 0.32, 0.22));  // crosses the outline's corner
-  face.envelope = Rect(-0.01, -0.01, 0.28, 0.21);           // the gripper's tool plate
+  face.envelope = Rect(-0.01, -0.01, 0.28, 0.21);          // the gripper's tool plate
   return face;
 }
 
@@ -263,7 +263,8 @@ TEST_F(LayoutDxfTest, TheFaceReadsBackWithReadDxfFace) {
   const fs::path file = dir_ / "layout.dxf";
   WriteLayoutDxf(file, &face, TestCups());
   DxfFaceOptions options;
-  options.ignored_layer_prefixes = {"KEEP_OUT", "ENVELOPE", "LIPS", "FOOTPRINT", "CENTRES", "LABELS"};
+  options.ignored_layer_prefixes = {"KEEP_OUT",  "ENVELOPE", "LIPS",
+                                    "FOOTPRINT", "CENTRES",  "LABELS"};
   const DxfFace read = ReadDxfFace(file, options);
   EXPECT_DOUBLE_EQ(read.scale, 0.001);
   EXPECT_EQ(read.scale_from, "$INSUNITS = 4 (mm)");

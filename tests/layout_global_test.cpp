@@ -30,9 +30,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
-#include <ostream>
 #include <limits>
 #include <numbers>
+#include <ostream>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -95,14 +95,26 @@ Problem MakeProblem(const std::string& name) {
     p.com_offset = {0.05, -0.02};
   } else if (name == "U") {
     // 0.36 m wide, arms 0.1 m wide and 0.3 m deep above a 0.1 m base.
-    f.outer = Poly({{0, 0}, {0.36, 0}, {0.36, 0.4}, {0.26, 0.4}, {0.26, 0.1}, {0.1, 0.1},
-                    {0.1, 0.4}, {0, 0.4}});
+    f.outer = Poly({{0, 0},
+                    {0.36, 0},
+                    {0.36, 0.4},
+                    {0.26, 0.4},
+                    {0.26, 0.1},
+                    {0.1, 0.1},
+                    {0.1, 0.4},
+                    {0, 0.4}});
     p.radius = 0.022;
     p.com_offset = {0.03, 0.04};
   } else if (name == "T") {
     // A 0.4 x 0.1 m bar on a 0.1 x 0.3 m stem.
-    f.outer = Poly({{0.15, 0}, {0.25, 0}, {0.25, 0.3}, {0.4, 0.3}, {0.4, 0.4}, {0, 0.4},
-                    {0, 0.3}, {0.15, 0.3}});
+    f.outer = Poly({{0.15, 0},
+                    {0.25, 0},
+                    {0.25, 0.3},
+                    {0.4, 0.3},
+                    {0.4, 0.4},
+                    {0, 0.4},
+                    {0, 0.3},
+                    {0.15, 0.3}});
     p.radius = 0.022;
     p.com_offset = {-0.04, -0.03};
   } else if (name == "arc") {
@@ -144,9 +156,18 @@ Problem MakeProblem(const std::string& name) {
   } else if (name == "dumbbell") {
     // Two 0.16 m squares joined by a 0.18 m long, 0.03 m wide neck: narrower than a footprint
     // (2 x 20 mm) plus the margins, so the allowed region has two components.
-    f.outer = Poly({{-0.25, -0.08}, {-0.09, -0.08}, {-0.09, -0.015}, {0.09, -0.015},
-                    {0.09, -0.08}, {0.25, -0.08}, {0.25, 0.08}, {0.09, 0.08}, {0.09, 0.015},
-                    {-0.09, 0.015}, {-0.09, 0.08}, {-0.25, 0.08}});
+    f.outer = Poly({{-0.25, -0.08},
+                    {-0.09, -0.08},
+                    {-0.09, -0.015},
+                    {0.09, -0.015},
+                    {0.09, -0.08},
+                    {0.25, -0.08},
+                    {0.25, 0.08},
+                    {0.09, 0.08},
+                    {0.09, 0.015},
+                    {-0.09, 0.015},
+                    {-0.09, 0.08},
+                    {-0.25, 0.08}});
     p.radius = 0.018;
     p.com_offset = {0.07, 0.02};
   }
@@ -360,13 +381,12 @@ class Best {
 // The exhaustive grid search of the file comment for `n` = 2 or 3 cups.
 struct GridResult {
   Scored best;
-  int candidates = 0;   // grid points where one cup fits
-  double spacing = 0;   // m, of the enumerated grid
-  long evaluated = 0;   // layouts evaluated by the model
+  int candidates = 0;  // grid points where one cup fits
+  double spacing = 0;  // m, of the enumerated grid
+  long evaluated = 0;  // layouts evaluated by the model
 };
 
-GridResult GridSearch(const Problem& p, const Cup& cup, const std::vector<LoadCase>& cases,
-                      int n) {
+GridResult GridSearch(const Problem& p, const Cup& cup, const std::vector<LoadCase>& cases, int n) {
   const Eigen::AlignedBox2d box = BoundingBox(p.face);
   const double size = box.sizes().maxCoeff();
   const double fine = 0.015 * size;  // the pair grid; the finest pattern step is fine / 32
@@ -405,8 +425,7 @@ GridResult GridSearch(const Problem& p, const Cup& cup, const std::vector<LoadCa
       for (int b = a + 1; b < m; ++b) {
         if (!Apart(cand[a], cand[b], min_d)) continue;
         for (int c = b + 1; c < m; ++c) {
-          if (!Apart(cand[a], cand[c], min_d) || !Apart(cand[b], cand[c], min_d))
-            continue;
+          if (!Apart(cand[a], cand[c], min_d) || !Apart(cand[b], cand[c], min_d)) continue;
           l[0] = cand[a];
           l[1] = cand[b];
           l[2] = cand[c];
@@ -482,8 +501,8 @@ Layout Pack(const std::vector<V2>& pts, int n, double d, long budget) {
     std::vector<double> nearest(m);
     for (int k = 0; k < m; ++k) nearest[k] = (pts[k] - pts[s]).squaredNorm();
     while (static_cast<int>(chosen.size()) < n) {
-      const int far = static_cast<int>(std::max_element(nearest.begin(), nearest.end()) -
-                                       nearest.begin());
+      const int far =
+          static_cast<int>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
       if (nearest[far] < d2) break;
       chosen.push_back(far);
       for (int k = 0; k < m; ++k)
@@ -500,7 +519,7 @@ Layout Pack(const std::vector<V2>& pts, int n, double d, long budget) {
   long nodes = 0;
   Layout out;
   std::function<bool(const std::vector<int>&, Layout&)> dfs = [&](const std::vector<int>& c,
-                                                                   Layout& chosen) {
+                                                                  Layout& chosen) {
     if (static_cast<int>(chosen.size()) == n) return true;
     if (static_cast<int>(chosen.size() + c.size()) < n) return false;
     for (std::size_t i = 0; i < c.size(); ++i) {
@@ -578,12 +597,10 @@ TEST_P(GridOptimum, OptimiserIsNoWorseThanTheGrid) {
   // The grid's winner is a feasible layout (exact check), and its value is the model's.
   const std::vector<Cup> grid_cups = Place(cup, grid.best.centres);
   const LayoutCheck gc = CheckLayout(p.face, grid_cups, p.margin, p.gap);
-  ASSERT_TRUE(gc.feasible) << (gc.violations.empty() ? "" : gc.violations.front())
-                           << " clearance " << gc.worst_clearance << " at "
-                           << grid.best.centres[0].transpose() << "; "
-                           << grid.best.centres[1].transpose();
-  const WorstCase gw =
-      FindWorst(EvaluateCases(Gripper(grid_cups, kPatm), loads.cases, loads.hold));
+  ASSERT_TRUE(gc.feasible) << (gc.violations.empty() ? "" : gc.violations.front()) << " clearance "
+                           << gc.worst_clearance << " at " << grid.best.centres[0].transpose()
+                           << "; " << grid.best.centres[1].transpose();
+  const WorstCase gw = FindWorst(EvaluateCases(Gripper(grid_cups, kPatm), loads.cases, loads.hold));
   ASSERT_NEAR(gw.vl_min, grid.best.value, 1e-12 * std::max(1.0, std::abs(gw.vl_min)));
   const double t_grid = Seconds(t0);
 
@@ -591,20 +608,18 @@ TEST_P(GridOptimum, OptimiserIsNoWorseThanTheGrid) {
   const LayoutRun run =
       RunLayout(p.face, cup, kPatm, loads.cases, loads.hold, loads.part.com, RunOptions(p, n));
   const double t_run = Seconds(t1);
-  std::printf("[global] %s %d cups: optimiser %s, grid %.4f (%d points at %.1f mm, %ld layouts, "
-              "%.1f s), ratio %s; RunLayout %.1f s\n",
-              p.name.c_str(), n,
-              run.ok() ? std::to_string(run.value.objective).c_str() : "no layout",
-              grid.best.value, grid.candidates, 1000.0 * grid.spacing, grid.evaluated, t_grid,
-              run.ok() ? std::to_string(run.value.objective / grid.best.value).c_str() : "-",
-              t_run);
-  ASSERT_TRUE(run.ok()) << "the grid has a layout of " << n << " cups, the optimiser none: "
-                        << run.message;
+  std::printf(
+      "[global] %s %d cups: optimiser %s, grid %.4f (%d points at %.1f mm, %ld layouts, "
+      "%.1f s), ratio %s; RunLayout %.1f s\n",
+      p.name.c_str(), n, run.ok() ? std::to_string(run.value.objective).c_str() : "no layout",
+      grid.best.value, grid.candidates, 1000.0 * grid.spacing, grid.evaluated, t_grid,
+      run.ok() ? std::to_string(run.value.objective / grid.best.value).c_str() : "-", t_run);
+  ASSERT_TRUE(run.ok()) << "the grid has a layout of " << n
+                        << " cups, the optimiser none: " << run.message;
   // Independently of the optimiser's own check: feasible, and its value is the model's.
   const LayoutCheck rc = CheckLayout(p.face, run.cups, p.margin, p.gap);
   EXPECT_TRUE(rc.feasible) << (rc.violations.empty() ? "" : rc.violations.front());
-  const WorstCase rw =
-      FindWorst(EvaluateCases(Gripper(run.cups, kPatm), loads.cases, loads.hold));
+  const WorstCase rw = FindWorst(EvaluateCases(Gripper(run.cups, kPatm), loads.cases, loads.hold));
   EXPECT_NEAR(run.value.objective, rw.vl_min, 1e-9 * std::max(1.0, std::abs(rw.vl_min)));
   // Checked against an exhaustive grid search: the grid's optimum is a feasible layout, an
   // upper bound on the true optimum; 0.5 % for the grid's last step.
@@ -653,17 +668,18 @@ TEST_P(TightPacking, OptimiserPlacesWhatTheGridPacks) {
   const auto t1 = std::chrono::steady_clock::now();
   const LayoutRun run =
       RunLayout(p.face, cup, kPatm, loads.cases, loads.hold, loads.part.com, RunOptions(p, n));
-  std::printf("[global] %s tight %d cups: grid packs lip diameter %.1f mm (%zu points, %.1f s); "
-              "at %.1f mm the optimiser %s (%.1f s)%s%s\n",
-              p.name.c_str(), n, 2000.0 * r_max, field.points.size(), t_grid, 2000.0 * r,
-              run.ok() ? "places them" : "finds NO layout", Seconds(t1),
-              run.ok() ? "" : ": ", run.ok() ? "" : run.message.c_str());
+  std::printf(
+      "[global] %s tight %d cups: grid packs lip diameter %.1f mm (%zu points, %.1f s); "
+      "at %.1f mm the optimiser %s (%.1f s)%s%s\n",
+      p.name.c_str(), n, 2000.0 * r_max, field.points.size(), t_grid, 2000.0 * r,
+      run.ok() ? "places them" : "finds NO layout", Seconds(t1), run.ok() ? "" : ": ",
+      run.ok() ? "" : run.message.c_str());
   std::string where;
   for (const V2& c : packed)
     where += " (" + std::to_string(1000.0 * c.x()) + ", " + std::to_string(1000.0 * c.y()) + ")";
-  EXPECT_TRUE(run.ok()) << "a grid packing of " << n << " cups of lip diameter "
-                        << 2000.0 * r << " mm exists, centres (mm)" << where
-                        << ", clearance " << 1000.0 * pc.worst_clearance << " mm; " << run.message;
+  EXPECT_TRUE(run.ok()) << "a grid packing of " << n << " cups of lip diameter " << 2000.0 * r
+                        << " mm exists, centres (mm)" << where << ", clearance "
+                        << 1000.0 * pc.worst_clearance << " mm; " << run.message;
   if (run.ok()) {
     const LayoutCheck rc = CheckLayout(p.face, run.cups, p.margin, p.gap);
     EXPECT_TRUE(rc.feasible) << (rc.violations.empty() ? "" : rc.violations.front());
@@ -692,7 +708,8 @@ TEST_P(CheckLayoutAgrees, CheckLayoutOfOneRoundCupIsItsDistanceToTheBoundary) {
   const double need = p.radius + p.rim + p.margin;
   int wrong = 0, tested = 0;
   std::string first;
-  for (const V2& q : GridPoints(BoundingBox(p.face), 0.01 * BoundingBox(p.face).sizes().maxCoeff())) {
+  for (const V2& q :
+       GridPoints(BoundingBox(p.face), 0.01 * BoundingBox(p.face).sizes().maxCoeff())) {
     if (!Inside(p.face, q)) continue;
     const double clearance = BoundaryDistance(p.face, q) - need;
     if (std::abs(clearance) < 1e-9) continue;  // too close to call

@@ -201,8 +201,8 @@ TEST(LayoutOptimizer, GlobalPhaseIsFeasibleDeterministicAndPolishedToTheOptimum)
   EXPECT_NEAR(r.starts[1].objective, multistart, 1e-6 * multistart);
   o.threads = 2;
   EXPECT_EQ(OptimizeLayout(p, o).centres, r.centres);
-  std::printf("ISRES: corners %.9g, ISRES %.9g, polished %.9g, multistart %.9g\n", corners,
-              value, r.starts[1].objective, multistart);
+  std::printf("ISRES: corners %.9g, ISRES %.9g, polished %.9g, multistart %.9g\n", corners, value,
+              r.starts[1].objective, multistart);
 }
 
 // Issue 6, solver failures: NaN rows, an exception in the callback and the iteration limit,
@@ -229,8 +229,9 @@ TEST(LayoutOptimizer, InjectedFaultsAreMappedAndDoNotSinkTheRun) {
         const LocalResult& f = r.starts[s];
         EXPECT_TRUE(f.status == LocalStatus::kEvaluationFailed || f.status == LocalStatus::kFailed)
             << ToString(f.status) << ": " << f.message;
-        EXPECT_NE(f.message.find(kind == InjectedFault::Kind::kNanRows ? "not finite" : "injected fault"),
-                  std::string::npos)
+        EXPECT_NE(
+            f.message.find(kind == InjectedFault::Kind::kNanRows ? "not finite" : "injected fault"),
+            std::string::npos)
             << f.message;
       }
       for (int s : {1, 3}) EXPECT_EQ(r.starts[s].centres, clean.starts[s].centres);

@@ -18,8 +18,12 @@ LipMoments SampledMoments(const Lip& lip) {
   LipMoments m;
   for (const auto& s : SampleLip(lip, 16, 8)) {
     const double x = s.point.x(), y = s.point.y(), w = s.weight;
-    m.m0 += w; m.mx += w * x; m.my += w * y;
-    m.mxx += w * x * x; m.mxy += w * x * y; m.myy += w * y * y;
+    m.m0 += w;
+    m.mx += w * x;
+    m.my += w * y;
+    m.mxx += w * x * x;
+    m.mxy += w * x * y;
+    m.myy += w * y * y;
   }
   return m;
 }
@@ -95,7 +99,8 @@ TEST(LipTest, TransformedKeepsShapeAndOrientation) {
   EXPECT_NEAR((m.AreaCentroid() - c).norm(), 0.0, 1e-15);
   // Chain stays closed and counter-clockwise.
   for (size_t i = 0; i < m.pieces().size(); ++i)
-    EXPECT_NEAR((m.pieces()[i].end - m.pieces()[(i + 1) % m.pieces().size()].start).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((m.pieces()[i].end - m.pieces()[(i + 1) % m.pieces().size()].start).norm(), 0.0,
+                1e-15);
   ExpectMomentsNear(ComputeMoments(m), SampledMoments(m), 1e-15);
 }
 
@@ -105,9 +110,11 @@ TEST(LipTest, RejectsDegenerateLips) {
   EXPECT_THROW(Lip::Square(-1.0, {0, 0}, 0), GeometryError);
   EXPECT_THROW(Lip::RoundedRectangle({0.1, 0.04}, 0.03, {0, 0}, 0), GeometryError);
   EXPECT_THROW(Lip::Polygon({{0, 0}, {1, 0}}, {0, 0}, 0), GeometryError);
-  EXPECT_THROW(Lip::Polygon({{0, 0}, {1, 0}, {2, 0}}, {0, 0}, 0), GeometryError);      // zero area
-  EXPECT_THROW(Lip::Polygon({{0, 0}, {1, 0}, {1, 0}, {0, 1}}, {0, 0}, 0), GeometryError);  // repeated
-  EXPECT_THROW(Lip::Polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {0, 0}, 0), GeometryError);  // bow tie
+  EXPECT_THROW(Lip::Polygon({{0, 0}, {1, 0}, {2, 0}}, {0, 0}, 0), GeometryError);  // zero area
+  EXPECT_THROW(Lip::Polygon({{0, 0}, {1, 0}, {1, 0}, {0, 1}}, {0, 0}, 0),
+               GeometryError);  // repeated
+  EXPECT_THROW(Lip::Polygon({{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {0, 0}, 0),
+               GeometryError);  // bow tie
   EXPECT_NO_THROW(Lip::Polygon({{0, 0}, {1, 0}, {0, 1}}, {0, 0}, 0));
 }
 

@@ -14,8 +14,8 @@ namespace {
 using testing::PaperExample;
 
 TEST(NormalTest, PaperTable1AtNinetyDegrees) {
-  // docs/model.md's checked numbers (paper Table 1): p0 = 3120 N/m, a = 0, b = -26 474 N/m^2 (0.2 %),
-  // corner pressures 5767 and 473 N/m (0.5 %).
+  // docs/model.md's checked numbers (paper Table 1): p0 = 3120 N/m, a = 0, b = -26 474 N/m^2 (0.2
+  // %), corner pressures 5767 and 473 N/m (0.5 %).
   const Gripper g = PaperExample::MakeGripper();
   const PressureField f = g.Solve(PaperExample::Tilt(90).wrench, PaperExample::kVl);
   EXPECT_NEAR(f.p0, 3120.0, 0.5);
@@ -62,23 +62,29 @@ TEST(NormalTest, VlMinEqualsEq33AtEveryAngle) {
   for (double beta = 0; beta <= 90.0; beta += 0.1) {
     const double vl = MinimumVacuum(g, PaperExample::Tilt(beta).wrench).vl_min;
     EXPECT_NEAR(vl, PaperExample::Eq33(beta), 1e-9 * PaperExample::Eq33(beta)) << beta;
-    if (vl > best) { best = vl; best_beta = beta; }
+    if (vl > best) {
+      best = vl;
+      best_beta = beta;
+    }
   }
   // Closed-form peak of eq. 33 on [0, 90]: (Mg / (L^2 p_atm)) |(3 z_G / L, 3 x_G / L + 1)| =
-  // 0.61698 at tan(beta) = 3 |z_G| / (3 x_G + L) (61.66 deg). docs/model.md's "61.6 %" is this value
-  // truncated; to the nearest tenth it is 61.7 %.
+  // 0.61698 at tan(beta) = 3 |z_G| / (3 x_G + L) (61.66 deg). docs/model.md's "61.6 %" is this
+  // value truncated; to the nearest tenth it is 61.7 %.
   const double L = PaperExample::kSide;
   const double peak = PaperExample::kWeight / (L * L * PaperExample::kPatm) *
                       std::hypot(3 * PaperExample::kZg / L, 3 * PaperExample::kXg / L + 1);
   EXPECT_NEAR(best, peak, 1e-5);  // the 0.1 deg grid misses the peak by less than this
   EXPECT_NEAR(best, 0.616, 0.001);
   EXPECT_NEAR(best_beta, 61.7, 0.15);
-  EXPECT_NEAR(std::atan(3 * std::abs(PaperExample::kZg) / (3 * PaperExample::kXg + L)) * 180 / std::numbers::pi, 61.66, 0.01);
+  EXPECT_NEAR(std::atan(3 * std::abs(PaperExample::kZg) / (3 * PaperExample::kXg + L)) * 180 /
+                  std::numbers::pi,
+              61.66, 0.01);
   EXPECT_NEAR(MinimumVacuum(g, PaperExample::Tilt(69).wrench).vl_min, 0.612, 0.0005);
 }
 
 TEST(NormalTest, CircleMinimumPressureClosedForm) {
-  // docs/model.md: over a circle of radius r at c the minimum is k (p0 + a c_x + b c_y - r |(a, b)|).
+  // docs/model.md: over a circle of radius r at c the minimum is k (p0 + a c_x + b c_y - r |(a,
+  // b)|).
   const double r = 0.04, k = 1.7;
   const Eigen::Vector2d c(0.03, -0.02);
   const Gripper g({Cup{Lip::Circle(r, c), k, ""}}, 1e5);
@@ -93,7 +99,8 @@ double SampledMinimum(const Gripper& g, const PressureField& f) {
   double m = std::numeric_limits<double>::infinity();
   for (const auto& cup : g.cups())
     for (const auto& piece : cup.lip.pieces())
-      for (int i = 0; i <= 2000; ++i) m = std::min(m, f.At(piece.PointAt(i / 2000.0), cup.stiffness));
+      for (int i = 0; i <= 2000; ++i)
+        m = std::min(m, f.At(piece.PointAt(i / 2000.0), cup.stiffness));
   return m;
 }
 
@@ -112,7 +119,8 @@ TEST(NormalTest, VlMinAgreesWithSampledPressureOnRandomCups) {
     const double scale = std::abs(at.p0) + lip.Radius() * std::hypot(at.a, at.b) + 1.0;
     const double sampled = SampledMinimum(g, at);
     EXPECT_GE(sampled, -1e-9 * scale);
-    EXPECT_LE(sampled, 1e-5 * scale);  // the exact minimum is 0; between samples on an arc it can hide
+    EXPECT_LE(sampled,
+              1e-5 * scale);  // the exact minimum is 0; between samples on an arc it can hide
     EXPECT_NEAR(MinimumPressure(g, at).value, 0.0, 1e-9 * scale);
     const double below = d.vl_min - 0.01 * std::max(std::abs(d.vl_min), 0.01);
     EXPECT_LT(SampledMinimum(g, g.Solve(w, below)), 0.0);
@@ -128,7 +136,8 @@ TEST(NormalTest, EquilibriumOfTheNormalSystem) {
     std::vector<Cup> cups;
     const int n = 1 + trial % 4;
     for (int i = 0; i < n; ++i)
-      cups.push_back({testing::RandomLip(rng, 0.04, Eigen::Vector2d(0.2 * i, 0.05 * (i % 2))), 0.5 + i * 0.3, ""});
+      cups.push_back({testing::RandomLip(rng, 0.04, Eigen::Vector2d(0.2 * i, 0.05 * (i % 2))),
+                      0.5 + i * 0.3, ""});
     const Gripper g(cups, 1e5);
     const Wrench w = testing::RandomWrench(rng, 50.0, 0.1);
     const double vl = 0.6;

@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <map>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -50,8 +50,11 @@ void ExpectNoPartialFiles(const fs::path& dir) {
     const std::string name = e.path().filename().string();
     EXPECT_EQ(name.find(".tmp"), std::string::npos) << "temporary left behind: " << name;
     if (e.path().extension() == ".json") {
-      EXPECT_NO_THROW({ const auto doc = nlohmann::json::parse(ReadAll(e.path())); (void)doc; })
-          << name << " is partial";
+      EXPECT_NO_THROW({
+        const auto doc = nlohmann::json::parse(ReadAll(e.path()));
+        (void)doc;
+      }) << name
+         << " is partial";
     }
   }
 }
@@ -62,8 +65,7 @@ TEST(OutputSafetyTest, AFullDiskGivesExit2AndKeepsTheOldReport) {
   // what the first run wrote byte for byte.
   const fs::path out = TempPath("full");
   fs::remove_all(out);
-  const RunResult first =
-      RunHoldfast({"optimize", kPlate, "--out", out.string(), "--starts", "1"});
+  const RunResult first = RunHoldfast({"optimize", kPlate, "--out", out.string(), "--starts", "1"});
   ASSERT_EQ(first.exit_code, 0) << first.err;
   std::map<std::string, std::string> before;
   for (const auto& e : fs::directory_iterator(out)) before[e.path().filename()] = ReadAll(e.path());
@@ -110,8 +112,8 @@ TEST(OutputSafetyTest, AFullDiskForThePictureGivesExit2) {
 
 TEST(OutputSafetyTest, AnUnwritableFolderGivesExit2NamingIt) {
   // /proc exists but takes no new files.
-  ExpectExit2Naming(RunHoldfast({"optimize", kPlate, "--out", "/proc", "--starts", "1"}),
-                    "/proc/", "cannot write");
+  ExpectExit2Naming(RunHoldfast({"optimize", kPlate, "--out", "/proc", "--starts", "1"}), "/proc/",
+                    "cannot write");
   ExpectExit2Naming(RunHoldfast({"sweep", kPaper, "--out", "/proc"}), "/proc/sweep.csv",
                     "cannot write");
 }

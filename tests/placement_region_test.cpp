@@ -1,7 +1,6 @@
 // Placement regions and the exact layout check: closed forms of insets and grown holes, and
 // CheckLayout (exact distances) as the independent reference for sampled positions.
 #include "holdfast/geometry/placement_region.h"
-#include "holdfast/model/cup.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +10,8 @@
 #include <random>
 #include <utility>
 #include <vector>
+
+#include "holdfast/model/cup.h"
 
 namespace holdfast {
 namespace {

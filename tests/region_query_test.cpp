@@ -96,8 +96,8 @@ TEST(RegionQueryTest, EveryPointOfAGrownPieceLiesInTheRegionAndItHoldsTheClearan
       double w[3] = {u(rng), u(rng), u(rng)};
       const double sum = w[0] + w[1] + w[2];
       const std::size_t i = static_cast<std::size_t>(u(rng) * v.size()) % v.size();
-      const Eigen::Vector2d p = (w[0] * v[i] + w[1] * v[(i + 1) % v.size()] +
-                                 w[2] * v[(i + 2) % v.size()]) / sum;
+      const Eigen::Vector2d p =
+          (w[0] * v[i] + w[1] * v[(i + 1) % v.size()] + w[2] * v[(i + 2) % v.size()]) / sum;
       EXPECT_GE(b.SignedDistance(p), -1e-12) << "piece point outside the region";
     }
     EXPECT_LE(g.piece.Violation(seed), -clearance * (1 - 1e-9));

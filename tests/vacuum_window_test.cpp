@@ -79,7 +79,8 @@ std::pair<double, double> WindowByBisection(const Gripper& g, const Wrench& w) {
 std::vector<double> Numbers(const std::string& s) {
   std::vector<double> out;
   const std::regex number(R"(-?\d+(\.\d+)?)");
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), number); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(s.begin(), s.end(), number); it != std::sregex_iterator();
+       ++it)
     out.push_back(std::stod(it->str()));
   return out;
 }
@@ -236,7 +237,7 @@ Wrench BalancedBy(const std::vector<Cup>& cups, double x) {
   for (const Cup& c : cups) {
     const double f = x * kPatm * c.lip.Area();  // F_V,i at level x
     const Eigen::Vector2d at = c.lip.AreaCentroid();
-    fz -= f;  // Fz + sum F_V = 0 ...
+    fz -= f;           // Fz + sum F_V = 0 ...
     tx -= f * at.y();  // Tx + sum F_V y_i = 0
     ty += f * at.x();  // Ty - sum F_V x_i = 0 (docs/model.md "Normal pressure")
   }
@@ -315,7 +316,8 @@ TEST(VacuumWindow, SlipWindowTopIsSearchedDownFromTheDetachTop) {
 }
 
 TEST(VacuumWindow, NumbersPrintedApartKeepTheirOrder) {
-  EXPECT_EQ(PercentApart(0.30004, 0.3), std::make_pair(std::string("30.004 %"), std::string("30.000 %")));
+  EXPECT_EQ(PercentApart(0.30004, 0.3),
+            std::make_pair(std::string("30.004 %"), std::string("30.000 %")));
   EXPECT_EQ(PercentApart(0.5, 0.5), std::make_pair(std::string("50.0 %"), std::string("50.0 %")));
   EXPECT_EQ(PercentApart(0.0386, 0.0424).first, "3.9 %");
   EXPECT_EQ(NumberApart(0.5001, 0.5).first, "0.5001");
@@ -394,8 +396,7 @@ TEST(VacuumWindow, HoldRowsOfTheLayoutProblemAreTheWindow) {
   const LayoutProblem problem(data);
   Eigen::VectorXd centres(4);
   centres << 0, 0, 0.15, 0;
-  const Detachment d =
-      MinimumVacuum(problem.MakeGripper(centres), data.loads[0].wrench);
+  const Detachment d = MinimumVacuum(problem.MakeGripper(centres), data.loads[0].wrench);
   const double lo = 1.05 * d.vl_min, hi = d.vl_max;
   ASSERT_LT(lo, hi);
   auto pressed = [&](double t) {
@@ -455,7 +456,8 @@ class WindowCli : public ::testing::Test {
 TEST_F(WindowCli, InsideTheWindowHoldsAboveItExitsOneWithTheWindow) {
   const Gripper g(TwoCups(), kPatm);
   const Detachment d = MinimumVacuum(g, Pull("", -20.0).wrench);
-  const RunResult in = RunHoldfast({"analyze", Write("in", {{0, 0, -20, 0, 0, 0}}, 0.06).string(), "--json"});
+  const RunResult in =
+      RunHoldfast({"analyze", Write("in", {{0, 0, -20, 0, 0, 0}}, 0.06).string(), "--json"});
   EXPECT_EQ(in.exit_code, 0) << in.err;
   const nlohmann::json doc = Json(in);
   EXPECT_NEAR(doc["worst"]["vl_upper"].get<double>(), d.vl_max, 1e-12);

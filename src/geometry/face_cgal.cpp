@@ -262,7 +262,8 @@ class Validator {
   // the queries in its half-open y range only (queries sorted by y, exact orientation tests):
   // O((n + q) log q) plus the edge-query pairs in range, about n + q for a sensible face, where
   // one point location per query would cost n q (a million-vertex outline, 10^4 holes).
-  static std::vector<bool> InsideAll(const Ring& ring, const std::vector<Eigen::Vector2d>& queries) {
+  static std::vector<bool> InsideAll(const Ring& ring,
+                                     const std::vector<Eigen::Vector2d>& queries) {
     std::vector<std::size_t> order(queries.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::sort(order.begin(), order.end(),

@@ -11,9 +11,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-Eigen::Matrix2d Rotation(double angle) {
-  return Eigen::Rotation2Dd(angle).toRotationMatrix();
-}
+Eigen::Matrix2d Rotation(double angle) { return Eigen::Rotation2Dd(angle).toRotationMatrix(); }
 
 double Cross(const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
   return u.x() * v.y() - u.y() * v.x();
@@ -55,8 +53,8 @@ void RequirePlacement(const Eigen::Vector2d& center, double angle) {
 }
 
 // Proper or touching intersection of segments [a, b] and [c, d].
-bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                       const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                       const Eigen::Vector2d& d) {
   const double scale = std::max({(b - a).norm(), (d - c).norm(), 1e-300});
   const double eps = 1e-12 * scale * scale;
   const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, d - a);
@@ -88,11 +86,16 @@ Eigen::Vector2d LipPiece::PointAt(double t) const {
 
 std::string_view ToString(LipShape shape) {
   switch (shape) {
-    case LipShape::kCircle: return "circle";
-    case LipShape::kSquare: return "square";
-    case LipShape::kRectangle: return "rectangle";
-    case LipShape::kRoundedRectangle: return "rounded_rectangle";
-    case LipShape::kPolygon: return "polygon";
+    case LipShape::kCircle:
+      return "circle";
+    case LipShape::kSquare:
+      return "square";
+    case LipShape::kRectangle:
+      return "rectangle";
+    case LipShape::kRoundedRectangle:
+      return "rounded_rectangle";
+    case LipShape::kPolygon:
+      return "polygon";
   }
   return "?";
 }
@@ -151,9 +154,11 @@ Lip Lip::RoundedRectangle(const Eigen::Vector2d& size, double corner_radius,
   // to nothing (an oval's short sides) are left out.
   const double ex = hx - r, ey = hy - r;
   const double min_edge = 1e-12 * std::max(hx, hy);
-  struct Corner { double cx, cy, th; };
-  const Corner corners[4] = {{ex, -ey, -0.5 * kPi}, {ex, ey, 0.0}, {-ex, ey, 0.5 * kPi},
-                             {-ex, -ey, kPi}};
+  struct Corner {
+    double cx, cy, th;
+  };
+  const Corner corners[4] = {
+      {ex, -ey, -0.5 * kPi}, {ex, ey, 0.0}, {-ex, ey, 0.5 * kPi}, {-ex, -ey, kPi}};
   const Eigen::Vector2d edge_start[4] = {{-ex, -hy}, {hx, -ey}, {ex, hy}, {-hx, ey}};
   const Eigen::Vector2d edge_end[4] = {{ex, -hy}, {hx, ey}, {-ex, hy}, {-hx, -ey}};
   for (int i = 0; i < 4; ++i) {
@@ -168,8 +173,8 @@ Lip Lip::RoundedRectangle(const Eigen::Vector2d& size, double corner_radius,
   return Lip(LipShape::kRoundedRectangle, std::move(pieces), center);
 }
 
-Lip Lip::Polygon(const std::vector<Eigen::Vector2d>& local_vertices,
-                 const Eigen::Vector2d& center, double angle) {
+Lip Lip::Polygon(const std::vector<Eigen::Vector2d>& local_vertices, const Eigen::Vector2d& center,
+                 double angle) {
   RequirePlacement(center, angle);
   const size_t n = local_vertices.size();
   if (n < 3) throw GeometryError("polygon lip needs at least 3 vertices");
@@ -213,9 +218,12 @@ double Lip::Length() const {
   return sum;
 }
 
-// Green's theorem: A = 1/2 \oint (x dy - y dx), A c_x = 1/2 \oint x^2 dy, A c_y = -1/2 \oint y^2 dx.
+// Green's theorem: A = 1/2 \oint (x dy - y dx), A c_x = 1/2 \oint x^2 dy, A c_y = -1/2 \oint y^2
+// dx.
 namespace {
-struct AreaTerms { double a = 0, qx = 0, qy = 0; };
+struct AreaTerms {
+  double a = 0, qx = 0, qy = 0;
+};
 
 AreaTerms PieceAreaTerms(const LipPiece& p) {
   AreaTerms t;
@@ -233,17 +241,25 @@ AreaTerms PieceAreaTerms(const LipPiece& p) {
   // x = cx + r cos, y = cy + r sin; x dy - y dx = (r (cx cos + cy sin) + r^2) dth.
   t.a = 0.5 * (r * (cx * (s1 - s0) - cy * (c1 - c0)) + r * r * (t1 - t0));
   // \int x^2 dy = \int (cx + r cos)^2 r cos dth.
-  auto int_cos2 = [](double a, double b) { return 0.5 * (b - a) + 0.25 * (std::sin(2 * b) - std::sin(2 * a)); };
-  auto int_sin2 = [](double a, double b) { return 0.5 * (b - a) - 0.25 * (std::sin(2 * b) - std::sin(2 * a)); };
+  auto int_cos2 = [](double a, double b) {
+    return 0.5 * (b - a) + 0.25 * (std::sin(2 * b) - std::sin(2 * a));
+  };
+  auto int_sin2 = [](double a, double b) {
+    return 0.5 * (b - a) - 0.25 * (std::sin(2 * b) - std::sin(2 * a));
+  };
   auto int_cos3 = [](double a, double b) {
-    return (std::sin(b) - std::pow(std::sin(b), 3) / 3.0) - (std::sin(a) - std::pow(std::sin(a), 3) / 3.0);
+    return (std::sin(b) - std::pow(std::sin(b), 3) / 3.0) -
+           (std::sin(a) - std::pow(std::sin(a), 3) / 3.0);
   };
   auto int_sin3 = [](double a, double b) {
-    return (-std::cos(b) + std::pow(std::cos(b), 3) / 3.0) - (-std::cos(a) + std::pow(std::cos(a), 3) / 3.0);
+    return (-std::cos(b) + std::pow(std::cos(b), 3) / 3.0) -
+           (-std::cos(a) + std::pow(std::cos(a), 3) / 3.0);
   };
-  t.qx = 0.5 * (cx * cx * r * (s1 - s0) + 2 * cx * r * r * int_cos2(t0, t1) + r * r * r * int_cos3(t0, t1));
+  t.qx = 0.5 * (cx * cx * r * (s1 - s0) + 2 * cx * r * r * int_cos2(t0, t1) +
+                r * r * r * int_cos3(t0, t1));
   // \int y^2 dx = -\int (cy + r sin)^2 r sin dth.
-  const double int_y2dx = -(cy * cy * r * (c0 - c1) + 2 * cy * r * r * int_sin2(t0, t1) + r * r * r * int_sin3(t0, t1));
+  const double int_y2dx =
+      -(cy * cy * r * (c0 - c1) + 2 * cy * r * r * int_sin2(t0, t1) + r * r * r * int_sin3(t0, t1));
   t.qy = -0.5 * int_y2dx;
   return t;
 }
@@ -287,8 +303,8 @@ Eigen::AlignedBox2d Lip::BoundingBox() const {
     const double hi = std::max(p.theta0, p.theta0 + p.sweep);
     const double quarter = 0.5 * std::numbers::pi;
     for (double k = std::ceil(lo / quarter); k * quarter <= hi; k += 1.0)
-      box.extend(p.center + p.radius * Eigen::Vector2d(std::cos(k * quarter),
-                                                       std::sin(k * quarter)));
+      box.extend(p.center +
+                 p.radius * Eigen::Vector2d(std::cos(k * quarter), std::sin(k * quarter)));
   }
   return box;
 }

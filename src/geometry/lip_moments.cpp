@@ -5,13 +5,23 @@
 namespace holdfast {
 
 LipMoments& LipMoments::operator+=(const LipMoments& o) {
-  m0 += o.m0; mx += o.mx; my += o.my; mxx += o.mxx; mxy += o.mxy; myy += o.myy;
+  m0 += o.m0;
+  mx += o.mx;
+  my += o.my;
+  mxx += o.mxx;
+  mxy += o.mxy;
+  myy += o.myy;
   return *this;
 }
 
 LipMoments LipMoments::Scaled(double k) const {
   LipMoments m = *this;
-  m.m0 *= k; m.mx *= k; m.my *= k; m.mxx *= k; m.mxy *= k; m.myy *= k;
+  m.m0 *= k;
+  m.mx *= k;
+  m.my *= k;
+  m.mxx *= k;
+  m.mxy *= k;
+  m.myy *= k;
   return m;
 }
 
@@ -34,8 +44,8 @@ LipMoments ComputeMoments(const LipPiece& p) {
   const double r = p.radius, cx = p.center.x(), cy = p.center.y();
   double t0 = p.theta0, t1 = p.theta0 + p.sweep;
   if (t1 < t0) std::swap(t0, t1);
-  const double ic = std::sin(t1) - std::sin(t0);        // \int cos
-  const double is = std::cos(t0) - std::cos(t1);        // \int sin
+  const double ic = std::sin(t1) - std::sin(t0);  // \int cos
+  const double is = std::cos(t0) - std::cos(t1);  // \int sin
   const double i1 = t1 - t0;
   const double ic2 = 0.5 * i1 + 0.25 * (std::sin(2 * t1) - std::sin(2 * t0));
   const double is2 = 0.5 * i1 - 0.25 * (std::sin(2 * t1) - std::sin(2 * t0));

@@ -468,8 +468,8 @@ double FootprintBoundingRadius(const Footprint& cup) {
   return r + core.radius;
 }
 
-ConvexPiece PairExclusionZone(const Footprint& a, double angle_a, const Footprint& b, double angle_b,
-                              double gap, const PlacementOptions& options) {
+ConvexPiece PairExclusionZone(const Footprint& a, double angle_a, const Footprint& b,
+                              double angle_b, double gap, const PlacementOptions& options) {
   using namespace detail;
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("PlacementOptions: " + why);
@@ -522,8 +522,7 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
     for (const auto& v : ring) ring_box.extend(v);
     double reach = 0.0;
     for (const auto& v : minus_s.container()) reach = std::max(reach, ToEigen(v).norm());
-    const Eigen::Vector2d pad =
-        Eigen::Vector2d::Constant(2.0 * reach + ring_box.diagonal().norm());
+    const Eigen::Vector2d pad = Eigen::Vector2d::Constant(2.0 * reach + ring_box.diagonal().norm());
     const Eigen::Vector2d lo = ring_box.min() - pad, hi = ring_box.max() + pad;
     const Ring frame = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
     PolygonWithHoles outside(CounterClockwise(frame));
@@ -559,8 +558,8 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
     const Eigen::Vector2d env = BoundingBox(face.envelope).sizes();
     if (within.is_empty()) {
       region.message = "the footprint with the margin (" + footprint_size() +
-                       " at this angle) does not fit inside the gripper envelope (" +
-                       Mm(env.x()) + " x " + Mm(env.y()) + ")";
+                       " at this angle) does not fit inside the gripper envelope (" + Mm(env.x()) +
+                       " x " + Mm(env.y()) + ")";
       return region;
     }
     allowed.intersection(within);
@@ -679,8 +678,9 @@ LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, do
     for (size_t k = 0; k < keep_outs.size(); ++k)
       record(Relate(cores[i], radii[i], keep_outs[k], 0.0, margin, false, scale), i, i,
              "keep-out " + std::to_string(k));
-    if (envelope) record(Relate(cores[i], radii[i], *envelope, 0.0, margin, true, scale), i, i,
-                         "the gripper envelope");
+    if (envelope)
+      record(Relate(cores[i], radii[i], *envelope, 0.0, margin, true, scale), i, i,
+             "the gripper envelope");
   }
   for (size_t i = 0; i < cups.size(); ++i)
     for (size_t j = i + 1; j < cups.size(); ++j)
@@ -706,7 +706,8 @@ MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes) 
   double best = -1.0;
   for (const auto& part : parts) {
     double area = CGAL::to_double(part.outer_boundary().area());
-    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) area -= std::abs(CGAL::to_double(h->area()));
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h)
+      area -= std::abs(CGAL::to_double(h->area()));
     out.total_area += area;
     if (area <= best) continue;
     best = area;

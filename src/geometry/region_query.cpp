@@ -74,8 +74,10 @@ bool SegmentEnters(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector
       if (fa > 0.0) return false;
     } else {
       const double t = -fa / fd;
-      if (fd > 0.0) t1 = std::min(t1, t);
-      else t0 = std::max(t0, t);
+      if (fd > 0.0)
+        t1 = std::min(t1, t);
+      else
+        t0 = std::max(t0, t);
     }
   }
   return t0 < t1;

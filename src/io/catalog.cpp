@@ -12,7 +12,7 @@ extern const char* const kBuiltinCatalogJson;  // builtin_catalog.cpp, generated
 
 namespace {
 
-constexpr double kTableVacuumLevel = 0.6;     // fraction of p_atm, for the force column
+constexpr double kTableVacuumLevel = 0.6;      // fraction of p_atm, for the force column
 constexpr double kTableAtmosphere = 101325.0;  // Pa
 
 // Lip and footprint size in mm: "44" for a circle, "54 x 15.5" for the others.
@@ -49,8 +49,7 @@ const Catalog& BuiltinCatalog() {
 
 std::string CatalogTable(const Catalog& catalog) {
   std::ostringstream os;
-  os << (catalog.name.empty() ? "cup catalogue" : catalog.name) << " (" << catalog.source
-     << ")\n";
+  os << (catalog.name.empty() ? "cup catalogue" : catalog.name) << " (" << catalog.source << ")\n";
   char line[256];
   std::snprintf(line, sizeof line, "%-14s %-20s %14s %14s %9s %9s %12s\n", "id", "family",
                 "lip (mm)", "outer (mm)", "area cm2", "stiffness", "F_V@60% (N)");

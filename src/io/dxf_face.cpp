@@ -221,11 +221,10 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
     // SPLINE 72 to 74: knots, control and fit points; LEADER 76: vertices; HATCH 91 to 98:
     // paths, edges, seeds): a negative count, or one beyond what the file can hold, would make
     // it ask for an absurd allocation. Every item takes at least one group: two lines, 4 bytes.
-    const bool count = section == "ENTITIES" &&
-                       ((entity == "LWPOLYLINE" && code == 90) ||
-                        (entity == "SPLINE" && code >= 72 && code <= 74) ||
-                        (entity == "LEADER" && code == 76) ||
-                        (entity == "HATCH" && code >= 91 && code <= 98));
+    const bool count = section == "ENTITIES" && ((entity == "LWPOLYLINE" && code == 90) ||
+                                                 (entity == "SPLINE" && code >= 72 && code <= 74) ||
+                                                 (entity == "LEADER" && code == 76) ||
+                                                 (entity == "HATCH" && code >= 91 && code <= 98));
     if (count) {
       const std::size_t most = std::max<std::size_t>(16, text.size() / 4);
       long long n = -1;

@@ -311,9 +311,10 @@ class InstanceParser {
     current_.clear();
     if (!root.is_object())
       Fail("", std::string("expected a JSON object at the top level, got ") + root.type_name());
-    WarnUnknown(root, "",
-                {"name", "description", "units", "environment", "part", "catalog", "cups", "vacuum",
-                 "loads", "safety", "optimize", "search"});  // "search": written by optimize, ignored
+    WarnUnknown(
+        root, "",
+        {"name", "description", "units", "environment", "part", "catalog", "cups", "vacuum",
+         "loads", "safety", "optimize", "search"});  // "search": written by optimize, ignored
     inst_.source = source_;
     inst_.name = std::filesystem::path(source_).stem().string();
     if (const Json* v = Find(root, "name")) {
@@ -367,9 +368,9 @@ class InstanceParser {
 
   void ParsePart(const Json& v) {
     const Json& part = Object(v, "part");
-    WarnUnknown(part, "part",
-                {"mass", "com", "inertia", "friction", "face", "areal_density", "density",
-                 "thickness"});
+    WarnUnknown(
+        part, "part",
+        {"mass", "com", "inertia", "friction", "face", "areal_density", "density", "thickness"});
     const Json* mass = Find(part, "mass");
     const Json* com = Find(part, "com");
     if (mass) inst_.part.mass = Positive(*mass, "part.mass", kMaxMass, " kg");
@@ -402,7 +403,9 @@ class InstanceParser {
       Fail(which, std::string("contradicts part.") + (has_mass_ ? "mass" : "com") +
                       ": give either mass and com, or the material (" + which.substr(5) +
                       " and thickness), not both");
-    if (!thickness) Fail("part.thickness", "is required with " + which.substr(5) + " (the com is at -thickness/2)");
+    if (!thickness)
+      Fail("part.thickness",
+           "is required with " + which.substr(5) + " (the com is at -thickness/2)");
     const double t = Size(*thickness, "part.thickness");
     material_.areal_density = areal ? Positive(*areal, which, kMaxMass, " kg/m^2")
                                     : Positive(*density, which, kMaxMass, " kg/m^3") * t;
@@ -500,7 +503,8 @@ class InstanceParser {
       const Json& list = Array(*layers, l_path);
       for (std::size_t i = 0; i < list.size(); ++i) {
         std::string prefix = String(list[i], Item(l_path, i));
-        if (prefix.empty()) Fail(Item(l_path, i), "must not be empty (it would ignore every layer)");
+        if (prefix.empty())
+          Fail(Item(l_path, i), "must not be empty (it would ignore every layer)");
         options.ignored_layer_prefixes.push_back(std::move(prefix));
       }
     }
@@ -553,20 +557,25 @@ class InstanceParser {
     switch (shape) {
       case LipShape::kCircle:
         WarnUnknown(obj, path,
-                    {"shape", "center", "angle_deg", "stiffness", "name", "diameter", "radius", "vacuum_level"});
+                    {"shape", "center", "angle_deg", "stiffness", "name", "diameter", "radius",
+                     "vacuum_level"});
         break;
       case LipShape::kSquare:
-        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "side", "vacuum_level"});
+        WarnUnknown(obj, path,
+                    {"shape", "center", "angle_deg", "stiffness", "name", "side", "vacuum_level"});
         break;
       case LipShape::kRectangle:
-        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "size", "vacuum_level"});
+        WarnUnknown(obj, path,
+                    {"shape", "center", "angle_deg", "stiffness", "name", "size", "vacuum_level"});
         break;
       case LipShape::kRoundedRectangle:
         WarnUnknown(obj, path,
-                    {"shape", "center", "angle_deg", "stiffness", "name", "size", "corner_radius", "vacuum_level"});
+                    {"shape", "center", "angle_deg", "stiffness", "name", "size", "corner_radius",
+                     "vacuum_level"});
         break;
       case LipShape::kPolygon:
-        WarnUnknown(obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "lip", "vacuum_level"});
+        WarnUnknown(obj, path,
+                    {"shape", "center", "angle_deg", "stiffness", "name", "lip", "vacuum_level"});
         break;
     }
 
@@ -897,8 +906,8 @@ class InstanceParser {
     return m;
   }
 
-  Eigen::Vector3d Vector3(const Json& v, const std::string& path, std::string_view form,
-                          double max, const std::string& unit) {
+  Eigen::Vector3d Vector3(const Json& v, const std::string& path, std::string_view form, double max,
+                          const std::string& unit) {
     const Json& a = Tuple(v, path, 3, form);
     Eigen::Vector3d out;
     for (int k = 0; k < 3; ++k) out[k] = Number(a[k], Item(path, k), max, unit);
@@ -974,10 +983,10 @@ class InstanceParser {
       Fail(Field(path, angle && !parameter_given ? deg_key : std::string(key)), "is required");
     *where = Field(path, plain ? std::string(key) : deg_key);
     const std::string unit = " " + std::string(SweepParameterUnit(p));
-    const double max = angle                                          ? kMaxAngleDeg
-                       : p <= SweepParameter::kAccelerationZ           ? kMaxAcceleration
-                       : p <= SweepParameter::kOmegaZ                  ? kMaxAngularVelocity
-                                                                       : kMaxAngularAcceleration;
+    const double max = angle                                 ? kMaxAngleDeg
+                       : p <= SweepParameter::kAccelerationZ ? kMaxAcceleration
+                       : p <= SweepParameter::kOmegaZ        ? kMaxAngularVelocity
+                                                             : kMaxAngularAcceleration;
     const Json& v = plain ? *plain : *deg;
     return key == "step" ? Positive(v, *where, max, unit) : Number(v, *where, max, unit);
   }
@@ -999,24 +1008,24 @@ class InstanceParser {
       try {
         p = SweepParameterFromString(s);
       } catch (const std::invalid_argument&) {
-        Fail(p_path, "unknown sweep parameter '" + Printable(s) + "' (valid: " +
-                         SweepParameterNames() + ")");
+        Fail(p_path, "unknown sweep parameter '" + Printable(s) +
+                         "' (valid: " + SweepParameterNames() + ")");
       }
     }
     const bool rpy_parameter = IsOrientationParameter(p) && p != SweepParameter::kAngle;
     if (p == SweepParameter::kAngle) {
       for (const char* key : {"rpy_deg", "matrix"})
         if (Find(spec, key))
-          Fail(Field(kind_path, key), "does not go with a sweep of the angle about 'axis' (sweep "
-                                      "'roll', 'pitch' or 'yaw' to turn an rpy_deg orientation)");
+          Fail(Field(kind_path, key),
+               "does not go with a sweep of the angle about 'axis' (sweep "
+               "'roll', 'pitch' or 'yaw' to turn an rpy_deg orientation)");
     } else if (rpy_parameter) {
       for (const char* key : {"axis", "angle_deg", "matrix"})
         if (Find(spec, key))
           Fail(Field(kind_path, key), "does not go with a sweep of '" + std::string(ToString(p)) +
                                           "': give the other angles as 'rpy_deg'");
     }
-    Orientation orientation =
-        ParseOrientation(spec, kind_path, false, p == SweepParameter::kAngle);
+    Orientation orientation = ParseOrientation(spec, kind_path, false, p == SweepParameter::kAngle);
     if (rpy_parameter) orientation.form = Orientation::Form::kRollPitchYaw;
     const Motion base = ParseMotion(spec, kind_path, &obj, path, orientation);
     if (IsAngularParameter(p)) RequireInertia(p_path);
@@ -1098,9 +1107,9 @@ class InstanceParser {
   // (m/s^2), "samples" (2 to 100000, default 11), and an orientation (default the identity).
   void ParseStraight(const Json& v, const std::string& path, const std::string& name) {
     const Json& s = Object(v, path);
-    WarnUnknown(s, path,
-                {"from", "to", "v_max", "a_max", "samples", "axis", "angle_deg", "rpy_deg",
-                 "matrix"});
+    WarnUnknown(
+        s, path,
+        {"from", "to", "v_max", "a_max", "samples", "axis", "angle_deg", "rpy_deg", "matrix"});
     StraightMove move;
     move.from = Point3(Require(s, path, "from", ": [x, y, z]"), Field(path, "from"));
     move.to = Point3(Require(s, path, "to", ": [x, y, z]"), Field(path, "to"));
@@ -1114,8 +1123,8 @@ class InstanceParser {
       const std::string n_path = Field(path, "samples");
       const double x = Number(*n, n_path, std::numeric_limits<double>::max());
       if (!(x == std::floor(x) && x >= 2 && x <= kMaxSweepSteps))
-        Fail(n_path, "must be a whole number in [2, " + Num(kMaxSweepSteps) + "] (got " + Num(x) +
-                         ")");
+        Fail(n_path,
+             "must be a whole number in [2, " + Num(kMaxSweepSteps) + "] (got " + Num(x) + ")");
       move.samples = static_cast<int>(x);
     }
     move.orientation = ParseOrientation(s, path, false);
@@ -1234,8 +1243,10 @@ class InstanceParser {
              "unknown objective '" + Printable(name) + "' (valid: detach, slip, hold)");
       }
     }
-    if (const Json* m = Find(o, "margin")) spec.margin = unit_ * InRange(*m, "optimize.margin", 0, kMaxLength / unit_);
-    if (const Json* g = Find(o, "gap")) spec.gap = unit_ * InRange(*g, "optimize.gap", 0, kMaxLength / unit_);
+    if (const Json* m = Find(o, "margin"))
+      spec.margin = unit_ * InRange(*m, "optimize.margin", 0, kMaxLength / unit_);
+    if (const Json* g = Find(o, "gap"))
+      spec.gap = unit_ * InRange(*g, "optimize.gap", 0, kMaxLength / unit_);
     inst_.optimize = std::move(spec);
   }
 
@@ -1330,7 +1341,7 @@ class InstanceParser {
   const Catalog* catalog_ = nullptr;  // the instance's own catalogue; null: the built-in one
   Catalog own_catalog_;
   std::vector<std::pair<std::size_t, double>> cup_levels_;  // (cup index, vacuum_level)
-  double unit_ = 1.0;  // metres per file length unit
+  double unit_ = 1.0;                                       // metres per file length unit
   std::string unit_name_ = "m";
   bool has_mass_ = false;
   bool has_com_ = false;

@@ -22,8 +22,8 @@ namespace holdfast {
 namespace {
 
 constexpr double kMm = 1000.0;  // mm per m
-const char* const kLayers[] = {"FACE",      "HOLES",   "KEEP_OUT", "ENVELOPE", "LIPS",
-                               "FOOTPRINT", "CENTRES", "LABELS"};
+const char* const kLayers[] = {"FACE", "HOLES",     "KEEP_OUT", "ENVELOPE",
+                               "LIPS", "FOOTPRINT", "CENTRES",  "LABELS"};
 const int kColours[] = {7, 1, 6, 4, 5, 3, 2, 2};
 
 // A closed polyline in mm: vertex i starts an edge with bulge[i] (0 straight, tan(sweep/4) arc).

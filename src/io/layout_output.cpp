@@ -3,16 +3,16 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
-#include "io/atomic_file.h"
 #include "holdfast/io/gripper_picture.h"
-#include "io/input_file.h"
 #include "holdfast/io/layout_dxf.h"
 #include "holdfast/io/verdict.h"
+#include "io/atomic_file.h"
 #include "io/format_number.h"
+#include "io/input_file.h"
 
 namespace holdfast {
 namespace {
@@ -29,7 +29,8 @@ Json SearchJson(const LayoutRun& run) {
   const SearchStats& st = run.stats;
   Json conv = Json::array();
   for (const auto& [starts, best] : st.convergence)
-    conv.push_back({{"starts", starts}, {"best_objective", std::isfinite(best) ? Json(best) : Json()}});
+    conv.push_back(
+        {{"starts", starts}, {"best_objective", std::isfinite(best) ? Json(best) : Json()}});
   return {{"method", run.search},
           {"starts", st.starts},
           {"packings", st.packings},
@@ -119,24 +120,28 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   if (!w.common_level()) {
     os << "; " << NoCommonLevelReason(results, inst.hold) << "\n";
   } else {
-    os << ", margin " << Fmt("%.2f", 100 * (inst.hold.vacuum_level - w.vl_required))
-       << " points";
+    os << ", margin " << Fmt("%.2f", 100 * (inst.hold.vacuum_level - w.vl_required)) << " points";
     if (std::isfinite(w.vl_upper))
       os << " over the need and " << Fmt("%.2f", 100 * (w.vl_upper - inst.hold.vacuum_level))
          << " points under the most vacuum";
     os << "\n";
   }
   if (!run.search.empty()) os << "- search: " << run.search << "\n";
-  os << "- exact check (CGAL): " << (run.check.feasible ? "every footprint on the face with the margin, every pair apart by the gap" : "FAILS")
+  os << "- exact check (CGAL): "
+     << (run.check.feasible
+             ? "every footprint on the face with the margin, every pair apart by the gap"
+             : "FAILS")
      << "; smallest clearance " << Fmt("%.3f", 1000 * run.check.worst_clearance) << " mm\n\n";
   if (design && design->tried.size() > 1) {
-    os << "## Cup types and counts tried\n\n" << design->message << ".\n\n"
+    os << "## Cup types and counts tried\n\n"
+       << design->message << ".\n\n"
        << "| cups | type | layout | objective | vacuum needed | holds |\n"
        << "| --- | --- | --- | --- | --- | --- |\n";
     for (std::size_t i = 0; i < design->tried.size(); ++i) {
       const LayoutCandidate& c = design->tried[i];
-      os << "| " << c.count << " | " << c.cup << (static_cast<int>(i) == design->chosen ? " (chosen)" : "")
-         << " | " << (c.run.ok() ? "found" : "none") << " | "
+      os << "| " << c.count << " | " << c.cup
+         << (static_cast<int>(i) == design->chosen ? " (chosen)" : "") << " | "
+         << (c.run.ok() ? "found" : "none") << " | "
          << (c.run.ok() ? Fmt("%.6g", c.run.value.objective) : std::string("-")) << " | "
          << (c.run.ok() ? Percent(c.vl_required) : std::string("-")) << " | "
          << (c.holds ? "yes" : "no") << " |\n";
@@ -191,7 +196,8 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
                              "': " + (ec ? ec.message() : "not a directory"));
   std::vector<fs::path> written;
   if (!run.cups.empty()) {
-    WriteFileAtomically(out_dir / "layout.json", LayoutJson(inst, run, design && design->best() ? design->best()->type : 0));
+    WriteFileAtomically(out_dir / "layout.json",
+                        LayoutJson(inst, run, design && design->best() ? design->best()->type : 0));
     written.push_back(out_dir / "layout.json");
     WriteLayoutDxf(out_dir / "layout.dxf", inst.face ? &*inst.face : nullptr, run.cups);
     written.push_back(out_dir / "layout.dxf");

@@ -1,8 +1,5 @@
 #include "io/plot.h"
 
-#include "io/atomic_file.h"
-#include "io/cairo_util.h"
-
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <unistd.h>
@@ -25,6 +22,9 @@
 #include <string_view>
 #include <system_error>
 #include <vector>
+
+#include "io/atomic_file.h"
+#include "io/cairo_util.h"
 
 namespace holdfast {
 

@@ -26,23 +26,23 @@ double Tenth(double v) {
 // The cups' share of the case that needs the most vacuum.
 void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& os) {
   if (!r || r->cups.size() < 2) return;
-  os << "cups in case " << r->name << " (at vacuum level " << Fmt("%.1f", 100 * inst.hold.vacuum_level)
-     << " %):\n";
+  os << "cups in case " << r->name << " (at vacuum level "
+     << Fmt("%.1f", 100 * inst.hold.vacuum_level) << " %):\n";
   char line[256];
-  std::snprintf(line, sizeof line, "  %4s %-16s %12s %12s %12s %22s\n", "cup", "name",
-                "F_V N", "line load N", "p_min N/m", "at (x, y) m");
+  std::snprintf(line, sizeof line, "  %4s %-16s %12s %12s %12s %22s\n", "cup", "name", "F_V N",
+                "line load N", "p_min N/m", "at (x, y) m");
   os << line;
   for (std::size_t i = 0; i < r->cups.size(); ++i) {
     const CupResult& u = r->cups[i];
     char at[64];
     std::snprintf(at, sizeof at, "(%.4f, %.4f)", u.p_min.point.x(), u.p_min.point.y());
-    std::snprintf(line, sizeof line, "  %4zu %-16s %12.1f %12.1f %12.1f %22s%s\n", i,
-                  inst.cups[i].name.substr(0, 16).c_str(), u.vacuum_force, u.line_load,
-                  Tenth(u.p_min.value), at,
-                  static_cast<int>(i) == r->detachment.cup
-                      ? "  lifts first"
-                      : (static_cast<int>(i) == r->detachment.upper_cup ? "  lifted by vacuum"
-                                                                        : ""));
+    std::snprintf(
+        line, sizeof line, "  %4zu %-16s %12.1f %12.1f %12.1f %22s%s\n", i,
+        inst.cups[i].name.substr(0, 16).c_str(), u.vacuum_force, u.line_load, Tenth(u.p_min.value),
+        at,
+        static_cast<int>(i) == r->detachment.cup
+            ? "  lifts first"
+            : (static_cast<int>(i) == r->detachment.upper_cup ? "  lifted by vacuum" : ""));
     os << line;
   }
 }
@@ -52,8 +52,10 @@ void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& o
 void Needed(const Instance& inst, const std::vector<CaseResult>& results, const WorstCase& w,
             std::ostringstream& os) {
   os << "vacuum needed " << Percent(w.vl_required) << " % ";
-  if (w.vl_required < 0.0) os << "(none: " << kPressedOn << "; ";
-  else os << "(";
+  if (w.vl_required < 0.0)
+    os << "(none: " << kPressedOn << "; ";
+  else
+    os << "(";
   os << w.governs << ", case " << w.vl_required_case << ", safety detach "
      << inst.hold.safety_detach;
   if (inst.hold.friction) os << ", slip " << inst.hold.safety_slip;
@@ -136,8 +138,8 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   os << "\n";
   char line[512];
   std::snprintf(line, sizeof line, "%-16s %9s %9s %9s %10s %11s %11s %10s %8s %10s %10s %5s  %s\n",
-                "case", "vl_min %", "need %", "upto %", "p0 N/m", "a N/m2", "b N/m2", "p_min N/m", "f_min",
-                "x_K m", "y_K m", "holds", "note");
+                "case", "vl_min %", "need %", "upto %", "p0 N/m", "a N/m2", "b N/m2", "p_min N/m",
+                "f_min", "x_K m", "y_K m", "holds", "note");
   os << line;
   for (const auto& r : results) {
     const std::string f = r.friction.ok() ? Fmt("%.4f", r.friction.f_min) : "-";
@@ -151,20 +153,25 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     } else if (r.friction.status == FrictionStatus::kNoTangentialLoad) {
       note = "no tangential load";
     }
-    if (r.needed.single_level) note = "holds only at one level";
-    else if (!r.needed.open()) note = "no level holds";
-    else if (r.detaches && inst.hold.vacuum_level > r.detachment.vl_max) note = "too much vacuum";
-    else if (r.detaches) note = "detaches";
-    else if (r.slips) note = "slips";
+    if (r.needed.single_level)
+      note = "holds only at one level";
+    else if (!r.needed.open())
+      note = "no level holds";
+    else if (r.detaches && inst.hold.vacuum_level > r.detachment.vl_max)
+      note = "too much vacuum";
+    else if (r.detaches)
+      note = "detaches";
+    else if (r.slips)
+      note = "slips";
     else if (r.detachment.vl_min < 0.0)
       note = note.empty() ? std::string(kPressedOn) : std::string(kPressedOn) + "; " + note;
     if (!r.solved()) note = r.failure();
     const std::string upto = std::isinf(r.needed.upper) ? "-" : Percent(r.needed.upper);
-    std::snprintf(line, sizeof line, "%-16s %9s %9s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
-                  r.name.c_str(), Percent(r.detachment.vl_min).c_str(),
-                  Percent(r.needed.required).c_str(), upto.c_str(), Tenth(r.field.p0),
-                  Tenth(r.field.a), Tenth(r.field.b), Tenth(r.p_min.value), f.c_str(), xk.c_str(), yk.c_str(),
-                  r.holds() ? "yes" : "NO", note.c_str());
+    std::snprintf(
+        line, sizeof line, "%-16s %9s %9s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
+        r.name.c_str(), Percent(r.detachment.vl_min).c_str(), Percent(r.needed.required).c_str(),
+        upto.c_str(), Tenth(r.field.p0), Tenth(r.field.a), Tenth(r.field.b), Tenth(r.p_min.value),
+        f.c_str(), xk.c_str(), yk.c_str(), r.holds() ? "yes" : "NO", note.c_str());
     os << line;
   }
   const WorstCase w = FindWorst(results);
@@ -178,7 +185,8 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   if (rules) Rules(inst, *rules, os);
   bool holds = true;
   for (const auto& r : results) holds = holds && r.holds();
-  os << (holds ? "the design holds in every load case\n" : "the design does NOT hold in every load case\n");
+  os << (holds ? "the design holds in every load case\n"
+               : "the design does NOT hold in every load case\n");
   return os.str();
 }
 

@@ -64,13 +64,14 @@ json CaseToJson(const CaseResult& r) {
                                 : json(nullptr);
   c["f_min"] = r.friction.ok() ? json(r.friction.f_min) : json(nullptr);
   c["K"] = r.friction.has_k() ? Point(r.friction.k) : json(nullptr);
-  c["slip"] = {{"status", std::string(ToString(r.friction.status))},
-               {"message", r.friction.message},
-               {"sense", r.friction.sense},
-               {"translation", r.friction.translation},
-               {"twist", json::array({r.friction.twist.x(), r.friction.twist.y(), r.friction.twist.z()})},
-               {"residual", r.friction.residual},
-               {"iterations", r.friction.iterations}};
+  c["slip"] = {
+      {"status", std::string(ToString(r.friction.status))},
+      {"message", r.friction.message},
+      {"sense", r.friction.sense},
+      {"translation", r.friction.translation},
+      {"twist", json::array({r.friction.twist.x(), r.friction.twist.y(), r.friction.twist.z()})},
+      {"residual", r.friction.residual},
+      {"iterations", r.friction.iterations}};
   json corners = json::array();
   for (const auto& k : r.corners)
     corners.push_back({{"cup", k.cup}, {"point", Point(k.point)}, {"p", k.p}});
@@ -146,20 +147,21 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
   // vl_required is a level that holds every case (the least), or null when none does; the
   // window is the meet of the cases' windows.
   const bool common = w.common_level();
-  doc["worst"] = {{"vl_min", Number(w.vl_min)},
-                  {"vl_min_case", w.vl_min_case},
-                  {"vl_max", Number(w.vl_max)},
-                  {"vl_max_case", w.vl_max_case},
-                  {"f_min", w.f_min ? json(*w.f_min) : json(nullptr)},
-                  {"f_min_case", w.f_min_case},
-                  {"vl_required", common ? Number(w.vl_required) : json(nullptr)},
-                  {"vl_required_case", w.vl_required_case},
-                  {"governs", w.governs},
-                  {"vl_lower", Number(w.vl_required)},
-                  {"vl_upper", Number(w.vl_upper)},
-                  {"vl_upper_case", w.vl_upper_case},
-                  {"governs_upper", w.governs_upper.empty() ? json(nullptr) : json(w.governs_upper)},
-                  {"common_level", common}};
+  doc["worst"] = {
+      {"vl_min", Number(w.vl_min)},
+      {"vl_min_case", w.vl_min_case},
+      {"vl_max", Number(w.vl_max)},
+      {"vl_max_case", w.vl_max_case},
+      {"f_min", w.f_min ? json(*w.f_min) : json(nullptr)},
+      {"f_min_case", w.f_min_case},
+      {"vl_required", common ? Number(w.vl_required) : json(nullptr)},
+      {"vl_required_case", w.vl_required_case},
+      {"governs", w.governs},
+      {"vl_lower", Number(w.vl_required)},
+      {"vl_upper", Number(w.vl_upper)},
+      {"vl_upper_case", w.vl_upper_case},
+      {"governs_upper", w.governs_upper.empty() ? json(nullptr) : json(w.governs_upper)},
+      {"common_level", common}};
   if (!common) doc["worst"]["no_common_level"] = NoCommonLevelReason(results, inst.hold);
   auto margin = [&](double level) -> json {
     return common ? Number(level - w.vl_required) : json(nullptr);
@@ -167,11 +169,11 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
   auto margin_up = [&](double level) -> json {
     return common ? Number(w.vl_upper - level) : json(nullptr);
   };
-  doc["margins"] = {{"vacuum_level", margin(inst.hold.vacuum_level)},
-                    {"vacuum_level_upper", margin_up(inst.hold.vacuum_level)},
-                    {"vacuum_max", inst.vacuum_max ? margin(*inst.vacuum_max) : json(nullptr)},
-                    {"vacuum_max_upper",
-                     inst.vacuum_max ? margin_up(*inst.vacuum_max) : json(nullptr)}};
+  doc["margins"] = {
+      {"vacuum_level", margin(inst.hold.vacuum_level)},
+      {"vacuum_level_upper", margin_up(inst.hold.vacuum_level)},
+      {"vacuum_max", inst.vacuum_max ? margin(*inst.vacuum_max) : json(nullptr)},
+      {"vacuum_max_upper", inst.vacuum_max ? margin_up(*inst.vacuum_max) : json(nullptr)}};
   if (rules) doc["sizing_rules"] = RulesToJson(*rules);
   doc["holds"] = holds;
   return doc.dump(2);

@@ -1,7 +1,5 @@
 #include "holdfast/io/sweep_output.h"
 
-#include "io/atomic_file.h"
-
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,6 +17,7 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "io/atomic_file.h"
 #include "io/plot.h"
 
 namespace holdfast {
@@ -232,9 +231,8 @@ std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
         series("vl_min", [](const CaseResult& r) { return 100.0 * r.detachment.vl_min; }));
     p.series.push_back(level("operating level vl", 100.0 * instance.hold.vacuum_level));
     if (instance.hold.safety_detach != 1.0)
-      p.series.push_back(series("S_detach vl_min", [&](const CaseResult& r) {
-        return 100.0 * r.needed.detach;
-      }));
+      p.series.push_back(
+          series("S_detach vl_min", [&](const CaseResult& r) { return 100.0 * r.needed.detach; }));
     // The window's upper bound, where the vacuum itself lifts a lip (cups of different
     // stiffness): drawn only where some case has one.
     const bool bounded = std::any_of(results.begin(), results.end(), [](const CaseResult& r) {

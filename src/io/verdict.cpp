@@ -200,11 +200,21 @@ std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const Hold
   const CaseResult& r = *worst;
   std::string s;
   switch (Rank(r, hold)) {
-    case 0: s = NoLevelReason(r, hold); break;
-    case 1: s = BelowReason(r, hold, vacuum_max); break;
-    case 2: s = AboveReason(r, hold, vacuum_max); break;
-    case 3: s = SlipReason(r, hold, vacuum_max); break;
-    default: s = Name(r) + " does not hold: " + r.friction.message; break;
+    case 0:
+      s = NoLevelReason(r, hold);
+      break;
+    case 1:
+      s = BelowReason(r, hold, vacuum_max);
+      break;
+    case 2:
+      s = AboveReason(r, hold, vacuum_max);
+      break;
+    case 3:
+      s = SlipReason(r, hold, vacuum_max);
+      break;
+    default:
+      s = Name(r) + " does not hold: " + r.friction.message;
+      break;
   }
   // Every case has levels that hold it, but no one level holds them all.
   if (Rank(r, hold) > 0) {
@@ -222,8 +232,8 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
   (void)face;
   const int n = options.count;
   const double radius = FootprintBoundingRadius(cup);
-  std::string s = "no place found for " + std::to_string(n) + (n == 1 ? " cup" : " cups") +
-                  " of " + Fmt("%.4g", 2000.0 * radius) + " mm across on the face with margin " +
+  std::string s = "no place found for " + std::to_string(n) + (n == 1 ? " cup" : " cups") + " of " +
+                  Fmt("%.4g", 2000.0 * radius) + " mm across on the face with margin " +
                   Fmt("%.4g", 1000.0 * options.margin) + " mm and gap " +
                   Fmt("%.4g", 1000.0 * options.gap) + " mm";
   // "Cannot fit" only with a proof (RunLayout's `proof`, or no position for one cup at all);

@@ -190,4 +190,3 @@ Detachment MinimumVacuum(const Gripper& gripper, const Wrench& load) {
 }
 
 }  // namespace holdfast
-

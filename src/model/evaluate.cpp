@@ -43,8 +43,7 @@ bool EvaluateOptions::IsValid(std::string* why) const {
 }
 
 std::string CaseResult::failure() const {
-  if (!(friction.ok() || friction.status == FrictionStatus::kLipsUnloaded))
-    return friction.message;
+  if (!(friction.ok() || friction.status == FrictionStatus::kLipsUnloaded)) return friction.message;
   if (needed.slip && needed.slip->status == SlipVacuumStatus::kFailed)
     return "vacuum against slip: " + needed.slip->message;
   if (needed.slip_upper && needed.slip_upper->status == SlipVacuumStatus::kFailed)
@@ -64,8 +63,7 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
   for (int i = 0; i < static_cast<int>(cups.size()); ++i) {
     for (const auto& v : cups[i].lip.Vertices())
       r.corners.push_back({i, v, r.field.At(v, cups[i].stiffness)});
-    r.cups.push_back({gripper.VacuumForce(i, hold.vacuum_level),
-                      gripper.CupLineLoad(i, r.field),
+    r.cups.push_back({gripper.VacuumForce(i, hold.vacuum_level), gripper.CupLineLoad(i, r.field),
                       MinimumPressureOnCup(gripper, i, r.field)});
   }
   const double vl_min = r.detachment.vl_min, vl_max = r.detachment.vl_max;
@@ -80,9 +78,8 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
   } else {
     r.friction = SolveFriction(gripper, r.field, load.wrench, options.friction);
   }
-  r.detaches = !(hold.safety_detach * vl_min <= hold.vacuum_level) ||
-               hold.vacuum_level > vl_max || need.single_level ||
-               r.friction.status == FrictionStatus::kLipsUnloaded;
+  r.detaches = !(hold.safety_detach * vl_min <= hold.vacuum_level) || hold.vacuum_level > vl_max ||
+               need.single_level || r.friction.status == FrictionStatus::kLipsUnloaded;
   r.slips = hold.friction.has_value() && r.friction.ok() &&
             hold.safety_slip * r.friction.f_min > *hold.friction;
 
@@ -114,9 +111,10 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
       const bool found = need.slip->status == SlipVacuumStatus::kSolved ||
                          need.slip->status == SlipVacuumStatus::kNotBinding;
       if (found && std::isfinite(vl_max) && need.slip->vl < hi) {
-        need.slip_upper = HighestVacuumAgainstSlip(gripper, load.wrench, f_allow,
-                                                   need.slip->vl, hi, options.friction);
-        if (need.slip_upper->status == SlipVacuumStatus::kSolved && need.slip_upper->vl < need.upper) {
+        need.slip_upper = HighestVacuumAgainstSlip(gripper, load.wrench, f_allow, need.slip->vl, hi,
+                                                   options.friction);
+        if (need.slip_upper->status == SlipVacuumStatus::kSolved &&
+            need.slip_upper->vl < need.upper) {
           need.upper = need.slip_upper->vl;
           need.governs_upper = "slip";
         }

@@ -48,7 +48,8 @@ PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& seg, const AffineLineP
   // held at 1e-9 of the length. K on the line beyond the piece (h = 0, s1 s2 > 0) is finite.
   const double floor = 1e-9 * len;
   const bool straddles = s1 < 0.0 && s2 > 0.0;
-  const double he = (straddles && std::abs(h) < floor) ? std::copysign(floor, h == 0.0 ? 1.0 : h) : h;
+  const double he =
+      (straddles && std::abs(h) < floor) ? std::copysign(floor, h == 0.0 ? 1.0 : h) : h;
   const double ahe = std::abs(he);
   const double q1 = std::sqrt(s1 * s1 + he * he), q2 = std::sqrt(s2 * s2 + he * he);
   const double f0 = ahe > 0.0 ? std::asinh(s2 / ahe) - std::asinh(s1 / ahe)
@@ -104,7 +105,7 @@ PointIntegrals CircleIntegralsAboutPoint(const LipPiece& circle, const AffineLin
   const Eigen::Vector2d e = d / rho, n(-e.y(), e.x());
   const double pc = pr.At(circle.center), pe = r * pr.g.dot(e), pn = r * pr.g.dot(n);
   const double big_a = r * r + rho * rho, ib = 1.0 / (2.0 * r * rho);  // A, 1 / B
-  const double dm = r - rho, sg = r + rho, delta = dm * sg;           // Delta = r^2 - rho^2
+  const double dm = r - rho, sg = r + rho, delta = dm * sg;            // Delta = r^2 - rho^2
   const CompleteElliptic ke = CompleteEllipticFromComplement(std::max(std::abs(dm) / sg, 1e-9));
   // \int_0^{2 pi} q^m dt for m = 1, -1, 3 without their common factor 4 (header).
   const double q1 = sg * ke.e, qm1 = ke.k / sg;
@@ -113,8 +114,9 @@ PointIntegrals CircleIntegralsAboutPoint(const LipPiece& circle, const AffineLin
   // reduce each integrand to these moments; Delta^2 \int q^-3 dt = q1 (times 4).
   PointIntegrals out;
   out.r = 4.0 * r * (pc * q1 + pe * (big_a * q1 - q3) * ib);
-  const double we = 4.0 * r * r * ib *
-                    (pc * (delta * qm1 - q1) + pe * (big_a * delta * qm1 - 2.0 * r * r * q1 + q3) * ib);
+  const double we =
+      4.0 * r * r * ib *
+      (pc * (delta * qm1 - q1) + pe * (big_a * delta * qm1 - 2.0 * r * r * q1 + q3) * ib);
   const double wn = 4.0 * r * r * pn * (2.0 * big_a * q1 - q3 - delta * delta * qm1) * ib * ib;
   out.w = we * e + wn * n;
   if (!with_s) return out;
@@ -298,7 +300,8 @@ TwistIntegrals GaussArc(const LipPiece& arc, const AffineLinePressure& pr,
   for (int j = 0; j < panels; ++j)
     for (size_t i = 0; i < x.size(); ++i) {
       const double th = arc.theta0 + (j + x[i]) * dth;
-      const Eigen::Vector2d p = arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
+      const Eigen::Vector2d p =
+          arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
       Accumulate(p, (*w)[i] * dl, pr, xi, with_h, eps2, &acc);
     }
   return Symmetrised(acc);
@@ -331,7 +334,7 @@ struct SinhSingularities {
 
 SinhSingularities FindSingularities(double eps) {
   SinhSingularities s;
-  const double im = std::asinh(eps) / eps;  // <= 1
+  const double im = std::asinh(eps) / eps;                      // <= 1
   s.z[0] = Eigen::Vector2d(0.0, std::asin(std::min(1.0, im)));  // asinh(i y) = i asin(y)
   const std::complex<double> zp = std::asinh(std::complex<double>(std::numbers::pi / eps, im));
   s.z[1] = Eigen::Vector2d(zp.real(), zp.imag());
@@ -344,7 +347,8 @@ SinhSingularities FindSingularities(double eps) {
 // rho = (A + sqrt(A^2 - c^2)) / c with c = (hi - lo) / 2.
 double Bernstein(double lo, double hi, const Eigen::Vector2d& z) {
   const double c = 0.5 * (hi - lo);
-  const double big_a = 0.5 * ((z - Eigen::Vector2d(lo, 0.0)).norm() + (z - Eigen::Vector2d(hi, 0.0)).norm());
+  const double big_a =
+      0.5 * ((z - Eigen::Vector2d(lo, 0.0)).norm() + (z - Eigen::Vector2d(hi, 0.0)).norm());
   const double q = big_a / c;
   return q + std::sqrt(std::max(0.0, q * q - 1.0));
 }
@@ -411,8 +415,8 @@ SinhMap MakeSinhMap(const LipPiece& arc, const Eigen::Vector3d& xi) {
   return m;
 }
 
-TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr,
-                       const Eigen::Vector3d& xi, bool with_h, const SinhMap& m) {
+TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr, const Eigen::Vector3d& xi,
+                       bool with_h, const SinhMap& m) {
   TwistIntegrals acc;
   const double eps2 = ArcEps2(arc, xi);
   for (const SinhSide& sd : m.side) {

@@ -22,16 +22,16 @@ namespace holdfast {
 /// Line pressure along one piece, p(P) = c + g . P (N/m): k (p0 + a x + b y) with c = k p0 and
 /// g = k (a, b).
 struct AffineLinePressure {
-  double c = 0.0;                             ///< N/m
+  double c = 0.0;                               ///< N/m
   Eigen::Vector2d g = Eigen::Vector2d::Zero();  ///< N/m^2
   [[nodiscard]] double At(const Eigen::Vector2d& p) const { return c + g.dot(p); }
 };
 
 /// D, its gradient and Hessian with respect to xi for one piece.
 struct TwistIntegrals {
-  double d = 0.0;                                    ///< \int p |v| dl, N m/s per unit xi
-  Eigen::Vector3d g = Eigen::Vector3d::Zero();       ///< dD/dxi: (N, N, N m)
-  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();       ///< d2D/dxi2, regularised where v -> 0
+  double d = 0.0;                               ///< \int p |v| dl, N m/s per unit xi
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();  ///< dD/dxi: (N, N, N m)
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();  ///< d2D/dxi2, regularised where v -> 0
   TwistIntegrals& operator+=(const TwistIntegrals& o);
 };
 

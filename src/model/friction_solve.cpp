@@ -23,10 +23,14 @@ bool FrictionOptions::IsValid(std::string* why) const {
 
 std::string_view ToString(FrictionStatus s) {
   switch (s) {
-    case FrictionStatus::kSolved: return "solved";
-    case FrictionStatus::kNoTangentialLoad: return "no_tangential_load";
-    case FrictionStatus::kLipsUnloaded: return "lips_unloaded";
-    case FrictionStatus::kNotConverged: return "not_converged";
+    case FrictionStatus::kSolved:
+      return "solved";
+    case FrictionStatus::kNoTangentialLoad:
+      return "no_tangential_load";
+    case FrictionStatus::kLipsUnloaded:
+      return "lips_unloaded";
+    case FrictionStatus::kNotConverged:
+      return "not_converged";
   }
   return "?";
 }
@@ -64,8 +68,8 @@ namespace {
 // M = diag(1, 1, 1/extent), which makes the three components commensurate.
 struct Chart {
   Eigen::Matrix3d m;
-  Eigen::Vector3d l;      // L' = M^T L
-  Eigen::Vector3d xi0;    // L' / |L'|^2
+  Eigen::Vector3d l;              // L' = M^T L
+  Eigen::Vector3d xi0;            // L' / |L'|^2
   Eigen::Matrix<double, 3, 2> n;  // orthonormal basis of L'^perp
 };
 
@@ -77,7 +81,8 @@ Chart MakeChart(double ext, const Wrench& local_load) {
   c.xi0 = c.l / c.l.squaredNorm();
   const Eigen::Vector3d lh = c.l.normalized();
   // Complete lh to an orthonormal frame.
-  const Eigen::Vector3d trial = std::abs(lh.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d trial =
+      std::abs(lh.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d e1 = (trial - trial.dot(lh) * lh).normalized();
   c.n.col(0) = e1;
   c.n.col(1) = lh.cross(e1);
@@ -92,7 +97,6 @@ struct Eval {
   Eigen::Matrix2d hess = Eigen::Matrix2d::Zero();
   double residual = 0;
 };
-
 
 }  // namespace
 
@@ -166,8 +170,7 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
     // The full step is tried with the Hessian: near the optimum it is accepted and serves as
     // the next iterate without a second evaluation.
     Eval full = evaluate(z + d, true);
-    if (below_rounding ? full.residual < cur.residual
-                       : full.phi <= cur.phi - 1e-4 * predicted) {
+    if (below_rounding ? full.residual < cur.residual : full.phi <= cur.phi - 1e-4 * predicted) {
       z += d;
       cur = full;
       continue;

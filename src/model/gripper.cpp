@@ -1,11 +1,11 @@
+#include "holdfast/model/gripper.h"
+
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include "holdfast/model/gripper.h"
 
 namespace holdfast {
 
@@ -83,9 +83,7 @@ Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), 
   }
   // Rows: eq. 17, eq. 18, eq. 19 (with Ty's sign moved to the right-hand side) about c and
   // divided by the extent; unknowns (p0', a', b') = (p(c), a L, b L), all N/m.
-  matrix_ << f.m0, f.mx, f.my,
-             f.my, f.mxy, f.myy,
-             f.mx, f.mxx, f.mxy;
+  matrix_ << f.m0, f.mx, f.my, f.my, f.mxy, f.myy, f.mx, f.mxx, f.mxy;
   const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(matrix_).singularValues();
   if (!(std::isfinite(sv(0)) && sv(0) > 0.0 && sv(2) > kCollinear * sv(0)))
     throw DegenerateLips(

@@ -11,10 +11,14 @@ namespace holdfast {
 
 std::string_view ToString(SlipVacuumStatus s) {
   switch (s) {
-    case SlipVacuumStatus::kSolved: return "solved";
-    case SlipVacuumStatus::kNotBinding: return "not_binding";
-    case SlipVacuumStatus::kUnreachable: return "unreachable";
-    case SlipVacuumStatus::kFailed: return "failed";
+    case SlipVacuumStatus::kSolved:
+      return "solved";
+    case SlipVacuumStatus::kNotBinding:
+      return "not_binding";
+    case SlipVacuumStatus::kUnreachable:
+      return "unreachable";
+    case SlipVacuumStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -143,8 +147,8 @@ SlipVacuum Search(const Gripper& gripper, const Wrench& load, double f_allow, do
     return out;
   }
   out.status = SlipVacuumStatus::kUnreachable;
-  out.vl = dir > 0 ? std::numeric_limits<double>::infinity()
-                   : -std::numeric_limits<double>::infinity();
+  out.vl =
+      dir > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   std::ostringstream os;
   os << "the friction needed stays above " << f_allow << " " << (dir > 0 ? "up" : "down")
      << " to vl = " << to;
@@ -162,8 +166,7 @@ SlipVacuum VacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double 
 }
 
 SlipVacuum HighestVacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double f_allow,
-                                    double vl_low, double vl_high,
-                                    const FrictionOptions& options) {
+                                    double vl_low, double vl_high, const FrictionOptions& options) {
   if (!(vl_low <= vl_high) || !std::isfinite(vl_high))
     throw std::invalid_argument("HighestVacuumAgainstSlip: need vl_low <= a finite vl_high");
   return Search(gripper, load, f_allow, vl_high, vl_low, options);

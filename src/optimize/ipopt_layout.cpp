@@ -6,8 +6,8 @@
 #include <coin/IpTNLP.hpp>
 #include <limits>
 #include <mutex>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "optimize/local_solvers.h"
@@ -201,8 +201,10 @@ class LayoutNlp : public Ipopt::TNLP {
         if (!valid_) {
           error_ = why;
         }
-        if (fault_ == internal::InjectedFault::Kind::kThrow) throw std::runtime_error("injected fault");
-        if (fault_ == internal::InjectedFault::Kind::kNanRows) g_(0) = std::numeric_limits<double>::quiet_NaN();
+        if (fault_ == internal::InjectedFault::Kind::kThrow)
+          throw std::runtime_error("injected fault");
+        if (fault_ == internal::InjectedFault::Kind::kNanRows)
+          g_(0) = std::numeric_limits<double>::quiet_NaN();
         // A NaN row is a failed evaluation: Ipopt shortens its step, and stops if it cannot.
         if (!g_.allFinite() || !jac_.allFinite()) {
           valid_ = false;

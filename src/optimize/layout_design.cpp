@@ -40,7 +40,9 @@ std::optional<double> MatchTurn(const Cup& type, const Cup& placed) {
   const Lip& a = type.lip;
   const Lip& b = placed.lip;
   const double scale = std::max(a.Radius(), 1e-12);
-  auto near = [&](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(x)); };
+  auto near = [&](double x, double y) {
+    return std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(x));
+  };
   if (a.shape() != b.shape() || !near(a.Area(), b.Area()) || !near(a.Length(), b.Length()) ||
       !near(type.rim, placed.rim) || !near(type.stiffness, placed.stiffness) ||
       !near(type.vacuum_ratio, placed.vacuum_ratio))
@@ -160,8 +162,7 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
     design.message = design.solver_failed ? "no layout of " + what + ": " + first
                      : proven             ? "no layout of " + what + " can fit: " + first
                                           : "no layout of " + what +
-                                     " found (the search is not a proof that none exists): " +
-                                     first;
+                                    " found (the search is not a proof that none exists): " + first;
     return design;
   }
   const LayoutCandidate& b = design.tried[design.chosen];
@@ -174,13 +175,12 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
                        Percent(b.vl_upper) + " vacuum (more lifts a lip; " +
                        Percent(options.vacuum_available) + " available)";
     else
-      design.message = pick + " holds at " + Percent(options.vacuum_available) +
-                       " vacuum (needs " + Percent(b.vl_required) + ")";
+      design.message = pick + " holds at " + Percent(options.vacuum_available) + " vacuum (needs " +
+                       Percent(b.vl_required) + ")";
     if (range) design.message += ": the fewest cups of " + what + " that hold";
   } else {
-    design.message = "no layout of " + what + " holds at " +
-                     Percent(options.vacuum_available) + " vacuum: the best, " + pick +
-                     ", needs " +
+    design.message = "no layout of " + what + " holds at " + Percent(options.vacuum_available) +
+                     " vacuum: the best, " + pick + ", needs " +
                      (std::isfinite(b.vl_required)
                           ? Percent(b.vl_required)
                           : std::string("more than any vacuum, or no single level holds every "

@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nlopt.hpp>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-
-#include <nlopt.hpp>
 
 #include "optimize/injected_fault.h"
 #include "optimize/local_solvers.h"
@@ -174,8 +173,9 @@ LocalResult SolveLocalWith(const LayoutProblem& problem, const Eigen::VectorXd& 
   LocalResult r;
   try {
     const Eigen::VectorXd x0 = problem.StartPoint(centres0);
-    r = options.solver == LayoutSolver::kIpopt ? detail::SolveWithIpopt(problem, x0, options, fault)
-                                               : detail::SolveWithNlopt(problem, x0, options, fault);
+    r = options.solver == LayoutSolver::kIpopt
+            ? detail::SolveWithIpopt(problem, x0, options, fault)
+            : detail::SolveWithNlopt(problem, x0, options, fault);
     r.start = centres0;
     if (r.centres.size() != centres0.size()) {
       return r;  // the solver did not run
@@ -208,8 +208,7 @@ LocalResult SolveLocalWith(const LayoutProblem& problem, const Eigen::VectorXd& 
 
 LocalResult SolveLocal(const LayoutProblem& problem, const Eigen::VectorXd& centres0,
                        const OptimizeOptions& options) {
-  return SolveLocalWith(problem, centres0, options,
-                        internal::ActiveFault().For(options.solver, 0));
+  return SolveLocalWith(problem, centres0, options, internal::ActiveFault().For(options.solver, 0));
 }
 
 namespace {
@@ -226,8 +225,7 @@ double GlobalObjective(unsigned n, const double* x, double* grad, void* data) {
   if (grad) std::fill(grad, grad + n, 0.0);  // ISRES asks for none
   ++ctx->evaluations;
   try {
-    const LayoutValue v =
-        ctx->problem->EvaluateLayout(Eigen::Map<const Eigen::VectorXd>(x, n));
+    const LayoutValue v = ctx->problem->EvaluateLayout(Eigen::Map<const Eigen::VectorXd>(x, n));
     return v.solved && std::isfinite(v.objective) ? v.objective : 1e6;
   } catch (const std::exception&) {
     return 1e6;

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "holdfast/geometry/lip_moments.h"
 #include "geometry/region_query.h"
+#include "holdfast/geometry/lip_moments.h"
 #include "model/friction_integrals.h"
 
 namespace holdfast {
@@ -466,7 +466,8 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
             dp_df(1) -= cr.r * f(1) / norm;
             dp_df(2) -= cr.r * f(2) / norm;
           }
-          Eigen::RowVectorXd row_d = (k / p_scale_) * dp_df * (top ? dfields_top : dfields)[row.load];
+          Eigen::RowVectorXd row_d =
+              (k / p_scale_) * dp_df * (top ? dfields_top : dfields)[row.load];
           row_d(2 * row.cup) += k * f(1) / p_scale_;
           row_d(2 * row.cup + 1) += k * f(2) / p_scale_;
           jac->row(r) = row_d;

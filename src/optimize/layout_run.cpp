@@ -56,10 +56,14 @@ std::vector<Eigen::Vector2d> BoxTargets(const PlacementRegion& region, int n) {
     double s = perimeter * i / n;
     Eigen::Vector2d p;
     if (n == 4) s = std::array<double, 4>{0, d.x(), d.x() + d.y(), 2 * d.x() + d.y()}[i];
-    if (s <= d.x()) p = lo + Eigen::Vector2d(s, 0);
-    else if (s <= d.x() + d.y()) p = Eigen::Vector2d(hi.x(), lo.y() + s - d.x());
-    else if (s <= 2 * d.x() + d.y()) p = Eigen::Vector2d(hi.x() - (s - d.x() - d.y()), hi.y());
-    else p = Eigen::Vector2d(lo.x(), hi.y() - (s - 2 * d.x() - d.y()));
+    if (s <= d.x())
+      p = lo + Eigen::Vector2d(s, 0);
+    else if (s <= d.x() + d.y())
+      p = Eigen::Vector2d(hi.x(), lo.y() + s - d.x());
+    else if (s <= 2 * d.x() + d.y())
+      p = Eigen::Vector2d(hi.x() - (s - d.x() - d.y()), hi.y());
+    else
+      p = Eigen::Vector2d(lo.x(), hi.y() - (s - 2 * d.x() - d.y()));
     t.push_back(p);
   }
   return t;
@@ -129,8 +133,8 @@ std::vector<Cup> Placed(const Cup& cup, const std::vector<Eigen::Vector2d>& cent
   for (std::size_t i = 0; i < centres.size(); ++i) {
     cups.push_back(PlaceCup(cup, centres[i], angles[i]));
     if (cups.back().name.empty() || centres.size() > 1)
-      cups.back().name = (cup.name.empty() ? std::string("cup") : cup.name) + "-" +
-                         std::to_string(i + 1);
+      cups.back().name =
+          (cup.name.empty() ? std::string("cup") : cup.name) + "-" + std::to_string(i + 1);
   }
   return cups;
 }
@@ -150,12 +154,12 @@ struct Layout {
 
 // One local descent from a start, and where it ended.
 struct Descent {
-  std::string name;        // the start's name
-  Layout layout;           // the best layout reached (the start itself when nothing beat it)
+  std::string name;  // the start's name
+  Layout layout;     // the best layout reached (the start itself when nothing beat it)
   LayoutValue value;
-  bool ok = false;         // `layout` passes the exact check and the model evaluates it
+  bool ok = false;  // `layout` passes the exact check and the model evaluates it
   int solves = 0, regrowths = 0;
-  std::string why;         // when !ok
+  std::string why;  // when !ok
 };
 
 // a is better than b: a lower objective; within the tie tolerance the lower worst vl_min, then
@@ -182,7 +186,12 @@ class Runner {
   Runner(const Face& face, const Cup& cup, double p_atm, const std::vector<LoadCase>& loads,
          const HoldCriteria& hold, const LayoutRunOptions& options,
          const std::vector<AngleRegion>& regions)
-      : face_(face), cup_(cup), p_atm_(p_atm), loads_(loads), hold_(hold), options_(options),
+      : face_(face),
+        cup_(cup),
+        p_atm_(p_atm),
+        loads_(loads),
+        hold_(hold),
+        options_(options),
         regions_(regions) {}
 
   LayoutProblem Problem(const Layout& l, const std::vector<ConvexPiece>& pieces) const {
@@ -309,7 +318,8 @@ class Runner {
         if (!d.ok) d.why = "the solver's layout fails the exact check";
         break;
       }
-      if (d.ok && !(v->objective < d.value.objective - 1e-9 * std::max(1.0, std::abs(d.value.objective))) &&
+      if (d.ok &&
+          !(v->objective < d.value.objective - 1e-9 * std::max(1.0, std::abs(d.value.objective))) &&
           !Better(*v, d.value))
         break;
       d.layout = next;
@@ -361,8 +371,10 @@ int CountDistinct(const std::vector<const Descent*>& ends, double tol) {
             hit = static_cast<int>(j);
             break;
           }
-        if (hit < 0) same = false;
-        else used[hit] = true;
+        if (hit < 0)
+          same = false;
+        else
+          used[hit] = true;
       }
       if (same) {
         fresh = false;
@@ -389,7 +401,8 @@ double PositiveTurning(const Ring& ring) {
 
 double Perimeter(const Ring& ring) {
   double sum = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i) sum += (ring[(i + 1) % ring.size()] - ring[i]).norm();
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    sum += (ring[(i + 1) % ring.size()] - ring[i]).norm();
   return sum;
 }
 
@@ -412,8 +425,7 @@ double LargestPacked(const Face& face, const Cup& cup, int n, const LayoutRunOpt
       const PlacementRegion region = ComputePlacementRegion(face, small, 0.0, options.margin);
       if (!region.empty()) {
         const RegionBoundary boundary(region);
-        const double distance =
-            2.0 * FootprintBoundingRadius(small) + options.gap + 3.0 * kSlack;
+        const double distance = 2.0 * FootprintBoundingRadius(small) + options.gap + 3.0 * kSlack;
         placed = !PackCentres(region, boundary, n, distance, po).packings.empty();
       }
     } catch (const std::exception&) {
@@ -438,8 +450,8 @@ std::optional<PlacementRegion> HoldingRegion(const Face& face, const Cup& cup, d
   PlacementOptions po;
   po.min_disc_sides = sides;
   try {
-    return ComputePlacementRegion(face, PlaceCup(cup, Eigen::Vector2d::Zero(), 0.0), 0.0,
-                                  lowered, po);
+    return ComputePlacementRegion(face, PlaceCup(cup, Eigen::Vector2d::Zero(), 0.0), 0.0, lowered,
+                                  po);
   } catch (const std::exception&) {
     return std::nullopt;
   }
@@ -453,7 +465,8 @@ std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunO
   const double delta = std::min(options.margin, 0.5 * options.gap);
   double one = cup.lip.Area();
   const LipShape shape = cup.lip.shape();
-  if (shape != LipShape::kPolygon)  // convex lips: Steiner's formula for the lip grown by rim + delta
+  if (shape !=
+      LipShape::kPolygon)  // convex lips: Steiner's formula for the lip grown by rim + delta
     one += cup.lip.Length() * (cup.rim + delta) +
            std::numbers::pi * (cup.rim + delta) * (cup.rim + delta);
   const double material = Area(face);
@@ -508,11 +521,11 @@ std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunO
     parts += std::to_string(b);
     if (bound >= n) return {};
   }
-  const std::string held =
-      outer.components.size() == 1
-          ? std::string("the region of the cup centres holds")
-          : "the region of the cup centres has " + std::to_string(outer.components.size()) +
-                " components, which hold " + parts + " =";
+  const std::string held = outer.components.size() == 1
+                               ? std::string("the region of the cup centres holds")
+                               : "the region of the cup centres has " +
+                                     std::to_string(outer.components.size()) +
+                                     " components, which hold " + parts + " =";
   std::snprintf(buf, sizeof buf,
                 "%s at most %d centres %.4g mm apart (bounds by area and perimeter, and by cells "
                 "narrower than that), fewer than %d",
@@ -536,12 +549,12 @@ ConvexPiece BoxPiece(const std::vector<AngleRegion>& regions) {
   piece.b << -lo.y(), hi.x(), hi.y(), -lo.x();
   // Room for the slack the problem takes off.
   piece.b.array() += 2.0 * kSlack;
-  piece.vertices = {lo.array() - 2.0 * kSlack, Eigen::Vector2d(hi.x() + 2.0 * kSlack, lo.y() - 2.0 * kSlack),
-                    hi.array() + 2.0 * kSlack, Eigen::Vector2d(lo.x() - 2.0 * kSlack, hi.y() + 2.0 * kSlack)};
+  piece.vertices = {
+      lo.array() - 2.0 * kSlack, Eigen::Vector2d(hi.x() + 2.0 * kSlack, lo.y() - 2.0 * kSlack),
+      hi.array() + 2.0 * kSlack, Eigen::Vector2d(lo.x() - 2.0 * kSlack, hi.y() + 2.0 * kSlack)};
   piece.area = (hi - lo).prod();
   return piece;
 }
-
 
 }  // namespace
 
@@ -559,7 +572,7 @@ std::vector<double> CandidateAngles(const Cup& cup, double step) {
     case LipShape::kRoundedRectangle:
       // Centrally symmetric; a square one also repeats every quarter turn.
       period = std::abs(size.x() - size.y()) <= 1e-12 * size.maxCoeff() ? 0.5 * std::numbers::pi
-                                                                       : std::numbers::pi;
+                                                                        : std::numbers::pi;
       break;
     default:
       break;
@@ -642,8 +655,9 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
   const int n = options.count;
   if (options.initial && (options.initial->centres.size() != static_cast<std::size_t>(n) ||
                           options.initial->angles.size() != static_cast<std::size_t>(n)))
-    throw std::invalid_argument("LayoutRunOptions: the initial layout needs one centre and one "
-                                "angle per cup");
+    throw std::invalid_argument(
+        "LayoutRunOptions: the initial layout needs one centre and one "
+        "angle per cup");
   const Cup at_origin = PlaceCup(cup, Eigen::Vector2d::Zero(), 0.0);
   std::vector<double> angles =
       IsRound(cup) ? std::vector<double>{0.0}
@@ -684,7 +698,8 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
       const std::optional<PlacementRegion> holding =
           HoldingRegion(face, at_origin, options.margin, regions.front().region);
       if (holding && holding->empty())
-        run.proof = "no position of one cup keeps the margin (" + regions.front().region.message + ")";
+        run.proof =
+            "no position of one cup keeps the margin (" + regions.front().region.message + ")";
     }
     return run;
   }
@@ -747,16 +762,16 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
     if (packing_account.empty() || !packed.packings.empty()) packing_account = packed.message + at;
     for (std::size_t p = 0; p < packed.packings.size(); ++p) {
       ++packings;
-      starts.push_back({"packing " + std::to_string(p + 1) + " (" + packed.packings[p].method +
-                            ")" + at,
-                        {std::vector<int>(n, static_cast<int>(k)), packed.packings[p].centres}});
+      starts.push_back(
+          {"packing " + std::to_string(p + 1) + " (" + packed.packings[p].method + ")" + at,
+           {std::vector<int>(n, static_cast<int>(k)), packed.packings[p].centres}});
     }
   }
 
   // Every start descended, in parallel; each writes only its own slot.
   std::vector<Descent> ends(starts.size());
-  const int threads = std::max(
-      1, std::min<int>(static_cast<int>(starts.size()), o.threads > 0 ? o.threads : omp_get_max_threads()));
+  const int threads = std::max(1, std::min<int>(static_cast<int>(starts.size()),
+                                                o.threads > 0 ? o.threads : omp_get_max_threads()));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
   for (std::size_t s = 0; s < starts.size(); ++s) {
     try {
@@ -831,15 +846,16 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
     int solver_failures = 0;
     for (const auto& e : ends)
       if (e.why.rfind("the solvers failed", 0) == 0) ++solver_failures;
-    run.solver_failed = !ends.empty() && solver_failures == static_cast<int>(ends.size()) &&
-                        packings > 0;
+    run.solver_failed =
+        !ends.empty() && solver_failures == static_cast<int>(ends.size()) && packings > 0;
     run.proof = ProveNoFit(face, at_origin, n, options, regions);
     if (run.proof.empty() && packings == 0 && IsRound(cup))
       stats.largest_placed = LargestPacked(face, at_origin, n, options, o.seed);
     std::ostringstream os;
-    os << "none found: " << ends.size() << " starts (" << packings << " packings: "
-       << packing_account << ")";
-    if (packings == 0) os << "; the packer placed at most " << most_placed << " of " << n << " cups";
+    os << "none found: " << ends.size() << " starts (" << packings
+       << " packings: " << packing_account << ")";
+    if (packings == 0)
+      os << "; the packer placed at most " << most_placed << " of " << n << " cups";
     for (const auto& e : ends)
       if (!e.why.empty()) {
         os << "; " << e.name << ": " << e.why;
@@ -878,8 +894,9 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
         Descent d = runner.Descend(chosen.name, trial, o);
         stats.solves += d.solves;
         stats.regrowths += d.regrowths;
-        if (d.ok && d.value.objective < chosen.value.objective -
-                                            1e-9 * std::max(1.0, std::abs(chosen.value.objective))) {
+        if (d.ok &&
+            d.value.objective <
+                chosen.value.objective - 1e-9 * std::max(1.0, std::abs(chosen.value.objective))) {
           chosen = std::move(d);
           ++turned;
         }
@@ -894,8 +911,8 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
   run.region = regions[chosen.layout.angle[0]].region;
   run.assignment = chosen.name;
   run.search = std::string(o.solver == LayoutSolver::kNlopt ? "SLSQP (NLopt)" : "Ipopt") +
-               " descents with piece hopping from " + std::to_string(stats.starts) +
-               " starts (" + std::to_string(packings) + " packings of the whole region), seed " +
+               " descents with piece hopping from " + std::to_string(stats.starts) + " starts (" +
+               std::to_string(packings) + " packings of the whole region), seed " +
                std::to_string(o.seed);
   if (o.global_evaluations > 0)
     run.search += "; global phase: " + std::to_string(o.global_evaluations) +
@@ -907,7 +924,6 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return run;
 }
-
 
 }  // namespace
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,7 +41,8 @@ struct NloptContext {
     }
     have = true;
     if (fault == internal::InjectedFault::Kind::kThrow) throw std::runtime_error("injected fault");
-    if (fault == internal::InjectedFault::Kind::kNanRows) g(0) = std::numeric_limits<double>::quiet_NaN();
+    if (fault == internal::InjectedFault::Kind::kNanRows)
+      g(0) = std::numeric_limits<double>::quiet_NaN();
     // SLSQP cannot step around a NaN: stop with the row named.
     if (!g.allFinite() || !jac.allFinite()) {
       for (int r = 0; r < g.size(); ++r)

@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nlopt.hpp>
 #include <numbers>
 #include <numeric>
 #include <random>
 #include <sstream>
 #include <stdexcept>
-
-#include <nlopt.hpp>
 
 namespace holdfast {
 namespace {
@@ -36,8 +35,9 @@ Eigen::Vector2d SampleInPiece(const ConvexPiece& piece, std::mt19937_64& rng) {
   const auto& v = piece.vertices;
   const int k = static_cast<int>(v.size());
   double total = 0.0;
-  for (int i = 1; i + 1 < k; ++i) total += 0.5 * std::abs((v[i] - v[0]).x() * (v[i + 1] - v[0]).y() -
-                                                          (v[i] - v[0]).y() * (v[i + 1] - v[0]).x());
+  for (int i = 1; i + 1 < k; ++i)
+    total += 0.5 * std::abs((v[i] - v[0]).x() * (v[i + 1] - v[0]).y() -
+                            (v[i] - v[0]).y() * (v[i + 1] - v[0]).x());
   double pick = Uniform(rng) * total;
   int t = 1;
   for (; t + 2 < k; ++t) {
@@ -264,8 +264,7 @@ PackingResult PackCentres(const PlacementRegion& region, const RegionBoundary& b
                        [&](int i, int j) { return pts[i].dot(dir) < pts[j].dot(dir); });
       offer(GreedyInOrder(pts, order, n, distance), "sweep");
     }
-    for (int k = 0; k < 2 * kDirections && static_cast<int>(found.size()) < options.packings;
-         ++k) {
+    for (int k = 0; k < 2 * kDirections && static_cast<int>(found.size()) < options.packings; ++k) {
       std::iota(order.begin(), order.end(), 0);
       for (std::size_t i = order.size(); i > 1; --i)
         std::swap(order[i - 1], order[static_cast<std::size_t>(Uniform(rng) * i)]);

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "holdfast/geometry/placement_region.h"
 #include "geometry/region_query.h"
+#include "holdfast/geometry/placement_region.h"
 
 namespace holdfast {
 

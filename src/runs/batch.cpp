@@ -8,20 +8,20 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <iostream>
 #include <ostream>
 #include <set>
 #include <sstream>
 
 #include "holdfast/geometry/face.h"
-#include "io/atomic_file.h"
 #include "holdfast/io/input_error.h"
+#include "io/atomic_file.h"
+#include "io/format_number.h"
 #include "io/input_file.h"
 #include "io/plot.h"
-#include "io/format_number.h"
 
 namespace holdfast {
 namespace {
@@ -88,7 +88,8 @@ Json ReadJson(const fs::path& file) {
 void AbsolutePath(Json& obj, const char* field, const fs::path& base) {
   if (!obj.is_object() || !obj.contains(field) || !obj[field].is_string()) return;
   const fs::path p = obj[field].get<std::string>();
-  if (p.is_relative() && !p.empty()) obj[field] = (fs::absolute(base) / p).lexically_normal().string();
+  if (p.is_relative() && !p.empty())
+    obj[field] = (fs::absolute(base) / p).lexically_normal().string();
 }
 
 Defaults ReadDefaults(const fs::path& file) {
@@ -97,10 +98,12 @@ Defaults ReadDefaults(const fs::path& file) {
   d.doc = ReadJson(file);
   const std::string name = file.string();
   if (!d.doc.is_object())
-    throw InputError(name, "", "expected a JSON object at the top level (an instance without a face)");
+    throw InputError(name, "",
+                     "expected a JSON object at the top level (an instance without a face)");
   if (d.doc.contains("part") && d.doc["part"].is_object() && d.doc["part"].contains("face")) {
     Json& face = d.doc["part"]["face"];
-    if (!face.is_object()) throw InputError(name, "part.face", "expected an object {\"scale\": m per unit}");
+    if (!face.is_object())
+      throw InputError(name, "part.face", "expected an object {\"scale\": m per unit}");
     for (const auto& [key, value] : face.items())
       if (key != "scale" && key != "ignore_layers" && key != "subtract_holes")
         throw InputError(name, "part.face." + key,
@@ -117,7 +120,8 @@ Defaults ReadDefaults(const fs::path& file) {
     if (face.contains("ignore_layers")) {
       d.ignore_layers = face["ignore_layers"];
       bool ok = d.ignore_layers.is_array();
-      for (const auto& l : d.ignore_layers) ok = ok && l.is_string() && !l.get<std::string>().empty();
+      for (const auto& l : d.ignore_layers)
+        ok = ok && l.is_string() && !l.get<std::string>().empty();
       if (!ok)
         throw InputError(name, "part.face.ignore_layers",
                          "must be a list of layer-name prefixes (non-empty strings), got " +
@@ -139,7 +143,8 @@ Defaults ReadDefaults(const fs::path& file) {
 Instance ParseDefaults(const Defaults& d) {
   Json doc = d.doc;
   if (!doc.contains("part") || !doc["part"].is_object()) {
-    if (doc.contains("part")) return ParseInstance(doc.dump(), d.file.string(), d.file.parent_path());
+    if (doc.contains("part"))
+      return ParseInstance(doc.dump(), d.file.string(), d.file.parent_path());
     doc["part"] = Json::object();
   }
   doc["part"]["face"] = {{"outer", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
@@ -242,7 +247,8 @@ std::string PartInstance(const Part& part, const Defaults* defaults, const Batch
   if (part.dxf) {
     doc = Json::object();
     doc["name"] = part.name;
-    doc["description"] = "batch part " + part.source + " with the defaults " + defaults->file.string();
+    doc["description"] =
+        "batch part " + part.source + " with the defaults " + defaults->file.string();
     for (const auto& [key, value] : defaults->doc.items())
       if (key != "name" && key != "description") doc[key] = value;
     Json face = {{"dxf", fs::absolute(part.file).lexically_normal().string()}};
@@ -381,7 +387,8 @@ std::vector<Part> FindParts(const BatchOptions& o, std::vector<std::string>* ski
   const fs::path out = fs::weakly_canonical(fs::absolute(o.out));
   std::vector<Part> parts;
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
+  for (auto it =
+           fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
        it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (ec) break;
     if (it->is_directory() && fs::weakly_canonical(it->path()) == out) {
@@ -403,7 +410,8 @@ std::vector<Part> FindParts(const BatchOptions& o, std::vector<std::string>* ski
     parts.push_back(std::move(p));
   }
   if (ec) throw InputError(o.dir.string(), "DIR", "cannot list the folder: " + ec.message());
-  std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.source < b.source; });
+  std::sort(parts.begin(), parts.end(),
+            [](const Part& a, const Part& b) { return a.source < b.source; });
   std::sort(skipped->begin(), skipped->end());
   std::map<std::string, int> uses;
   auto base_name = [](const Part& p) {
@@ -632,8 +640,9 @@ std::string Pct(double v) { return Fmt("%.1f %%", 100.0 * v); }
 std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogram) {
   std::ostringstream os;
   os << "# Batch: " << o.dir.generic_string() << "\n\n";
-  os << "Defaults: " << (o.defaults.empty() ? std::string("none") : "`" + o.defaults.generic_string() + "`")
-     << "; " << r.rows.size() << " parts";
+  os << "Defaults: "
+     << (o.defaults.empty() ? std::string("none") : "`" + o.defaults.generic_string() + "`") << "; "
+     << r.rows.size() << " parts";
   if (!r.skipped.empty()) os << " (" << r.skipped.size() << " other files skipped)";
   os << ".\n\n| verdict | parts |\n| --- | --- |\n";
   for (const PartStatus s : {PartStatus::kHolds, PartStatus::kDoesNotHold, PartStatus::kNoLayout,
@@ -665,8 +674,8 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
     for (const auto* row : worst)
       os << "| " << row->name << " | " << ToString(row->status) << " | " << Pct(*row->vl_required)
          << " | " << (row->vl_upper ? Pct(*row->vl_upper) : "-") << " | "
-         << (row->vacuum_level ? Pct(*row->vacuum_level) : "-") << " | " << row->governs
-         << " | " << row->worst_case << " |\n";
+         << (row->vacuum_level ? Pct(*row->vacuum_level) : "-") << " | " << row->governs << " | "
+         << row->worst_case << " |\n";
   }
   // Windows: parts with an upper bound on the vacuum, and parts that no single level holds.
   std::size_t bounded = 0, apart = 0;
@@ -675,14 +684,17 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
     if (row.cups > 0 && !row.vl_required) ++apart;
   }
   if (bounded + apart > 0)
-    os << "\n## Vacuum windows\n\n" << bounded
+    os << "\n## Vacuum windows\n\n"
+       << bounded
        << " parts hold only up to a most vacuum (above it the vacuum itself lifts a lip, or the "
           "part slips); "
        << apart << " parts with a layout have no single level that holds every load case.\n";
   bool header = false;
   for (const auto& row : r.rows) {
     if (row.status == PartStatus::kHolds || row.status == PartStatus::kDoesNotHold) continue;
-    if (!header) os << "\n## Parts without a layout, and failures\n\n| part | verdict | reason |\n| --- | --- | --- |\n";
+    if (!header)
+      os << "\n## Parts without a layout, and failures\n\n| part | verdict | reason |\n| --- | --- "
+            "| --- |\n";
     header = true;
     std::string msg = row.message;
     for (char& c : msg)
@@ -704,7 +716,8 @@ void WriteHistogram(const BatchResult& r, const fs::path& out, std::vector<fs::p
   if (vl.empty()) return;
   constexpr double kBin = 5.0;  // % of p_atm
   const double lo = kBin * std::floor(*std::min_element(vl.begin(), vl.end()) / kBin);
-  const double hi = std::max(lo + kBin, kBin * std::ceil(*std::max_element(vl.begin(), vl.end()) / kBin + 1e-12));
+  const double hi =
+      std::max(lo + kBin, kBin * std::ceil(*std::max_element(vl.begin(), vl.end()) / kBin + 1e-12));
   const int bins = static_cast<int>(std::lround((hi - lo) / kBin));
   std::vector<int> count(bins, 0);
   for (const double v : vl) ++count[std::clamp(static_cast<int>((v - lo) / kBin), 0, bins - 1)];
@@ -716,7 +729,9 @@ void WriteHistogram(const BatchResult& r, const fs::path& out, std::vector<fs::p
   s.x.push_back(hi);
   s.y.push_back(0.0);
   PlotSpec spec{"Vacuum needed, " + std::to_string(vl.size()) + " parts with a layout (5 % bins)",
-                "vacuum needed, % of p_atm", "parts", {s}};
+                "vacuum needed, % of p_atm",
+                "parts",
+                {s}};
   for (const char* ext : {".svg", ".png"}) {
     const fs::path file = out / (std::string("vacuum_needed") + ext);
     WritePlot(spec, file);
@@ -742,7 +757,8 @@ bool BatchOptions::IsValid(std::string* why) const {
   for (const auto& s : scales) {
     if (s.folder.empty() || s.folder.find('/') != std::string::npos)
       return fail("scales: '" + s.folder + "' must be one folder name");
-    if (!(s.scale > 0.0 && s.scale <= 1e6)) return fail("scales: " + s.folder + ": must be in (0, 1e6] m per unit");
+    if (!(s.scale > 0.0 && s.scale <= 1e6))
+      return fail("scales: " + s.folder + ": must be in (0, 1e6] m per unit");
   }
   return part.IsValid(why);
 }
@@ -768,20 +784,20 @@ BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
     for (const auto& p : parts)
       if (p.dxf)
         throw InputError("command line", "--defaults",
-                         "is required: " + p.source + " is a DXF face (material, loads and cup come from the defaults)");
+                         "is required: " + p.source +
+                             " is a DXF face (material, loads and cup come from the defaults)");
   fs::create_directories(o.out, ec);
   if (ec) throw InputError(o.out.string(), "--out", "cannot create the folder: " + ec.message());
 
   // What else a record depends on: the options every part is run with.
   const std::string objective =
       o.part.objective ? std::string(ToString(*o.part.objective)) : std::string();
-  const std::string options_key = std::string(HOLDFAST_VERSION) + "|" + objective + "|" +
-                                  std::to_string(o.part.count_min) + ".." +
-                                  std::to_string(o.part.count_max) + "|" +
-                                  std::to_string(o.part.optimize.global_evaluations) + "|" +
-                                  std::to_string(static_cast<int>(o.part.optimize.solver)) + "|" +
-                                  std::to_string(o.part.optimize.starts) + "|" +
-                                  std::to_string(o.part.optimize.seed);
+  const std::string options_key =
+      std::string(HOLDFAST_VERSION) + "|" + objective + "|" + std::to_string(o.part.count_min) +
+      ".." + std::to_string(o.part.count_max) + "|" +
+      std::to_string(o.part.optimize.global_evaluations) + "|" +
+      std::to_string(static_cast<int>(o.part.optimize.solver)) + "|" +
+      std::to_string(o.part.optimize.starts) + "|" + std::to_string(o.part.optimize.seed);
   result.rows.resize(parts.size());
   const Defaults* d = defaults ? &*defaults : nullptr;
   std::vector<Prepared> prepared(parts.size());

@@ -27,8 +27,7 @@ ExitStatus PartExit(PartStatus s) {
 }
 
 ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options,
-                       const std::filesystem::path& out_dir, std::ostream& out,
-                       std::ostream& err) {
+                       const std::filesystem::path& out_dir, std::ostream& out, std::ostream& err) {
   const Instance inst = LoadInstance(file);
   PrintWarnings(inst, err);
   CheckOptimizable(inst, options.objective);
@@ -53,9 +52,9 @@ ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options
     return PartExit(part.status);
   }
   const WorstCase& w = *part.worst;
-  out << "layout of " << part.run.cups.size() << " cups (" << part.run.message
-      << "): objective " << part.run.value.objective << "; vacuum needed "
-      << 100 * w.vl_required << " % (" << w.governs << ", " << w.vl_required_case << ")";
+  out << "layout of " << part.run.cups.size() << " cups (" << part.run.message << "): objective "
+      << part.run.value.objective << "; vacuum needed " << 100 * w.vl_required << " % ("
+      << w.governs << ", " << w.vl_required_case << ")";
   if (std::isfinite(w.vl_upper))
     out << ", most vacuum that holds " << 100 * w.vl_upper << " % (" << w.governs_upper << ", "
         << w.vl_upper_case << ")";

@@ -37,7 +37,8 @@ PartStatus PartStatusFromString(std::string_view s) {
     if (name == s) return status;
     valid += (valid.empty() ? "" : ", ") + std::string(name);
   }
-  throw std::invalid_argument("unknown part status '" + std::string(s) + "' (valid: " + valid + ")");
+  throw std::invalid_argument("unknown part status '" + std::string(s) + "' (valid: " + valid +
+                              ")");
 }
 
 bool PartRunOptions::IsValid(std::string* why) const {
@@ -129,7 +130,8 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
   if (!part.run.ok()) {
     // Every attempt failed in both solvers: a failure, not a finding about the part.
     part.status = part.design.solver_failed ? PartStatus::kFailed : PartStatus::kNoLayout;
-    part.message = (part.design.solver_failed ? "solver failure: " : "no layout: ") + part.design.message;
+    part.message =
+        (part.design.solver_failed ? "solver failure: " : "no layout: ") + part.design.message;
     return part;
   }
   if (part.design.tried.size() > 1) {

@@ -11,8 +11,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "holdfast/io/dxf_face.h"
 #include "fuzz_check.h"
+#include "holdfast/io/dxf_face.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -40,11 +40,16 @@ constexpr double kBound = 1e6;  // FaceCheckOptions::max_abs_coordinate's defaul
 
 double Coordinate(FuzzedDataProvider& in) {
   switch (in.ConsumeIntegralInRange<int>(0, 15)) {
-    case 0: return std::numeric_limits<double>::quiet_NaN();
-    case 1: return in.ConsumeBool() ? INFINITY : -INFINITY;
-    case 2: return in.ConsumeBool() ? 1e12 : -2e6;
-    case 3: return in.ConsumeFloatingPointInRange<double>(-2.0, 2.0);
-    default: return 0.25 * in.ConsumeIntegralInRange<int>(-8, 8);
+    case 0:
+      return std::numeric_limits<double>::quiet_NaN();
+    case 1:
+      return in.ConsumeBool() ? INFINITY : -INFINITY;
+    case 2:
+      return in.ConsumeBool() ? 1e12 : -2e6;
+    case 3:
+      return in.ConsumeFloatingPointInRange<double>(-2.0, 2.0);
+    default:
+      return 0.25 * in.ConsumeIntegralInRange<int>(-8, 8);
   }
 }
 

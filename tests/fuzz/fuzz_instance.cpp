@@ -7,8 +7,8 @@
 // catalogue paths resolve against tests/bad_input, so the seeds from there reach ../dxf/*.dxf.
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "fuzz_check.h"

@@ -18,9 +18,9 @@
 //
 // --all also attacks every part that has a layout (a check of the packer itself: it should
 // place those too); they do not count in the exit status. --seconds bounds each part's
-// packing searches (default 3). Prints one line per part and a summary. Exit status: 1 when some part the batch called
-// no_layout was placed here (a false "no layout"), 0 when none was, 2 on a usage error, an
-// OUT without records, or a record or instance that cannot be read.
+// packing searches (default 3). Prints one line per part and a summary. Exit status: 1 when some
+// part the batch called no_layout was placed here (a false "no layout"), 0 when none was, 2 on a
+// usage error, an OUT without records, or a record or instance that cannot be read.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -108,7 +108,8 @@ class Packer {
     for (int k = 0; k < m; ++k) idx[k] = k;
     const auto by = [&](auto key) {
       std::vector<int> o = idx;
-      std::stable_sort(o.begin(), o.end(), [&](int a, int b) { return key(pts_[a]) < key(pts_[b]); });
+      std::stable_sort(o.begin(), o.end(),
+                       [&](int a, int b) { return key(pts_[a]) < key(pts_[b]); });
       orders.push_back(o);
       std::reverse(o.begin(), o.end());
       orders.push_back(o);
@@ -131,8 +132,8 @@ class Packer {
       std::vector<int> chosen = {s};
       for (int k = 0; k < m; ++k) nearest[k] = (pts_[k] - pts_[s]).squaredNorm();
       while (static_cast<int>(chosen.size()) < n_) {
-        const int far = static_cast<int>(std::max_element(nearest.begin(), nearest.end()) -
-                                         nearest.begin());
+        const int far =
+            static_cast<int>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
         if (nearest[far] < d2_) break;
         chosen.push_back(far);
         for (int k = 0; k < m; ++k)
@@ -186,8 +187,8 @@ class Packer {
 // The least diameter of n points pairwise at least 1 apart (Bateman and Erdos; n <= 7), 0 when
 // not known here: a region whose candidates spread less than d times it holds no n centres.
 double LeastDiameter(int n) {
-  static const double k[] = {0, 0, 1.0, 1.0, 1.4142135623730951, 1.618033988749895,
-                             1.902113032590307, 2.0};
+  static const double k[] = {
+      0, 0, 1.0, 1.0, 1.4142135623730951, 1.618033988749895, 1.902113032590307, 2.0};
   return n >= 2 && n <= 7 ? k[n] : 0.0;
 }
 
@@ -207,13 +208,13 @@ Attempt Attack(const holdfast::Instance& inst, int count, double seconds) {
   std::vector<Cup> types = inst.optimize->types;
   if (types.empty() && inst.optimize->cup) types.push_back(*inst.optimize->cup);
   const double margin = inst.optimize->margin, gap = inst.optimize->gap;
-  const Clock::time_point deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double>(seconds));
   std::ostringstream tried;
   for (std::size_t t = 0; t < types.size(); ++t) {
     const Cup cup = holdfast::PlaceCup(types[t], V2::Zero(), 0.0);
-    const std::string name = cup.catalog_id.empty() ? (cup.name.empty() ? "cup" : cup.name)
-                                                    : cup.catalog_id;
+    const std::string name =
+        cup.catalog_id.empty() ? (cup.name.empty() ? "cup" : cup.name) : cup.catalog_id;
     const double rf = holdfast::FootprintBoundingRadius(cup);
     const std::vector<double> angles =
         holdfast::CandidateAngles(cup, inst.optimize->angle_step_deg * std::numbers::pi / 180.0);
@@ -261,8 +262,8 @@ Attempt Attack(const holdfast::Instance& inst, int count, double seconds) {
                       "%s at %s: region of %zu components, %.1f cm^2, %zu pieces; %zu candidates "
                       "(%.2f s), region diameter %.1f mm for centres %.1f mm apart (%s); ",
                       name.c_str(), holdfast::FormatDegrees(angle).c_str(),
-                      region.components.size(), 1e4 * region.area, region.pieces.size(),
-                      pts.size(), t_cand, 1000.0 * spread, 1000.0 * d,
+                      region.components.size(), 1e4 * region.area, region.pieces.size(), pts.size(),
+                      t_cand, 1000.0 * spread, 1000.0 * d,
                       spread < LeastDiameter(count) * d
                           ? "too narrow for any packing"
                           : (packer.timed_out() ? "search stopped at the time limit"
@@ -278,9 +279,11 @@ Attempt Attack(const holdfast::Instance& inst, int count, double seconds) {
       if (check.feasible) {
         out.placed = true;
         std::ostringstream s;
-        s << count << " x " << name << " at " << holdfast::FormatDegrees(angle) << ", centres (mm):";
-        for (int k : idx) s << " (" << std::lround(1000 * pts[k].x()) << ", "
-                            << std::lround(1000 * pts[k].y()) << ")";
+        s << count << " x " << name << " at " << holdfast::FormatDegrees(angle)
+          << ", centres (mm):";
+        for (int k : idx)
+          s << " (" << std::lround(1000 * pts[k].x()) << ", " << std::lround(1000 * pts[k].y())
+            << ")";
         s << ", clearance " << 1000.0 * check.worst_clearance << " mm";
         out.what = s.str();
         return out;
@@ -324,10 +327,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::vector<fs::path> records;
-  for (auto it = fs::recursive_directory_iterator(out, ec); it != fs::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = fs::recursive_directory_iterator(out, ec);
+       it != fs::recursive_directory_iterator(); it.increment(ec)) {
     if (ec) break;
-    if (it->is_regular_file() && it->path().filename() == "record.json") records.push_back(it->path());
+    if (it->is_regular_file() && it->path().filename() == "record.json")
+      records.push_back(it->path());
   }
   std::sort(records.begin(), records.end());
   if (records.empty()) {
@@ -353,22 +357,24 @@ int main(int argc, char** argv) {
     const Clock::time_point t0 = Clock::now();
     try {
       const holdfast::Instance inst = holdfast::LoadInstance(rec.parent_path() / "instance.json");
-      const int count = cups_override > 0 ? cups_override : (inst.optimize ? inst.optimize->count : 0);
+      const int count =
+          cups_override > 0 ? cups_override : (inst.optimize ? inst.optimize->count : 0);
       const Attempt a = Attack(inst, count, seconds);
       placed += a.placed && is_no_layout;
       char t[32];
       std::snprintf(t, sizeof t, "%.2f s", Since(t0));
-      std::cout << (a.placed ? "PLACED  " : "not placed ") << (is_no_layout ? "" : "[has a layout] ")
-                << name << " (" << t << "): " << a.what
+      std::cout << (a.placed ? "PLACED  " : "not placed ")
+                << (is_no_layout ? "" : "[has a layout] ") << name << " (" << t << "): " << a.what
                 << "\n";
     } catch (const std::exception& e) {
       std::cout << "error   " << name << ": " << e.what() << "\n";
       ++errors;
     }
   }
-  std::printf("attack_no_layout: %d no_layout parts of %zu records; %d placed by the grid packer "
-              "(false \"no layout\"), %d errors; %.1f s\n",
-              no_layout, records.size(), placed, errors, Since(t_all));
+  std::printf(
+      "attack_no_layout: %d no_layout parts of %zu records; %d placed by the grid packer "
+      "(false \"no layout\"), %d errors; %.1f s\n",
+      no_layout, records.size(), placed, errors, Since(t_all));
   if (placed > 0) return 1;
   return errors > 0 ? 2 : 0;
 }

@@ -85,10 +85,10 @@ FaceCheck ValidateFace(Face* face, const FaceCheckOptions& options = {});
 
 /// The material left of an outline when holes are cut out of it (SubtractHoles).
 struct MaterialPieces {
-  Face largest;            ///< the largest connected piece: outer counter-clockwise, holes clockwise
-  std::size_t pieces = 0;  ///< connected pieces of material (0 when the holes cover everything)
-  double area = 0.0;       ///< m^2, of `largest`
-  double total_area = 0.0; ///< m^2, of every piece
+  Face largest;  ///< the largest connected piece: outer counter-clockwise, holes clockwise
+  std::size_t pieces = 0;   ///< connected pieces of material (0 when the holes cover everything)
+  double area = 0.0;        ///< m^2, of `largest`
+  double total_area = 0.0;  ///< m^2, of every piece
 };
 
 /// `outer` minus the union of `holes` by exact Boolean operations (CGAL Polygon_set_2 with an

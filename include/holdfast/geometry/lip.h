@@ -101,9 +101,9 @@ class Lip {
 
 /// A point on a lip with its quadrature weight: for sampling-based checks and plots.
 struct LipSample {
-  Eigen::Vector2d point;   ///< m
-  Eigen::Vector2d tangent; ///< unit, along the counter-clockwise direction
-  double weight;           ///< m of lip length this sample stands for
+  Eigen::Vector2d point;    ///< m
+  Eigen::Vector2d tangent;  ///< unit, along the counter-clockwise direction
+  double weight;            ///< m of lip length this sample stands for
 };
 
 /// Composite Gauss-Legendre sampling: every piece is cut into `panels_per_piece` equal panels

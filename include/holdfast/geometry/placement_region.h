@@ -131,8 +131,8 @@ double FootprintBoundingRadius(const Footprint& cup);
 /// N-gon within PlacementOptions::tolerance), so it holds Z: any row k with
 /// a.row(k) d >= b(k) is a sufficient linear constraint (choose one row per pair, as one piece per
 /// cup for containment). For two round cups Z is the disc |d| < R_a + R_b + gap.
-ConvexPiece PairExclusionZone(const Footprint& a, double angle_a, const Footprint& b, double angle_b,
-                              double gap, const PlacementOptions& options = {});
+ConvexPiece PairExclusionZone(const Footprint& a, double angle_a, const Footprint& b,
+                              double angle_b, double gap, const PlacementOptions& options = {});
 
 /// The region of `cup`'s reference point, turned by `angle` (rad) about its centre, where its
 /// footprint keeps `margin` (m, >= 0) from the outline, the holes and the keep-outs of `face`

@@ -20,9 +20,9 @@ struct CatalogEntry {
 };
 
 struct Catalog {
-  std::string source;                ///< the file it was read from ("<built-in>" when embedded)
-  std::string name;                  ///< the catalogue's "name"
-  std::vector<CatalogEntry> entries; ///< in file order
+  std::string source;                 ///< the file it was read from ("<built-in>" when embedded)
+  std::string name;                   ///< the catalogue's "name"
+  std::vector<CatalogEntry> entries;  ///< in file order
   /// The entry with this id, or nullptr.
   [[nodiscard]] const CatalogEntry* Find(const std::string& id) const;
 };

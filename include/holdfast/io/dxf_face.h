@@ -43,10 +43,10 @@ struct DxfFaceOptions {
 
 /// A face read from a DXF file.
 struct DxfFace {
-  Face face;                          ///< validated (ValidateFace), in metres, `source` = the file
-  double scale = 0.001;               ///< m per drawing unit, as used
-  std::string scale_from;             ///< "given", "$INSUNITS = 4 (mm)" or "default (mm)"
-  std::size_t loops = 0;              ///< closed loops found (outline + holes)
+  Face face;               ///< validated (ValidateFace), in metres, `source` = the file
+  double scale = 0.001;    ///< m per drawing unit, as used
+  std::string scale_from;  ///< "given", "$INSUNITS = 4 (mm)" or "default (mm)"
+  std::size_t loops = 0;   ///< closed loops found (outline + holes)
   /// m^2: the material of the pieces left out when holes were cut out of the outline and the
   /// largest piece kept (DxfFaceOptions::subtract_holes); 0 otherwise.
   double discarded_area = 0.0;

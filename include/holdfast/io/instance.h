@@ -19,13 +19,13 @@ namespace holdfast {
 
 /// Everything `analyze` and `sweep` need, in SI units (lengths converted from `units.length`).
 struct Instance {
-  std::string name;               ///< "name", else the file stem
-  std::string source;             ///< the file it was read from, as given
-  double length_unit = 1.0;       ///< metres per unit of the file's lengths
-  double p_atm = 101325.0;        ///< environment.p_atm, Pa
-  double g = 9.81;                ///< environment.g, m/s^2
-  PartProperties part;            ///< mass (kg), com (m), inertia (kg m^2)
-  bool has_part = false;          ///< part.mass and part.com were given or derived (material)
+  std::string name;          ///< "name", else the file stem
+  std::string source;        ///< the file it was read from, as given
+  double length_unit = 1.0;  ///< metres per unit of the file's lengths
+  double p_atm = 101325.0;   ///< environment.p_atm, Pa
+  double g = 9.81;           ///< environment.g, m/s^2
+  PartProperties part;       ///< mass (kg), com (m), inertia (kg m^2)
+  bool has_part = false;     ///< part.mass and part.com were given or derived (material)
   /// part.areal_density (or density * thickness) and part.thickness, when the file gives the
   /// material instead of mass and com. With a face, `part.mass` = areal_density * Area(face)
   /// and `part.com` = (Centroid(face), -thickness / 2); without one (a batch defaults file) the
@@ -35,10 +35,10 @@ struct Instance {
     double thickness = 0.0;      ///< m
   };
   std::optional<Material> material;
-  std::vector<Cup> cups;          ///< placed in the gripper frame
-  HoldCriteria hold;              ///< vacuum.level, part.friction, safety factors
+  std::vector<Cup> cups;             ///< placed in the gripper frame
+  HoldCriteria hold;                 ///< vacuum.level, part.friction, safety factors
   std::optional<double> vacuum_max;  ///< vacuum.max, the generator's best level
-  std::vector<LoadCase> loads;    ///< every load case, sweeps expanded, in file order
+  std::vector<LoadCase> loads;       ///< every load case, sweeps expanded, in file order
   /// part.face in metres, validated and normalised (ValidateFace: outer counter-clockwise, holes
   /// clockwise, keep-outs counter-clockwise); from `outer`/`holes`/`keep_out` (file units) or
   /// from `dxf` (ReadDxfFace, `scale` m per drawing unit) plus `keep_out` (file units). Unset
@@ -46,10 +46,10 @@ struct Instance {
   std::optional<Face> face;
   /// The `optimize` block: what `holdfast optimize` places (docs/outputs.md).
   struct OptimizeSpec {
-    std::optional<Cup> cup;        ///< optimize.cup: an instance cup (catalogue or geometry)
+    std::optional<Cup> cup;  ///< optimize.cup: an instance cup (catalogue or geometry)
     /// optimize.cup as an array: the cup types to choose from (one type: {cup}).
     std::vector<Cup> types;
-    int count = 4;                 ///< optimize.count, cups to place (the range's low end)
+    int count = 4;  ///< optimize.count, cups to place (the range's low end)
     /// optimize.count as "MIN..MAX" or [MIN, MAX]: the most cups tried (count when fixed).
     int count_max = 4;
     /// optimize.envelope: the gripper's envelope, a simple polygon the footprints must lie in
@@ -59,8 +59,8 @@ struct Instance {
     /// (0: each at its own angle). Default 30.
     double angle_step_deg = 30.0;
     LayoutObjective objective = LayoutObjective::kHold;  ///< optimize.objective
-    double margin = 0.005;         ///< optimize.margin, m: footprint to face edges and holes
-    double gap = 0.005;            ///< optimize.gap, m: between footprints
+    double margin = 0.005;  ///< optimize.margin, m: footprint to face edges and holes
+    double gap = 0.005;     ///< optimize.gap, m: between footprints
   };
   std::optional<OptimizeSpec> optimize;
   std::vector<std::string> warnings;  ///< unknown fields and other non-fatal remarks
@@ -80,9 +80,9 @@ bool ParseCupCount(std::string_view text, int* lo, int* hi, std::string* why);
 /// sizes and centres, polygon lips, part.com and face coordinates; never masses, inertias,
 /// wrenches or accelerations), p_atm = 101325 Pa, g = 9.81 m/s^2, cup center [0, 0],
 /// angle_deg 0, stiffness 1, corner_radius min(size)/2, safety factors 1, load name "load<i>",
-/// pose axis "x". vacuum.level is required when there are cups; pose, sweep and trajectory loads require
-/// part.mass and part.com. Numbers beyond any physical gripper (lengths over 1e6 m, masses over
-/// 1e9 kg, sweeps of more than 100000 steps, ...) are rejected rather than left to overflow.
+/// pose axis "x". vacuum.level is required when there are cups; pose, sweep and trajectory loads
+/// require part.mass and part.com. Numbers beyond any physical gripper (lengths over 1e6 m, masses
+/// over 1e9 kg, sweeps of more than 100000 steps, ...) are rejected rather than left to overflow.
 /// Unknown fields are not errors: each adds "FILE: unknown field 'path' ignored" to `warnings`.
 /// `part` gives either `mass` and `com`, or the material: `areal_density` (kg/m^2) or `density`
 /// (kg/m^3), with `thickness` (file length units); giving both kinds is an error naming the

@@ -17,7 +17,8 @@ namespace holdfast {
 ///   the safety factors: its window's lower bound), vl_max (above it the vacuum itself lifts a
 ///   lip; "inf" when unbounded), vl_upper (the window's upper bound, with slip), then one
 ///   column per lip corner pressure;
-/// - `vl_min.svg|png` (Fig. 12, with vl_max where some case has one), `pressure.svg|png` (p0 and corner pressures, Fig. 13),
+/// - `vl_min.svg|png` (Fig. 12, with vl_max where some case has one), `pressure.svg|png` (p0 and
+/// corner pressures, Fig. 13),
 ///   `k.svg|png` (x_K, y_K, Fig. 14), `f_min.svg|png` (Fig. 15), against the sweep parameter,
 ///   labelled with its name and unit (the case index where a case carries no parameter or the
 ///   cases carry different kinds).

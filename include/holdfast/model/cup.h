@@ -17,8 +17,8 @@ struct Cup : Footprint {
 
   double stiffness = 1.0;  ///< relative lip stiffness k_i (> 0); all equal is the paper's case
   /// This cup's vacuum level relative to the gripper's operating level: vl_i = vacuum_ratio vl
-  /// (docs/model.md "Normal pressure"). 1 for every cup on one shared generator (the default); a cup
-  /// on its own circuit at level vl_i has vl_i / vl. vl_min and the vacuum needed are then the
+  /// (docs/model.md "Normal pressure"). 1 for every cup on one shared generator (the default); a
+  /// cup on its own circuit at level vl_i has vl_i / vl. vl_min and the vacuum needed are then the
   /// operating level at which the cups, every circuit scaled in proportion, start to lift.
   double vacuum_ratio = 1.0;
   /// The catalogue entry this cup came from, empty for a cup given by its geometry.

@@ -15,8 +15,8 @@ namespace holdfast {
 
 /// Where on the lips the pressure is lowest.
 struct PressureMinimum {
-  double value = 0.0;                          ///< N/m
-  int cup = -1;                                ///< index into Gripper::cups()
+  double value = 0.0;                               ///< N/m
+  int cup = -1;                                     ///< index into Gripper::cups()
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  ///< m
 };
 

@@ -89,7 +89,11 @@ struct CaseResult {
   Detachment detachment;      ///< vl_min and where the lip lifts first
   FrictionSolution friction;  ///< f_min and K at the operating level
   /// Pressures at the lip corners (polygonal lips) at the operating level: (cup, point, p).
-  struct Corner { int cup; Eigen::Vector2d point; double p; };
+  struct Corner {
+    int cup;
+    Eigen::Vector2d point;
+    double p;
+  };
   std::vector<Corner> corners;
   std::vector<CupResult> cups;  ///< per cup, in the gripper's order
   VacuumNeeded needed;
@@ -101,7 +105,7 @@ struct CaseResult {
   /// S_detach vl_min > vl, or vl > vl_max (too much vacuum: it lifts a lip itself), or the
   /// window is a single level.
   bool detaches = false;
-  bool slips = false;     ///< S_slip f_min > mu (false when mu is not given)
+  bool slips = false;  ///< S_slip f_min > mu (false when mu is not given)
   [[nodiscard]] bool holds() const { return !detaches && !slips && friction.ok(); }
   /// True unless a K solve failed (an internal failure, exit 3).
   [[nodiscard]] bool solved() const {
@@ -137,11 +141,11 @@ struct WorstCase {
   /// A level that holds every case when common_level().
   double vl_required = 0.0;
   std::string vl_required_case;
-  std::string governs;          ///< "detach" or "slip" in that case
+  std::string governs;  ///< "detach" or "slip" in that case
   /// The smallest VacuumNeeded::upper: above it some case detaches or slips (+infinity: none).
   double vl_upper = std::numeric_limits<double>::infinity();
   std::string vl_upper_case;
-  std::string governs_upper;    ///< "detach" or "slip" in that case; empty when unbounded
+  std::string governs_upper;  ///< "detach" or "slip" in that case; empty when unbounded
   /// The first case whose window is one level (VacuumNeeded::single_level), if any.
   std::string single_level_case;
   /// One level holds every case: vl_required <= vl_upper and no window is a single level.

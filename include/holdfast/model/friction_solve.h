@@ -4,7 +4,8 @@
 /// docs/model.md "Slip").
 ///
 /// Method. The paper's three equations (15), (16), (20) in (x_K, y_K, f) are the stationarity
-/// conditions of a convex problem in the twist xi = (vx, vy, omega) (the lip integrals of src/model/friction_integrals.h):
+/// conditions of a convex problem in the twist xi = (vx, vy, omega) (the lip integrals of
+/// src/model/friction_integrals.h):
 ///   minimise D(xi) = \int p |v(P)| dl  subject to  xi . L = 1,  L = (Fx, Fy, Tz),
 /// whose minimiser satisfies G(xi) = D L, i.e. L = f G(xi) with f = 1 / D (limit-surface theory:
 /// Goyal, Ruina and Papadopoulos 1991). Working on the plane xi . L = 1 rather than in

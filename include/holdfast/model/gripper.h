@@ -38,7 +38,8 @@ class Gripper {
   [[nodiscard]] const LipMoments& moments() const { return moments_; }
 
   /// Vacuum force of cup i at operating level vl (fraction of p_atm):
-  /// F_V,i = vl_i p_atm A_i with vl_i = vacuum_ratio_i vl, N, in +Z at the area centroid of the cup.
+  /// F_V,i = vl_i p_atm A_i with vl_i = vacuum_ratio_i vl, N, in +Z at the area centroid of the
+  /// cup.
   [[nodiscard]] double VacuumForce(int cup, double vl) const;
   /// Sum of the vacuum forces of all cups at operating level vl, N.
   [[nodiscard]] double TotalVacuumForce(double vl) const;
@@ -84,7 +85,7 @@ class Gripper {
   Eigen::Matrix3d matrix_;
   Eigen::Matrix3d inverse_;
   std::vector<double> areas_;
-  std::vector<LipMoments> cup_moments_;  // stiffness-weighted, per cup
+  std::vector<LipMoments> cup_moments_;            // stiffness-weighted, per cup
   std::vector<Eigen::Vector2d> centroid_offsets_;  // area centroid minus LipCentroid(), m
   std::vector<Lip> local_lips_;
   PressureField vacuum_field_;

@@ -3,9 +3,9 @@
 /// The part in motion: the gripper's orientation in three forms, the d'Alembert load of a rigid
 /// part rigidly held by the gripper, and the trapezoidal velocity profile of a straight move.
 ///
-/// docs/model.md "Frames and signs": the load on the part is everything but the cups, reduced to the
-/// gripper origin O in gripper axes: weight and, in motion, -m a_G and -(I_G alpha +
-/// omega x I_G omega) at G.
+/// docs/model.md "Frames and signs": the load on the part is everything but the cups, reduced to
+/// the gripper origin O in gripper axes: weight and, in motion, -m a_G and -(I_G alpha + omega x
+/// I_G omega) at G.
 
 #include <Eigen/Core>
 #include <optional>

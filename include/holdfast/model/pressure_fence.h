@@ -26,8 +26,8 @@ struct FencePoint {
 /// The fence of one lip in model coordinates: tip = P + scale k (p0 + a x + b y) n(P) at lip
 /// points P taken counter-clockwise, piece by piece (`samples_per_piece` points on each piece,
 /// ends included, as in GripperPictureOptions). At a corner, where n jumps, the corner point is
-/// repeated with n turning through the normal cone in kFenceCornerSteps steps, so that the fence is the round
-/// offset curve of the polygon. The polyline is closed: the last point joins the first.
+/// repeated with n turning through the normal cone in kFenceCornerSteps steps, so that the fence is
+/// the round offset curve of the polygon. The polyline is closed: the last point joins the first.
 /// `scale` is in m per N/m; a negative p puts the tip inside the lip.
 std::vector<FencePoint> FencePolyline(const Lip& lip, const PressureField& field, double k,
                                       double scale, int samples_per_piece = 48);

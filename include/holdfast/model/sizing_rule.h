@@ -23,30 +23,30 @@ struct SizingRuleOptions {
 
 /// One rule at one S.
 struct RuleCheck {
-  std::string rule;             ///< "horizontal" or "vertical"
-  double safety = 0.0;          ///< S
-  double holding_force = 0.0;   ///< F_H, N
-  double vl_rule = 0.0;         ///< the level whose vacuum force is F_H, fraction of p_atm
-  bool rule_holds = false;      ///< the rule's verdict at the operating level
+  std::string rule;            ///< "horizontal" or "vertical"
+  double safety = 0.0;         ///< S
+  double holding_force = 0.0;  ///< F_H, N
+  double vl_rule = 0.0;        ///< the level whose vacuum force is F_H, fraction of p_atm
+  bool rule_holds = false;     ///< the rule's verdict at the operating level
   /// The model at vl_rule without safety factors: false when some case detaches or slips there.
   bool model_holds = false;
-  std::string model_case;       ///< the case that needs the most vacuum (model_needs)
-  double model_needs = 0.0;     ///< its nominal vacuum need, fraction of p_atm
-  std::string model_governs;    ///< "detach" or "slip"
+  std::string model_case;     ///< the case that needs the most vacuum (model_needs)
+  double model_needs = 0.0;   ///< its nominal vacuum need, fraction of p_atm
+  std::string model_governs;  ///< "detach" or "slip"
   /// vl_rule is above the most vacuum some case allows (its window's upper bound, model_allows,
   /// in model_upper_case): too much vacuum there. With no level common to the cases, false
   /// and model_holds false.
   bool model_too_much = false;
-  double model_allows = 0.0;    ///< that upper bound, fraction of p_atm (+infinity: none)
+  double model_allows = 0.0;  ///< that upper bound, fraction of p_atm (+infinity: none)
   std::string model_upper_case;
-  bool model_common = true;     ///< some level holds every case (nominally)
+  bool model_common = true;  ///< some level holds every case (nominally)
 };
 
 struct SizingComparison {
-  double load_force = 0.0;      ///< m (g + a): the largest |F| over the cases, N
-  std::string load_case;        ///< where it occurs
-  double vacuum_force = 0.0;    ///< the cups' vacuum force at the operating level, N
-  std::vector<RuleCheck> rules; ///< horizontal for each S, then vertical for each S (with mu)
+  double load_force = 0.0;       ///< m (g + a): the largest |F| over the cases, N
+  std::string load_case;         ///< where it occurs
+  double vacuum_force = 0.0;     ///< the cups' vacuum force at the operating level, N
+  std::vector<RuleCheck> rules;  ///< horizontal for each S, then vertical for each S (with mu)
   /// The model's vacuum need with no safety factor (max over cases of max(vl_min, vl_slip at
   /// f = mu)), and with the instance's safety factors.
   double vl_model_nominal = 0.0;

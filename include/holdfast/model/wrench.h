@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// The external load on the part, reduced to the gripper origin O (docs/model.md "Frames and signs").
+/// The external load on the part, reduced to the gripper origin O (docs/model.md "Frames and
+/// signs").
 
 #include <Eigen/Core>
 #include <array>

@@ -34,8 +34,8 @@ struct LayoutDesignOptions {
 
 /// One (type, count) tried.
 struct LayoutCandidate {
-  int type = 0;        ///< index into the cup types
-  std::string cup;     ///< the type's name (catalogue id or "cup")
+  int type = 0;     ///< index into the cup types
+  std::string cup;  ///< the type's name (catalogue id or "cup")
   int count = 0;
   LayoutRun run;
   /// The least level that holds every case at the optimised layout (fraction of p_atm); +inf

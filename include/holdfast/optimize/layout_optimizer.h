@@ -128,8 +128,7 @@ Eigen::VectorXd StartCentres(const LayoutProblem& problem, const OptimizeOptions
 /// the global phase then ranges over a whole non-convex region, every assignment at once.
 std::optional<Eigen::VectorXd> GlobalSearch(
     const LayoutProblem& problem, const OptimizeOptions& options, double* objective,
-    std::string* message,
-    const std::function<double(int, const Eigen::Vector2d&)>& outside = {});
+    std::string* message, const std::function<double(int, const Eigen::Vector2d&)>& outside = {});
 
 /// Multistart: every start solved by SolveLocal, in parallel; the best is the lowest objective
 /// among the ok() starts, ties to the lowest start index. Throws std::invalid_argument when

@@ -12,13 +12,13 @@
 ///       p_ciq(x) / p_scale >= 0  at the vacuum level s(t): s = t (detach), s = t / S_detach
 ///       (hold), s = vl (slip); in hold mode with S_detach > 1 once more at s = t, so that t
 ///       lies in every case's window [max(vl_min, S_detach vl_min), vl_max] (evaluate.h,
-///       VacuumNeeded: the vacuum alone may lift a lip above vl_max). p = k_i (p0 + a Q_x + b Q_y - r sqrt(a^2 + b^2 + eps^2)) with
-///       (p0, a, b) = M(x)^{-1} (rhs_load + s rhs_vac) the normal solve of gripper.h. A critical
-///       point is a segment start (r = 0, a polygon vertex) or an arc's centre with its radius:
-///       exact for circles and for convex lips whose arcs join the segments tangentially
-///       (rounded rectangles, slots: the minimum over the lip is the minimum over the inner
-///       corners of the circle form), conservative for other arcs (the full circle's minimum is
-///       below the arc's). eps = 1e-9 p_scale / l_scale keeps the circle form smooth at
+///       VacuumNeeded: the vacuum alone may lift a lip above vl_max). p = k_i (p0 + a Q_x + b Q_y -
+///       r sqrt(a^2 + b^2 + eps^2)) with (p0, a, b) = M(x)^{-1} (rhs_load + s rhs_vac) the normal
+///       solve of gripper.h. A critical point is a segment start (r = 0, a polygon vertex) or an
+///       arc's centre with its radius: exact for circles and for convex lips whose arcs join the
+///       segments tangentially (rounded rectangles, slots: the minimum over the lip is the minimum
+///       over the inner corners of the circle form), conservative for other arcs (the full circle's
+///       minimum is below the arc's). eps = 1e-9 p_scale / l_scale keeps the circle form smooth at
 ///       a = b = 0 and lowers p by at most 1e-9 p_scale r / l_scale.
 ///   - slip rows, one per load case with a tangential load: slip: t - f_c(x) >= 0 with f_c the
 ///       f_min of friction_solve.h at vl; hold (only with a friction mu): (mu / S_slip) / f_c(x;
@@ -44,7 +44,6 @@
 #include "holdfast/optimize/layout_objective.h"
 
 namespace holdfast {
-
 
 /// A convex region of a cup's centre: a c <= b row by row (a in 1, b in m). To be fed from
 /// geometry/placement_region.h's ConvexPiece.
@@ -88,7 +87,7 @@ struct LayoutValue {
   /// The one of the three the objective names; +infinity for detach or hold when no single
   /// level holds every case (the windows do not meet: the layout is infeasible).
   double objective = 0.0;
-  bool solved = true;        ///< false when some K solve failed
+  bool solved = true;  ///< false when some K solve failed
 };
 
 /// The NLP of the file comment, with exact first derivatives.

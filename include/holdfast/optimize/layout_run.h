@@ -42,52 +42,52 @@ struct LayoutRunOptions {
 
 /// A simple layout a designer would draw by hand, evaluated by the model.
 struct HandLayout {
-  std::string name;              ///< "inset corners", "ring around G"
-  std::vector<Cup> cups;         ///< placed
-  bool feasible = false;         ///< CheckLayout passes
-  LayoutValue value;             ///< when feasible
+  std::string name;       ///< "inset corners", "ring around G"
+  std::vector<Cup> cups;  ///< placed
+  bool feasible = false;  ///< CheckLayout passes
+  LayoutValue value;      ///< when feasible
 };
 
 /// How the layout was searched: what the report states.
 struct SearchStats {
-  int packings = 0;             ///< distinct packings of the whole region used as starts
-  std::string packing;          ///< the packer's own account (passes, relaxations)
-  int most_placed = 0;          ///< most cups any packing pass placed
+  int packings = 0;     ///< distinct packings of the whole region used as starts
+  std::string packing;  ///< the packer's own account (passes, relaxations)
+  int most_placed = 0;  ///< most cups any packing pass placed
   /// With no layout, no proof and no packing of round cups: the largest lip diameter (m; rim,
   /// margin and gap kept) at which the packer placed all the cups; 0 when not measured.
   double largest_placed = 0.0;
-  int starts = 0;               ///< local descents run (hand layouts, user's, packings, global)
-  int feasible = 0;             ///< descents that ended with a layout passing the exact check
-  int local_optima = 0;         ///< distinct layouts they ended at
-  int solves = 0;               ///< local NLP solves, regrown pieces included
-  int regrowths = 0;            ///< solves after a cup's piece was grown again (piece hops)
+  int starts = 0;        ///< local descents run (hand layouts, user's, packings, global)
+  int feasible = 0;      ///< descents that ended with a layout passing the exact check
+  int local_optima = 0;  ///< distinct layouts they ended at
+  int solves = 0;        ///< local NLP solves, regrown pieces included
+  int regrowths = 0;     ///< solves after a cup's piece was grown again (piece hops)
   /// (s, best objective among the first s starts, in start order), s = 1, 2, 4, ... and the last.
   std::vector<std::pair<int, double>> convergence;
-  std::string best_start;       ///< the start the chosen layout came from
+  std::string best_start;  ///< the start the chosen layout came from
   /// Which criterion chose it over the runner-up: "objective", or on a tie of the objective
   /// "worst vl_min" or "worst f_min", or "start order"; "only layout" when one was feasible.
   std::string decided_by;
-  double seconds = 0.0;         ///< wall time of the search (not reproducible; all else is)
+  double seconds = 0.0;  ///< wall time of the search (not reproducible; all else is)
 };
 
 struct LayoutRun {
   OptimizeStatus status = OptimizeStatus::kNoFeasible;
   std::string message;
-  std::vector<Cup> cups;         ///< the optimised cups, placed
-  std::vector<double> angles;    ///< each cup's angle, rad (turned about its lip centre)
-  LayoutValue value;             ///< the model's worst values there
-  LayoutCheck check;             ///< exact feasibility of the result
+  std::vector<Cup> cups;       ///< the optimised cups, placed
+  std::vector<double> angles;  ///< each cup's angle, rad (turned about its lip centre)
+  LayoutValue value;           ///< the model's worst values there
+  LayoutCheck check;           ///< exact feasibility of the result
   LayoutObjective objective = LayoutObjective::kHold;  ///< what was minimised
-  std::string assignment;        ///< which piece assignment won
+  std::string assignment;                              ///< which piece assignment won
   /// How the layout was searched, for the report: "SLSQP (NLopt), 4 starts per assignment,
   /// seed 1; global phase: 500 ISRES evaluations, its best feasible point 0.1757".
   std::string search;
-  std::vector<HandLayout> hands; ///< the baselines (hand layouts, the user's layout)
-  SearchStats stats;             ///< how it was searched
+  std::vector<HandLayout> hands;  ///< the baselines (hand layouts, the user's layout)
+  SearchStats stats;              ///< how it was searched
   /// When no layout was found: a proof that none exists ("cannot fit: ..."), or empty when the
   /// search only failed to find one (then `stats` says what was tried).
   std::string proof;
-  PlacementRegion region;        ///< where the cup's centre may go (at the winning angle)
+  PlacementRegion region;  ///< where the cup's centre may go (at the winning angle)
   /// No layout, and every attempt (each assignment, with both solvers) failed in the solvers
   /// (errors, NaN rows, iteration limits): an internal failure, not a design that cannot hold.
   bool solver_failed = false;

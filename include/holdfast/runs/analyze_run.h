@@ -52,9 +52,9 @@ void WriteWorstCasePicture(const Instance& inst, const Analysis& analysis,
                            const std::string& option = "--picture");
 
 struct AnalyzeOptions {
-  int threads = 1;     ///< threads over the load cases (the results do not depend on it)
-  bool json = false;   ///< print exactly one JSON document (the reason goes to `err`)
-  bool per_cup = false;  ///< the table also gives each cup's forces for every case
+  int threads = 1;                ///< threads over the load cases (the results do not depend on it)
+  bool json = false;              ///< print exactly one JSON document (the reason goes to `err`)
+  bool per_cup = false;           ///< the table also gives each cup's forces for every case
   std::filesystem::path picture;  ///< also draw the worst case here; empty: no picture
   bool IsValid(std::string* why) const;
 };

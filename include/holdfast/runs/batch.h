@@ -30,7 +30,7 @@ namespace holdfast {
 
 /// DXF faces under a folder of this name are read at `scale`.
 struct FolderScale {
-  std::string folder;  ///< a folder name (one path component), e.g. "DAGLI"
+  std::string folder;    ///< a folder name (one path component), e.g. "DAGLI"
   double scale = 0.001;  ///< m per drawing unit
 };
 
@@ -62,7 +62,7 @@ struct BatchRow {
   std::string name;    ///< its folder under OUT
   std::string source;  ///< its file, relative to DIR
   PartStatus status = PartStatus::kFailed;
-  int cups = 0;                        ///< cups placed (0 without a layout)
+  int cups = 0;  ///< cups placed (0 without a layout)
   /// Vacuum needed, fraction of p_atm: the least level that holds every case (with a layout;
   /// empty when no single level holds them all).
   std::optional<double> vl_required;
@@ -79,10 +79,10 @@ struct BatchRow {
 };
 
 struct BatchResult {
-  std::vector<BatchRow> rows;        ///< one per part, sorted by source
-  std::vector<std::string> skipped;  ///< files under DIR that are not parts: "FILE: why"
-  std::size_t resumed = 0;           ///< parts whose record was already in OUT
-  std::size_t computed = 0;          ///< parts run now
+  std::vector<BatchRow> rows;                  ///< one per part, sorted by source
+  std::vector<std::string> skipped;            ///< files under DIR that are not parts: "FILE: why"
+  std::size_t resumed = 0;                     ///< parts whose record was already in OUT
+  std::size_t computed = 0;                    ///< parts run now
   std::vector<std::filesystem::path> written;  ///< the summary files
   [[nodiscard]] std::size_t Count(PartStatus s) const;
 };

@@ -23,8 +23,7 @@ ExitStatus PartExit(PartStatus s);
 /// `holdfast optimize FILE --out DIR`: the layout placed and its outputs written in `out_dir`,
 /// the layout's line and, when it does not hold, the reason.
 ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options,
-                       const std::filesystem::path& out_dir, std::ostream& out,
-                       std::ostream& err);
+                       const std::filesystem::path& out_dir, std::ostream& out, std::ostream& err);
 
 /// kFailure when some part failed, else kBadInput when some part's file is bad, else
 /// kDoesNotHold when some part does not hold (or has no layout), else kHolds.

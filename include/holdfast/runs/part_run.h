@@ -13,8 +13,8 @@
 
 #include "holdfast/io/instance.h"
 #include "holdfast/model/evaluate.h"
-#include "holdfast/optimize/layout_optimizer.h"
 #include "holdfast/optimize/layout_design.h"
+#include "holdfast/optimize/layout_optimizer.h"
 #include "holdfast/optimize/layout_run.h"
 
 namespace holdfast {
@@ -53,9 +53,9 @@ PartStatus PartStatusFromString(std::string_view s);
 
 struct PartRun {
   PartStatus status = PartStatus::kFailed;
-  std::string message;           ///< one line: the layout's message, or the reason it failed
-  LayoutDesign design;           ///< every (cup type, count) tried
-  LayoutRun run;                 ///< the chosen layout (or the first tried; empty for kBadInput)
+  std::string message;              ///< one line: the layout's message, or the reason it failed
+  LayoutDesign design;              ///< every (cup type, count) tried
+  LayoutRun run;                    ///< the chosen layout (or the first tried; empty for kBadInput)
   std::vector<CaseResult> results;  ///< the optimised cups on every load case
   std::optional<WorstCase> worst;   ///< FindWorst(results), when there are results
   std::vector<std::filesystem::path> written;  ///< the outputs, when `out_dir` was given
@@ -71,8 +71,8 @@ void CheckOptimizable(const Instance& inst, std::optional<LayoutObjective> objec
 /// Places the cups on the part's face and evaluates them: DesignLayout with optimize's cup
 /// types, count range, margin, gap, envelope and angle step (the counts overridden by
 /// `options`), then EvaluateCases on the chosen layout. With more than one (type, count) the
-/// verdict is the design's (holds at vacuum.max, else vacuum.level); with one, the evaluation's. Writes the
-/// outputs into `out_dir` unless it is empty. Throws InputError for an instance that
+/// verdict is the design's (holds at vacuum.max, else vacuum.level); with one, the evaluation's.
+/// Writes the outputs into `out_dir` unless it is empty. Throws InputError for an instance that
 /// CheckOptimizable rejects or options that are not valid; a layout that is not found or does
 /// not hold, and a failed K solve, are statuses. Throws std::runtime_error when an output
 /// cannot be written.
