@@ -186,6 +186,16 @@ TEST(DxfFaceTest, EachBadDrawingGivesOneLine) {
       EXPECT_NE(e.problem().find(message), std::string::npos) << e.problem();
     }
   }
+  // dxflib reads an entity wherever its group code 0 stands, in no section too (a fuzz finding:
+  // an ENTITIES section opened by a misspelt SECTION, so that the count was not screened).
+  try {
+    ParseDxfFace("0\nSECTXION\n2\nENTITIES\n0\nLWPOLYLINE\n8\n0\n90\n-4\n10\n0\n20\n0" + tail,
+                 "t.dxf");
+    ADD_FAILURE() << "no InputError for a count outside a section";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.problem().find("the LWPOLYLINE count of group code 90"), std::string::npos)
+        << e.problem();
+  }
 }
 
 // Expects ParseDxfFace(text) to throw InputError with `substring` in the problem.

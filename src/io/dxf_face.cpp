@@ -89,11 +89,15 @@ bool Polygonise(const Chain& c, double tol, std::size_t* total, Ring* out) {
   Ring& ring = *out;
   for (const Prim& p : c.prims) {
     ring.push_back(p.a);
-    if (p.bulge == 0.0) continue;
+    if (p.bulge == 0.0) {
+      continue;
+    }
     const double theta = 4.0 * std::atan(p.bulge);
     const Vec chord = p.b - p.a;
     const double d = chord.norm();
-    if (d == 0.0) continue;
+    if (d == 0.0) {
+      continue;
+    }
     const double r = d / (2.0 * std::sin(std::abs(theta) / 2.0));
     const Vec left(-chord.y() / d, chord.x() / d);
     const Vec centre =
@@ -103,8 +107,9 @@ bool Polygonise(const Chain& c, double tol, std::size_t* total, Ring* out) {
     const double x = std::min(tol / r, 1.0);
     const double step_max = inscribed ? 2.0 * std::acos(1.0 - x) : 2.0 * std::acos(1.0 / (1.0 + x));
     std::size_t n = kMaxArcSteps;  // a tolerance far below the radius: capped
-    if (const double steps = std::ceil(std::abs(theta) / step_max); steps < double(kMaxArcSteps))
+    if (const double steps = std::ceil(std::abs(theta) / step_max); steps < double(kMaxArcSteps)) {
       n = static_cast<std::size_t>(steps);
+    }
     n = std::clamp<std::size_t>(n, static_cast<std::size_t>(std::ceil(std::abs(theta) / (kPi / 2))),
                                 kMaxArcSteps);
     const double phi = theta / static_cast<double>(n);
@@ -132,8 +137,9 @@ bool Inside(const Ring& ring, const Vec& q) {
     const Vec& a = ring[i];
     const Vec& b = ring[j];
     if ((a.y() > q.y()) != (b.y() > q.y()) &&
-        q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x())
+        q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x()) {
       in = !in;
+    }
   }
   return in;
 }
@@ -152,27 +158,35 @@ struct Scan {
 }
 
 std::string_view Trim(std::string_view s) {
-  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
+  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t')) {
     s.remove_suffix(1);
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  }
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) {
+    s.remove_prefix(1);
+  }
   return s;
 }
 
 // A line of the file for a message: at most 40 characters, non-ASCII bytes as '?'.
 std::string Shown(std::string_view s) {
   std::string shown(s.substr(0, 40));
-  for (char& ch : shown)
-    if (static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
+  for (char& ch : shown) {
+    if (static_cast<unsigned char>(ch) >= 0x7f) {
+      ch = '?';
+    }
+  }
   return shown;
 }
 
 Scan ScanGroups(const std::string& text, const std::string& source) {
-  if (text.rfind("AutoCAD Binary DXF", 0) == 0)
+  if (text.rfind("AutoCAD Binary DXF", 0) == 0) {
     Fail(source, "is a binary DXF, which is not supported: save it as ASCII DXF");
+  }
   for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t')
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t') {
       Fail(source, "is not a DXF file: binary data at byte " + std::to_string(i));
+    }
   }
   Scan scan;
   std::size_t pos = 0, line = 0;
@@ -181,17 +195,25 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
   bool in_section_name = false, want_insunits = false, any = false;
   while (pos < text.size()) {
     auto next_line = [&]() -> std::optional<std::string_view> {
-      if (pos >= text.size()) return std::nullopt;
+      if (pos >= text.size()) {
+        return std::nullopt;
+      }
       std::size_t e = text.find('\n', pos);
-      if (e == std::string::npos) e = text.size();
+      if (e == std::string::npos) {
+        e = text.size();
+      }
       std::string_view s(text.data() + pos, e - pos);
       pos = e + 1;
       ++line;
       return Trim(s);
     };
     const auto code_text = next_line();
-    if (!code_text) break;
-    if (code_text->empty() && pos >= text.size()) break;  // trailing newline
+    if (!code_text) {
+      break;
+    }
+    if (code_text->empty() && pos >= text.size()) {
+      break;  // trailing newline
+    }
     int code = 0;
     const auto [ptr, ec] =
         std::from_chars(code_text->data(), code_text->data() + code_text->size(), code);
@@ -201,51 +223,61 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
                        " should be a group code (an integer), found '" + Shown(*code_text) + "'");
     }
     const auto value = next_line();
-    if (!value)
+    if (!value) {
       Fail(source, "is truncated: group code " + std::to_string(code) + " at line " +
                        std::to_string(line) + " has no value");
+    }
     any = true;
     // Codes 10 to 59 are coordinates, sizes, bulges and angles: dxflib would read a value that
     // is not a number as 0 and pass NaN and infinity on.
     if (section == "ENTITIES" && code >= 10 && code <= 59) {
       std::string_view number = *value;
-      if (number.size() > 1 && number[0] == '+' && number[1] != '-') number.remove_prefix(1);
+      if (number.size() > 1 && number[0] == '+' && number[1] != '-') {
+        number.remove_prefix(1);
+      }
       double v = 0.0;
       const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), v);
-      if (error != std::errc() || end != number.data() + number.size() || !std::isfinite(v))
+      if (error != std::errc() || end != number.data() + number.size() || !std::isfinite(v)) {
         Fail(source, "line " + std::to_string(line) + ": the value of group code " +
                          std::to_string(code) + " must be a finite number, found '" +
                          Shown(*value) + "'");
+      }
     }
     // Counts that dxflib allocates by before it reads the items (LWPOLYLINE 90: vertices;
     // SPLINE 72 to 74: knots, control and fit points; LEADER 76: vertices; HATCH 91 to 98:
     // paths, edges, seeds): a negative count, or one beyond what the file can hold, would make
     // it ask for an absurd allocation. Every item takes at least one group: two lines, 4 bytes.
-    const bool count = section == "ENTITIES" && ((entity == "LWPOLYLINE" && code == 90) ||
-                                                 (entity == "SPLINE" && code >= 72 && code <= 74) ||
-                                                 (entity == "LEADER" && code == 76) ||
-                                                 (entity == "HATCH" && code >= 91 && code <= 98));
+    // In any section, and outside them: dxflib reads an entity wherever its group code 0 is.
+    const bool count =
+        ((entity == "LWPOLYLINE" && code == 90) ||
+         (entity == "SPLINE" && code >= 72 && code <= 74) || (entity == "LEADER" && code == 76) ||
+         (entity == "HATCH" && code >= 91 && code <= 98));
     if (count) {
       const std::size_t most = std::max<std::size_t>(16, text.size() / 4);
       long long n = -1;
       const auto [end, error] = std::from_chars(value->data(), value->data() + value->size(), n);
       if (error != std::errc() || end != value->data() + value->size() || n < 0 ||
-          static_cast<unsigned long long>(n) > most)
+          static_cast<unsigned long long>(n) > most) {
         Fail(source, "line " + std::to_string(line) + ": the " + entity + " count of group code " +
                          std::to_string(code) + " must be a whole number from 0 to " +
                          std::to_string(most) + " (what a file of this size can hold), found '" +
                          Shown(*value) + "'");
+      }
     }
     if (in_section_name && code == 2) {
       section = std::string(*value);
-      if (section == "ENTITIES") scan.has_entities_section = true;
+      if (section == "ENTITIES") {
+        scan.has_entities_section = true;
+      }
       in_section_name = false;
       continue;
     }
     in_section_name = false;
     if (code == 0) {
       entity = std::string(*value);
-      if (*value == "EOF") scan.has_eof = true;
+      if (*value == "EOF") {
+        scan.has_eof = true;
+      }
       if (*value == "SECTION") {
         in_section_name = true;
       } else if (*value == "ENDSEC") {
@@ -256,9 +288,9 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
       }
     }
     if (section == "HEADER") {
-      if (code == 9)
+      if (code == 9) {
         want_insunits = *value == "$INSUNITS";
-      else if (want_insunits && code == 70) {
+      } else if (want_insunits && code == 70) {
         int u = 0;
         std::from_chars(value->data(), value->data() + value->size(), u);
         scan.insunits = u;
@@ -266,9 +298,15 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
       }
     }
   }
-  if (!any) Fail(source, "is empty: not a DXF file");
-  if (!scan.has_entities_section) Fail(source, "has no ENTITIES section: nothing is drawn");
-  if (scan.total == 0) Fail(source, "has no entities: the ENTITIES section is empty");
+  if (!any) {
+    Fail(source, "is empty: not a DXF file");
+  }
+  if (!scan.has_entities_section) {
+    Fail(source, "has no ENTITIES section: nothing is drawn");
+  }
+  if (scan.total == 0) {
+    Fail(source, "has no entities: the ENTITIES section is empty");
+  }
   return scan;
 }
 
@@ -323,8 +361,12 @@ class Collector : public DL_CreationAdapter {
   void endEntity() override {}
 
   void addLine(const DL_LineData& d) override {
-    if (Skip()) return;
-    if (!Finite({d.x1, d.y1, d.x2, d.y2}, "LINE")) return;
+    if (Skip()) {
+      return;
+    }
+    if (!Finite({d.x1, d.y1, d.x2, d.y2}, "LINE")) {
+      return;
+    }
     if (d.x1 == d.x2 && d.y1 == d.y2) {  // draws nothing; would only confuse the joining
       ++degenerate;
       return;
@@ -335,18 +377,25 @@ class Collector : public DL_CreationAdapter {
     open.push_back(std::move(c));
   }
   void addArc(const DL_ArcData& d) override {
-    if (Skip()) return;
-    if (!Finite({d.cx, d.cy, d.radius, d.angle1, d.angle2}, "ARC") || !Radius(d.radius, "ARC"))
+    if (Skip()) {
       return;
+    }
+    if (!Finite({d.cx, d.cy, d.radius, d.angle1, d.angle2}, "ARC") || !Radius(d.radius, "ARC")) {
+      return;
+    }
     const bool mirror = Mirrored();
     double a1 = d.angle1, a2 = d.angle2;
     double sweep = std::fmod(a2 - a1, 360.0);
-    if (sweep <= 0.0) sweep += 360.0;
+    if (sweep <= 0.0) {
+      sweep += 360.0;
+    }
     const Vec c(d.cx, d.cy);
     auto at = [&](double deg) {
       const double t = deg * kPi / 180.0;
       Vec p = c + d.radius * Vec(std::cos(t), std::sin(t));
-      if (mirror) p.x() = -p.x();
+      if (mirror) {
+        p.x() = -p.x();
+      }
       return p;
     };
     Chain ch;
@@ -367,10 +416,16 @@ class Collector : public DL_CreationAdapter {
     open.push_back(std::move(ch));
   }
   void addCircle(const DL_CircleData& d) override {
-    if (Skip()) return;
-    if (!Finite({d.cx, d.cy, d.radius}, "CIRCLE") || !Radius(d.radius, "CIRCLE")) return;
+    if (Skip()) {
+      return;
+    }
+    if (!Finite({d.cx, d.cy, d.radius}, "CIRCLE") || !Radius(d.radius, "CIRCLE")) {
+      return;
+    }
     Vec c(d.cx, d.cy);
-    if (Mirrored()) c.x() = -c.x();
+    if (Mirrored()) {
+      c.x() = -c.x();
+    }
     Chain ch;
     ch.kind = "CIRCLE";
     const Vec e(d.radius, 0.0);
@@ -379,7 +434,9 @@ class Collector : public DL_CreationAdapter {
     closed.push_back(std::move(ch));
   }
   void addPolyline(const DL_PolylineData& d) override {
-    if (Skip()) return;
+    if (Skip()) {
+      return;
+    }
     if (d.flags & (8 | 16 | 64)) {  // 3D polyline, polygon mesh, polyface mesh
       ++rejected["3D POLYLINE"];
       return;
@@ -390,8 +447,12 @@ class Collector : public DL_CreationAdapter {
     vertices_.clear();
   }
   void addVertex(const DL_VertexData& d) override {
-    if (!poly_) return;
-    if (!Finite({d.x, d.y, d.bulge}, "POLYLINE vertex")) return;
+    if (!poly_) {
+      return;
+    }
+    if (!Finite({d.x, d.y, d.bulge}, "POLYLINE vertex")) {
+      return;
+    }
     vertices_.push_back({Vec(poly_mirror_ ? -d.x : d.x, d.y), poly_mirror_ ? -d.bulge : d.bulge});
   }
   void addSpline(const DL_SplineData&) override { Reject("SPLINE"); }
@@ -406,17 +467,23 @@ class Collector : public DL_CreationAdapter {
   void addSolid(const DL_SolidData&) override { Flush(); }
 
   void Flush() {
-    if (!poly_) return;
+    if (!poly_) {
+      return;
+    }
     poly_ = false;
-    if (vertices_.size() < 2) return;  // a polyline of one vertex draws nothing
+    if (vertices_.size() < 2) {
+      return;  // a polyline of one vertex draws nothing
+    }
     Chain c;
     c.kind = "POLYLINE";
-    for (std::size_t i = 0; i + 1 < vertices_.size(); ++i)
+    for (std::size_t i = 0; i + 1 < vertices_.size(); ++i) {
       c.prims.push_back({vertices_[i].p, vertices_[i + 1].p, vertices_[i].bulge});
+    }
     if (poly_closed_) {
       // A closing repeat of the first vertex is common: the closing edge is then empty.
-      if (vertices_.back().p != vertices_.front().p)
+      if (vertices_.back().p != vertices_.front().p) {
         c.prims.push_back({vertices_.back().p, vertices_.front().p, vertices_.back().bulge});
+      }
       closed.push_back(std::move(c));
     } else {
       open.push_back(std::move(c));
@@ -431,29 +498,42 @@ class Collector : public DL_CreationAdapter {
   // Ends any polyline; true for an entity not to be read (in a block, on an ignored layer).
   bool Skip() {
     Flush();
-    if (in_block_) return true;
+    if (in_block_) {
+      return true;
+    }
     const std::string layer = getAttributes().getLayer();
-    for (const std::string& prefix : ignored_)
-      if (layer.rfind(prefix, 0) == 0) return true;
+    for (const std::string& prefix : ignored_) {
+      if (layer.rfind(prefix, 0) == 0) {
+        return true;
+      }
+    }
     return false;
   }
   bool Finite(std::initializer_list<double> values, const char* type) {
-    for (const double v : values)
+    for (const double v : values) {
       if (!std::isfinite(v)) {
-        if (bad.empty()) bad = std::string("has a ") + type + " with a number that is not finite";
+        if (bad.empty()) {
+          bad = std::string("has a ") + type + " with a number that is not finite";
+        }
         return false;
       }
+    }
     return true;
   }
   bool Radius(double r, const char* type) {
-    if (r > 0.0) return true;
-    if (bad.empty())
+    if (r > 0.0) {
+      return true;
+    }
+    if (bad.empty()) {
       bad = std::string("has ") + (type[0] == 'A' ? "an " : "a ") + type + " of radius " + Num(r) +
             " (must be positive)";
+    }
     return false;
   }
   void Reject(const char* type) {
-    if (!Skip()) ++rejected[type];
+    if (!Skip()) {
+      ++rejected[type];
+    }
   }
   // The entity's OCS: an extrusion of (0, 0, -1) mirrors x (the arbitrary axis algorithm).
   bool Mirrored() {
@@ -491,7 +571,9 @@ void JoinChains(std::vector<Chain> open, double tol, double scale, const std::st
     std::optional<std::pair<std::size_t, bool>> best;
     double best_d = tol;
     for (; it != ends.end() && it->x <= q.x() + tol; ++it) {
-      if (used[it->chain]) continue;
+      if (used[it->chain]) {
+        continue;
+      }
       const Chain& c = open[it->chain];
       const double d = ((it->at_start ? c.start() : c.end()) - q).norm();
       if (d <= best_d) {
@@ -502,7 +584,9 @@ void JoinChains(std::vector<Chain> open, double tol, double scale, const std::st
     return best;
   };
   for (std::size_t i = 0; i < open.size(); ++i) {
-    if (used[i]) continue;
+    if (used[i]) {
+      continue;
+    }
     used[i] = true;
     Chain loop = std::move(open[i]);
     bool closes = false;
@@ -514,15 +598,21 @@ void JoinChains(std::vector<Chain> open, double tol, double scale, const std::st
           break;
         }
         const auto next = nearest(loop.end());
-        if (!next) break;
+        if (!next) {
+          break;
+        }
         used[next->first] = true;
         Chain piece = std::move(open[next->first]);
-        if (!next->second) piece.Reverse();
+        if (!next->second) {
+          piece.Reverse();
+        }
         piece.prims.front().a = loop.end();  // snap the joint
         loop.prims.insert(loop.prims.end(), piece.prims.begin(), piece.prims.end());
         loop.entities += piece.entities;
       }
-      if (!closes) loop.Reverse();  // grow from the other end
+      if (!closes) {
+        loop.Reverse();  // grow from the other end
+      }
     }
     if (!closes) {
       Fail(source, "loop of " + std::to_string(loop.entities) + " entit" +
@@ -543,8 +633,9 @@ void JoinChains(std::vector<Chain> open, double tol, double scale, const std::st
 static std::string DrawnFault(const std::vector<std::string>& names, const FaceCheck& check) {
   std::string name = check.field;
   if (check.ring == FaceRing::kHole && check.index >= 0 &&
-      static_cast<std::size_t>(check.index) + 1 < names.size())
+      static_cast<std::size_t>(check.index) + 1 < names.size()) {
     name = names[static_cast<std::size_t>(check.index) + 1];
+  }
   return name + ": " + check.problem;
 }
 
@@ -553,16 +644,19 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   using namespace detail;
   const Scan scan = ScanGroups(text, source);
   DxfFace out;
-  if (!scan.has_eof) out.warnings.push_back(source + ": no EOF marker: the file may be truncated");
+  if (!scan.has_eof) {
+    out.warnings.push_back(source + ": no EOF marker: the file may be truncated");
+  }
   // Units.
   const Unit ins = scan.insunits ? InsUnits(*scan.insunits) : Unit{};
   if (options.scale) {
     out.scale = *options.scale;
     out.scale_from = "given";
-    if (ins.metres > 0 && std::abs(ins.metres - out.scale) > 1e-12 * ins.metres)
+    if (ins.metres > 0 && std::abs(ins.metres - out.scale) > 1e-12 * ins.metres) {
       out.warnings.push_back(source + ": the given scale " + Num(out.scale) +
                              " m per unit overrides $INSUNITS = " + std::to_string(*scan.insunits) +
                              " (" + ins.name + ")");
+    }
   } else if (ins.metres > 0) {
     out.scale = ins.metres;
     out.scale_from = "$INSUNITS = " + std::to_string(*scan.insunits) + " (" + ins.name + ")";
@@ -570,24 +664,31 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
     out.scale = kDefaultScale;
     out.scale_from = "default (mm)";
   }
-  if (!(out.scale > 0.0) || !std::isfinite(out.scale))
+  if (!(out.scale > 0.0) || !std::isfinite(out.scale)) {
     throw std::invalid_argument("ParseDxfFace: scale must be positive and finite");
+  }
 
   Collector collector(options.ignored_layer_prefixes);
   {
     std::istringstream in(text);
     DL_Dxf dxf;
-    if (!dxf.in(in, &collector)) Fail(source, "cannot be read as DXF");
+    if (!dxf.in(in, &collector)) {
+      Fail(source, "cannot be read as DXF");
+    }
     collector.Flush();
   }
-  if (!collector.bad.empty()) Fail(source, collector.bad);
-  if (collector.degenerate > 0)
+  if (!collector.bad.empty()) {
+    Fail(source, collector.bad);
+  }
+  if (collector.degenerate > 0) {
     out.warnings.push_back(source + ": " + std::to_string(collector.degenerate) +
                            " LINE entities of zero length ignored");
+  }
   if (!collector.rejected.empty()) {
     std::string list;
-    for (const auto& [type, n] : collector.rejected)
+    for (const auto& [type, n] : collector.rejected) {
       list += (list.empty() ? "" : ", ") + std::to_string(n) + " " + type;
+    }
     Fail(source, "has unsupported curves: " + list +
                      " (convert them to polylines; supported: LWPOLYLINE, POLYLINE, LINE, ARC, "
                      "CIRCLE)");
@@ -602,26 +703,35 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
     }
     ignored += (ignored.empty() ? "" : ", ") + std::to_string(n) + " " + type;
   }
-  if (supported == 0)
+  if (supported == 0) {
     Fail(source, "has no supported entities: found " + ignored +
                      " (supported: LWPOLYLINE, POLYLINE, LINE, ARC, CIRCLE)");
-  if (!ignored.empty()) out.warnings.push_back(source + ": ignored entities: " + ignored);
+  }
+  if (!ignored.empty()) {
+    out.warnings.push_back(source + ": ignored entities: " + ignored);
+  }
 
   const double tol = options.join_tolerance / out.scale;
   std::vector<Chain> loops = std::move(collector.closed);
   JoinChains(std::move(collector.open), tol, out.scale, source, &loops);
   const std::string truncated = scan.has_eof ? "" : " (no EOF marker: is the file truncated?)";
-  if (loops.empty()) Fail(source, "has no closed loop" + truncated);
+  if (loops.empty()) {
+    Fail(source, "has no closed loop" + truncated);
+  }
 
   // The outline: the largest loop by area (arcs included).
   std::vector<double> area(loops.size());
   std::size_t outer = 0;
   for (std::size_t i = 0; i < loops.size(); ++i) {
     area[i] = ChainArea(loops[i]);
-    if (std::abs(area[i]) > std::abs(area[outer])) outer = i;
+    if (std::abs(area[i]) > std::abs(area[outer])) {
+      outer = i;
+    }
   }
   // Material on the left: the outline counter-clockwise, the holes clockwise.
-  if (area[outer] < 0) loops[outer].Reverse();
+  if (area[outer] < 0) {
+    loops[outer].Reverse();
+  }
   const double chord = options.chord_tolerance / out.scale;
   Face& face = out.face;
   face.source = source;
@@ -631,39 +741,62 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
                      " vertices for its arcs at the chord tolerance of " +
                      Num(options.chord_tolerance * 1e3) + " mm");
   };
-  if (!Polygonise(loops[outer], chord, &vertices, &face.outer)) too_many();
+  if (!Polygonise(loops[outer], chord, &vertices, &face.outer)) {
+    too_many();
+  }
   std::vector<std::string> names{"outline (loop starting at " + At(loops[outer].start()) + ")"};
   std::size_t outside = 0;
   std::optional<Vec> first_outside;
   std::vector<Ring> outside_rings;  // for subtract_holes: cut out like the others
   for (std::size_t i = 0; i < loops.size(); ++i) {
-    if (i == outer) continue;
+    if (i == outer) {
+      continue;
+    }
     if (!Inside(face.outer, loops[i].start())) {
       if (options.subtract_holes) {
-        if (area[i] > 0) loops[i].Reverse();  // a hole's side, for the conservative polygon
-        if (!Polygonise(loops[i], chord, &vertices, &outside_rings.emplace_back())) too_many();
+        if (area[i] > 0) {
+          loops[i].Reverse();  // a hole's side, for the conservative polygon
+        }
+        if (!Polygonise(loops[i], chord, &vertices, &outside_rings.emplace_back())) {
+          too_many();
+        }
       }
-      if (!first_outside) first_outside = loops[i].start();
+      if (!first_outside) {
+        first_outside = loops[i].start();
+      }
       ++outside;
       continue;
     }
-    if (area[i] > 0) loops[i].Reverse();
-    if (!Polygonise(loops[i], chord, &vertices, &face.holes.emplace_back())) too_many();
+    if (area[i] > 0) {
+      loops[i].Reverse();
+    }
+    if (!Polygonise(loops[i], chord, &vertices, &face.holes.emplace_back())) {
+      too_many();
+    }
     names.push_back("hole (loop starting at " + At(loops[i].start()) + ")");
   }
-  if (outside > 0 && !options.subtract_holes)
+  if (outside > 0 && !options.subtract_holes) {
     Fail(source, std::to_string(outside) + " closed loop" + (outside == 1 ? " lies" : "s lie") +
                      " outside the outline (the first starting at " + At(*first_outside) +
                      "): one part per file");
+  }
   out.loops = 1 + face.holes.size();
   for (Ring* r : [&] {
          std::vector<Ring*> all{&face.outer};
-         for (Ring& h : face.holes) all.push_back(&h);
+         for (Ring& h : face.holes) {
+           all.push_back(&h);
+         }
          return all;
-       }())
-    for (Vec& p : *r) p *= out.scale;
-  for (Ring& r : outside_rings)
-    for (Vec& p : r) p *= out.scale;
+       }()) {
+    for (Vec& p : *r) {
+      p *= out.scale;
+    }
+  }
+  for (Ring& r : outside_rings) {
+    for (Vec& p : r) {
+      p *= out.scale;
+    }
+  }
 
   FaceCheckOptions check_options;
   check_options.message_unit = out.scale;
@@ -671,9 +804,10 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   if (options.subtract_holes) {
     // An outline drawn touching itself at a vertex, or holes meeting it there: 1 um apart.
     const std::size_t pinches = SeparatePinches(&face, 1e-6);
-    if (pinches > 0)
+    if (pinches > 0) {
       out.warnings.push_back(source + ": " + std::to_string(pinches) +
                              " vertices where loops touch moved 1 um apart");
+    }
     Face as_drawn = face;
     check = ValidateFace(&as_drawn, check_options);
     if (check.ok() && outside == 0) {
@@ -689,7 +823,9 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
       } catch (const std::invalid_argument& e) {
         Fail(source, "cannot cut the holes out of the outline (" + why + "): " + e.what());
       }
-      if (m.pieces == 0) Fail(source, "the holes cover the whole outline");
+      if (m.pieces == 0) {
+        Fail(source, "the holes cover the whole outline");
+      }
       out.warnings.push_back(source + ": " + why + ": the " + std::to_string(cut.size()) +
                              " holes and loops were cut out of the outline; kept the largest of " +
                              std::to_string(m.pieces) + " piece" + (m.pieces == 1 ? "" : "s") +
@@ -700,8 +836,9 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
       // Where a cut reached the edge at a point: 1 um apart, far below any cup's margin.
       SeparatePinches(&face, 1e-6);
       names.resize(1);
-      for (std::size_t k = 0; k < face.holes.size(); ++k)
+      for (std::size_t k = 0; k < face.holes.size(); ++k) {
         names.push_back("hole " + std::to_string(k) + " of the cut face");
+      }
       check = ValidateFace(&face, check_options);
     } else {
       check = ValidateFace(&face, check_options);
@@ -710,10 +847,14 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
     check = ValidateFace(&face, check_options);
   }
   auto name_of = [&](const std::string& field) -> std::string {
-    if (field == "outer") return names[0];
+    if (field == "outer") {
+      return names[0];
+    }
     if (field.rfind("holes[", 0) == 0) {
       const std::size_t i = std::stoul(field.substr(6));
-      if (i + 1 < names.size()) return names[i + 1];
+      if (i + 1 < names.size()) {
+        return names[i + 1];
+      }
     }
     return field;
   };
