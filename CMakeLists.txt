@@ -14,6 +14,7 @@ option(HOLDFAST_FUZZ "Build only the libFuzzer targets (clang)" OFF)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CGAL REQUIRED)  # header-only (CGAL 5.5): exact kernel, Minkowski sums, Booleans
+find_package(fmt REQUIRED)  # libfmt-dev: numbers as text (src/text)
 if(HOLDFAST_FUZZ)  # the parsers need no more than the packages above
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "HOLDFAST_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
@@ -45,7 +46,7 @@ endif()
 # CMake package (find_package(holdfast CONFIG), target holdfast::holdfast).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS holdfast holdfast_geometry holdfast_model holdfast_optimize holdfast_io
+install(TARGETS holdfast holdfast_text holdfast_geometry holdfast_model holdfast_optimize holdfast_io
                 holdfast_runs
         EXPORT holdfastTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

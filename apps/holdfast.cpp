@@ -38,11 +38,15 @@ const std::map<std::string, holdfast::LayoutSolver> kSolvers = {
 template <class E>
 void EnumWords(CLI::Option* option, const std::map<std::string, E>& names) {
   std::string words;
-  for (const auto& [word, value] : names) words += (words.empty() ? "" : ", ") + word;
+  for (const auto& [word, value] : names) {
+    words += (words.empty() ? "" : ", ") + word;
+  }
   option->transform(CLI::Validator(
       [names, words](std::string& in) -> std::string {
         const auto it = names.find(in);
-        if (it == names.end()) return "'" + in + "' is not one of " + words;
+        if (it == names.end()) {
+          return "'" + in + "' is not one of " + words;
+        }
         in = std::to_string(static_cast<int>(it->second));
         return {};
       },
@@ -70,8 +74,9 @@ struct BatchArgs {
 void MapCups(const std::string& cups, holdfast::PartRunOptions* options) {
   std::string why;
   if (!cups.empty() &&
-      !holdfast::ParseCupCount(cups, &options->count_min, &options->count_max, &why))
+      !holdfast::ParseCupCount(cups, &options->count_min, &options->count_max, &why)) {
     throw holdfast::InputError("command line", "--cups", why);
+  }
 }
 
 holdfast::ExitStatus RunBatch(BatchArgs& args) {
@@ -79,8 +84,9 @@ holdfast::ExitStatus RunBatch(BatchArgs& args) {
   for (const std::string& s : args.scales) {
     holdfast::FolderScale fs;
     std::string why;
-    if (!holdfast::ParseFolderScale(s, &fs, &why))
+    if (!holdfast::ParseFolderScale(s, &fs, &why)) {
       throw holdfast::InputError("command line", "--scale", why);
+    }
     args.options.scales.push_back(fs);
   }
   return holdfast::RunBatchCommand(args.options, std::cout, std::cerr);
@@ -205,8 +211,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
-    for (char& c : msg)
-      if (c == '\n') c = ' ';
+    for (char& c : msg) {
+      if (c == '\n') {
+        c = ' ';
+      }
+    }
     std::cerr << "holdfast: error: command line: " << msg << " (see holdfast --help)\n";
     return holdfast::ToExitCode(holdfast::ExitStatus::kBadInput);
   }
@@ -227,12 +236,16 @@ int main(int argc, char** argv) {
       o.threads = threads;
       return ToExitCode(holdfast::RunSweep(sweep_file, o, std::cout, std::cerr));
     }
-    if (*catalog) return ToExitCode(holdfast::RunCatalog(catalog_file, catalog_json, std::cout));
+    if (*catalog) {
+      return ToExitCode(holdfast::RunCatalog(catalog_file, catalog_json, std::cout));
+    }
     if (*optimize) {
       MapCups(oa.cups, &oa.options);
       return ToExitCode(holdfast::RunOptimize(oa.file, oa.options, oa.out, std::cout, std::cerr));
     }
-    if (*batch) return ToExitCode(RunBatch(ba));
+    if (*batch) {
+      return ToExitCode(RunBatch(ba));
+    }
   } catch (const holdfast::InputError& e) {
     std::cerr << "holdfast: error: " << e.what() << "\n";
     return holdfast::ToExitCode(holdfast::ExitStatus::kBadInput);

@@ -1,10 +1,11 @@
 # The library as its layers, bottom up, one static library each:
-#   geometry -> model -> optimize -> io -> runs
+#   text -> geometry -> model -> optimize -> io -> runs
+# (text: numbers and enum names as text, internal to the library, on {fmt})
 # (the runs: one part optimised with its outputs and verdict, a batch over a part library).
 # Each layer compiles against a folder of links to its own headers and those of the layers
 # below it (public headers under include/holdfast/<layer>, internal ones under src/<layer>), so
 # an #include that climbs a layer does not compile. holdfast::holdfast is all of them.
-set(HOLDFAST_LAYERS geometry model optimize io runs)
+set(HOLDFAST_LAYERS text geometry model optimize io runs)
 
 # holdfast_layer(NAME SOURCES...): the library holdfast_NAME on the layers below it.
 function(holdfast_layer name)
@@ -30,6 +31,10 @@ function(holdfast_layer name)
                                                    EXPORT_NAME ${name})
 endfunction()
 
+holdfast_layer(text
+  text/number_text.cpp)
+target_link_libraries(holdfast_text PRIVATE fmt::fmt)
+
 holdfast_layer(geometry
   geometry/lip.cpp
   geometry/lip_moments.cpp
@@ -37,7 +42,7 @@ holdfast_layer(geometry
   geometry/face_cgal.cpp
   geometry/placement_region.cpp
   geometry/region_query.cpp)
-target_link_libraries(holdfast_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
+target_link_libraries(holdfast_geometry PUBLIC holdfast_text Eigen3::Eigen PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
 
 holdfast_layer(model
   model/wrench.cpp

@@ -9,7 +9,9 @@
 namespace holdfast {
 
 double SignedArea(const Ring& ring) {
-  if (ring.size() < 3) return 0.0;
+  if (ring.size() < 3) {
+    return 0.0;
+  }
   const Eigen::Vector2d o = ring.front();
   double twice = 0.0;
   for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
@@ -25,7 +27,9 @@ namespace {
 void Moments(const Ring& ring, double* area, Eigen::Vector2d* moment) {
   *area = 0.0;
   moment->setZero();
-  if (ring.size() < 3) return;
+  if (ring.size() < 3) {
+    return;
+  }
   const Eigen::Vector2d o = ring.front();
   Eigen::Vector2d m = Eigen::Vector2d::Zero();
   double a2 = 0.0;
@@ -42,7 +46,9 @@ void Moments(const Ring& ring, double* area, Eigen::Vector2d* moment) {
 
 double Area(const Face& face) {
   double a = std::abs(SignedArea(face.outer));
-  for (const Ring& h : face.holes) a -= std::abs(SignedArea(h));
+  for (const Ring& h : face.holes) {
+    a -= std::abs(SignedArea(h));
+  }
   return a;
 }
 
@@ -58,13 +64,17 @@ Eigen::Vector2d Centroid(const Face& face) {
     total -= std::abs(a);
     sum -= a < 0 ? Eigen::Vector2d(-m) : m;
   }
-  if (total == 0.0) return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (total == 0.0) {
+    return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  }
   return sum / total;
 }
 
 Eigen::AlignedBox2d BoundingBox(const Ring& ring) {
   Eigen::AlignedBox2d box;  // empty
-  for (const Eigen::Vector2d& p : ring) box.extend(p);
+  for (const Eigen::Vector2d& p : ring) {
+    box.extend(p);
+  }
   return box;
 }
 
@@ -80,7 +90,9 @@ std::size_t SeparatePinches(Face* face, double distance) {
   std::size_t moved = 0;
   auto separate = [&](Ring& ring) {
     const std::size_t n = ring.size();
-    if (n < 3) return;
+    if (n < 3) {
+      return;
+    }
     const Ring original = ring;
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector2d to_prev = original[(i + n - 1) % n] - original[i];
@@ -88,11 +100,15 @@ std::size_t SeparatePinches(Face* face, double distance) {
       const double shortest = std::min(to_prev.norm(), to_next.norm());
       std::vector<Eigen::Vector2d>& rays = seen[{original[i].x(), original[i].y()}];
       const bool repeat = !rays.empty();
-      if (!(shortest > 0.0)) continue;
+      if (!(shortest > 0.0)) {
+        continue;
+      }
       const Eigen::Vector2d u = to_prev.normalized(), v = to_next.normalized();
       rays.push_back(u);
       rays.push_back(v);
-      if (!repeat) continue;
+      if (!repeat) {
+        continue;
+      }
       // The vertex's two edges bound two sectors; the earlier occurrences' edges lie in one of
       // them. Moving into the other (along its bisector) parts the rings; moving into the
       // first would make them cross. Which sector is free depends on the drawing, not on the
@@ -100,20 +116,32 @@ std::size_t SeparatePinches(Face* face, double distance) {
       const double span = cross(u, v);
       Eigen::Vector2d d = u + v;  // the bisector of the sector narrower than a half turn
       auto in_narrow = [&](const Eigen::Vector2d& r) {
-        if (span == 0.0) return cross(v, r) * cross(v, d) > 0.0;
+        if (span == 0.0) {
+          return cross(v, r) * cross(v, d) > 0.0;
+        }
         return cross(u, r) * span > 0.0 && cross(r, v) * span > 0.0;
       };
-      if (span == 0.0) d = Eigen::Vector2d(-v.y(), v.x());  // straight through: a normal
-      if (!(d.norm() > 0.0)) continue;                      // a fold-back spike
+      if (span == 0.0) {
+        d = Eigen::Vector2d(-v.y(), v.x());  // straight through: a normal
+      }
+      if (!(d.norm() > 0.0)) {
+        continue;  // a fold-back spike
+      }
       std::size_t inside = 0;
-      for (std::size_t k = 0; k + 2 < rays.size(); ++k) inside += in_narrow(rays[k]) ? 1 : 0;
-      if (2 * inside > rays.size() - 2) d = -d;  // the other rays are in the narrow sector
+      for (std::size_t k = 0; k + 2 < rays.size(); ++k) {
+        inside += in_narrow(rays[k]) ? 1 : 0;
+      }
+      if (2 * inside > rays.size() - 2) {
+        d = -d;  // the other rays are in the narrow sector
+      }
       ring[i] = original[i] + std::min(distance, 0.25 * shortest) * d.normalized();
       ++moved;
     }
   };
   separate(face->outer);
-  for (Ring& h : face->holes) separate(h);
+  for (Ring& h : face->holes) {
+    separate(h);
+  }
   return moved;
 }
 

@@ -48,26 +48,37 @@ class Validator {
  public:
   Validator(Face* face, const FaceCheckOptions& options) : face_(face), options_(options) {
     rings_.push_back({FaceRing::kOuter, -1, "outer", &face->outer, {}});
-    for (std::size_t i = 0; i < face->holes.size(); ++i)
+    for (std::size_t i = 0; i < face->holes.size(); ++i) {
       rings_.push_back({FaceRing::kHole,
                         static_cast<int>(i),
                         "holes[" + std::to_string(i) + "]",
                         &face->holes[i],
                         {}});
-    for (std::size_t i = 0; i < face->keep_outs.size(); ++i)
+    }
+    for (std::size_t i = 0; i < face->keep_outs.size(); ++i) {
       rings_.push_back({FaceRing::kKeepOut,
                         static_cast<int>(i),
                         "keep_out[" + std::to_string(i) + "]",
                         &face->keep_outs[i],
                         {}});
+    }
   }
 
   FaceCheck Run() {
-    for (RingInfo& r : rings_)
-      if (!CheckCoordinates(r) || !Deduplicate(r) || !CheckExtent(r)) return std::move(check_);
-    if (!CheckContacts()) return std::move(check_);
-    for (RingInfo& r : rings_) Orient(r);
-    if (!CheckHoles()) return std::move(check_);
+    for (RingInfo& r : rings_) {
+      if (!CheckCoordinates(r) || !Deduplicate(r) || !CheckExtent(r)) {
+        return std::move(check_);
+      }
+    }
+    if (!CheckContacts()) {
+      return std::move(check_);
+    }
+    for (RingInfo& r : rings_) {
+      Orient(r);
+    }
+    if (!CheckHoles()) {
+      return std::move(check_);
+    }
     return std::move(check_);
   }
 
@@ -95,11 +106,14 @@ class Validator {
     const double bound = options_.max_abs_coordinate;
     for (std::size_t i = 0; i < r.ring->size(); ++i) {
       const Eigen::Vector2d& p = (*r.ring)[i];
-      if (!p.allFinite()) return Fail(r, "vertex " + std::to_string(i) + " is not finite " + At(p));
-      if (std::abs(p.x()) > bound || std::abs(p.y()) > bound)
+      if (!p.allFinite()) {
+        return Fail(r, "vertex " + std::to_string(i) + " is not finite " + At(p));
+      }
+      if (std::abs(p.x()) > bound || std::abs(p.y()) > bound) {
         return Fail(r, "vertex " + std::to_string(i) + " at " + At(p) + " lies beyond +-" +
                            Num(bound / options_.message_unit) + " (the bound on coordinates, " +
                            Num(bound) + " m)");
+      }
     }
     return true;
   }
@@ -128,18 +142,22 @@ class Validator {
     if (!removed.empty()) {
       std::sort(removed.begin(), removed.end());
       std::string list;
-      for (std::size_t k = 0; k < removed.size() && k < 5; ++k)
+      for (std::size_t k = 0; k < removed.size() && k < 5; ++k) {
         list += (k ? ", " : "") + std::to_string(removed[k]);
-      if (removed.size() > 5) list += ", ...";
+      }
+      if (removed.size() > 5) {
+        list += ", ...";
+      }
       check_.warnings.push_back(r.field + ": " + std::to_string(removed.size()) +
                                 (removed.size() == 1 ? " repeated consecutive vertex"
                                                      : " repeated consecutive vertices") +
                                 " removed (vertex " + list + ")");
     }
     ring.swap(kept);
-    if (ring.size() < 3)
+    if (ring.size() < 3) {
       return Fail(r, "has " + std::to_string(ring.size()) +
                          " distinct vertices: a polygon needs at least 3");
+    }
     return true;
   }
 
@@ -147,8 +165,11 @@ class Validator {
   bool CheckExtent(const RingInfo& r) {
     const Ring& ring = *r.ring;
     const Point a(ring[0].x(), ring[0].y()), b(ring[1].x(), ring[1].y());
-    for (std::size_t i = 2; i < ring.size(); ++i)
-      if (!CGAL::collinear(a, b, Point(ring[i].x(), ring[i].y()))) return true;
+    for (std::size_t i = 2; i < ring.size(); ++i) {
+      if (!CGAL::collinear(a, b, Point(ring[i].x(), ring[i].y()))) {
+        return true;
+      }
+    }
     return Fail(r, "has zero area: all its vertices lie on one line");
   }
 
@@ -163,30 +184,40 @@ class Validator {
   // holes do not meet each other at all. Keep-outs are checked against themselves only.
   bool CheckContacts() {
     std::vector<std::size_t> edge_start(rings_.size() + 1, 0);
-    for (std::size_t r = 0; r < rings_.size(); ++r)
+    for (std::size_t r = 0; r < rings_.size(); ++r) {
       edge_start[r + 1] = edge_start[r] + rings_[r].ring->size();
+    }
     std::vector<Box> boxes;
     boxes.reserve(edge_start.back());
     std::vector<std::size_t> ring_of(edge_start.back());
-    for (std::size_t r = 0; r < rings_.size(); ++r)
+    for (std::size_t r = 0; r < rings_.size(); ++r) {
       for (std::size_t e = 0; e < rings_[r].ring->size(); ++e) {
         boxes.emplace_back(Edge(r, e).bbox(), edge_start[r] + e);
         ring_of[edge_start[r] + e] = r;
       }
+    }
     std::optional<Contact> first;
     auto report = [&](const Box& ba, const Box& bb) {
       std::size_t ga = ba.info(), gb = bb.info();
-      if (ga > gb) std::swap(ga, gb);
+      if (ga > gb) {
+        std::swap(ga, gb);
+      }
       const std::size_t ra = ring_of[ga], rb = ring_of[gb];
       const bool keep_out_a = rings_[ra].kind == FaceRing::kKeepOut;
       const bool keep_out_b = rings_[rb].kind == FaceRing::kKeepOut;
-      if (ra != rb && (keep_out_a || keep_out_b)) return;
+      if (ra != rb && (keep_out_a || keep_out_b)) {
+        return;
+      }
       const std::size_t ea = ga - edge_start[ra], eb = gb - edge_start[rb];
       const auto c = Meet(ra, ea, rb, eb);
-      if (c && (!first || c->key() < first->key())) first = c;
+      if (c && (!first || c->key() < first->key())) {
+        first = c;
+      }
     };
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), report);
-    if (!first) return true;
+    if (!first) {
+      return true;
+    }
     const Contact& c = *first;
     const RingInfo& a = rings_[c.ring_a];
     const RingInfo& b = rings_[c.ring_b];
@@ -201,8 +232,9 @@ class Validator {
                          " (edge i runs from vertex i to the next)");
     }
     const char* verb = c.kind == Contact::kCross ? " crosses " : " touches ";
-    if (a.kind == FaceRing::kOuter)
+    if (a.kind == FaceRing::kOuter) {
       return Fail(b, std::string("hole") + verb + "the outline at " + where);
+    }
     return Fail(b, std::string("hole") + verb + a.field + " at " + where);
   }
 
@@ -211,35 +243,52 @@ class Validator {
                               std::size_t eb) const {
     const Segment sa = Edge(ra, ea), sb = Edge(rb, eb);
     if (ra == rb) {
-      if (ea == eb) return std::nullopt;
+      if (ea == eb) {
+        return std::nullopt;
+      }
       const std::size_t n = rings_[ra].ring->size();
       // Consecutive edges share a vertex and meet only there unless they fold back.
       const auto fold = [&](std::size_t first, std::size_t second) -> std::optional<Contact> {
         const Segment f = Edge(ra, first), g = Edge(ra, second);
         const Point &p = f.source(), &v = f.target(), &q = g.target();
-        if (CGAL::collinear(p, v, q) && !CGAL::collinear_are_strictly_ordered_along_line(p, v, q))
+        if (CGAL::collinear(p, v, q) && !CGAL::collinear_are_strictly_ordered_along_line(p, v, q)) {
           return Contact{ra, std::min(ea, eb), rb, std::max(ea, eb), Contact::kFold, v};
+        }
         return std::nullopt;
       };
       const bool a_then_b = (ea + 1) % n == eb, b_then_a = (eb + 1) % n == ea;
       if (a_then_b || b_then_a) {
-        if (a_then_b)
-          if (auto c = fold(ea, eb)) return c;
-        if (b_then_a)
-          if (auto c = fold(eb, ea)) return c;
+        if (a_then_b) {
+          if (auto c = fold(ea, eb)) {
+            return c;
+          }
+        }
+        if (b_then_a) {
+          if (auto c = fold(eb, ea)) {
+            return c;
+          }
+        }
         return std::nullopt;
       }
     }
-    if (!CGAL::do_intersect(sa, sb)) return std::nullopt;
+    if (!CGAL::do_intersect(sa, sb)) {
+      return std::nullopt;
+    }
     Contact c{ra, ea, rb, eb, Contact::kTouch, sa.source()};
     const auto o1 = CGAL::orientation(sa.source(), sa.target(), sb.source());
     const auto o2 = CGAL::orientation(sa.source(), sa.target(), sb.target());
     const auto o3 = CGAL::orientation(sb.source(), sb.target(), sa.source());
     const auto o4 = CGAL::orientation(sb.source(), sb.target(), sa.target());
-    if (int(o1) * int(o2) < 0 && int(o3) * int(o4) < 0) c.kind = Contact::kCross;
+    if (int(o1) * int(o2) < 0 && int(o3) * int(o4) < 0) {
+      c.kind = Contact::kCross;
+    }
     if (const auto x = CGAL::intersection(sa, sb)) {
-      if (const Point* p = boost::get<Point>(&*x)) c.where = *p;
-      if (const Segment* s = boost::get<Segment>(&*x)) c.where = s->source();
+      if (const Point* p = boost::get<Point>(&*x)) {
+        c.where = *p;
+      }
+      if (const Segment* s = boost::get<Segment>(&*x)) {
+        c.where = s->source();
+      }
     }
     return c;
   }
@@ -248,7 +297,9 @@ class Validator {
     Ring& ring = *r.ring;
     std::vector<Point> pts;
     pts.reserve(ring.size());
-    for (const auto& p : ring) pts.emplace_back(p.x(), p.y());
+    for (const auto& p : ring) {
+      pts.emplace_back(p.x(), p.y());
+    }
     const bool ccw = CGAL::orientation_2(pts.begin(), pts.end(), K()) == CGAL::COUNTERCLOCKWISE;
     const bool want_ccw = r.kind != FaceRing::kHole;
     if (ccw != want_ccw) {
@@ -265,23 +316,32 @@ class Validator {
   static std::vector<bool> InsideAll(const Ring& ring,
                                      const std::vector<Eigen::Vector2d>& queries) {
     std::vector<std::size_t> order(queries.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      order[i] = i;
+    }
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return queries[a].y() < queries[b].y(); });
     std::vector<double> ys(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) ys[k] = queries[order[k]].y();
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      ys[k] = queries[order[k]].y();
+    }
     std::vector<bool> inside(queries.size(), false);
     for (std::size_t e = 0; e < ring.size(); ++e) {
       Eigen::Vector2d lo = ring[e], hi = ring[(e + 1) % ring.size()];
-      if (lo.y() == hi.y()) continue;
-      if (lo.y() > hi.y()) std::swap(lo, hi);
+      if (lo.y() == hi.y()) {
+        continue;
+      }
+      if (lo.y() > hi.y()) {
+        std::swap(lo, hi);
+      }
       const auto first = std::lower_bound(ys.begin(), ys.end(), lo.y());
       const auto last = std::lower_bound(first, ys.end(), hi.y());
       for (auto it = first; it != last; ++it) {
         const std::size_t q = order[it - ys.begin()];
         if (CGAL::orientation(Point(lo.x(), lo.y()), Point(hi.x(), hi.y()),
-                              Point(queries[q].x(), queries[q].y())) == CGAL::LEFT_TURN)
+                              Point(queries[q].x(), queries[q].y())) == CGAL::LEFT_TURN) {
           inside[q] = !inside[q];
+        }
       }
     }
     return inside;
@@ -291,45 +351,70 @@ class Validator {
   bool CheckHoles() {
     const std::size_t h = face_->holes.size();
     std::vector<Eigen::Vector2d> fronts(h);
-    for (std::size_t i = 0; i < h; ++i) fronts[i] = face_->holes[i].front();
+    for (std::size_t i = 0; i < h; ++i) {
+      fronts[i] = face_->holes[i].front();
+    }
     const std::vector<bool> in_outer = InsideAll(face_->outer, fronts);
-    for (std::size_t i = 0; i < h; ++i)
-      if (!in_outer[i]) return Fail(rings_[1 + i], "hole lies outside the outline");
+    for (std::size_t i = 0; i < h; ++i) {
+      if (!in_outer[i]) {
+        return Fail(rings_[1 + i], "hole lies outside the outline");
+      }
+    }
     std::vector<Eigen::AlignedBox2d> box(h);
-    for (std::size_t i = 0; i < h; ++i) box[i] = BoundingBox(face_->holes[i]);
+    for (std::size_t i = 0; i < h; ++i) {
+      box[i] = BoundingBox(face_->holes[i]);
+    }
     std::vector<std::size_t> order(h);
-    for (std::size_t i = 0; i < h; ++i) order[i] = i;
+    for (std::size_t i = 0; i < h; ++i) {
+      order[i] = i;
+    }
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return box[a].min().x() < box[b].min().x(); });
     // Sweep in x over the boxes: only a hole whose box holds another's is a candidate to hold
     // it; the candidates of each hole are then located in it together.
     std::vector<std::vector<std::size_t>> candidates(h);  // candidates[outer] = inner holes
-    for (std::size_t k = 0; k < h; ++k)
+    for (std::size_t k = 0; k < h; ++k) {
       for (std::size_t l = k + 1; l < h && box[order[l]].min().x() <= box[order[k]].max().x();
            ++l) {
         const std::size_t a = order[k], b = order[l];
-        if (!box[a].intersects(box[b])) continue;
-        if (box[b].contains(box[a])) candidates[b].push_back(a);
-        if (box[a].contains(box[b])) candidates[a].push_back(b);
+        if (!box[a].intersects(box[b])) {
+          continue;
+        }
+        if (box[b].contains(box[a])) {
+          candidates[b].push_back(a);
+        }
+        if (box[a].contains(box[b])) {
+          candidates[a].push_back(b);
+        }
       }
+    }
     std::optional<std::pair<std::size_t, std::size_t>> worst;  // (inner, outer), by key
     const auto key = [](const std::pair<std::size_t, std::size_t>& p) {
       return std::pair{std::max(p.first, p.second), std::min(p.first, p.second)};
     };
     for (std::size_t b = 0; b < h; ++b) {
-      if (candidates[b].empty()) continue;
+      if (candidates[b].empty()) {
+        continue;
+      }
       std::vector<Eigen::Vector2d> points;
-      for (const std::size_t a : candidates[b]) points.push_back(fronts[a]);
+      for (const std::size_t a : candidates[b]) {
+        points.push_back(fronts[a]);
+      }
       const std::vector<bool> inside = InsideAll(face_->holes[b], points);
       for (std::size_t j = 0; j < inside.size(); ++j) {
         const std::pair<std::size_t, std::size_t> found{candidates[b][j], b};
-        if (inside[j] && (!worst || key(found) < key(*worst))) worst = found;
+        if (inside[j] && (!worst || key(found) < key(*worst))) {
+          worst = found;
+        }
       }
     }
-    if (!worst) return true;
+    if (!worst) {
+      return true;
+    }
     const auto [inner, outer] = *worst;
-    if (inner > outer)
+    if (inner > outer) {
       return Fail(rings_[1 + inner], "hole lies inside " + rings_[1 + outer].field);
+    }
     return Fail(rings_[1 + outer], "hole contains " + rings_[1 + inner].field);
   }
 

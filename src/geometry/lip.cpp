@@ -48,8 +48,12 @@ void RequirePositive(double v, const char* what) {
 }
 
 void RequirePlacement(const Eigen::Vector2d& center, double angle) {
-  if (!Finite(center)) throw GeometryError("lip centre must be finite");
-  if (!std::isfinite(angle)) throw GeometryError("lip angle must be finite");
+  if (!Finite(center)) {
+    throw GeometryError("lip centre must be finite");
+  }
+  if (!std::isfinite(angle)) {
+    throw GeometryError("lip angle must be finite");
+  }
 }
 
 // Proper or touching intersection of segments [a, b] and [c, d].
@@ -60,12 +64,15 @@ bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const
   const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, d - a);
   const double d3 = Cross(d - c, a - c), d4 = Cross(d - c, b - c);
   if (((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) &&
-      ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps)))
+      ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps))) {
     return true;
+  }
   auto on_segment = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& q,
                         const Eigen::Vector2d& r, double cr) {
     // r lies on [p, q]?
-    if (std::abs(cr) > eps) return false;
+    if (std::abs(cr) > eps) {
+      return false;
+    }
     return (r - p).dot(r - q) <= eps;
   };
   return on_segment(a, b, c, d1) || on_segment(a, b, d, d2) || on_segment(c, d, a, d3) ||
@@ -79,7 +86,9 @@ double LipPiece::Length() const {
 }
 
 Eigen::Vector2d LipPiece::PointAt(double t) const {
-  if (kind == Kind::kSegment) return start + t * (end - start);
+  if (kind == Kind::kSegment) {
+    return start + t * (end - start);
+  }
   const double th = theta0 + t * sweep;
   return center + radius * Eigen::Vector2d(std::cos(th), std::sin(th));
 }
@@ -101,12 +110,21 @@ std::string_view ToString(LipShape shape) {
 }
 
 LipShape LipShapeFromString(std::string_view name) {
-  if (name == "circle") return LipShape::kCircle;
-  if (name == "square") return LipShape::kSquare;
-  if (name == "rectangle") return LipShape::kRectangle;
-  if (name == "rounded_rectangle" || name == "oval" || name == "slot")
+  if (name == "circle") {
+    return LipShape::kCircle;
+  }
+  if (name == "square") {
+    return LipShape::kSquare;
+  }
+  if (name == "rectangle") {
+    return LipShape::kRectangle;
+  }
+  if (name == "rounded_rectangle" || name == "oval" || name == "slot") {
     return LipShape::kRoundedRectangle;
-  if (name == "polygon") return LipShape::kPolygon;
+  }
+  if (name == "polygon") {
+    return LipShape::kPolygon;
+  }
   throw std::invalid_argument("unknown shape '" + std::string(name) +
                               "' (valid: circle, square, rectangle, rounded_rectangle, oval, "
                               "slot, polygon)");
@@ -142,8 +160,9 @@ Lip Lip::RoundedRectangle(const Eigen::Vector2d& size, double corner_radius,
   RequirePositive(size.y(), "rounded rectangle height");
   RequirePlacement(center, angle);
   const double r = corner_radius;
-  if (!(std::isfinite(r) && r >= 0.0 && r <= 0.5 * std::min(size.x(), size.y()) * (1 + 1e-12)))
+  if (!(std::isfinite(r) && r >= 0.0 && r <= 0.5 * std::min(size.x(), size.y()) * (1 + 1e-12))) {
     throw GeometryError("corner radius must be in [0, min(size)/2]");
+  }
   const double hx = 0.5 * size.x(), hy = 0.5 * size.y();
   const Eigen::Matrix2d q = Rotation(angle);
   auto place = [&](double x, double y) -> Eigen::Vector2d {
@@ -162,9 +181,10 @@ Lip Lip::RoundedRectangle(const Eigen::Vector2d& size, double corner_radius,
   const Eigen::Vector2d edge_start[4] = {{-ex, -hy}, {hx, -ey}, {ex, hy}, {-hx, ey}};
   const Eigen::Vector2d edge_end[4] = {{ex, -hy}, {hx, ey}, {-ex, hy}, {-hx, -ey}};
   for (int i = 0; i < 4; ++i) {
-    if ((edge_end[i] - edge_start[i]).norm() > min_edge)
+    if ((edge_end[i] - edge_start[i]).norm() > min_edge) {
       pieces.push_back(Segment(place(edge_start[i].x(), edge_start[i].y()),
                                place(edge_end[i].x(), edge_end[i].y())));
+    }
     if (r > 0.0) {
       const Corner& c = corners[i];
       pieces.push_back(Arc(place(c.cx, c.cy), r, c.th + angle, 0.5 * kPi));
@@ -177,44 +197,58 @@ Lip Lip::Polygon(const std::vector<Eigen::Vector2d>& local_vertices, const Eigen
                  double angle) {
   RequirePlacement(center, angle);
   const size_t n = local_vertices.size();
-  if (n < 3) throw GeometryError("polygon lip needs at least 3 vertices");
+  if (n < 3) {
+    throw GeometryError("polygon lip needs at least 3 vertices");
+  }
   double extent = 0.0;
   for (size_t i = 0; i < n; ++i) {
-    if (!Finite(local_vertices[i]))
+    if (!Finite(local_vertices[i])) {
       throw GeometryError("polygon lip vertex " + std::to_string(i) + " is not finite");
+    }
     extent = std::max(extent, local_vertices[i].cwiseAbs().maxCoeff());
   }
   double twice_area = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const auto& a = local_vertices[i];
     const auto& b = local_vertices[(i + 1) % n];
-    if ((b - a).norm() <= 1e-12 * extent)
+    if ((b - a).norm() <= 1e-12 * extent) {
       throw GeometryError("polygon lip has repeated vertices " + std::to_string(i) + " and " +
                           std::to_string((i + 1) % n));
+    }
     twice_area += Cross(a, b);
   }
-  if (!(std::abs(twice_area) > 1e-12 * extent * extent))
+  if (!(std::abs(twice_area) > 1e-12 * extent * extent)) {
     throw GeometryError("polygon lip has zero area");
-  for (size_t i = 0; i < n; ++i)
+  }
+  for (size_t i = 0; i < n; ++i) {
     for (size_t j = i + 1; j < n; ++j) {
-      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // neighbours share a vertex
+      if (j == i + 1 || (i == 0 && j == n - 1)) {
+        continue;  // neighbours share a vertex
+      }
       if (SegmentsIntersect(local_vertices[i], local_vertices[(i + 1) % n], local_vertices[j],
-                            local_vertices[(j + 1) % n]))
+                            local_vertices[(j + 1) % n])) {
         throw GeometryError("polygon lip is self-intersecting (edges " + std::to_string(i) +
                             " and " + std::to_string(j) + ")");
+      }
     }
+  }
   std::vector<Eigen::Vector2d> v = local_vertices;
-  if (twice_area < 0.0) std::reverse(v.begin(), v.end());
+  if (twice_area < 0.0) {
+    std::reverse(v.begin(), v.end());
+  }
   const Eigen::Matrix2d q = Rotation(angle);
   std::vector<LipPiece> pieces;
-  for (size_t i = 0; i < n; ++i)
+  for (size_t i = 0; i < n; ++i) {
     pieces.push_back(Segment(center + q * v[i], center + q * v[(i + 1) % n]));
+  }
   return Lip(LipShape::kPolygon, std::move(pieces), center);
 }
 
 double Lip::Length() const {
   double sum = 0.0;
-  for (const auto& p : pieces_) sum += p.Length();
+  for (const auto& p : pieces_) {
+    sum += p.Length();
+  }
   return sum;
 }
 
@@ -267,7 +301,9 @@ AreaTerms PieceAreaTerms(const LipPiece& p) {
 
 double Lip::Area() const {
   double a = 0.0;
-  for (const auto& p : pieces_) a += PieceAreaTerms(p).a;
+  for (const auto& p : pieces_) {
+    a += PieceAreaTerms(p).a;
+  }
   return a;
 }
 
@@ -287,7 +323,9 @@ double Lip::Radius() const {
   double r = 0.0;
   for (const auto& p : pieces_) {
     r = std::max(r, (p.start - c).norm());
-    if (p.kind == LipPiece::Kind::kArc) r = std::max(r, (p.center - c).norm() + p.radius);
+    if (p.kind == LipPiece::Kind::kArc) {
+      r = std::max(r, (p.center - c).norm() + p.radius);
+    }
   }
   return r;
 }
@@ -297,27 +335,37 @@ Eigen::AlignedBox2d Lip::BoundingBox() const {
   for (const auto& p : pieces_) {
     box.extend(p.start);
     box.extend(p.end);
-    if (p.kind != LipPiece::Kind::kArc) continue;
+    if (p.kind != LipPiece::Kind::kArc) {
+      continue;
+    }
     // The arc's extreme points in x and y: angles k pi / 2 inside its sweep.
     const double lo = std::min(p.theta0, p.theta0 + p.sweep);
     const double hi = std::max(p.theta0, p.theta0 + p.sweep);
     const double quarter = 0.5 * std::numbers::pi;
-    for (double k = std::ceil(lo / quarter); k * quarter <= hi; k += 1.0)
+    for (double k = std::ceil(lo / quarter); k * quarter <= hi; k += 1.0) {
       box.extend(p.center +
                  p.radius * Eigen::Vector2d(std::cos(k * quarter), std::sin(k * quarter)));
+    }
   }
   return box;
 }
 
 std::vector<Eigen::Vector2d> Lip::Vertices() const {
   std::vector<Eigen::Vector2d> v;
-  if (shape_ == LipShape::kCircle) return v;
-  for (const auto& p : pieces_)
+  if (shape_ == LipShape::kCircle) {
+    return v;
+  }
+  for (const auto& p : pieces_) {
     if (p.kind == LipPiece::Kind::kSegment) {
-      if (v.empty() || (v.back() - p.start).norm() > 0.0) v.push_back(p.start);
+      if (v.empty() || (v.back() - p.start).norm() > 0.0) {
+        v.push_back(p.start);
+      }
       v.push_back(p.end);
     }
-  if (v.size() > 1 && (v.front() - v.back()).norm() == 0.0) v.pop_back();
+  }
+  if (v.size() > 1 && (v.front() - v.back()).norm() == 0.0) {
+    v.pop_back();
+  }
   return v;
 }
 
@@ -349,7 +397,9 @@ Lip Lip::Transformed(const Eigen::Matrix2d& q, const Eigen::Vector2d& t) const {
 }
 
 void GaussLegendre01(int order, std::vector<double>* nodes, std::vector<double>* weights) {
-  if (order < 1 || order > 64) throw std::invalid_argument("Gauss-Legendre order must be 1..64");
+  if (order < 1 || order > 64) {
+    throw std::invalid_argument("Gauss-Legendre order must be 1..64");
+  }
   nodes->assign(order, 0.0);
   weights->assign(order, 0.0);
   // Newton iteration on P_n from the Chebyshev guess; nodes on [-1, 1] then mapped to [0, 1].
@@ -366,7 +416,9 @@ void GaussLegendre01(int order, std::vector<double>* nodes, std::vector<double>*
       dp = order * (x * p1 - p0) / (x * x - 1.0);
       const double dx = p1 / dp;
       x -= dx;
-      if (std::abs(dx) < 1e-16) break;
+      if (std::abs(dx) < 1e-16) {
+        break;
+      }
     }
     (*nodes)[i] = 0.5 * (1.0 - x);
     (*weights)[i] = 1.0 / ((1.0 - x * x) * dp * dp);  // 2/((1-x^2) P'^2) on [-1,1], halved
@@ -374,16 +426,19 @@ void GaussLegendre01(int order, std::vector<double>* nodes, std::vector<double>*
 }
 
 std::vector<LipSample> SampleLip(const Lip& lip, int panels_per_piece, int order) {
-  if (panels_per_piece < 1) throw std::invalid_argument("panels_per_piece must be >= 1");
+  if (panels_per_piece < 1) {
+    throw std::invalid_argument("panels_per_piece must be >= 1");
+  }
   std::vector<double> x, w;
   GaussLegendre01(order, &x, &w);
   std::vector<LipSample> out;
   for (const auto& p : lip.pieces()) {
     int panels = panels_per_piece;
-    if (p.kind == LipPiece::Kind::kArc)
+    if (p.kind == LipPiece::Kind::kArc) {
       panels *= std::max(1, static_cast<int>(std::ceil(std::abs(p.sweep) / (0.5 * kPi) - 1e-9)));
+    }
     const double len = p.Length();
-    for (int k = 0; k < panels; ++k)
+    for (int k = 0; k < panels; ++k) {
       for (int i = 0; i < order; ++i) {
         const double t = (k + x[i]) / panels;
         LipSample s;
@@ -397,6 +452,7 @@ std::vector<LipSample> SampleLip(const Lip& lip, int panels_per_piece, int order
         s.weight = w[i] * len / panels;
         out.push_back(s);
       }
+    }
   }
   return out;
 }

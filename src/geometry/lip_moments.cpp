@@ -43,7 +43,9 @@ LipMoments ComputeMoments(const LipPiece& p) {
   // sign of the sweep folded into dl.
   const double r = p.radius, cx = p.center.x(), cy = p.center.y();
   double t0 = p.theta0, t1 = p.theta0 + p.sweep;
-  if (t1 < t0) std::swap(t0, t1);
+  if (t1 < t0) {
+    std::swap(t0, t1);
+  }
   const double ic = std::sin(t1) - std::sin(t0);  // \int cos
   const double is = std::cos(t0) - std::cos(t1);  // \int sin
   const double i1 = t1 - t0;
@@ -61,7 +63,9 @@ LipMoments ComputeMoments(const LipPiece& p) {
 
 LipMoments ComputeMoments(const Lip& lip) {
   LipMoments m;
-  for (const auto& p : lip.pieces()) m += ComputeMoments(p);
+  for (const auto& p : lip.pieces()) {
+    m += ComputeMoments(p);
+  }
   return m;
 }
 

@@ -52,15 +52,21 @@ Eigen::Vector2d ToEigen(const Point& p) {
 // meant to arrive validated, but a clockwise outline would silently invert every sum).
 Polygon CounterClockwise(const Ring& ring) {
   Polygon p;
-  for (const auto& v : ring) p.push_back(ToPoint(v));
-  if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+  for (const auto& v : ring) {
+    p.push_back(ToPoint(v));
+  }
+  if (p.orientation() == CGAL::CLOCKWISE) {
+    p.reverse_orientation();
+  }
   return p;
 }
 
 Ring ToRing(const Polygon& p) {
   Ring r;
   r.reserve(p.size());
-  for (const auto& v : p.container()) r.push_back(ToEigen(v));
+  for (const auto& v : p.container()) {
+    r.push_back(ToEigen(v));
+  }
   return r;
 }
 
@@ -73,32 +79,40 @@ struct Core {
 };
 
 Core FootprintCore(const Lip& lip, double rim) {
-  if (!(std::isfinite(rim) && rim >= 0.0))
+  if (!(std::isfinite(rim) && rim >= 0.0)) {
     throw std::invalid_argument("cup rim must be finite and >= 0 (got " + std::to_string(rim) +
                                 ")");
+  }
   Core core;
   core.radius = rim;
   double arc_radius = -1.0;
-  for (const auto& p : lip.pieces())
+  for (const auto& p : lip.pieces()) {
     if (p.kind == LipPiece::Kind::kArc) {
-      if (!(p.sweep > 0.0))
+      if (!(p.sweep > 0.0)) {
         throw GeometryError("placement: a lip with concave arcs is not a core grown by a disc");
-      if (arc_radius < 0.0) arc_radius = p.radius;
-      if (std::abs(p.radius - arc_radius) > 1e-12 * arc_radius)
+      }
+      if (arc_radius < 0.0) {
+        arc_radius = p.radius;
+      }
+      if (std::abs(p.radius - arc_radius) > 1e-12 * arc_radius) {
         throw GeometryError(
             "placement: a lip with arcs of different radii is not a core grown "
             "by a disc");
+      }
       // Consecutive arcs of an oval share their centre: keep one.
-      if (core.points.empty() || (core.points.back() - p.center).norm() > 1e-12 * p.radius)
+      if (core.points.empty() || (core.points.back() - p.center).norm() > 1e-12 * p.radius) {
         core.points.push_back(p.center);
+      }
     }
+  }
   if (arc_radius < 0.0) {
     core.points = lip.Vertices();
     return core;
   }
   if (core.points.size() > 1 &&
-      (core.points.front() - core.points.back()).norm() <= 1e-12 * arc_radius)
+      (core.points.front() - core.points.back()).norm() <= 1e-12 * arc_radius) {
     core.points.pop_back();
+  }
   core.radius += arc_radius;
   return core;
 }
@@ -107,7 +121,9 @@ Core FootprintCore(const Lip& lip, double rim) {
 // (at least min_sides) with d (sec(pi / N) - 1) <= tolerance.
 int DiscSides(double d, const PlacementOptions& options) {
   int n = std::max(8, 4 * ((options.min_disc_sides + 3) / 4));
-  while (n < (1 << 14) && d * (1.0 / std::cos(kPi / n) - 1.0) > options.tolerance) n += 4;
+  while (n < (1 << 14) && d * (1.0 / std::cos(kPi / n) - 1.0) > options.tolerance) {
+    n += 4;
+  }
   return n;
 }
 
@@ -126,32 +142,45 @@ std::vector<Eigen::Vector2d> CircumscribedPolygon(double d, int n, double angle)
 // S = core (+) N-gon(d) as an exact polygon (CCW), with the core in the placed frame.
 Polygon GrownCore(const Core& core, double d, int n, double angle) {
   if (d == 0.0) {
-    if (core.points.size() < 3) throw GeometryError("placement: footprint of zero area");
+    if (core.points.size() < 3) {
+      throw GeometryError("placement: footprint of zero area");
+    }
     Polygon p;
-    for (const auto& v : core.points) p.push_back(ToPoint(v));
+    for (const auto& v : core.points) {
+      p.push_back(ToPoint(v));
+    }
     return p;
   }
   const std::vector<Eigen::Vector2d> disc = CircumscribedPolygon(d, n, angle);
   Polygon core_polygon;
-  for (const auto& v : core.points) core_polygon.push_back(ToPoint(v));
+  for (const auto& v : core.points) {
+    core_polygon.push_back(ToPoint(v));
+  }
   if (core.points.size() < 3 || core_polygon.is_convex()) {
     // Convex core: the sum is the hull of the disc polygon translated to every core vertex.
     std::vector<Point> pts;
-    for (const auto& c : core.points)
-      for (const auto& v : disc) pts.push_back(ToPoint(c) + (ToPoint(v) - CGAL::ORIGIN));
+    for (const auto& c : core.points) {
+      for (const auto& v : disc) {
+        pts.push_back(ToPoint(c) + (ToPoint(v) - CGAL::ORIGIN));
+      }
+    }
     Polygon hull;
     CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull.container()));
     return hull;
   }
   Polygon disc_polygon;
-  for (const auto& v : disc) disc_polygon.push_back(ToPoint(v));
+  for (const auto& v : disc) {
+    disc_polygon.push_back(ToPoint(v));
+  }
   // Holes of the sum (pockets of a very non-convex lip) are left filled: a larger S is safe.
   return CGAL::minkowski_sum_2(core_polygon, disc_polygon).outer_boundary();
 }
 
 Polygon Reflected(const Polygon& p) {
   Polygon r;
-  for (const auto& v : p.container()) r.push_back(Point(-v.x(), -v.y()));
+  for (const auto& v : p.container()) {
+    r.push_back(Point(-v.x(), -v.y()));
+  }
   return r;  // a point reflection is a half turn: still CCW
 }
 
@@ -167,60 +196,86 @@ std::vector<std::vector<Point>> MergedConvexPieces(const PolygonWithHoles& pwh, 
   std::map<Point, int> ids;
   auto id_of = [&](const Point& p) {
     auto [it, inserted] = ids.emplace(p, static_cast<int>(points.size()));
-    if (inserted) points.push_back(p);
+    if (inserted) {
+      points.push_back(p);
+    }
     return it->second;
   };
   std::vector<std::vector<int>> pieces;
   for (auto& t : triangles) {
-    if (t.orientation() == CGAL::CLOCKWISE) t.reverse_orientation();
+    if (t.orientation() == CGAL::CLOCKWISE) {
+      t.reverse_orientation();
+    }
     pieces.push_back({id_of(t[0]), id_of(t[1]), id_of(t[2])});
   }
   if (merge) {
     std::map<std::pair<int, int>, std::vector<int>> owners;
-    for (int t = 0; t < static_cast<int>(pieces.size()); ++t)
+    for (int t = 0; t < static_cast<int>(pieces.size()); ++t) {
       for (int k = 0; k < 3; ++k) {
         const int u = pieces[t][k], v = pieces[t][(k + 1) % 3];
         owners[{std::min(u, v), std::max(u, v)}].push_back(t);
       }
+    }
     // Longest diagonals first: fewer, rounder pieces.
     std::vector<std::pair<double, std::pair<int, int>>> diagonals;
-    for (const auto& [edge, who] : owners)
-      if (who.size() == 2)
+    for (const auto& [edge, who] : owners) {
+      if (who.size() == 2) {
         diagonals.push_back(
             {-(ToEigen(points[edge.first]) - ToEigen(points[edge.second])).squaredNorm(), edge});
+      }
+    }
     std::sort(diagonals.begin(), diagonals.end());
     std::vector<int> parent(pieces.size());
-    for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+    for (size_t i = 0; i < parent.size(); ++i) {
+      parent[i] = static_cast<int>(i);
+    }
     auto find = [&](int i) {
-      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      while (parent[i] != i) {
+        i = parent[i] = parent[parent[i]];
+      }
       return i;
     };
     for (const auto& [len, edge] : diagonals) {
       const auto& who = owners[edge];
       const int p = find(who[0]), q = find(who[1]);
-      if (p == q) continue;
+      if (p == q) {
+        continue;
+      }
       std::vector<int>& a = pieces[p];
       std::vector<int>& b = pieces[q];
       const int na = static_cast<int>(a.size()), nb = static_cast<int>(b.size());
       // In a the directed edge s -> e; in b it runs e -> s.
       int i = 0;
       while (i < na && !((a[i] == edge.first || a[i] == edge.second) &&
-                         (a[(i + 1) % na] == edge.first || a[(i + 1) % na] == edge.second)))
+                         (a[(i + 1) % na] == edge.first || a[(i + 1) % na] == edge.second))) {
         ++i;
-      if (i == na) continue;
+      }
+      if (i == na) {
+        continue;
+      }
       const int s = a[i], e = a[(i + 1) % na];
       int j = 0;
-      while (j < nb && !(b[j] == e && b[(j + 1) % nb] == s)) ++j;
-      if (j == nb) continue;
+      while (j < nb && !(b[j] == e && b[(j + 1) % nb] == s)) {
+        ++j;
+      }
+      if (j == nb) {
+        continue;
+      }
       std::vector<int> merged;
-      for (int k = 1; k <= na; ++k) merged.push_back(a[(i + k) % na]);  // e ... s
-      for (int k = 2; k < nb; ++k) merged.push_back(b[(j + k) % nb]);   // after s, before e
+      for (int k = 1; k <= na; ++k) {
+        merged.push_back(a[(i + k) % na]);  // e ... s
+      }
+      for (int k = 2; k < nb; ++k) {
+        merged.push_back(b[(j + k) % nb]);  // after s, before e
+      }
       const int m = static_cast<int>(merged.size());
       auto convex_at = [&](int k) {
         return CGAL::orientation(points[merged[(k + m - 1) % m]], points[merged[k]],
                                  points[merged[(k + 1) % m]]) != CGAL::RIGHT_TURN;
       };
-      if (!convex_at(na - 1) || !convex_at(0)) continue;  // s sits at na - 1, e at 0
+      if (!convex_at(na - 1) || !convex_at(0)) {
+        continue;  // s sits at na - 1, e at 0
+      }
       a = std::move(merged);
       pieces[q].clear();
       parent[q] = p;
@@ -228,13 +283,17 @@ std::vector<std::vector<Point>> MergedConvexPieces(const PolygonWithHoles& pwh, 
   }
   std::vector<std::vector<Point>> out;
   for (const auto& piece : pieces) {
-    if (piece.empty()) continue;
+    if (piece.empty()) {
+      continue;
+    }
     std::vector<Point> v;
     const int n = static_cast<int>(piece.size());
-    for (int k = 0; k < n; ++k)
+    for (int k = 0; k < n; ++k) {
       if (CGAL::orientation(points[piece[(k + n - 1) % n]], points[piece[k]],
-                            points[piece[(k + 1) % n]]) != CGAL::COLLINEAR)
+                            points[piece[(k + 1) % n]]) != CGAL::COLLINEAR) {
         v.push_back(points[piece[k]]);
+      }
+    }
     out.push_back(std::move(v));
   }
   return out;
@@ -246,7 +305,9 @@ ConvexPiece MakePiece(const std::vector<Point>& exact) {
   piece.area = CGAL::to_double(CGAL::polygon_area_2(exact.begin(), exact.end(), Kernel()));
   piece.a.resize(n, 2);
   piece.b.resize(n);
-  for (const auto& p : exact) piece.vertices.push_back(ToEigen(p));
+  for (const auto& p : exact) {
+    piece.vertices.push_back(ToEigen(p));
+  }
   for (int e = 0; e < n; ++e) {
     const Eigen::Vector2d d = piece.vertices[(e + 1) % n] - piece.vertices[e];
     const Eigen::Vector2d normal = Eigen::Vector2d(d.y(), -d.x()).normalized();
@@ -276,7 +337,9 @@ struct Shape {
 Shape MakeShape(const std::vector<Eigen::Vector2d>& points) {
   Shape s;
   s.approx = points;
-  for (const auto& p : points) s.points.push_back(ToPoint(p));
+  for (const auto& p : points) {
+    s.points.push_back(ToPoint(p));
+  }
   s.region = points.size() >= 3;
   return s;
 }
@@ -304,7 +367,9 @@ bool SegmentsCrossApprox(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   const bool a_point = a == b, c_point = c == d;
   // A point meets a segment only on its line; then, as collinear segments do, where the boxes
   // meet (a point on the segment's line but off the segment is no crossing).
-  if ((a_point && d3 != 0) || (c_point && d1 != 0)) return false;
+  if ((a_point && d3 != 0) || (c_point && d1 != 0)) {
+    return false;
+  }
   if (a_point || c_point || (d1 == 0 && d2 == 0)) {
     return std::max(std::min(a.x(), b.x()), std::min(c.x(), d.x())) <=
                std::min(std::max(a.x(), b.x()), std::max(c.x(), d.x())) &&
@@ -321,7 +386,9 @@ double EdgeDistanceApprox(const Shape& a, int i, const Shape& b, int j) {
   const Eigen::Vector2d& a1 = a.approx[(i + 1) % na];
   const Eigen::Vector2d& b0 = b.approx[j];
   const Eigen::Vector2d& b1 = b.approx[(j + 1) % nb];
-  if (SegmentsCrossApprox(a0, a1, b0, b1)) return 0.0;
+  if (SegmentsCrossApprox(a0, a1, b0, b1)) {
+    return 0.0;
+  }
   return std::min({SquaredDistanceApprox(a0, b0, b1), SquaredDistanceApprox(a1, b0, b1),
                    SquaredDistanceApprox(b0, a0, a1), SquaredDistanceApprox(b1, a0, a1)});
 }
@@ -333,9 +400,15 @@ FT EdgeDistanceExact(const Shape& a, int i, const Shape& b, int j) {
   const Point& b0 = b.points[j];
   const Point& b1 = b.points[(j + 1) % nb];
   const bool pa = na == 1, pb = nb == 1;
-  if (pa && pb) return CGAL::squared_distance(a0, b0);
-  if (pa) return CGAL::squared_distance(a0, Segment(b0, b1));
-  if (pb) return CGAL::squared_distance(b0, Segment(a0, a1));
+  if (pa && pb) {
+    return CGAL::squared_distance(a0, b0);
+  }
+  if (pa) {
+    return CGAL::squared_distance(a0, Segment(b0, b1));
+  }
+  if (pb) {
+    return CGAL::squared_distance(b0, Segment(a0, a1));
+  }
   return CGAL::squared_distance(Segment(a0, a1), Segment(b0, b1));
 }
 
@@ -345,21 +418,28 @@ FT BoundarySquaredDistance(const Shape& a, const Shape& b, double scale) {
   const int ea = EdgeCount(a), eb = EdgeCount(b);
   std::vector<double> approx(static_cast<size_t>(ea) * eb);
   double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < ea; ++i)
-    for (int j = 0; j < eb; ++j)
+  for (int i = 0; i < ea; ++i) {
+    for (int j = 0; j < eb; ++j) {
       best = std::min(best, approx[i * eb + j] = EdgeDistanceApprox(a, i, b, j));
+    }
+  }
   // Double distances are within ~1e-15 scale of the truth; 1e-9 scale leaves ample room.
   const double slack = 1e-9 * scale;
   const double limit = std::pow(std::sqrt(best) + slack, 2);
   bool any = false;
   FT exact = 0;
-  for (int i = 0; i < ea; ++i)
+  for (int i = 0; i < ea; ++i) {
     for (int j = 0; j < eb; ++j) {
-      if (approx[i * eb + j] > limit) continue;
+      if (approx[i * eb + j] > limit) {
+        continue;
+      }
       const FT d = EdgeDistanceExact(a, i, b, j);
-      if (!any || d < exact) exact = d;
+      if (!any || d < exact) {
+        exact = d;
+      }
       any = true;
     }
+  }
   return exact;
 }
 
@@ -374,12 +454,15 @@ double Depth(const Shape& a, const Shape& region, bool inside) {
   for (size_t k = 0; k < a.points.size(); ++k) {
     const auto side =
         CGAL::bounded_side_2(region.points.begin(), region.points.end(), a.points[k], Kernel());
-    if ((side == CGAL::ON_BOUNDED_SIDE) != inside || side == CGAL::ON_BOUNDARY) continue;
+    if ((side == CGAL::ON_BOUNDED_SIDE) != inside || side == CGAL::ON_BOUNDARY) {
+      continue;
+    }
     double d = std::numeric_limits<double>::infinity();
     const int n = static_cast<int>(region.approx.size());
-    for (int e = 0; e < n; ++e)
+    for (int e = 0; e < n; ++e) {
       d = std::min(
           d, SquaredDistanceApprox(a.approx[k], region.approx[e], region.approx[(e + 1) % n]));
+    }
     depth = std::max(depth, std::sqrt(d));
   }
   return depth;
@@ -426,7 +509,9 @@ Relation Relate(const Shape& a, double ra, const Shape& b, double rb, double nee
 
 std::string CupLabel(const std::vector<Footprint>& cups, size_t i) {
   std::string s = "cup " + std::to_string(i);
-  if (!cups[i].name.empty()) s += " (" + cups[i].name + ")";
+  if (!cups[i].name.empty()) {
+    s += " (" + cups[i].name + ")";
+  }
   return s;
 }
 
@@ -437,22 +522,29 @@ std::string CupLabel(const std::vector<Footprint>& cups, size_t i) {
 
 bool PlacementOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& text) {
-    if (why) *why = text;
+    if (why) {
+      *why = text;
+    }
     return false;
   };
-  if (!(std::isfinite(tolerance) && tolerance > 0.0))
+  if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
     return fail("tolerance must be a positive length in metres (got " + std::to_string(tolerance) +
                 ")");
-  if (min_disc_sides < 3 || min_disc_sides > 4096)
+  }
+  if (min_disc_sides < 3 || min_disc_sides > 4096) {
     return fail("min_disc_sides must be in 3..4096 (got " + std::to_string(min_disc_sides) + ")");
+  }
   return true;
 }
 
 double ConvexPiece::Violation(const Eigen::Vector2d& p) const { return (a * p - b).maxCoeff(); }
 
 bool PlacementRegion::Contains(const Eigen::Vector2d& p, double slack) const {
-  for (const auto& piece : pieces)
-    if (piece.Violation(p) <= slack) return true;
+  for (const auto& piece : pieces) {
+    if (piece.Violation(p) <= slack) {
+      return true;
+    }
+  }
   return false;
 }
 
@@ -464,7 +556,9 @@ Lip PlaceLip(const Lip& lip, const Eigen::Vector2d& position, double angle) {
 double FootprintBoundingRadius(const Footprint& cup) {
   const detail::Core core = detail::FootprintCore(cup.lip, cup.rim);
   double r = 0.0;
-  for (const auto& p : core.points) r = std::max(r, (p - cup.lip.center()).norm());
+  for (const auto& p : core.points) {
+    r = std::max(r, (p - cup.lip.center()).norm());
+  }
   return r + core.radius;
 }
 
@@ -472,20 +566,27 @@ ConvexPiece PairExclusionZone(const Footprint& a, double angle_a, const Footprin
                               double angle_b, double gap, const PlacementOptions& options) {
   using namespace detail;
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("PlacementOptions: " + why);
-  if (!(std::isfinite(gap) && gap >= 0.0))
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("PlacementOptions: " + why);
+  }
+  if (!(std::isfinite(gap) && gap >= 0.0)) {
     throw std::invalid_argument("gap must be finite and >= 0 m (got " + std::to_string(gap) + ")");
+  }
   const Core core_a = FootprintCore(PlaceCup(a, Eigen::Vector2d::Zero(), angle_a).lip, a.rim);
   const Core core_b = FootprintCore(PlaceCup(b, Eigen::Vector2d::Zero(), angle_b).lip, b.rim);
   // C_a - C_b is the hull of the vertex differences (the cores' hulls, for concave polygons).
   std::vector<Point> differences;
-  for (const auto& p : core_a.points)
-    for (const auto& q : core_b.points)
+  for (const auto& p : core_a.points) {
+    for (const auto& q : core_b.points) {
       differences.push_back(ToPoint(p) + (CGAL::ORIGIN - ToPoint(q)));
+    }
+  }
   std::vector<Point> hull;
   CGAL::convex_hull_2(differences.begin(), differences.end(), std::back_inserter(hull));
   Core zone;
-  for (const auto& p : hull) zone.points.push_back(ToEigen(p));
+  for (const auto& p : hull) {
+    zone.points.push_back(ToEigen(p));
+  }
   const double grow = core_a.radius + core_b.radius + gap;
   const Polygon polygon = GrownCore(zone, grow, grow > 0.0 ? DiscSides(grow, options) : 0, 0.0);
   return MakePiece(std::vector<Point>(polygon.vertices_begin(), polygon.vertices_end()));
@@ -495,12 +596,19 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
                                        double margin, const PlacementOptions& options) {
   using namespace detail;
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("PlacementOptions: " + why);
-  if (!(std::isfinite(margin) && margin >= 0.0))
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("PlacementOptions: " + why);
+  }
+  if (!(std::isfinite(margin) && margin >= 0.0)) {
     throw std::invalid_argument("margin must be finite and >= 0 m (got " + std::to_string(margin) +
                                 ")");
-  if (!std::isfinite(angle)) throw std::invalid_argument("angle must be finite");
-  if (face.outer.size() < 3) throw std::invalid_argument("face outline needs >= 3 vertices");
+  }
+  if (!std::isfinite(angle)) {
+    throw std::invalid_argument("angle must be finite");
+  }
+  if (face.outer.size() < 3) {
+    throw std::invalid_argument("face outline needs >= 3 vertices");
+  }
 
   // The footprint with the margin, reference point at the origin, turned by the angle.
   const Footprint at_origin = PlaceCup(cup, Eigen::Vector2d::Zero(), angle);
@@ -519,9 +627,13 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
   // ring (-) S: the holes of (frame \ ring) (+) (-S), the frame well clear of everything.
   auto inset = [&](const Ring& ring) {
     Eigen::AlignedBox2d ring_box;
-    for (const auto& v : ring) ring_box.extend(v);
+    for (const auto& v : ring) {
+      ring_box.extend(v);
+    }
     double reach = 0.0;
-    for (const auto& v : minus_s.container()) reach = std::max(reach, ToEigen(v).norm());
+    for (const auto& v : minus_s.container()) {
+      reach = std::max(reach, ToEigen(v).norm());
+    }
     const Eigen::Vector2d pad = Eigen::Vector2d::Constant(2.0 * reach + ring_box.diagonal().norm());
     const Eigen::Vector2d lo = ring_box.min() - pad, hi = ring_box.max() + pad;
     const Ring frame = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
@@ -539,7 +651,9 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
     return inside;
   };
   Eigen::AlignedBox2d box;
-  for (const auto& v : face.outer) box.extend(v);
+  for (const auto& v : face.outer) {
+    box.extend(v);
+  }
   PolygonSet allowed = inset(face.outer);
   const auto face_size = box.sizes();
   auto footprint_size = [&] {
@@ -573,10 +687,12 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
 
   // Minus every hole and keep-out grown by -S.
   std::vector<PolygonWithHoles> blocked;
-  for (const auto& h : face.holes)
+  for (const auto& h : face.holes) {
     blocked.push_back(CGAL::minkowski_sum_2(CounterClockwise(h), minus_s));
-  for (const auto& k : face.keep_outs)
+  }
+  for (const auto& k : face.keep_outs) {
     blocked.push_back(CGAL::minkowski_sum_2(CounterClockwise(k), minus_s));
+  }
   if (!blocked.empty()) {
     PolygonSet obstacles;
     obstacles.join(blocked.begin(), blocked.end());
@@ -600,8 +716,9 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
       area += h->area();  // negative: holes are clockwise
     }
     region.components.push_back(std::move(component));
-    for (const auto& piece : MergedConvexPieces(part, options.merge_pieces))
+    for (const auto& piece : MergedConvexPieces(part, options.merge_pieces)) {
       region.pieces.push_back(MakePiece(piece));
+    }
   }
   // Largest first: the optimiser tries the roomiest pieces before the slivers along curves.
   std::stable_sort(region.pieces.begin(), region.pieces.end(),
@@ -610,9 +727,10 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
   std::ostringstream msg;
   msg << region.components.size() << " component(s), " << region.pieces.size()
       << " convex piece(s), area " << region.area * 1e6 << " mm^2";
-  if (region.disc_sides > 0)
+  if (region.disc_sides > 0) {
     msg << "; disc as a " << region.disc_sides << "-gon (excess " << Mm(region.polygon_excess)
         << ")";
+  }
   region.message = msg.str();
   return region;
 }
@@ -620,19 +738,30 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
 LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, double margin,
                         double gap) {
   using namespace detail;
-  if (!(std::isfinite(margin) && margin >= 0.0 && std::isfinite(gap) && gap >= 0.0))
+  if (!(std::isfinite(margin) && margin >= 0.0 && std::isfinite(gap) && gap >= 0.0)) {
     throw std::invalid_argument("margin and gap must be finite and >= 0 m");
-  if (face.outer.size() < 3) throw std::invalid_argument("face outline needs >= 3 vertices");
+  }
+  if (face.outer.size() < 3) {
+    throw std::invalid_argument("face outline needs >= 3 vertices");
+  }
   Eigen::AlignedBox2d box;
-  for (const auto& v : face.outer) box.extend(v);
+  for (const auto& v : face.outer) {
+    box.extend(v);
+  }
   const double scale = box.diagonal().norm();
 
   const Shape outer = MakeShape(face.outer);
   std::vector<Shape> holes, keep_outs;
-  for (const auto& h : face.holes) holes.push_back(MakeShape(h));
-  for (const auto& k : face.keep_outs) keep_outs.push_back(MakeShape(k));
+  for (const auto& h : face.holes) {
+    holes.push_back(MakeShape(h));
+  }
+  for (const auto& k : face.keep_outs) {
+    keep_outs.push_back(MakeShape(k));
+  }
   std::optional<Shape> envelope;
-  if (face.envelope.size() >= 3) envelope = MakeShape(face.envelope);
+  if (face.envelope.size() >= 3) {
+    envelope = MakeShape(face.envelope);
+  }
   std::vector<Shape> cores;
   std::vector<double> radii;
   for (const auto& cup : cups) {
@@ -652,7 +781,9 @@ LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, do
     check.cup_clearance[i] = std::min(check.cup_clearance[i], r.clearance);
     check.cup_clearance[j] = std::min(check.cup_clearance[j], r.clearance);
     check.worst_clearance = std::min(check.worst_clearance, r.clearance);
-    if (!r.violated) return;
+    if (!r.violated) {
+      return;
+    }
     check.feasible = false;
     std::string sentence;
     if (i == j) {
@@ -672,19 +803,24 @@ LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, do
   };
   for (size_t i = 0; i < cups.size(); ++i) {
     record(Relate(cores[i], radii[i], outer, 0.0, margin, true, scale), i, i, "the outline");
-    for (size_t k = 0; k < holes.size(); ++k)
+    for (size_t k = 0; k < holes.size(); ++k) {
       record(Relate(cores[i], radii[i], holes[k], 0.0, margin, false, scale), i, i,
              "hole " + std::to_string(k));
-    for (size_t k = 0; k < keep_outs.size(); ++k)
+    }
+    for (size_t k = 0; k < keep_outs.size(); ++k) {
       record(Relate(cores[i], radii[i], keep_outs[k], 0.0, margin, false, scale), i, i,
              "keep-out " + std::to_string(k));
-    if (envelope)
+    }
+    if (envelope) {
       record(Relate(cores[i], radii[i], *envelope, 0.0, margin, true, scale), i, i,
              "the gripper envelope");
+    }
   }
-  for (size_t i = 0; i < cups.size(); ++i)
-    for (size_t j = i + 1; j < cups.size(); ++j)
+  for (size_t i = 0; i < cups.size(); ++i) {
+    for (size_t j = i + 1; j < cups.size(); ++j) {
       record(Relate(cores[i], radii[i], cores[j], radii[j], gap, false, scale), i, j, {});
+    }
+  }
   return check;
 }
 
@@ -692,11 +828,15 @@ LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, do
 MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes) {
   using detail::CounterClockwise;
   const detail::Polygon outline = CounterClockwise(outer);
-  if (!outline.is_simple()) throw GeometryError("SubtractHoles: the outline is not simple");
+  if (!outline.is_simple()) {
+    throw GeometryError("SubtractHoles: the outline is not simple");
+  }
   detail::PolygonSet set(outline);
   for (const Ring& h : holes) {
     const detail::Polygon p = CounterClockwise(h);
-    if (!p.is_simple()) throw GeometryError("SubtractHoles: a hole is not simple");
+    if (!p.is_simple()) {
+      throw GeometryError("SubtractHoles: a hole is not simple");
+    }
     set.difference(p);
   }
   std::vector<detail::PolygonWithHoles> parts;
@@ -706,15 +846,19 @@ MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes) 
   double best = -1.0;
   for (const auto& part : parts) {
     double area = CGAL::to_double(part.outer_boundary().area());
-    for (auto h = part.holes_begin(); h != part.holes_end(); ++h)
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
       area -= std::abs(CGAL::to_double(h->area()));
+    }
     out.total_area += area;
-    if (area <= best) continue;
+    if (area <= best) {
+      continue;
+    }
     best = area;
     out.largest = Face{};
     out.largest.outer = detail::ToRing(part.outer_boundary());
-    for (auto h = part.holes_begin(); h != part.holes_end(); ++h)
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
       out.largest.holes.push_back(detail::ToRing(*h));
+    }
   }
   // The exact result rounded to doubles: where a cut passes within rounding error of a drawn
   // vertex it leaves an edge of about 1e-15 of the part's size, and rounding may turn it across
@@ -723,13 +867,20 @@ MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes) 
   auto drop_close = [snap](Ring& ring) {
     Ring kept;
     kept.reserve(ring.size());
-    for (const Eigen::Vector2d& v : ring)
-      if (kept.empty() || (v - kept.back()).norm() > snap) kept.push_back(v);
-    while (kept.size() > 1 && (kept.front() - kept.back()).norm() <= snap) kept.pop_back();
+    for (const Eigen::Vector2d& v : ring) {
+      if (kept.empty() || (v - kept.back()).norm() > snap) {
+        kept.push_back(v);
+      }
+    }
+    while (kept.size() > 1 && (kept.front() - kept.back()).norm() <= snap) {
+      kept.pop_back();
+    }
     ring = std::move(kept);
   };
   drop_close(out.largest.outer);
-  for (Ring& h : out.largest.holes) drop_close(h);
+  for (Ring& h : out.largest.holes) {
+    drop_close(h);
+  }
   std::erase_if(out.largest.holes, [](const Ring& h) { return h.size() < 3; });
   out.area = std::max(best, 0.0);
   return out;

@@ -32,8 +32,9 @@ bool InsideRing(const Ring& ring, const Eigen::Vector2d& p) {
     const Eigen::Vector2d& a = ring[i];
     const Eigen::Vector2d& b = ring[j];
     if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
       inside = !inside;
+    }
   }
   return inside;
 }
@@ -48,9 +49,12 @@ std::vector<Eigen::Vector2d> ClipConvexPolygon(const std::vector<Eigen::Vector2d
     const Eigen::Vector2d& p = poly[i];
     const Eigen::Vector2d& q = poly[(i + 1) % k];
     const double fp = n.dot(p) - c, fq = n.dot(q) - c;
-    if (fp <= 0.0) out.push_back(p);
-    if ((fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0))
+    if (fp <= 0.0) {
+      out.push_back(p);
+    }
+    if ((fp < 0.0 && fq > 0.0) || (fp > 0.0 && fq < 0.0)) {
       out.push_back(p + (fp / (fp - fq)) * (q - p));
+    }
   }
   return out;
 }
@@ -66,18 +70,23 @@ bool SegmentEnters(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector
   for (std::size_t i = 0; i < k && t0 <= t1; ++i) {
     const Eigen::Vector2d e = poly[(i + 1) % k] - poly[i];
     const double len = e.norm();
-    if (len == 0.0) continue;
+    if (len == 0.0) {
+      continue;
+    }
     const Eigen::Vector2d n(e.y() / len, -e.x() / len);  // outward
     const double c = n.dot(poly[i]) - tol;
     const double fa = n.dot(a) - c, fd = n.dot(d);
     if (fd == 0.0) {
-      if (fa > 0.0) return false;
+      if (fa > 0.0) {
+        return false;
+      }
     } else {
       const double t = -fa / fd;
-      if (fd > 0.0)
+      if (fd > 0.0) {
         t1 = std::min(t1, t);
-      else
+      } else {
         t0 = std::max(t0, t);
+      }
     }
   }
   return t0 < t1;
@@ -98,7 +107,9 @@ RegionBoundary::RegionBoundary(const PlacementRegion& region) {
       }
     };
     add(comp.outer);
-    for (const auto& h : comp.holes) add(h);
+    for (const auto& h : comp.holes) {
+      add(h);
+    }
     first_.push_back(static_cast<int>(from_.size()));
     boxes_.push_back(box);
     all.extend(box);
@@ -109,12 +120,20 @@ RegionBoundary::RegionBoundary(const PlacementRegion& region) {
 
 int RegionBoundary::ComponentOf(const Eigen::Vector2d& p) const {
   for (int c = 0; c < num_components(); ++c) {
-    if (!boxes_[c].contains(p)) continue;
+    if (!boxes_[c].contains(p)) {
+      continue;
+    }
     const RegionComponent& comp = components_[c];
-    if (!InsideRing(comp.outer, p)) continue;
+    if (!InsideRing(comp.outer, p)) {
+      continue;
+    }
     bool in_hole = false;
-    for (const auto& h : comp.holes) in_hole = in_hole || InsideRing(h, p);
-    if (!in_hole) return c;
+    for (const auto& h : comp.holes) {
+      in_hole = in_hole || InsideRing(h, p);
+    }
+    if (!in_hole) {
+      return c;
+    }
   }
   return -1;
 }
@@ -130,8 +149,12 @@ double RegionBoundary::SignedDistance(const Eigen::Vector2d& p, Eigen::Vector2d*
       q = r;
     }
   }
-  if (nearest) *nearest = q;
-  if (!std::isfinite(best)) return -kInf;
+  if (nearest) {
+    *nearest = q;
+  }
+  if (!std::isfinite(best)) {
+    return -kInf;
+  }
   const double d = std::sqrt(best);
   return ComponentOf(p) >= 0 ? d : -d;
 }
@@ -139,7 +162,9 @@ double RegionBoundary::SignedDistance(const Eigen::Vector2d& p, Eigen::Vector2d*
 GrownPiece GrowConvexPiece(const RegionBoundary& boundary, const Eigen::Vector2d& seed) {
   GrownPiece out;
   const int c = boundary.ComponentOf(seed);
-  if (c < 0) return out;
+  if (c < 0) {
+    return out;
+  }
   const double tol = 1e-12 * boundary.scale();
   // The component's box, a little enlarged, clipped edge by edge (nearest first).
   const Eigen::AlignedBox2d& box = boundary.box(c);
@@ -150,12 +175,15 @@ GrownPiece GrowConvexPiece(const RegionBoundary& boundary, const Eigen::Vector2d
   std::vector<Eigen::Vector2d> touch;
   using Item = std::pair<double, int>;
   std::vector<Item> heap;
-  for (int e = boundary.first(c); e < boundary.first(c + 1); ++e)
+  for (int e = boundary.first(c); e < boundary.first(c + 1); ++e) {
     heap.emplace_back((NearestOnSegment(seed, boundary.from(e), boundary.to(e)) - seed).norm(), e);
+  }
   std::make_heap(heap.begin(), heap.end(), std::greater<>());
   auto radius = [&] {
     double r = 0.0;
-    for (const auto& v : poly) r = std::max(r, (v - seed).norm());
+    for (const auto& v : poly) {
+      r = std::max(r, (v - seed).norm());
+    }
     return r;
   };
   double reach = radius();
@@ -163,10 +191,14 @@ GrownPiece GrowConvexPiece(const RegionBoundary& boundary, const Eigen::Vector2d
     std::pop_heap(heap.begin(), heap.end(), std::greater<>());
     const auto [d, e] = heap.back();
     heap.pop_back();
-    if (d > reach) break;  // every edge left is farther than any point of the piece
+    if (d > reach) {
+      break;  // every edge left is farther than any point of the piece
+    }
     const Eigen::Vector2d& a = boundary.from(e);
     const Eigen::Vector2d& b = boundary.to(e);
-    if (!SegmentEnters(poly, a, b, tol)) continue;
+    if (!SegmentEnters(poly, a, b, tol)) {
+      continue;
+    }
     const Eigen::Vector2d q = NearestOnSegment(seed, a, b);
     Eigen::Vector2d n = q - seed;
     if (n.norm() <= tol) {
@@ -174,16 +206,23 @@ GrownPiece GrowConvexPiece(const RegionBoundary& boundary, const Eigen::Vector2d
     }
     n.normalize();
     poly = ClipConvexPolygon(poly, n, n.dot(q));
-    if (poly.size() < 3) return out;
+    if (poly.size() < 3) {
+      return out;
+    }
     lines.emplace_back(n, n.dot(q));
     touch.push_back(q);
     reach = radius();
   }
   // Drop repeated and collinear vertices, then one row per edge with the line that made it.
   std::vector<Eigen::Vector2d> clean;
-  for (const auto& v : poly)
-    if (clean.empty() || (v - clean.back()).norm() > tol) clean.push_back(v);
-  while (clean.size() > 1 && (clean.front() - clean.back()).norm() <= tol) clean.pop_back();
+  for (const auto& v : poly) {
+    if (clean.empty() || (v - clean.back()).norm() > tol) {
+      clean.push_back(v);
+    }
+  }
+  while (clean.size() > 1 && (clean.front() - clean.back()).norm() <= tol) {
+    clean.pop_back();
+  }
   bool changed = true;
   while (changed && clean.size() >= 3) {
     changed = false;
@@ -197,7 +236,9 @@ GrownPiece GrowConvexPiece(const RegionBoundary& boundary, const Eigen::Vector2d
       }
     }
   }
-  if (clean.size() < 3) return out;
+  if (clean.size() < 3) {
+    return out;
+  }
   const int k = static_cast<int>(clean.size());
   ConvexPiece& piece = out.piece;
   piece.a.resize(k, 2);
@@ -211,12 +252,13 @@ GrownPiece GrowConvexPiece(const RegionBoundary& boundary, const Eigen::Vector2d
     // The touching point of the line this edge lies on; the box's own sides touch nothing
     // (they are never active: the component lies inside them).
     Eigen::Vector2d t(kInf, kInf);
-    for (std::size_t l = 0; l < lines.size(); ++l)
+    for (std::size_t l = 0; l < lines.size(); ++l) {
       if (std::abs(lines[l].first.dot(clean[i]) - lines[l].second) <= 1e3 * tol &&
           lines[l].first.dot(n) > 1.0 - 1e-9) {
         t = touch[l];
         break;
       }
+    }
     out.touch.push_back(t);
   }
   piece.vertices = std::move(clean);

@@ -22,7 +22,9 @@ void WriteFileAtomically(const std::filesystem::path& file, const std::string& b
   // POSIX calls rather than a stream: each failure keeps its errno (ENOSPC, EFBIG, EDQUOT, EIO)
   // for the message, and fsync makes the data durable before the rename publishes it.
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) fail(std::strerror(errno));
+  if (fd < 0) {
+    fail(std::strerror(errno));
+  }
   auto abandon = [&](int error) {
     ::close(fd);
     ::unlink(tmp.c_str());
@@ -30,11 +32,17 @@ void WriteFileAtomically(const std::filesystem::path& file, const std::string& b
   };
   for (std::size_t done = 0; done < bytes.size();) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) abandon(n < 0 ? errno : EIO);
+    if (n < 0 && errno == EINTR) {
+      continue;
+    }
+    if (n <= 0) {
+      abandon(n < 0 ? errno : EIO);
+    }
     done += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) abandon(errno);
+  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) {
+    abandon(errno);
+  }
   if (::close(fd) != 0) {
     const int error = errno;
     ::unlink(tmp.c_str());

@@ -19,10 +19,11 @@ constexpr double kTableAtmosphere = 101325.0;  // Pa
 std::string SizeText(const Eigen::Vector2d& size_m) {
   char buf[64];
   const Eigen::Vector2d mm = size_m * 1000.0;
-  if (std::abs(mm.x() - mm.y()) < 1e-9)
+  if (std::abs(mm.x() - mm.y()) < 1e-9) {
     std::snprintf(buf, sizeof buf, "%g", mm.x());
-  else
+  } else {
     std::snprintf(buf, sizeof buf, "%g x %g", mm.x(), mm.y());
+  }
   return buf;
 }
 
@@ -33,8 +34,11 @@ Eigen::Vector2d OuterSize(const Cup& cup) {
 }  // namespace
 
 const CatalogEntry* Catalog::Find(const std::string& id) const {
-  for (const auto& e : entries)
-    if (e.id == id) return &e;
+  for (const auto& e : entries) {
+    if (e.id == id) {
+      return &e;
+    }
+  }
   return nullptr;
 }
 

@@ -76,14 +76,17 @@ std::string Format(const char* fmt, double v) {
   std::snprintf(buf, sizeof buf, fmt, v);
   // No "-0.0" for a value that rounds to zero.
   const std::string text = buf;
-  if (text.starts_with('-') && text.find_first_not_of("-0.") == std::string::npos)
+  if (text.starts_with('-') && text.find_first_not_of("-0.") == std::string::npos) {
     return text.substr(1);
+  }
   return text;
 }
 
 // A number that may be infinite, for the title.
 std::string FormatLevel(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isinf(v)) {
+    return v > 0 ? "inf" : "-inf";
+  }
   return Format("%.3f", v);
 }
 
@@ -116,7 +119,9 @@ void LineTo(cairo_t* cr, const View& v, const Vec& p) {
 // A filled arrowhead with its tip at (x, y) pointing along (dx, dy) (px, any length).
 void ArrowHead(cairo_t* cr, double x, double y, double dx, double dy, double len) {
   const double n = std::hypot(dx, dy);
-  if (!(n > 0)) return;
+  if (!(n > 0)) {
+    return;
+  }
   dx /= n;
   dy /= n;
   const double w = 0.38 * len;
@@ -229,8 +234,9 @@ Axis MmAxis(double lo, double hi, double step) {
   axis.hi = hi * 1e3;
   axis.step = step * 1e3;
   const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
-  for (double k = first; k <= last && axis.ticks.size() < 200; k += 1.0)
+  for (double k = first; k <= last && axis.ticks.size() < 200; k += 1.0) {
     axis.ticks.push_back(k * axis.step);
+  }
   return axis;
 }
 
@@ -274,15 +280,22 @@ Scene MakeScene(const Gripper& gripper, const CaseResult& result,
   }
   s.size = std::max((s.lips_hi - s.lips_lo).maxCoeff(), 1e-9);
   s.p_abs_max = std::max(std::abs(p_min), std::abs(p_max));
-  if (!std::isfinite(s.p_abs_max)) s.p_abs_max = 0.0;
+  if (!std::isfinite(s.p_abs_max)) {
+    s.p_abs_max = 0.0;
+  }
   s.any_negative = p_min < 0.0;
   double smallest_cup = kInf;
-  for (const Cup& cup : cups) smallest_cup = std::min(smallest_cup, cup.lip.Radius());
+  for (const Cup& cup : cups) {
+    smallest_cup = std::min(smallest_cup, cup.lip.Radius());
+  }
   const double reach =
       std::min(options.fence_fraction * s.size, options.fence_cup_fraction * smallest_cup);
   s.scale = s.p_abs_max > 0.0 ? reach / s.p_abs_max : 0.0;
-  for (auto& fence : s.fences)
-    for (auto& f : fence) f.tip = f.base + s.scale * f.p * f.normal;
+  for (auto& fence : s.fences) {
+    for (auto& f : fence) {
+      f.tip = f.base + s.scale * f.p * f.normal;
+    }
+  }
   s.p_max_point.tip = s.p_max_point.base + s.scale * s.p_max_point.p * s.p_max_point.normal;
   s.p_hi = p_max > 0.0 && std::isfinite(p_max) ? p_max : 1.0;
   // The bar spans the pressures there are, down to zero for one of about constant pressure.
@@ -296,11 +309,15 @@ Scene MakeScene(const Gripper& gripper, const CaseResult& result,
 std::optional<Vec> Crossing(const Vec& a0, const Vec& a1, const Vec& b0, const Vec& b1) {
   const Vec r = a1 - a0, q = b1 - b0;
   const double d = r.x() * q.y() - r.y() * q.x();
-  if (d == 0.0) return std::nullopt;
+  if (d == 0.0) {
+    return std::nullopt;
+  }
   const Vec w = b0 - a0;
   const double t = (w.x() * q.y() - w.y() * q.x()) / d;
   const double u = (w.x() * r.y() - w.y() * r.x()) / d;
-  if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0) return std::nullopt;
+  if (t < 0.0 || t > 1.0 || u < 0.0 || u > 1.0) {
+    return std::nullopt;
+  }
   return a0 + t * r;
 }
 
@@ -317,24 +334,32 @@ std::vector<std::pair<Vec, double>> FenceOutline(const std::vector<FencePoint>& 
   for (int c = 0; c < n; ++c) {
     const FencePoint& a = fence[c];
     const FencePoint& b = fence[(c + 1) % n];
-    if (a.base != b.base || a.normal.dot(b.normal) > std::cos(kPi / kFenceCornerSteps) + 1e-9)
+    if (a.base != b.base || a.normal.dot(b.normal) > std::cos(kPi / kFenceCornerSteps) + 1e-9) {
       continue;  // not a corner, or one with a round join
+    }
     bool found = false;
-    for (int di = 1; di <= window && !found; ++di)
+    for (int di = 1; di <= window && !found; ++di) {
       for (int dj = 1; dj <= window && !found; ++dj) {
         const int i = c - di + n, j = c + dj;  // segments i and j, on either side of c
         const auto si = seg(i), sj = seg(j);
         if (const auto x = Crossing(si[0], si[1], sj[0], sj[1])) {
-          for (int k = i + 1; k <= j; ++k) cut[k % n] = true;
+          for (int k = i + 1; k <= j; ++k) {
+            cut[k % n] = true;
+          }
           crossing_after[i % n] = *x;
           found = true;
         }
       }
+    }
   }
   std::vector<std::pair<Vec, double>> out;
   for (int k = 0; k < n; ++k) {
-    if (!cut[k]) out.emplace_back(fence[k].tip, fence[k].p);
-    if (crossing_after[k]) out.emplace_back(*crossing_after[k], fence[k].p);
+    if (!cut[k]) {
+      out.emplace_back(fence[k].tip, fence[k].p);
+    }
+    if (crossing_after[k]) {
+      out.emplace_back(*crossing_after[k], fence[k].p);
+    }
   }
   return out;
 }
@@ -345,7 +370,9 @@ std::vector<std::pair<Vec, double>> FenceOutline(const std::vector<FencePoint>& 
 void DrawFence(cairo_t* cr, const View& v, const Scene& s, const std::vector<FencePoint>& fence,
                double lw) {
   const std::size_t n = fence.size();
-  if (n < 2) return;
+  if (n < 2) {
+    return;
+  }
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   auto quad = [&](const Vec& b0, const Vec& t0, const Vec& t1, const Vec& b1, double p) {
     MoveTo(cr, v, b0);
@@ -378,8 +405,12 @@ void DrawFence(cairo_t* cr, const View& v, const Scene& s, const std::vector<Fen
   double run = 1e9;
   for (std::size_t i = 0; i < n; ++i) {
     const FencePoint& f = fence[i];
-    if (i > 0) run += (f.base - fence[i - 1].base).norm() * v.px_per_m;
-    if (run < 11.0) continue;
+    if (i > 0) {
+      run += (f.base - fence[i - 1].base).norm() * v.px_per_m;
+    }
+    if (run < 11.0) {
+      continue;
+    }
     run = 0.0;
     MoveTo(cr, v, f.base);
     LineTo(cr, v, f.tip);
@@ -399,7 +430,9 @@ void DrawFence(cairo_t* cr, const View& v, const Scene& s, const std::vector<Fen
   }
   // The lip.
   MoveTo(cr, v, fence[0].base);
-  for (std::size_t i = 1; i < n; ++i) LineTo(cr, v, fence[i].base);
+  for (std::size_t i = 1; i < n; ++i) {
+    LineTo(cr, v, fence[i].base);
+  }
   cairo_close_path(cr);
   SetColour(cr, {0, 0, 0});
   cairo_set_line_width(cr, 2.0 * lw);
@@ -413,8 +446,9 @@ struct LegendRow {
 };
 
 void RingPath(cairo_t* cr, const View& v, const Ring& ring) {
-  for (std::size_t i = 0; i < ring.size(); ++i)
+  for (std::size_t i = 0; i < ring.size(); ++i) {
     i == 0 ? MoveTo(cr, v, ring[i]) : LineTo(cr, v, ring[i]);
+  }
   cairo_close_path(cr);
 }
 
@@ -422,7 +456,9 @@ void RingPath(cairo_t* cr, const View& v, const Ring& ring) {
 void DrawFace(cairo_t* cr, const View& v, const Face& face, double lw) {
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
   RingPath(cr, v, face.outer);
-  for (const auto& h : face.holes) RingPath(cr, v, h);
+  for (const auto& h : face.holes) {
+    RingPath(cr, v, h);
+  }
   cairo_set_source_rgb(cr, 0.93, 0.93, 0.95);
   cairo_fill_preserve(cr);
   cairo_set_source_rgb(cr, 0.45, 0.45, 0.5);
@@ -456,7 +492,9 @@ void DrawRegion(cairo_t* cr, const View& v, const PlacementRegion& region, doubl
   for (const auto& c : region.components) {
     cairo_new_path(cr);
     RingPath(cr, v, c.outer);
-    for (const auto& h : c.holes) RingPath(cr, v, h);
+    for (const auto& h : c.holes) {
+      RingPath(cr, v, h);
+    }
     SetColour(cr, kRegion, kRegionAlpha);
     cairo_fill_preserve(cr);
     SetColour(cr, kRegion, 0.85);
@@ -500,11 +538,12 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   // near them. A point far away (K of an almost pure translation, a tall part's G) would
   // shrink the gripper to a dot; it is shown by an arrow at the frame's edge instead.
   Vec lo = s.lips_lo, hi = s.lips_hi;
-  for (const auto& fence : s.fences)
+  for (const auto& fence : s.fences) {
     for (const auto& f : fence) {
       lo = lo.cwiseMin(f.tip);
       hi = hi.cwiseMax(f.tip);
     }
+  }
   const Vec mid = 0.5 * (s.lips_lo + s.lips_hi);
   auto near = [&](const Vec& p) { return (p - mid).cwiseAbs().maxCoeff() <= 1.25 * s.size; };
   const Vec origin = Vec::Zero();
@@ -519,22 +558,29 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     }
   };
   include(load_at);
-  if (options.face)
+  if (options.face) {
     for (const auto& p : options.face->outer) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-  if (options.region)
-    for (const auto& c : options.region->components)
+  }
+  if (options.region) {
+    for (const auto& c : options.region->components) {
       for (const auto& p : c.outer) {
         lo = lo.cwiseMin(p);
         hi = hi.cwiseMax(p);
       }
+    }
+  }
   const bool has_k = fr.has_k() && fr.k.allFinite();
-  if (has_k) include(fr.k);
+  if (has_k) {
+    include(fr.k);
+  }
   const bool has_g = com.has_value() && com->allFinite();
   const Vec g = has_g ? Vec(com->x(), com->y()) : Vec::Zero();
-  if (has_g) include(g);
+  if (has_g) {
+    include(g);
+  }
   // Room for the load arrow and the Tz arc around their anchor.
   const Vec ft(w.force.x(), w.force.y());
   const double ft_norm = ft.norm();
@@ -543,7 +589,9 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   const bool has_ft = ft_norm > 1e-12 * std::max(w.force.norm(), 1e-300);
   const bool has_tz =
       std::abs(w.torque.z()) > 1e-12 * std::max(tz_scale, 1e-300) && std::abs(w.torque.z()) > 0.0;
-  if (has_ft) include(load_at + arrow_len * ft / ft_norm);
+  if (has_ft) {
+    include(load_at + arrow_len * ft / ft_norm);
+  }
   const double tz_r = 0.1 * s.size;
   if (has_tz) {
     include(load_at + Vec(tz_r, tz_r) * 1.3);
@@ -557,27 +605,31 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   const std::string title = "Lip pressure, load case '" + result.name + "'";
   std::string sub =
       "vl = " + FormatLevel(vacuum_level) + "   vl_min = " + FormatLevel(result.detachment.vl_min);
-  if (fr.ok())
+  if (fr.ok()) {
     sub += "   f_min = " + Format("%.3f", fr.f_min);
-  else
+  } else {
     sub += fr.status == FrictionStatus::kLipsUnloaded
                ? std::string("   f_min undefined: the lip lifts")
                : "   f_min not found (" + std::string(ToString(fr.status)) + ")";
-  if (has_k)
+  }
+  if (has_k) {
     sub += "   K = (" + Format("%.1f", fr.k.x() * 1e3) + ", " + Format("%.1f", fr.k.y() * 1e3) +
            ") mm";
-  else if (fr.ok() && fr.translation)
+  } else if (fr.ok() && fr.translation) {
     sub += "   K at infinity (translation)";
+  }
   cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
   double title_size = title_font;
   cairo_set_font_size(cr, title_size);
-  if (const double tw = TextWidth(cr, title); tw > width - 2 * pad && tw > 0)
+  if (const double tw = TextWidth(cr, title); tw > width - 2 * pad && tw > 0) {
     title_size *= std::max(0.3, (width - 2 * pad) / tw);
+  }
   cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   double sub_size = sub_font;
   cairo_set_font_size(cr, sub_size);
-  if (const double tw = TextWidth(cr, sub); tw > width - 2 * pad && tw > 0)
+  if (const double tw = TextWidth(cr, sub); tw > width - 2 * pad && tw > 0) {
     sub_size *= std::max(0.3, (width - 2 * pad) / tw);
+  }
   const double top = pad + title_size * 1.35 + sub_size * 1.5 + pad;
 
   // The right-hand panel: colour bar, fence scale and legend.
@@ -640,13 +692,19 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   }
 
   cairo_save(cr);
-  if (options.face) DrawFace(cr, v, *options.face, lw);
+  if (options.face) {
+    DrawFace(cr, v, *options.face, lw);
+  }
   cairo_rectangle(cr, v.x0, v.y0, v.x1 - v.x0, v.y1 - v.y0);
   cairo_clip(cr);
   const bool has_region = options.region && !options.region->components.empty();
-  if (has_region) DrawRegion(cr, v, *options.region, lw);
+  if (has_region) {
+    DrawRegion(cr, v, *options.region, lw);
+  }
 
-  for (const auto& fence : s.fences) DrawFence(cr, v, s, fence, lw);
+  for (const auto& fence : s.fences) {
+    DrawFence(cr, v, s, fence, lw);
+  }
 
   // Friction on the part at slip, f p t(P), every ~24 px of lip, a few px inside it.
   const bool draw_friction = options.show_friction && fr.status == FrictionStatus::kSolved &&
@@ -659,12 +717,18 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
       double run = 1e9;
       for (std::size_t i = 0; i < fence.size(); ++i) {
         const FencePoint& f = fence[i];
-        if (i > 0) run += (f.base - fence[i - 1].base).norm() * v.px_per_m;
-        if (run < 24.0 * sc || f.p <= 0.0) continue;
+        if (i > 0) {
+          run += (f.base - fence[i - 1].base).norm() * v.px_per_m;
+        }
+        if (run < 24.0 * sc || f.p <= 0.0) {
+          continue;
+        }
         run = 0.0;
         const Vec t = FrictionDirection(fr, f.base);
         const double len_px = s.scale * fr.f_min * f.p * v.px_per_m;
-        if (len_px < 4.0 * sc || t.isZero()) continue;  // too short to read
+        if (len_px < 4.0 * sc || t.isZero()) {
+          continue;  // too short to read
+        }
         friction_drawn = true;
         const auto a = v.Px(f.base - 5.0 * sc / v.px_per_m * f.normal);
         const double ex = a[0] + len_px * t.x(), ey = a[1] - len_px * t.y();
@@ -793,8 +857,12 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
              d.x() > 0 ? 1.0 : 0.0, colour, 3.0 * sc);
   };
   cairo_set_font_size(cr, mark_font);
-  if (has_k && !near(fr.k)) far_arrow(fr.k, "K", kKColour);
-  if (has_g && !near(g)) far_arrow(g, "G", kInk);
+  if (has_k && !near(fr.k)) {
+    far_arrow(fr.k, "K", kKColour);
+  }
+  if (has_g && !near(g)) {
+    far_arrow(g, "G", kInk);
+  }
   cairo_restore(cr);
 
   // Frame, ticks, labels.
@@ -813,12 +881,14 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   }
   cairo_stroke(cr);
   cairo_set_font_size(cr, tick_font);
-  for (double t : ax.ticks)
+  for (double t : ax.ticks) {
     DrawText(cr, FormatTick(t, ax), v.Px(Vec(t * 1e-3, 0))[0],
              v.y1 + tick_len + 0.4 * pad + tick_font, 0.5, false);
-  for (double t : ay.ticks)
+  }
+  for (double t : ay.ticks) {
     DrawText(cr, FormatTick(t, ay), v.x0 - tick_len - 0.5 * pad, v.Px(Vec(0, t * 1e-3))[1], 1.0,
              true);
+  }
   cairo_set_font_size(cr, label_font);
   DrawText(cr, "x (mm)", 0.5 * (v.x0 + v.x1),
            v.y1 + tick_len + 0.4 * pad + tick_font * 1.4 + label_font * 1.1, 0.5, false);
@@ -848,8 +918,9 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   auto bar_y = [&](double p) { return bar_bot - (p - s.p_lo) / (s.p_hi - s.p_lo) * bar_h; };
   const double c0 = std::max(s.c_lo, 0.0);
   cairo_pattern_t* grad = cairo_pattern_create_linear(0, bar_y(c0), 0, bar_y(s.p_hi));
-  for (std::size_t i = 0; i < kViridis.size(); ++i)
+  for (std::size_t i = 0; i < kViridis.size(); ++i) {
     cairo_pattern_add_color_stop_rgb(grad, i / 10.0, kViridis[i].r, kViridis[i].g, kViridis[i].b);
+  }
   cairo_rectangle(cr, px0, bar_y(s.p_hi), bar_w, bar_y(c0) - bar_y(s.p_hi));
   cairo_set_source(cr, grad);
   cairo_fill(cr);
@@ -869,8 +940,9 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     pa.hi = s.p_hi;
     pa.step = NiceStep(s.p_hi - s.p_lo, std::clamp(static_cast<int>(bar_h / (38.0 * sc)), 2, 8));
     for (double k = std::ceil(pa.lo / pa.step - 1e-9); k <= std::floor(pa.hi / pa.step + 1e-9);
-         k += 1.0)
+         k += 1.0) {
       pa.ticks.push_back(k * pa.step);
+    }
     cairo_set_font_size(cr, tick_font);
     for (double t : pa.ticks) {
       const double ty = crisp(bar_y(t));
@@ -931,16 +1003,17 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   }
   rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
                     cairo_pattern_t* gr = cairo_pattern_create_linear(x, 0, x + ww, 0);
-                    for (std::size_t i = 0; i < kViridis.size(); ++i)
+                    for (std::size_t i = 0; i < kViridis.size(); ++i) {
                       cairo_pattern_add_color_stop_rgb(gr, i / 10.0, kViridis[i].r, kViridis[i].g,
                                                        kViridis[i].b);
+                    }
                     cairo_rectangle(c, x, yy - 5 * sc, ww, 10 * sc);
                     cairo_set_source(c, gr);
                     cairo_fill(c);
                     cairo_pattern_destroy(gr);
                   },
                   "p > 0, drawn outward"});
-  if (s.any_negative)
+  if (s.any_negative) {
     rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
                       cairo_rectangle(c, x, yy - 5 * sc, ww, 10 * sc);
                       SetColour(c, kWarn, 0.55);
@@ -950,6 +1023,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
                       cairo_stroke(c);
                     },
                     "p < 0, inward: lip lifts"});
+  }
   auto marker_row = [&](Marker m, std::string text, double r) {
     rows.push_back({[&, m, r](cairo_t* c, double x, double yy, double ww) {
                       DrawMarker(c, m, x + 0.5 * ww, yy, r, lw);
@@ -957,17 +1031,25 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
                     std::move(text)});
   };
   marker_row(Marker::kCentroid, "cup centroid, name", marker_r);
-  if (result.p_min.cup >= 0) marker_row(Marker::kMinimum, "lowest p: lifts first", 1.2 * marker_r);
-  if (lifts_elsewhere) marker_row(Marker::kLiftsFirst, "lifts first as vl falls", marker_r);
+  if (result.p_min.cup >= 0) {
+    marker_row(Marker::kMinimum, "lowest p: lifts first", 1.2 * marker_r);
+  }
+  if (lifts_elsewhere) {
+    marker_row(Marker::kLiftsFirst, "lifts first as vl falls", marker_r);
+  }
   // A point off the plot gets its coordinates here; the arrow at the frame shows the way.
   auto off_plot = [&](const Vec& p) {
     return near(p) ? std::string()
                    : " (" + Format("%.0f", p.x() * 1e3) + ", " + Format("%.0f", p.y() * 1e3) +
                          ") mm, off the plot";
   };
-  if (has_k) marker_row(Marker::kK, "K: rotation point at slip" + off_plot(fr.k), marker_r);
-  if (has_g) marker_row(Marker::kG, "G: centre of mass on face" + off_plot(g), marker_r);
-  if (friction_drawn)
+  if (has_k) {
+    marker_row(Marker::kK, "K: rotation point at slip" + off_plot(fr.k), marker_r);
+  }
+  if (has_g) {
+    marker_row(Marker::kG, "G: centre of mass on face" + off_plot(g), marker_r);
+  }
+  if (friction_drawn) {
     rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
                       SetColour(c, {0.35, 0.35, 0.35});
                       cairo_set_line_width(c, 1.1 * lw);
@@ -977,7 +1059,8 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
                       ArrowHead(c, x + ww - 2 * sc, yy, 1, 0, 7 * sc);
                     },
                     "friction f p on the part at slip"});
-  if (has_ft)
+  }
+  if (has_ft) {
     rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
                       SetColour(c, kLoad);
                       cairo_set_line_width(c, 2.6 * lw);
@@ -988,7 +1071,8 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
                     },
                     "(Fx, Fy) = (" + Format("%.1f", w.force.x()) + ", " +
                         Format("%.1f", w.force.y()) + ") N"});
-  if (has_tz)
+  }
+  if (has_tz) {
     rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
                       const double r = 0.32 * ww;
                       const double sense = w.torque.z() > 0 ? 1.0 : -1.0;
@@ -997,10 +1081,11 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
                       // Pixel y points down: a counter-clockwise turn is a negative angle.
                       const double a0 = -0.25 * kPi, a1 = a0 - sense * 1.5 * kPi;
                       cairo_new_path(c);
-                      if (sense > 0)
+                      if (sense > 0) {
                         cairo_arc_negative(c, x + 0.5 * ww, yy, r, a0, a1);
-                      else
+                      } else {
                         cairo_arc(c, x + 0.5 * ww, yy, r, a0, a1);
+                      }
                       cairo_stroke(c);
                       const double tx = x + 0.5 * ww + r * std::cos(a1);
                       const double ty = yy + r * std::sin(a1);
@@ -1008,10 +1093,13 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
                     },
                     "Tz = " + Format("%.2f", w.torque.z()) + " N m (" +
                         (w.torque.z() > 0 ? "CCW" : "CW") + ")"});
+  }
   cairo_set_font_size(cr, legend_font);
   const double row_h = legend_font * 1.9;
   double text_w = 0;
-  for (const auto& r : rows) text_w = std::max(text_w, TextWidth(cr, r.text));
+  for (const auto& r : rows) {
+    text_w = std::max(text_w, TextWidth(cr, r.text));
+  }
   // The text shrinks (to 70 % at most) rather than run past the picture's edge.
   const double text_room = width - pad - (px0 + sym_w + 0.8 * pad) - 0.5 * pad;
   if (text_w > text_room && text_w > 0) {
@@ -1039,20 +1127,27 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
 
 bool GripperPictureOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& m) {
-    if (why) *why = m;
+    if (why) {
+      *why = m;
+    }
     return false;
   };
   const std::string side = "1 to " + std::to_string(detail::kMaxSidePx);
-  if (width_px < 1 || width_px > detail::kMaxSidePx)
+  if (width_px < 1 || width_px > detail::kMaxSidePx) {
     return fail("width_px must be " + side + ", got " + std::to_string(width_px));
-  if (height_px < 1 || height_px > detail::kMaxSidePx)
+  }
+  if (height_px < 1 || height_px > detail::kMaxSidePx) {
     return fail("height_px must be " + side + ", got " + std::to_string(height_px));
-  if (!(fence_fraction > 0.0 && fence_fraction <= 1.0))
+  }
+  if (!(fence_fraction > 0.0 && fence_fraction <= 1.0)) {
     return fail("fence_fraction must be in (0, 1], got " + Format("%g", fence_fraction));
-  if (!(fence_cup_fraction > 0.0 && fence_cup_fraction <= 10.0))
+  }
+  if (!(fence_cup_fraction > 0.0 && fence_cup_fraction <= 10.0)) {
     return fail("fence_cup_fraction must be in (0, 10], got " + Format("%g", fence_cup_fraction));
-  if (samples_per_piece < 2 || samples_per_piece > 100000)
+  }
+  if (samples_per_piece < 2 || samples_per_piece > 100000) {
     return fail("samples_per_piece must be 2 to 100000, got " + std::to_string(samples_per_piece));
+  }
   return true;
 }
 
@@ -1061,8 +1156,9 @@ void WriteGripperPicture(const std::filesystem::path& file, const Gripper& gripp
                          const std::optional<Eigen::Vector3d>& com,
                          const GripperPictureOptions& options) {
   const detail::ImageFormat format = detail::ImageFormatOf(file, "gripper picture");
-  if (std::string why; !options.IsValid(&why))
+  if (std::string why; !options.IsValid(&why)) {
     throw std::invalid_argument("gripper picture options: " + why);
+  }
   detail::WriteCairoImage(file, format, options.width_px, options.height_px, "gripper picture",
                           [&](cairo_t* cr, double w, double h) {
                             Render(cr, w, h, gripper, result, vacuum_level, com, options);

@@ -4,11 +4,16 @@ namespace holdfast {
 namespace {
 std::string Compose(const std::string& file, const std::string& field, const std::string& problem) {
   std::string s = file;
-  if (!field.empty()) s += ": field '" + field + "'";
+  if (!field.empty()) {
+    s += ": field '" + field + "'";
+  }
   s += ": " + problem;
   // One line, always.
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') {
+      c = ' ';
+    }
+  }
   return s;
 }
 }  // namespace

@@ -51,8 +51,12 @@ constexpr const char* kValidShapes =
 // Shortest text that reads back to the same double: 0.05 -> "0.05", 1e308 -> "1e+308"; whole
 // numbers of moderate size in full, 100000 rather than 1e+05.
 std::string Num(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) {
+    return "nan";
+  }
+  if (std::isinf(v)) {
+    return v > 0 ? "inf" : "-inf";
+  }
   char buf[64];
   if (std::abs(v) < 1e7 && v == std::trunc(v)) {
     std::snprintf(buf, sizeof buf, "%.0f", v);
@@ -123,20 +127,25 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
 std::string ShortReason(std::string what) {
   if (what.rfind("[json.exception.", 0) == 0) {
     const auto close = what.find("] ");
-    if (close != std::string::npos) what.erase(0, close + 2);
+    if (close != std::string::npos) {
+      what.erase(0, close + 2);
+    }
   }
   if (what.rfind("parse error", 0) == 0) {
     const auto colon = what.find(": ");
-    if (colon != std::string::npos) what.erase(0, colon + 2);
+    if (colon != std::string::npos) {
+      what.erase(0, colon + 2);
+    }
   }
   return Printable(what);
 }
 
 // The JSON document, or InputError "malformed JSON at line L, column C: reason".
 Json ParseJson(const std::string& text, const std::string& source) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(source, "",
                      "malformed JSON at line 1, column 1: empty file (expected a JSON object)");
+  }
   try {
     return Json::parse(text);
   } catch (const Json::exception& e) {
@@ -183,8 +192,9 @@ class InstanceParser {
   void WarnUnknown(const Json& obj, const std::string& path,
                    std::initializer_list<std::string_view> known) {
     for (const auto& [key, value] : obj.items()) {
-      if (std::find(known.begin(), known.end(), key) == known.end())
+      if (std::find(known.begin(), known.end(), key) == known.end()) {
         Warn("unknown field '" + Printable(Field(path, key)) + "' ignored");
+      }
     }
   }
 
@@ -196,7 +206,9 @@ class InstanceParser {
   const Json& Require(const Json& obj, const std::string& path, std::string_view key,
                       const std::string& hint = {}) {
     const Json* v = Find(obj, key);
-    if (!v) Fail(Field(path, key), "is required" + hint);
+    if (!v) {
+      Fail(Field(path, key), "is required" + hint);
+    }
     return *v;
   }
 
@@ -206,19 +218,25 @@ class InstanceParser {
 
   const Json& Object(const Json& v, const std::string& path) {
     current_ = path;
-    if (!v.is_object()) TypeError(v, path, "an object");
+    if (!v.is_object()) {
+      TypeError(v, path, "an object");
+    }
     return v;
   }
 
   const Json& Array(const Json& v, const std::string& path) {
     current_ = path;
-    if (!v.is_array()) TypeError(v, path, "an array");
+    if (!v.is_array()) {
+      TypeError(v, path, "an array");
+    }
     return v;
   }
 
   std::string String(const Json& v, const std::string& path) {
     current_ = path;
-    if (!v.is_string()) TypeError(v, path, "a string");
+    if (!v.is_string()) {
+      TypeError(v, path, "a string");
+    }
     return v.get<std::string>();
   }
 
@@ -226,33 +244,47 @@ class InstanceParser {
   double Number(const Json& v, const std::string& path, double max = kMaxFactor,
                 const std::string& unit = {}) {
     current_ = path;
-    if (!v.is_number()) TypeError(v, path, "a number");
+    if (!v.is_number()) {
+      TypeError(v, path, "a number");
+    }
     const double x = v.get<double>();
-    if (!std::isfinite(x)) Fail(path, "must be a finite number (got " + Num(x) + ")");
-    if (std::abs(x) > max)
+    if (!std::isfinite(x)) {
+      Fail(path, "must be a finite number (got " + Num(x) + ")");
+    }
+    if (std::abs(x) > max) {
       Fail(path, "is too large: magnitude at most " + Num(max) + unit + " (got " + Num(x) + ")");
+    }
     return x;
   }
 
   double Positive(const Json& v, const std::string& path, double max,
                   const std::string& unit = {}) {
     const double x = Number(v, path, std::numeric_limits<double>::max());
-    if (!(x > 0.0)) Fail(path, "must be a positive number (got " + Num(x) + ")");
-    if (x > max) Fail(path, "must be at most " + Num(max) + unit + " (got " + Num(x) + ")");
+    if (!(x > 0.0)) {
+      Fail(path, "must be a positive number (got " + Num(x) + ")");
+    }
+    if (x > max) {
+      Fail(path, "must be at most " + Num(max) + unit + " (got " + Num(x) + ")");
+    }
     return x;
   }
 
   double InRange(const Json& v, const std::string& path, double lo, double hi) {
     const double x = Number(v, path, std::numeric_limits<double>::max());
-    if (!(x >= lo && x <= hi))
+    if (!(x >= lo && x <= hi)) {
       Fail(path, "must be in [" + Num(lo) + ", " + Num(hi) + "] (got " + Num(x) + ")");
+    }
     return x;
   }
 
   double AtLeast(const Json& v, const std::string& path, double lo, double max) {
     const double x = Number(v, path, std::numeric_limits<double>::max());
-    if (!(x >= lo)) Fail(path, "must be a number >= " + Num(lo) + " (got " + Num(x) + ")");
-    if (x > max) Fail(path, "must be at most " + Num(max) + " (got " + Num(x) + ")");
+    if (!(x >= lo)) {
+      Fail(path, "must be a number >= " + Num(lo) + " (got " + Num(x) + ")");
+    }
+    if (x > max) {
+      Fail(path, "must be at most " + Num(max) + " (got " + Num(x) + ")");
+    }
     return x;
   }
 
@@ -267,19 +299,23 @@ class InstanceParser {
   // A cup size (side, diameter, ...) in file units, returned in metres.
   double Size(const Json& v, const std::string& path) {
     const double x = Positive(v, path, kMaxLength / unit_, LengthUnitSuffix());
-    if (x * unit_ < kMinSize)
+    if (x * unit_ < kMinSize) {
       Fail(path, "is too small: at least " + Num(kMinSize / unit_) + LengthUnitSuffix() + " (got " +
                      Num(x) + ")");
+    }
     return unit_ * x;
   }
 
   // An array of exactly n elements; `form` shows the expected shape, e.g. "[x, y]".
   const Json& Tuple(const Json& v, const std::string& path, std::size_t n, std::string_view form) {
     current_ = path;
-    if (!v.is_array()) Fail(path, "expected " + std::string(form) + ", got " + v.type_name());
-    if (v.size() != n)
+    if (!v.is_array()) {
+      Fail(path, "expected " + std::string(form) + ", got " + v.type_name());
+    }
+    if (v.size() != n) {
       Fail(path, "expected " + std::string(form) + ", got an array of " + std::to_string(v.size()) +
                      " element" + (v.size() == 1 ? "" : "s"));
+    }
     return v;
   }
 
@@ -299,7 +335,9 @@ class InstanceParser {
     const Json& a = Array(v, path);
     std::vector<Eigen::Vector2d> pts;
     pts.reserve(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i) pts.push_back(Point2(a[i], Item(path, i)));
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      pts.push_back(Point2(a[i], Item(path, i)));
+    }
     return pts;
   }
 
@@ -309,8 +347,9 @@ class InstanceParser {
 
   Instance ParseRoot(const Json& root) {
     current_.clear();
-    if (!root.is_object())
+    if (!root.is_object()) {
       Fail("", std::string("expected a JSON object at the top level, got ") + root.type_name());
+    }
     WarnUnknown(
         root, "",
         {"name", "description", "units", "environment", "part", "catalog", "cups", "vacuum",
@@ -319,22 +358,44 @@ class InstanceParser {
     inst_.name = std::filesystem::path(source_).stem().string();
     if (const Json* v = Find(root, "name")) {
       inst_.name = String(*v, "name");
-      if (inst_.name.empty()) Fail("name", "must not be empty");
+      if (inst_.name.empty()) {
+        Fail("name", "must not be empty");
+      }
     }
-    if (const Json* v = Find(root, "description")) String(*v, "description");
-    if (const Json* v = Find(root, "units")) ParseUnits(*v);
-    if (const Json* v = Find(root, "environment")) ParseEnvironment(*v);
-    if (const Json* v = Find(root, "part")) ParsePart(*v);
-    if (const Json* v = Find(root, "catalog")) ParseCatalogField(*v);
-    if (const Json* v = Find(root, "cups")) ParseCups(*v);
+    if (const Json* v = Find(root, "description")) {
+      String(*v, "description");
+    }
+    if (const Json* v = Find(root, "units")) {
+      ParseUnits(*v);
+    }
+    if (const Json* v = Find(root, "environment")) {
+      ParseEnvironment(*v);
+    }
+    if (const Json* v = Find(root, "part")) {
+      ParsePart(*v);
+    }
+    if (const Json* v = Find(root, "catalog")) {
+      ParseCatalogField(*v);
+    }
+    if (const Json* v = Find(root, "cups")) {
+      ParseCups(*v);
+    }
     ParseVacuum(Find(root, "vacuum"));
     ApplyCupVacuumLevels();
-    if (const Json* v = Find(root, "safety")) ParseSafety(*v);
-    if (const Json* v = Find(root, "loads")) ParseLoads(*v);
+    if (const Json* v = Find(root, "safety")) {
+      ParseSafety(*v);
+    }
+    if (const Json* v = Find(root, "loads")) {
+      ParseLoads(*v);
+    }
     // Validated by the optimiser (a later issue); only its form is checked here.
-    if (const Json* v = Find(root, "optimize")) ParseOptimize(*v);
+    if (const Json* v = Find(root, "optimize")) {
+      ParseOptimize(*v);
+    }
     std::string why;
-    if (!inst_.hold.IsValid(&why)) Fail("", why);  // unreachable: every field checked above
+    if (!inst_.hold.IsValid(&why)) {
+      Fail("", why);  // unreachable: every field checked above
+    }
     return std::move(inst_);
   }
 
@@ -360,10 +421,12 @@ class InstanceParser {
   void ParseEnvironment(const Json& v) {
     const Json& env = Object(v, "environment");
     WarnUnknown(env, "environment", {"p_atm", "g"});
-    if (const Json* p = Find(env, "p_atm"))
+    if (const Json* p = Find(env, "p_atm")) {
       inst_.p_atm = Positive(*p, "environment.p_atm", kMaxPressure, " Pa");
-    if (const Json* g = Find(env, "g"))
+    }
+    if (const Json* g = Find(env, "g")) {
       inst_.g = Positive(*g, "environment.g", kMaxAcceleration, " m/s^2");
+    }
   }
 
   void ParsePart(const Json& v) {
@@ -373,14 +436,23 @@ class InstanceParser {
         {"mass", "com", "inertia", "friction", "face", "areal_density", "density", "thickness"});
     const Json* mass = Find(part, "mass");
     const Json* com = Find(part, "com");
-    if (mass) inst_.part.mass = Positive(*mass, "part.mass", kMaxMass, " kg");
-    if (com) inst_.part.com = Point3(*com, "part.com");
+    if (mass) {
+      inst_.part.mass = Positive(*mass, "part.mass", kMaxMass, " kg");
+    }
+    if (com) {
+      inst_.part.com = Point3(*com, "part.com");
+    }
     has_mass_ = mass != nullptr;
     has_com_ = com != nullptr;
-    if (const Json* in = Find(part, "inertia")) inst_.part.inertia = Inertia(*in, "part.inertia");
-    if (const Json* f = Find(part, "friction"))
+    if (const Json* in = Find(part, "inertia")) {
+      inst_.part.inertia = Inertia(*in, "part.inertia");
+    }
+    if (const Json* f = Find(part, "friction")) {
       inst_.hold.friction = AtLeast(*f, "part.friction", 0.0, kMaxFactor);
-    if (const Json* face = Find(part, "face")) ParseFace(*face, "part.face");
+    }
+    if (const Json* face = Find(part, "face")) {
+      ParseFace(*face, "part.face");
+    }
     ParseMaterial(part);
     inst_.has_part = has_mass_ && has_com_;
   }
@@ -393,28 +465,36 @@ class InstanceParser {
     const Json* density = Find(part, "density");
     const Json* thickness = Find(part, "thickness");
     if (!areal && !density) {
-      if (thickness) Warn("field 'part.thickness' is used only with areal_density or density");
+      if (thickness) {
+        Warn("field 'part.thickness' is used only with areal_density or density");
+      }
       return;
     }
     const std::string which = areal ? "part.areal_density" : "part.density";
-    if (areal && density)
+    if (areal && density) {
       Fail("part.density", "give either areal_density (kg/m^2) or density (kg/m^3), not both");
-    if (has_mass_ || has_com_)
+    }
+    if (has_mass_ || has_com_) {
       Fail(which, std::string("contradicts part.") + (has_mass_ ? "mass" : "com") +
                       ": give either mass and com, or the material (" + which.substr(5) +
                       " and thickness), not both");
-    if (!thickness)
+    }
+    if (!thickness) {
       Fail("part.thickness",
            "is required with " + which.substr(5) + " (the com is at -thickness/2)");
+    }
     const double t = Size(*thickness, "part.thickness");
     material_.areal_density = areal ? Positive(*areal, which, kMaxMass, " kg/m^2")
                                     : Positive(*density, which, kMaxMass, " kg/m^3") * t;
     material_.thickness = t;
     inst_.material = Instance::Material{material_.areal_density, t};
-    if (!inst_.face) return;  // a defaults file: the mass comes with each part's face
+    if (!inst_.face) {
+      return;  // a defaults file: the mass comes with each part's face
+    }
     const double mass = material_.areal_density * Area(*inst_.face);
-    if (!(mass <= kMaxMass))
+    if (!(mass <= kMaxMass)) {
       Fail(which, "gives a mass of " + Num(mass) + " kg (at most " + Num(kMaxMass) + " kg)");
+    }
     const Eigen::Vector2d c = Centroid(*inst_.face);
     inst_.part.mass = mass;
     inst_.part.com = {c.x(), c.y(), -0.5 * t};
@@ -428,16 +508,20 @@ class InstanceParser {
     for (int r = 0; r < 3; ++r) {
       const std::string row_path = Item(path, r);
       const Json& row = Tuple(rows[r], row_path, 3, "a row of 3 numbers");
-      for (int c = 0; c < 3; ++c)
+      for (int c = 0; c < 3; ++c) {
         m(r, c) = Number(row[c], Item(row_path, c), kMaxInertia, " kg m^2");
+      }
     }
     const double scale = m.cwiseAbs().maxCoeff();
-    for (int r = 0; r < 3; ++r)
-      for (int c = r + 1; c < 3; ++c)
-        if (std::abs(m(r, c) - m(c, r)) > 1e-9 * scale)
+    for (int r = 0; r < 3; ++r) {
+      for (int c = r + 1; c < 3; ++c) {
+        if (std::abs(m(r, c) - m(c, r)) > 1e-9 * scale) {
           Fail(path, "must be symmetric: [" + std::to_string(r) + "][" + std::to_string(c) +
                          "] = " + Num(m(r, c)) + " but [" + std::to_string(c) + "][" +
                          std::to_string(r) + "] = " + Num(m(c, r)));
+        }
+      }
+    }
     return 0.5 * (m + m.transpose());
   }
 
@@ -449,8 +533,12 @@ class InstanceParser {
                 {"outer", "holes", "keep_out", "dxf", "scale", "ignore_layers", "subtract_holes"});
     const Json* outer = Find(obj, "outer");
     const Json* dxf = Find(obj, "dxf");
-    if (outer && dxf) Fail(path, "give either 'outer' or 'dxf', not both");
-    if (!outer && !dxf) Fail(path, "needs 'outer' (a polygon [[x, y], ...]) or 'dxf' (a file)");
+    if (outer && dxf) {
+      Fail(path, "give either 'outer' or 'dxf', not both");
+    }
+    if (!outer && !dxf) {
+      Fail(path, "needs 'outer' (a polygon [[x, y], ...]) or 'dxf' (a file)");
+    }
     Face face;
     face.source = source_ + ": " + path;
     if (outer) {
@@ -458,19 +546,24 @@ class InstanceParser {
       if (const Json* holes = Find(obj, "holes")) {
         const std::string holes_path = Field(path, "holes");
         const Json& list = Array(*holes, holes_path);
-        for (std::size_t i = 0; i < list.size(); ++i)
+        for (std::size_t i = 0; i < list.size(); ++i) {
           face.holes.push_back(FacePolygon(list[i], Item(holes_path, i)));
+        }
       }
-      for (const char* key : {"scale", "ignore_layers", "subtract_holes"})
-        if (Find(obj, key)) Warn("field '" + Field(path, key) + "' applies only to 'dxf'");
+      for (const char* key : {"scale", "ignore_layers", "subtract_holes"}) {
+        if (Find(obj, key)) {
+          Warn("field '" + Field(path, key) + "' applies only to 'dxf'");
+        }
+      }
     } else {
       face = DxfFacePart(obj, *dxf, path);
     }
     if (const Json* keep = Find(obj, "keep_out")) {
       const std::string keep_path = Field(path, "keep_out");
       const Json& list = Array(*keep, keep_path);
-      for (std::size_t i = 0; i < list.size(); ++i)
+      for (std::size_t i = 0; i < list.size(); ++i) {
         face.keep_outs.push_back(FacePolygon(list[i], Item(keep_path, i)));
+      }
     }
     FaceCheckOptions options;
     options.max_abs_coordinate = kMaxLength;
@@ -480,7 +573,9 @@ class InstanceParser {
       const std::size_t colon = w.find(": ");
       Warn("field '" + Field(path, w.substr(0, colon)) + "'" + w.substr(colon));
     }
-    if (!check.ok()) Fail(Field(path, check.field), check.problem);
+    if (!check.ok()) {
+      Fail(Field(path, check.field), check.problem);
+    }
     inst_.face = std::move(face);
   }
 
@@ -488,14 +583,21 @@ class InstanceParser {
   Face DxfFacePart(const Json& obj, const Json& dxf, const std::string& path) {
     const std::string dxf_path = Field(path, "dxf");
     const std::string file = String(dxf, dxf_path);
-    if (file.empty()) Fail(dxf_path, "must name a file");
+    if (file.empty()) {
+      Fail(dxf_path, "must name a file");
+    }
     DxfFaceOptions options;
-    if (const Json* s = Find(obj, "scale"))
+    if (const Json* s = Find(obj, "scale")) {
       options.scale = Positive(*s, Field(path, "scale"), kMaxLength, " m");
-    if (Find(obj, "holes")) Warn("field '" + Field(path, "holes") + "' applies only to 'outer'");
+    }
+    if (Find(obj, "holes")) {
+      Warn("field '" + Field(path, "holes") + "' applies only to 'outer'");
+    }
     if (const Json* sub = Find(obj, "subtract_holes")) {
       current_ = Field(path, "subtract_holes");
-      if (!sub->is_boolean()) TypeError(*sub, current_, "true or false");
+      if (!sub->is_boolean()) {
+        TypeError(*sub, current_, "true or false");
+      }
       options.subtract_holes = sub->get<bool>();
     }
     if (const Json* layers = Find(obj, "ignore_layers")) {
@@ -503,23 +605,30 @@ class InstanceParser {
       const Json& list = Array(*layers, l_path);
       for (std::size_t i = 0; i < list.size(); ++i) {
         std::string prefix = String(list[i], Item(l_path, i));
-        if (prefix.empty())
+        if (prefix.empty()) {
           Fail(Item(l_path, i), "must not be empty (it would ignore every layer)");
+        }
         options.ignored_layer_prefixes.push_back(std::move(prefix));
       }
     }
     std::filesystem::path p(file);
-    if (p.is_relative()) p = base_dir_ / p;
+    if (p.is_relative()) {
+      p = base_dir_ / p;
+    }
     std::error_code ec;
     const auto status = std::filesystem::status(p, ec);
-    if (ec || !std::filesystem::exists(status))
+    if (ec || !std::filesystem::exists(status)) {
       Fail(dxf_path, "cannot read file '" + p.string() +
                          "': " + (ec ? ec.message() : std::string("no such file")));
-    if (std::filesystem::is_directory(status))
+    }
+    if (std::filesystem::is_directory(status)) {
       Fail(dxf_path, "cannot read file '" + p.string() + "': is a directory");
+    }
     try {
       DxfFace read = ReadDxfFace(p, options);
-      for (const std::string& w : read.warnings) Warn("field '" + dxf_path + "': " + w);
+      for (const std::string& w : read.warnings) {
+        Warn("field '" + dxf_path + "': " + w);
+      }
       return std::move(read.face);
     } catch (const InputError& e) {
       Fail(dxf_path, e.what());
@@ -529,21 +638,25 @@ class InstanceParser {
   // At least three [x, y] points, in metres.
   Ring FacePolygon(const Json& v, const std::string& path) {
     auto pts = Points(v, path);
-    if (pts.size() < 3)
+    if (pts.size() < 3) {
       Fail(path, "a polygon needs at least 3 points (got " + std::to_string(pts.size()) + ")");
+    }
     return pts;
   }
 
   void ParseCups(const Json& v) {
     const Json& cups = Array(v, "cups");
     inst_.cups.reserve(cups.size());
-    for (std::size_t i = 0; i < cups.size(); ++i)
+    for (std::size_t i = 0; i < cups.size(); ++i) {
       inst_.cups.push_back(ParseCup(cups[i], Item("cups", i)));
+    }
   }
 
   Cup ParseCup(const Json& v, const std::string& path) {
     const Json& obj = Object(v, path);
-    if (const Json* id = Find(obj, "catalog")) return CatalogCup(obj, *id, path);
+    if (const Json* id = Find(obj, "catalog")) {
+      return CatalogCup(obj, *id, path);
+    }
     const Json& shape_json =
         Require(obj, path, "shape", std::string(" (valid: ") + kValidShapes + ")");
     const std::string shape_name = String(shape_json, Field(path, "shape"));
@@ -584,12 +697,15 @@ class InstanceParser {
     if (const Json* k = Find(obj, "stiffness")) {
       const std::string k_path = Field(path, "stiffness");
       stiffness = Positive(*k, k_path, kMaxFactor);
-      if (stiffness < kMinStiffness)
+      if (stiffness < kMinStiffness) {
         Fail(k_path,
              "is too small: at least " + Num(kMinStiffness) + " (got " + Num(stiffness) + ")");
+      }
     }
     std::string name;
-    if (const Json* n = Find(obj, "name")) name = String(*n, Field(path, "name"));
+    if (const Json* n = Find(obj, "name")) {
+      name = String(*n, Field(path, "name"));
+    }
     CupVacuumLevel(obj, path);
 
     // Lip errors on a polygon are about its vertex list; on the other shapes about the cup.
@@ -597,8 +713,9 @@ class InstanceParser {
     try {
       Cup cup{MakeLip(obj, path, shape, center, angle), stiffness, std::move(name)};
       const double area = cup.lip.Area();
-      if (!(std::isfinite(area) && area > 0.0) || !(cup.lip.Radius() >= kMinSize))
+      if (!(std::isfinite(area) && area > 0.0) || !(cup.lip.Radius() >= kMinSize)) {
         Fail(lip_path, "lip is too small or degenerate (area " + Num(area) + " m^2)");
+      }
       return cup;
     } catch (const std::invalid_argument& e) {  // GeometryError
       Fail(lip_path, e.what());
@@ -608,26 +725,31 @@ class InstanceParser {
   // A cup's "center" (file units, default [0, 0]) and "angle_deg" (default 0), in m and rad.
   std::pair<Eigen::Vector2d, double> Placement(const Json& obj, const std::string& path) {
     Eigen::Vector2d center = Eigen::Vector2d::Zero();
-    if (const Json* c = Find(obj, "center")) center = Point2(*c, Field(path, "center"));
+    if (const Json* c = Find(obj, "center")) {
+      center = Point2(*c, Field(path, "center"));
+    }
     double angle = 0.0;
-    if (const Json* a = Find(obj, "angle_deg"))
+    if (const Json* a = Find(obj, "angle_deg")) {
       angle = AngleDeg(*a, Field(path, "angle_deg")) * std::numbers::pi / 180.0;
+    }
     return {center, angle};
   }
 
   // A cup's own vacuum circuit, "vacuum_level" (fraction of p_atm): remembered with the cup's
   // index and turned into Cup::vacuum_ratio once vacuum.level is known (ApplyCupVacuumLevels).
   void CupVacuumLevel(const Json& obj, const std::string& path) {
-    if (const Json* l = Find(obj, "vacuum_level"))
+    if (const Json* l = Find(obj, "vacuum_level")) {
       cup_levels_.push_back(
           {inst_.cups.size(), InRange(*l, Field(path, "vacuum_level"), 0.0, 1.0)});
+    }
   }
 
   void ApplyCupVacuumLevels() {
     for (const auto& [index, level] : cup_levels_) {
       const std::string path = Field(Item("cups", index), "vacuum_level");
-      if (!(inst_.hold.vacuum_level > 0.0))
+      if (!(inst_.hold.vacuum_level > 0.0)) {
         Fail(path, "needs vacuum.level > 0: a cup's own level is taken relative to it");
+      }
       inst_.cups[index].vacuum_ratio = level / inst_.hold.vacuum_level;
     }
   }
@@ -637,15 +759,17 @@ class InstanceParser {
   Cup CatalogCup(const Json& obj, const Json& id_json, const std::string& path) {
     const std::string id_path = Field(path, "catalog");
     const std::string id = String(id_json, id_path);
-    if (Find(obj, "shape"))
+    if (Find(obj, "shape")) {
       Fail(path, "give either 'catalog' (a catalogue cup) or 'shape' (its geometry), not both");
+    }
     WarnUnknown(obj, path, {"catalog", "center", "angle_deg", "name", "vacuum_level"});
     const Catalog& catalog = catalog_ ? *catalog_ : BuiltinCatalog();
     const CatalogEntry* entry = catalog.Find(id);
     if (!entry) {
       std::string some;
-      for (std::size_t k = 0; k < catalog.entries.size() && k < 4; ++k)
+      for (std::size_t k = 0; k < catalog.entries.size() && k < 4; ++k) {
         some += (k ? ", " : "") + catalog.entries[k].id;
+      }
       Fail(id_path, "unknown catalogue cup '" + Printable(id) + "' in " + catalog.source +
                         " (e.g. " + some + "; `holdfast catalog` lists them all)");
     }
@@ -654,7 +778,9 @@ class InstanceParser {
     const Eigen::Matrix2d q = Eigen::Rotation2Dd(angle).toRotationMatrix();
     cup.lip = cup.lip.Transformed(q, center);
     cup.name = entry->id;
-    if (const Json* n = Find(obj, "name")) cup.name = String(*n, Field(path, "name"));
+    if (const Json* n = Find(obj, "name")) {
+      cup.name = String(*n, Field(path, "name"));
+    }
     CupVacuumLevel(obj, path);
     return cup;
   }
@@ -665,8 +791,12 @@ class InstanceParser {
       case LipShape::kCircle: {
         const Json* d = Find(obj, "diameter");
         const Json* r = Find(obj, "radius");
-        if (d && r) Fail(path, "give either 'diameter' or 'radius' of a circle, not both");
-        if (!d && !r) Fail(Field(path, "diameter"), "is required for a circle (or 'radius')");
+        if (d && r) {
+          Fail(path, "give either 'diameter' or 'radius' of a circle, not both");
+        }
+        if (!d && !r) {
+          Fail(Field(path, "diameter"), "is required for a circle (or 'radius')");
+        }
         const double radius =
             d ? 0.5 * Size(*d, Field(path, "diameter")) : Size(*r, Field(path, "radius"));
         return Lip::Circle(radius, center);
@@ -683,9 +813,10 @@ class InstanceParser {
           const std::string c_path = Field(path, "corner_radius");
           const double given = Number(*c, c_path, kMaxLength / unit_, LengthUnitSuffix());
           r = given * unit_;
-          if (!(r >= 0.0 && r <= half_min * (1.0 + 1e-12)))
+          if (!(r >= 0.0 && r <= half_min * (1.0 + 1e-12))) {
             Fail(c_path, "must be in [0, min(size)/2] = [0, " + Num(half_min / unit_) + "] (got " +
                              Num(given) + ")");
+          }
           r = std::min(r, half_min);
         }
         return Lip::RoundedRectangle(size, r, center, angle);
@@ -694,9 +825,10 @@ class InstanceParser {
         const std::string lip_path = Field(path, "lip");
         const auto pts =
             Points(Require(obj, path, "lip", " for a polygon: [[x, y], ...]"), lip_path);
-        if (pts.size() < 3)
+        if (pts.size() < 3) {
           Fail(lip_path,
                "a polygon lip needs at least 3 vertices (got " + std::to_string(pts.size()) + ")");
+        }
         return Lip::Polygon(pts, center, angle);
       }
     }
@@ -712,30 +844,38 @@ class InstanceParser {
 
   void ParseVacuum(const Json* v) {
     if (!v) {
-      if (!inst_.cups.empty()) Fail("vacuum", "is required when there are cups: {\"level\": ...}");
+      if (!inst_.cups.empty()) {
+        Fail("vacuum", "is required when there are cups: {\"level\": ...}");
+      }
       return;
     }
     const Json& vac = Object(*v, "vacuum");
     WarnUnknown(vac, "vacuum", {"level", "max"});
     const Json* level = Find(vac, "level");
-    if (!level && !inst_.cups.empty())
+    if (!level && !inst_.cups.empty()) {
       Fail("vacuum.level", "is required when there are cups (a fraction of p_atm in [0, 1])");
-    if (level) inst_.hold.vacuum_level = InRange(*level, "vacuum.level", 0.0, 1.0);
+    }
+    if (level) {
+      inst_.hold.vacuum_level = InRange(*level, "vacuum.level", 0.0, 1.0);
+    }
     if (const Json* m = Find(vac, "max")) {
       inst_.vacuum_max = InRange(*m, "vacuum.max", 0.0, 1.0);
-      if (level && inst_.hold.vacuum_level > *inst_.vacuum_max)
+      if (level && inst_.hold.vacuum_level > *inst_.vacuum_max) {
         Warn("vacuum.level " + Num(inst_.hold.vacuum_level) + " is above vacuum.max " +
              Num(*inst_.vacuum_max));
+      }
     }
   }
 
   void ParseSafety(const Json& v) {
     const Json& s = Object(v, "safety");
     WarnUnknown(s, "safety", {"detach", "slip"});
-    if (const Json* d = Find(s, "detach"))
+    if (const Json* d = Find(s, "detach")) {
       inst_.hold.safety_detach = AtLeast(*d, "safety.detach", 1.0, kMaxFactor);
-    if (const Json* d = Find(s, "slip"))
+    }
+    if (const Json* d = Find(s, "slip")) {
       inst_.hold.safety_slip = AtLeast(*d, "safety.slip", 1.0, kMaxFactor);
+    }
   }
 
   void ParseLoads(const Json& v) {
@@ -748,9 +888,10 @@ class InstanceParser {
       ParseLoad(loads[i], path, i);
       for (std::size_t k = first; k < inst_.loads.size(); ++k) {
         const auto [it, fresh] = used.emplace(inst_.loads[k].name, path);
-        if (!fresh)
+        if (!fresh) {
           Fail(Field(path, "name"), "load case '" + Printable(inst_.loads[k].name) +
                                         "' is already defined by " + it->second);
+        }
       }
     }
   }
@@ -766,19 +907,26 @@ class InstanceParser {
     constexpr std::array<std::string_view, 4> kKinds = {"wrench", "pose", "sweep", "trajectory"};
     constexpr const char* kOneOf = "'wrench', 'pose', 'sweep' or 'trajectory'";
     std::vector<std::string> kinds;
-    for (const auto kind : kKinds)
-      if (Find(obj, kind)) kinds.push_back(std::string(kind));
+    for (const auto kind : kKinds) {
+      if (Find(obj, kind)) {
+        kinds.push_back(std::string(kind));
+      }
+    }
     if (kinds.empty()) {
       std::string others;
-      for (const auto& [key, value] : obj.items())
-        if (key != "name" && !IsMotionKey(key))
+      for (const auto& [key, value] : obj.items()) {
+        if (key != "name" && !IsMotionKey(key)) {
           others += (others.empty() ? "" : ", ") + ("'" + Printable(key) + "'");
+        }
+      }
       Fail(path, std::string("unknown load type: expected exactly one of ") + kOneOf +
                      (others.empty() ? std::string() : " (got " + others + ")"));
     }
     if (kinds.size() > 1) {
       std::string list = "'" + kinds[0] + "'";
-      for (std::size_t k = 1; k < kinds.size(); ++k) list += " and '" + kinds[k] + "'";
+      for (std::size_t k = 1; k < kinds.size(); ++k) {
+        list += " and '" + kinds[k] + "'";
+      }
       Fail(path, "has " + list + ": give exactly one of " + kOneOf);
     }
     WarnUnknown(obj, path,
@@ -788,25 +936,30 @@ class InstanceParser {
     std::string name = "load" + std::to_string(index);
     if (const Json* n = Find(obj, "name")) {
       name = String(*n, Field(path, "name"));
-      if (name.empty()) Fail(Field(path, "name"), "must not be empty");
+      if (name.empty()) {
+        Fail(Field(path, "name"), "must not be empty");
+      }
     }
     const std::string& kind = kinds[0];
     const std::string kind_path = Field(path, kind);
     const Json& body = *Find(obj, kind);
 
     if (kind == "wrench" || kind == "trajectory") {
-      for (const auto key : kMotionKeys)
-        if (Find(obj, key))
+      for (const auto key : kMotionKeys) {
+        if (Find(obj, key)) {
           Fail(Field(path, key),
                std::string("applies only to a 'pose' or a 'sweep' load") +
                    (kind == "trajectory" ? " (give it in each waypoint of a trajectory)" : ""));
+        }
+      }
     }
     if (kind == "wrench") {
       const Json& a = Tuple(body, kind_path, 6, "[Fx, Fy, Fz, Tx, Ty, Tz]");
       std::array<double, 6> w{};
       // N and N m: never scaled by units.length.
-      for (std::size_t k = 0; k < 6; ++k)
+      for (std::size_t k = 0; k < 6; ++k) {
         w[k] = Number(a[k], Item(kind_path, k), kMaxWrench, k < 3 ? " N" : " N m");
+      }
       LoadCase c;
       c.name = name;
       c.wrench = Wrench::FromArray(w);
@@ -857,18 +1010,27 @@ class InstanceParser {
     const Json* rpy = Find(spec, "rpy_deg");
     const Json* matrix = Find(spec, "matrix");
     std::vector<std::string> forms;
-    if (axis || angle) forms.emplace_back(angle ? "'angle_deg'" : "'axis'");
-    if (rpy) forms.emplace_back("'rpy_deg'");
-    if (matrix) forms.emplace_back("'matrix'");
-    if (forms.size() > 1)
+    if (axis || angle) {
+      forms.emplace_back(angle ? "'angle_deg'" : "'axis'");
+    }
+    if (rpy) {
+      forms.emplace_back("'rpy_deg'");
+    }
+    if (matrix) {
+      forms.emplace_back("'matrix'");
+    }
+    if (forms.size() > 1) {
       Fail(path, "has " + forms[0] + " and " + forms[1] +
                      ": give one orientation, 'angle_deg' (about 'axis'), 'rpy_deg' or 'matrix'");
+    }
     Orientation o;
     if (rpy) {
       const std::string rpy_path = Field(path, "rpy_deg");
       const Json& a = Tuple(*rpy, rpy_path, 3, "[roll, pitch, yaw] in deg");
       o.form = Orientation::Form::kRollPitchYaw;
-      for (int k = 0; k < 3; ++k) o.rpy_deg[k] = AngleDeg(a[k], Item(rpy_path, k));
+      for (int k = 0; k < 3; ++k) {
+        o.rpy_deg[k] = AngleDeg(a[k], Item(rpy_path, k));
+      }
       return o;
     }
     if (matrix) {
@@ -876,10 +1038,14 @@ class InstanceParser {
       o.matrix = RotationMatrix(*matrix, Field(path, "matrix"));
       return o;
     }
-    if (axis) o.axis = Axis(*axis, Field(path, "axis"));
+    if (axis) {
+      o.axis = Axis(*axis, Field(path, "axis"));
+    }
     const std::string angle_path = Field(path, "angle_deg");
     if (angle_swept) {
-      if (angle) Fail(angle_path, "is what this sweep varies: give 'from', 'to' and 'step' only");
+      if (angle) {
+        Fail(angle_path, "is what this sweep varies: give 'from', 'to' and 'step' only");
+      }
     } else if (angle) {
       o.angle_deg = AngleDeg(*angle, angle_path);
     } else if (required) {
@@ -898,11 +1064,14 @@ class InstanceParser {
     for (int r = 0; r < 3; ++r) {
       const std::string row_path = Item(path, r);
       const Json& row = Tuple(rows[r], row_path, 3, "a row of 3 numbers");
-      for (int c = 0; c < 3; ++c) m(r, c) = Number(row[c], Item(row_path, c));
+      for (int c = 0; c < 3; ++c) {
+        m(r, c) = Number(row[c], Item(row_path, c));
+      }
     }
     std::string why;
-    if (!IsRotation(m, 1e-6, &why))
+    if (!IsRotation(m, 1e-6, &why)) {
       Fail(path, "is not a rotation matrix: it " + why + " (gripper frame to world)");
+    }
     return m;
   }
 
@@ -910,7 +1079,9 @@ class InstanceParser {
                           const std::string& unit) {
     const Json& a = Tuple(v, path, 3, form);
     Eigen::Vector3d out;
-    for (int k = 0; k < 3; ++k) out[k] = Number(a[k], Item(path, k), max, unit);
+    for (int k = 0; k < 3; ++k) {
+      out[k] = Number(a[k], Item(path, k), max, unit);
+    }
     return out;
   }
 
@@ -926,10 +1097,11 @@ class InstanceParser {
   // omega and alpha turn the part's inertia into a load: without it they would silently add
   // nothing.
   void RequireInertia(const std::string& path) {
-    if (inst_.part.inertia.isZero(0.0))
+    if (inst_.part.inertia.isZero(0.0)) {
       Fail(path,
            "needs part.inertia (the inertia tensor about G in gripper axes, kg m^2), which is "
            "missing or zero");
+    }
   }
 
   // The state of motion in `spec` (at `path`) with `orientation`. With `outer` (the load's
@@ -943,16 +1115,19 @@ class InstanceParser {
     auto field = [&](std::string_view key, std::string* where) -> const Json* {
       const Json* a = outer ? Find(*outer, key) : nullptr;
       const Json* b = Find(spec, key);
-      if (a && b)
+      if (a && b) {
         Fail(Field(outer_path, key), "is given twice: both here and in " + Field(path, key));
+      }
       *where = a ? Field(outer_path, key) : Field(path, key);
       return a ? a : b;
     };
     std::string where;
-    if (const Json* a = field("acceleration", &where))
+    if (const Json* a = field("acceleration", &where)) {
       m.acceleration = Vector3(*a, where, "[ax, ay, az]", kMaxAcceleration, " m/s^2");
-    if (const Json* f = field("acceleration_frame", &where))
+    }
+    if (const Json* f = field("acceleration_frame", &where)) {
       m.acceleration_frame = FrameName(*f, where);
+    }
     if (const Json* w = field("omega", &where)) {
       m.omega = Vector3(*w, where, "[wx, wy, wz]", kMaxAngularVelocity, " rad/s");
       RequireInertia(where);
@@ -961,8 +1136,12 @@ class InstanceParser {
       m.alpha = Vector3(*a, where, "[ax, ay, az]", kMaxAngularAcceleration, " rad/s^2");
       RequireInertia(where);
     }
-    if (const Json* f = field("angular_frame", &where)) m.angular_frame = FrameName(*f, where);
-    if (const Json* c = field("rotation_center", &where)) m.rotation_center = Point3(*c, where);
+    if (const Json* f = field("angular_frame", &where)) {
+      m.angular_frame = FrameName(*f, where);
+    }
+    if (const Json* c = field("rotation_center", &where)) {
+      m.rotation_center = Point3(*c, where);
+    }
     return m;
   }
 
@@ -974,13 +1153,17 @@ class InstanceParser {
     const bool angle = IsOrientationParameter(p);
     const Json* plain = Find(spec, key);
     const Json* deg = Find(spec, deg_key);
-    if (deg && !angle)
+    if (deg && !angle) {
       Fail(Field(path, deg_key), "is for an angle: give '" + std::string(key) + "' in " +
                                      std::string(SweepParameterUnit(p)) + " for '" +
                                      std::string(ToString(p)) + "'");
-    if (plain && deg) Fail(path, "has '" + std::string(key) + "' and '" + deg_key + "': give one");
-    if (!plain && !deg)
+    }
+    if (plain && deg) {
+      Fail(path, "has '" + std::string(key) + "' and '" + deg_key + "': give one");
+    }
+    if (!plain && !deg) {
       Fail(Field(path, angle && !parameter_given ? deg_key : std::string(key)), "is required");
+    }
     *where = Field(path, plain ? std::string(key) : deg_key);
     const std::string unit = " " + std::string(SweepParameterUnit(p));
     const double max = angle                                 ? kMaxAngleDeg
@@ -1014,21 +1197,29 @@ class InstanceParser {
     }
     const bool rpy_parameter = IsOrientationParameter(p) && p != SweepParameter::kAngle;
     if (p == SweepParameter::kAngle) {
-      for (const char* key : {"rpy_deg", "matrix"})
-        if (Find(spec, key))
+      for (const char* key : {"rpy_deg", "matrix"}) {
+        if (Find(spec, key)) {
           Fail(Field(kind_path, key),
                "does not go with a sweep of the angle about 'axis' (sweep "
                "'roll', 'pitch' or 'yaw' to turn an rpy_deg orientation)");
+        }
+      }
     } else if (rpy_parameter) {
-      for (const char* key : {"axis", "angle_deg", "matrix"})
-        if (Find(spec, key))
+      for (const char* key : {"axis", "angle_deg", "matrix"}) {
+        if (Find(spec, key)) {
           Fail(Field(kind_path, key), "does not go with a sweep of '" + std::string(ToString(p)) +
                                           "': give the other angles as 'rpy_deg'");
+        }
+      }
     }
     Orientation orientation = ParseOrientation(spec, kind_path, false, p == SweepParameter::kAngle);
-    if (rpy_parameter) orientation.form = Orientation::Form::kRollPitchYaw;
+    if (rpy_parameter) {
+      orientation.form = Orientation::Form::kRollPitchYaw;
+    }
     const Motion base = ParseMotion(spec, kind_path, &obj, path, orientation);
-    if (IsAngularParameter(p)) RequireInertia(p_path);
+    if (IsAngularParameter(p)) {
+      RequireInertia(p_path);
+    }
 
     std::string from_path, to_path, step_path;
     const double from = SweepBound(spec, kind_path, "from", p, parameter, &from_path);
@@ -1056,14 +1247,18 @@ class InstanceParser {
       ParseWaypoints(v, path, name);
       return;
     }
-    if (!v.is_object())
+    if (!v.is_object()) {
       TypeError(v, path, "a list of waypoints, {\"waypoints\": [...]} or {\"straight\": {...}}");
+    }
     WarnUnknown(v, path, {"waypoints", "straight"});
     const Json* waypoints = Find(v, "waypoints");
     const Json* straight = Find(v, "straight");
-    if (waypoints && straight) Fail(path, "has 'waypoints' and 'straight': give one");
-    if (!waypoints && !straight)
+    if (waypoints && straight) {
+      Fail(path, "has 'waypoints' and 'straight': give one");
+    }
+    if (!waypoints && !straight) {
       Fail(path, "needs 'waypoints' (a list of states of motion) or 'straight' (a move)");
+    }
     if (waypoints) {
       ParseWaypoints(*waypoints, Field(path, "waypoints"), name);
     } else {
@@ -1073,8 +1268,9 @@ class InstanceParser {
 
   void ParseWaypoints(const Json& v, const std::string& path, const std::string& name) {
     const Json& list = Array(v, path);
-    if (list.empty())
+    if (list.empty()) {
       Fail(path, "has no waypoints: give at least one {orientation, acceleration, omega, alpha}");
+    }
     std::vector<Waypoint> waypoints;
     waypoints.reserve(list.size());
     std::unordered_map<std::string, std::string> labels;  // label -> the waypoint that has it
@@ -1088,15 +1284,19 @@ class InstanceParser {
       if (const Json* n = Find(w, "name")) {
         const std::string n_path = Field(wp_path, "name");
         wp.label = String(*n, n_path);
-        if (wp.label.empty()) Fail(n_path, "must not be empty");
+        if (wp.label.empty()) {
+          Fail(n_path, "must not be empty");
+        }
       }
       const std::string label = wp.label.empty() ? std::to_string(i) : wp.label;
-      if (const auto [it, fresh] = labels.emplace(label, wp_path); !fresh)
+      if (const auto [it, fresh] = labels.emplace(label, wp_path); !fresh) {
         Fail(Field(wp_path, "name"),
              "waypoint '" + Printable(label) + "' is already named by " + it->second);
+      }
       // A rigid body's load depends on its accelerations, not on its velocity: checked, unused.
-      if (const Json* vel = Find(w, "velocity"))
+      if (const Json* vel = Find(w, "velocity")) {
         Vector3(*vel, Field(wp_path, "velocity"), "[vx, vy, vz]", kMaxSpeed, " m/s");
+      }
       wp.motion = ParseMotion(w, wp_path, nullptr, {}, ParseOrientation(w, wp_path, false));
       waypoints.push_back(std::move(wp));
     }
@@ -1113,8 +1313,9 @@ class InstanceParser {
     StraightMove move;
     move.from = Point3(Require(s, path, "from", ": [x, y, z]"), Field(path, "from"));
     move.to = Point3(Require(s, path, "to", ": [x, y, z]"), Field(path, "to"));
-    if (!((move.to - move.from).norm() > 0.0))
+    if (!((move.to - move.from).norm() > 0.0)) {
       Fail(Field(path, "to"), "is the same point as 'from': a straight move needs a distance");
+    }
     move.v_max = Positive(Require(s, path, "v_max"), Field(path, "v_max"), kMaxSpeed, " m/s");
     move.a_max =
         Positive(Require(s, path, "a_max"), Field(path, "a_max"), kMaxAcceleration, " m/s^2");
@@ -1122,18 +1323,22 @@ class InstanceParser {
     if (const Json* n = Find(s, "samples")) {
       const std::string n_path = Field(path, "samples");
       const double x = Number(*n, n_path, std::numeric_limits<double>::max());
-      if (!(x == std::floor(x) && x >= 2 && x <= kMaxSweepSteps))
+      if (!(x == std::floor(x) && x >= 2 && x <= kMaxSweepSteps)) {
         Fail(n_path,
              "must be a whole number in [2, " + Num(kMaxSweepSteps) + "] (got " + Num(x) + ")");
+      }
       move.samples = static_cast<int>(x);
     }
     move.orientation = ParseOrientation(s, path, false);
     const TrapezoidalProfile profile = move.Profile();
     std::string why;
-    if (!profile.IsValid(&why)) Fail(path, why);
-    if (profile.Duration() > kMaxDuration)
+    if (!profile.IsValid(&why)) {
+      Fail(path, why);
+    }
+    if (profile.Duration() > kMaxDuration) {
       Fail(path, "takes " + Num(profile.Duration()) + " s (at most " + Num(kMaxDuration) +
                      " s): check v_max and a_max");
+    }
     try {
       AddCases(ExpandStraightMove(name, inst_.part, move, inst_.g));
     } catch (const std::invalid_argument& e) {  // unreachable: the fields are checked above
@@ -1146,46 +1351,67 @@ class InstanceParser {
     current_ = path;
     if (v.is_string()) {
       const std::string s = v.get<std::string>();
-      if (s == "x") return Eigen::Vector3d::UnitX();
-      if (s == "y") return Eigen::Vector3d::UnitY();
-      if (s == "z") return Eigen::Vector3d::UnitZ();
+      if (s == "x") {
+        return Eigen::Vector3d::UnitX();
+      }
+      if (s == "y") {
+        return Eigen::Vector3d::UnitY();
+      }
+      if (s == "z") {
+        return Eigen::Vector3d::UnitZ();
+      }
       Fail(path,
            "unknown axis '" + Printable(s) + "' (valid: \"x\", \"y\", \"z\" or [ax, ay, az])");
     }
-    if (!v.is_array()) TypeError(v, path, "\"x\", \"y\", \"z\" or [ax, ay, az]");
+    if (!v.is_array()) {
+      TypeError(v, path, "\"x\", \"y\", \"z\" or [ax, ay, az]");
+    }
     const Json& a = Tuple(v, path, 3, "\"x\", \"y\", \"z\" or [ax, ay, az]");
     Eigen::Vector3d axis;
-    for (int k = 0; k < 3; ++k) axis[k] = Number(a[k], Item(path, k), kMaxLength);
+    for (int k = 0; k < 3; ++k) {
+      axis[k] = Number(a[k], Item(path, k), kMaxLength);
+    }
     // stableNorm: [1e-200, 1e-200, 0] is a direction, not zero.
     const double norm = axis.stableNorm();
-    if (!(norm > 0.0)) Fail(path, "must be a nonzero vector (got [0, 0, 0])");
+    if (!(norm > 0.0)) {
+      Fail(path, "must be a nonzero vector (got [0, 0, 0])");
+    }
     return axis / norm;
   }
 
   void AddCases(std::vector<LoadCase> cases) {
-    if (inst_.loads.size() + cases.size() > kMaxLoadCases)
+    if (inst_.loads.size() + cases.size() > kMaxLoadCases) {
       Fail("loads", "has more than " + std::to_string(kMaxLoadCases) +
                         " load cases with the sweeps expanded");
-    for (auto& c : cases) inst_.loads.push_back(std::move(c));
+    }
+    for (auto& c : cases) {
+      inst_.loads.push_back(std::move(c));
+    }
   }
 
   // optimize.count: N, "MIN..MAX" or [MIN, MAX], each in [1, 64].
   std::pair<int, int> CountRange(const Json& v, const std::string& path) {
     auto whole = [&](const Json& j, const std::string& p) {
       const double n = InRange(j, p, 1, 64);
-      if (n != std::floor(n)) Fail(p, "must be a whole number");
+      if (n != std::floor(n)) {
+        Fail(p, "must be a whole number");
+      }
       return static_cast<int>(n);
     };
     if (v.is_string()) {
       int lo = 0, hi = 0;
       std::string why;
-      if (!ParseCupCount(v.get<std::string>(), &lo, &hi, &why)) Fail(path, why);
+      if (!ParseCupCount(v.get<std::string>(), &lo, &hi, &why)) {
+        Fail(path, why);
+      }
       return {lo, hi};
     }
     if (v.is_array()) {
       const Json& a = Tuple(v, path, 2, "[MIN, MAX]");
       const int lo = whole(a[0], Item(path, 0)), hi = whole(a[1], Item(path, 1));
-      if (hi < lo) Fail(path, "MAX is below MIN");
+      if (hi < lo) {
+        Fail(path, "MAX is below MIN");
+      }
       return {lo, hi};
     }
     const int n = whole(v, path);
@@ -1199,17 +1425,23 @@ class InstanceParser {
     Instance::OptimizeSpec spec;
     if (const Json* c = Find(o, "cup")) {
       auto one = [&](const Json& j, const std::string& path) {
-        if (j.is_object() && Find(j, "vacuum_level"))
+        if (j.is_object() && Find(j, "vacuum_level")) {
           Fail(path + ".vacuum_level", "does not apply to the cup to place");
+        }
         const std::size_t levels = cup_levels_.size();
         spec.types.push_back(ParseCup(j, path));
         cup_levels_.resize(levels);
       };
       if (c->is_array()) {
-        if (c->empty()) Fail("optimize.cup", "is an empty list: give at least one cup type");
-        if (c->size() > 64) Fail("optimize.cup", "lists more than 64 cup types");
-        for (std::size_t i = 0; i < c->size(); ++i)
+        if (c->empty()) {
+          Fail("optimize.cup", "is an empty list: give at least one cup type");
+        }
+        if (c->size() > 64) {
+          Fail("optimize.cup", "lists more than 64 cup types");
+        }
+        for (std::size_t i = 0; i < c->size(); ++i) {
           one((*c)[i], "optimize.cup[" + std::to_string(i) + "]");
+        }
       } else {
         one(*c, "optimize.cup");
       }
@@ -1229,11 +1461,14 @@ class InstanceParser {
       check.max_abs_coordinate = kMaxLength;
       check.message_unit = unit_;
       const FaceCheck verdict = ValidateFace(&ring, check);
-      if (!verdict.ok()) Fail("optimize.envelope", verdict.problem);
+      if (!verdict.ok()) {
+        Fail("optimize.envelope", verdict.problem);
+      }
       spec.envelope = ring.outer;
     }
-    if (const Json* a = Find(o, "angle_step_deg"))
+    if (const Json* a = Find(o, "angle_step_deg")) {
       spec.angle_step_deg = InRange(*a, "optimize.angle_step_deg", 0, 360);
+    }
     if (const Json* ob = Find(o, "objective")) {
       const std::string name = String(*ob, "optimize.objective");
       try {
@@ -1243,10 +1478,12 @@ class InstanceParser {
              "unknown objective '" + Printable(name) + "' (valid: detach, slip, hold)");
       }
     }
-    if (const Json* m = Find(o, "margin"))
+    if (const Json* m = Find(o, "margin")) {
       spec.margin = unit_ * InRange(*m, "optimize.margin", 0, kMaxLength / unit_);
-    if (const Json* g = Find(o, "gap"))
+    }
+    if (const Json* g = Find(o, "gap")) {
       spec.gap = unit_ * InRange(*g, "optimize.gap", 0, kMaxLength / unit_);
+    }
     inst_.optimize = std::move(spec);
   }
 
@@ -1254,8 +1491,9 @@ class InstanceParser {
   void ParseCatalogField(const Json& v) {
     const std::filesystem::path file = base_dir_ / String(v, "catalog");
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
+    if (!std::filesystem::is_regular_file(file, ec)) {
       Fail("catalog", "cannot read catalogue file '" + Printable(file.string()) + "'");
+    }
     own_catalog_ = LoadCatalog(file);
     catalog_ = &own_catalog_;
   }
@@ -1272,34 +1510,53 @@ class InstanceParser {
 
  private:
   Catalog ParseCatalogRoot(const Json& root) {
-    if (!root.is_object())
+    if (!root.is_object()) {
       Fail("", std::string("expected a JSON object at the top level, got ") + root.type_name());
+    }
     WarnUnknown(root, "", {"name", "note", "units", "cups"});
     Catalog cat;
     cat.source = source_;
-    if (const Json* v = Find(root, "name")) cat.name = String(*v, "name");
-    if (const Json* v = Find(root, "note")) String(*v, "note");
-    if (const Json* v = Find(root, "units")) ParseUnits(*v);
+    if (const Json* v = Find(root, "name")) {
+      cat.name = String(*v, "name");
+    }
+    if (const Json* v = Find(root, "note")) {
+      String(*v, "note");
+    }
+    if (const Json* v = Find(root, "units")) {
+      ParseUnits(*v);
+    }
     const Json& cups = Array(Require(root, "", "cups"), "cups");
-    if (cups.empty()) Fail("cups", "the catalogue has no cups");
+    if (cups.empty()) {
+      Fail("cups", "the catalogue has no cups");
+    }
     for (std::size_t i = 0; i < cups.size(); ++i) {
       const std::string path = Item("cups", i);
       const Json& obj = Object(cups[i], path);
       const std::string id = String(Require(obj, path, "id"), Field(path, "id"));
-      if (id.empty()) Fail(Field(path, "id"), "must not be empty");
-      if (cat.Find(id)) Fail(Field(path, "id"), "cup '" + Printable(id) + "' is listed twice");
+      if (id.empty()) {
+        Fail(Field(path, "id"), "must not be empty");
+      }
+      if (cat.Find(id)) {
+        Fail(Field(path, "id"), "cup '" + Printable(id) + "' is listed twice");
+      }
       std::string family, description;
-      if (const Json* f = Find(obj, "family")) family = String(*f, Field(path, "family"));
-      if (const Json* d = Find(obj, "description"))
+      if (const Json* f = Find(obj, "family")) {
+        family = String(*f, Field(path, "family"));
+      }
+      if (const Json* d = Find(obj, "description")) {
         description = String(*d, Field(path, "description"));
+      }
       // The geometry is an instance cup's, without placement or a circuit of its own.
       Json geometry = obj;
-      for (const char* key : {"id", "family", "description", "outer_diameter", "outer_size"})
+      for (const char* key : {"id", "family", "description", "outer_diameter", "outer_size"}) {
         geometry.erase(key);
-      for (const char* key : {"center", "angle_deg", "vacuum_level", "catalog"})
-        if (geometry.contains(key))
+      }
+      for (const char* key : {"center", "angle_deg", "vacuum_level", "catalog"}) {
+        if (geometry.contains(key)) {
           Fail(Field(path, key),
                "does not belong in a catalogue entry (give it where the cup is used)");
+        }
+      }
       CatalogEntry e{id, std::move(family), std::move(description), ParseCup(geometry, path)};
       e.cup.name = id;
       e.cup.catalog_id = id;
@@ -1314,8 +1571,12 @@ class InstanceParser {
   double Rim(const Json& obj, const std::string& path, const Lip& lip) {
     const Json* od = Find(obj, "outer_diameter");
     const Json* os = Find(obj, "outer_size");
-    if (od && os) Fail(path, "give either 'outer_diameter' or 'outer_size', not both");
-    if (!od && !os) return 0.0;
+    if (od && os) {
+      Fail(path, "give either 'outer_diameter' or 'outer_size', not both");
+    }
+    if (!od && !os) {
+      return 0.0;
+    }
     const Eigen::Vector2d lip_size = lip.BoundingBox().sizes();
     Eigen::Vector2d outer;
     std::string field;
@@ -1329,9 +1590,10 @@ class InstanceParser {
       outer = {Size(a[0], Item(field, 0)), Size(a[1], Item(field, 1))};
     }
     const double rim = 0.5 * (outer - lip_size).minCoeff();
-    if (rim < 0.0)
+    if (rim < 0.0) {
       Fail(field, "is smaller than the lip (" + Num(lip_size.x() / unit_) + " x " +
                       Num(lip_size.y() / unit_) + LengthUnitSuffix() + ")");
+    }
     return rim;
   }
 
@@ -1359,10 +1621,14 @@ Instance ParseInstance(const std::string& text, const std::string& source,
 
 bool ParseCupCount(std::string_view text, int* lo, int* hi, std::string* why) {
   auto number = [](std::string_view t, int* out) {
-    if (t.empty() || t.size() > 3) return false;
+    if (t.empty() || t.size() > 3) {
+      return false;
+    }
     int v = 0;
     for (char ch : t) {
-      if (ch < '0' || ch > '9') return false;
+      if (ch < '0' || ch > '9') {
+        return false;
+      }
       v = 10 * v + (ch - '0');
     }
     *out = v;
@@ -1374,15 +1640,21 @@ bool ParseCupCount(std::string_view text, int* lo, int* hi, std::string* why) {
                 ? number(text, lo) && (*hi = *lo, true)
                 : number(text.substr(0, dots), lo) && number(text.substr(dots + 2), hi);
   if (!ok) {
-    if (why) *why = "expected N or MIN..MAX (whole numbers), got '" + shown + "'";
+    if (why) {
+      *why = "expected N or MIN..MAX (whole numbers), got '" + shown + "'";
+    }
     return false;
   }
   if (*lo < 1 || *hi > 64) {
-    if (why) *why = "cup counts must be in [1, 64], got '" + shown + "'";
+    if (why) {
+      *why = "cup counts must be in [1, 64], got '" + shown + "'";
+    }
     return false;
   }
   if (*hi < *lo) {
-    if (why) *why = "MAX is below MIN in '" + shown + "'";
+    if (why) {
+      *why = "MAX is below MIN in '" + shown + "'";
+    }
     return false;
   }
   return true;

@@ -42,14 +42,17 @@ bool IsFullCircle(const Lip& lip) {
 
 Polyline LipPolyline(const Lip& lip) {
   Polyline p;
-  for (const LipPiece& piece : lip.pieces())
+  for (const LipPiece& piece : lip.pieces()) {
     p.Add(piece.start, piece.kind == LipPiece::Kind::kArc ? std::tan(piece.sweep / 4.0) : 0.0);
+  }
   return p;
 }
 
 // Unit tangent of a piece at its start (t = 0) or end (t = 1), along the lip's direction.
 Eigen::Vector2d Tangent(const LipPiece& piece, bool at_end) {
-  if (piece.kind == LipPiece::Kind::kSegment) return (piece.end - piece.start).normalized();
+  if (piece.kind == LipPiece::Kind::kSegment) {
+    return (piece.end - piece.start).normalized();
+  }
   const double theta = piece.theta0 + (at_end ? piece.sweep : 0.0);
   const double s = piece.sweep > 0 ? 1.0 : -1.0;
   return s * Eigen::Vector2d(-std::sin(theta), std::cos(theta));
@@ -95,7 +98,9 @@ Polyline FootprintPolyline(const Lip& lip, double rim) {
     } else if ((end - next_start).norm() > 1e-15) {
       p.Add(end, 0.0);
     }
-    if (turn < -1e-12) off[j].start = next_start;
+    if (turn < -1e-12) {
+      off[j].start = next_start;
+    }
   }
   // The first vertex may have moved at a concave corner closing the chain.
   p.points[0] = kMm * off[0].start;
@@ -110,14 +115,17 @@ DL_Attributes ByLayer(const std::string& layer) {
 void WriteRing(DL_Dxf& dxf, DL_WriterA& dw, const Polyline& p, const std::string& layer) {
   const DL_Attributes attributes = ByLayer(layer);
   dxf.writePolyline(dw, DL_PolylineData(static_cast<int>(p.points.size()), 0, 0, 1), attributes);
-  for (std::size_t i = 0; i < p.points.size(); ++i)
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
     dxf.writeVertex(dw, DL_VertexData(p.points[i].x(), p.points[i].y(), 0.0, p.bulges[i]));
+  }
   dxf.writePolylineEnd(dw);
 }
 
 void WriteRing(DL_Dxf& dxf, DL_WriterA& dw, const Ring& ring, const std::string& layer) {
   Polyline p;
-  for (const Eigen::Vector2d& v : ring) p.Add(v, 0.0);
+  for (const Eigen::Vector2d& v : ring) {
+    p.Add(v, 0.0);
+  }
   WriteRing(dxf, dw, p, layer);
 }
 
@@ -144,9 +152,10 @@ void WriteDrawing(DL_Dxf& dxf, DL_WriterA& dw, const Face* face, const std::vect
   constexpr int kLayerCount = static_cast<int>(std::size(kLayers));
   dw.tableLayers(kLayerCount + 1);
   dxf.writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", 7, -3, "CONTINUOUS", 1.0));
-  for (int i = 0; i < kLayerCount; ++i)
+  for (int i = 0; i < kLayerCount; ++i) {
     dxf.writeLayer(dw, DL_LayerData(kLayers[i], 0),
                    DL_Attributes("", kColours[i], -3, "CONTINUOUS", 1.0));
+  }
   dw.tableEnd();
   dw.tableStyle(1);
   dxf.writeStyle(dw, DL_StyleData("standard", 0, 0.0, 1.0, 0.0, 0, 2.5, "txt", ""));
@@ -171,20 +180,29 @@ void WriteDrawing(DL_Dxf& dxf, DL_WriterA& dw, const Face* face, const std::vect
   dw.sectionEntities();
   if (face != nullptr) {
     WriteRing(dxf, dw, face->outer, "FACE");
-    for (const Ring& hole : face->holes) WriteRing(dxf, dw, hole, "HOLES");
-    for (const Ring& k : face->keep_outs) WriteRing(dxf, dw, k, "KEEP_OUT");
-    if (face->envelope.size() >= 3) WriteRing(dxf, dw, face->envelope, "ENVELOPE");
+    for (const Ring& hole : face->holes) {
+      WriteRing(dxf, dw, hole, "HOLES");
+    }
+    for (const Ring& k : face->keep_outs) {
+      WriteRing(dxf, dw, k, "KEEP_OUT");
+    }
+    if (face->envelope.size() >= 3) {
+      WriteRing(dxf, dw, face->envelope, "ENVELOPE");
+    }
   }
   for (std::size_t i = 0; i < cups.size(); ++i) {
     const Cup& cup = cups[i];
     const Lip& lip = cup.lip;
     if (IsFullCircle(lip)) {
       WriteCircle(dxf, dw, lip.pieces()[0].center, lip.pieces()[0].radius, "LIPS");
-      if (cup.rim > 0)
+      if (cup.rim > 0) {
         WriteCircle(dxf, dw, lip.pieces()[0].center, lip.pieces()[0].radius + cup.rim, "FOOTPRINT");
+      }
     } else {
       WriteRing(dxf, dw, LipPolyline(lip), "LIPS");
-      if (cup.rim > 0) WriteRing(dxf, dw, FootprintPolyline(lip, cup.rim), "FOOTPRINT");
+      if (cup.rim > 0) {
+        WriteRing(dxf, dw, FootprintPolyline(lip, cup.rim), "FOOTPRINT");
+      }
     }
     const Eigen::Vector2d c = kMm * lip.center();
     const double arm = kMm * 0.25 * lip.Radius();
@@ -226,8 +244,9 @@ void WriteLayoutDxf(const std::filesystem::path& file, const Face* face,
   {
     DL_Dxf dxf;
     std::unique_ptr<DL_WriterA> dw(dxf.out(scratch.string().c_str(), DL_Codes::AC1015));
-    if (dw == nullptr || dw->openFailed())
+    if (dw == nullptr || dw->openFailed()) {
       throw std::runtime_error("cannot write '" + file.string() + "': " + std::strerror(errno));
+    }
     WriteDrawing(dxf, *dw, face, cups);
     dw->close();
   }
@@ -235,7 +254,9 @@ void WriteLayoutDxf(const std::filesystem::path& file, const Face* face,
     std::ifstream in(scratch, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
-    if (!in) throw std::runtime_error("cannot write '" + file.string() + "': scratch file lost");
+    if (!in) {
+      throw std::runtime_error("cannot write '" + file.string() + "': scratch file lost");
+    }
     bytes = text.str();
   }
   WriteFileAtomically(file, bytes);

@@ -28,9 +28,10 @@ std::string Percent(double vl) { return std::isfinite(vl) ? Fmt("%.2f %%", 100.0
 Json SearchJson(const LayoutRun& run) {
   const SearchStats& st = run.stats;
   Json conv = Json::array();
-  for (const auto& [starts, best] : st.convergence)
+  for (const auto& [starts, best] : st.convergence) {
     conv.push_back(
         {{"starts", starts}, {"best_objective", std::isfinite(best) ? Json(best) : Json()}});
+  }
   return {{"method", run.search},
           {"starts", st.starts},
           {"packings", st.packings},
@@ -58,14 +59,16 @@ std::string SearchReport(const LayoutRun& run) {
      << " distinct local optima\n"
      << "- local solves: " << st.solves << ", of which " << st.regrowths
      << " after a cup's piece was grown again (piece hopping)\n";
-  if (!st.best_start.empty())
+  if (!st.best_start.empty()) {
     os << "- chosen: from " << st.best_start << "; decided by " << st.decided_by << "\n";
+  }
   os << "- time: " << Fmt("%.2f", st.seconds) << " s\n\n";
   if (!st.convergence.empty()) {
     os << "| starts | best objective |\n| --- | --- |\n";
-    for (const auto& [starts, best] : st.convergence)
+    for (const auto& [starts, best] : st.convergence) {
       os << "| " << starts << " | " << (std::isfinite(best) ? Fmt("%.6g", best) : std::string("-"))
          << " |\n";
+    }
     os << "\n";
   }
   return os.str();
@@ -82,8 +85,9 @@ std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
     const Eigen::Vector2d centre = c.lip.center() / inst.length_unit;
     j["center"] = {centre.x(), centre.y()};
     // The optimiser turns the cup about its lip centre from its given angle.
-    if (i < run.angles.size() && run.angles[i] != 0.0)
+    if (i < run.angles.size() && run.angles[i] != 0.0) {
       j["angle_deg"] = cup.value("angle_deg", 0.0) + run.angles[i] * 180.0 / std::numbers::pi;
+    }
     j["name"] = c.name;
     cups.push_back(j);
   }
@@ -105,28 +109,35 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   } else {
     os << "**Holds** in every load case.\n\n";
   }
-  if (run.ok())
+  if (run.ok()) {
     os << "Objective `" << ToString(run.objective) << "`: " << Fmt("%.6g", run.value.objective)
        << " (" << run.message << ").\n\n";
+  }
   os << "- worst vl_min " << Percent(w.vl_min) << " (" << w.vl_min_case << ")"
      << (w.vl_min < 0.0 ? std::string(": every case ") + kPressedOn : std::string()) << "\n";
-  if (w.f_min) os << "- worst f_min " << Fmt("%.4f", *w.f_min) << " (" << w.f_min_case << ")\n";
+  if (w.f_min) {
+    os << "- worst f_min " << Fmt("%.4f", *w.f_min) << " (" << w.f_min_case << ")\n";
+  }
   os << "- vacuum needed " << Percent(w.vl_required) << " (" << w.governs << ", "
      << w.vl_required_case << ")";
-  if (std::isfinite(w.vl_upper))
+  if (std::isfinite(w.vl_upper)) {
     os << "; most vacuum that holds " << Percent(w.vl_upper) << " (" << w.governs_upper << ", "
        << w.vl_upper_case << ")";
+  }
   os << "; operating level " << Percent(inst.hold.vacuum_level);
   if (!w.common_level()) {
     os << "; " << NoCommonLevelReason(results, inst.hold) << "\n";
   } else {
     os << ", margin " << Fmt("%.2f", 100 * (inst.hold.vacuum_level - w.vl_required)) << " points";
-    if (std::isfinite(w.vl_upper))
+    if (std::isfinite(w.vl_upper)) {
       os << " over the need and " << Fmt("%.2f", 100 * (w.vl_upper - inst.hold.vacuum_level))
          << " points under the most vacuum";
+    }
     os << "\n";
   }
-  if (!run.search.empty()) os << "- search: " << run.search << "\n";
+  if (!run.search.empty()) {
+    os << "- search: " << run.search << "\n";
+  }
   os << "- exact check (CGAL): "
      << (run.check.feasible
              ? "every footprint on the face with the margin, every pair apart by the gap"
@@ -167,20 +178,25 @@ std::string Report(const Instance& inst, const LayoutRun& run,
        << (feasible ? Percent(v.vl_required) : "-") << " |\n";
   };
   row("optimised", run.ok(), run.value);
-  for (const auto& h : run.hands) row(h.name, h.feasible, h.value);
-  for (const auto& h : run.hands)
-    if (h.feasible && h.value.objective > 0)
+  for (const auto& h : run.hands) {
+    row(h.name, h.feasible, h.value);
+  }
+  for (const auto& h : run.hands) {
+    if (h.feasible && h.value.objective > 0) {
       os << "\nAgainst " << h.name << ": the objective is "
          << Fmt("%.1f", 100.0 * (h.value.objective - run.value.objective) / h.value.objective)
          << " % lower.\n";
+    }
+  }
   os << "\n" << SearchReport(run);
   os << "## Load cases\n\n| case | vl_min | f_min | vacuum needed | holds |\n"
      << "| --- | --- | --- | --- | --- |\n";
-  for (const auto& r : results)
+  for (const auto& r : results) {
     os << "| " << r.name << " | " << Percent(r.detachment.vl_min)
        << (r.detachment.vl_min < 0.0 ? std::string(": ") + kPressedOn : std::string()) << " | "
        << (r.friction.ok() ? Fmt("%.4f", r.friction.f_min) : "-") << " | "
        << Percent(r.needed.required) << " | " << (r.holds() ? "yes" : "NO") << " |\n";
+  }
   return os.str();
 }
 
@@ -191,9 +207,10 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
                                          const fs::path& out_dir, const LayoutDesign* design) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir))
+  if (ec || !fs::is_directory(out_dir)) {
     throw std::runtime_error("cannot create output folder '" + out_dir.string() +
                              "': " + (ec ? ec.message() : "not a directory"));
+  }
   std::vector<fs::path> written;
   if (!run.cups.empty()) {
     WriteFileAtomically(out_dir / "layout.json",
@@ -204,18 +221,25 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
     const WorstCase w = FindWorst(results);
     const Gripper gripper(run.cups, inst.p_atm);
     std::optional<Eigen::Vector3d> com;
-    if (inst.has_part) com = inst.part.com;
-    for (const auto& r : results)
+    if (inst.has_part) {
+      com = inst.part.com;
+    }
+    for (const auto& r : results) {
       if (r.name == w.vl_required_case) {
         GripperPictureOptions picture;
-        if (inst.face) picture.face = &*inst.face;
-        if (!run.region.empty()) picture.region = &run.region;
+        if (inst.face) {
+          picture.face = &*inst.face;
+        }
+        if (!run.region.empty()) {
+          picture.region = &run.region;
+        }
         for (const char* name : {"layout.svg", "layout.png"}) {
           WriteGripperPicture(out_dir / name, gripper, r, inst.hold.vacuum_level, com, picture);
           written.push_back(out_dir / name);
         }
         break;
       }
+    }
   }
   WriteFileAtomically(out_dir / "report.md", Report(inst, run, results, design));
   written.push_back(out_dir / "report.md");

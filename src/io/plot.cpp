@@ -88,7 +88,9 @@ Axis MakeAxis(double lo, double hi, bool any, int target, bool tight) {
   // Counted in integers: the span test above keeps first/step far below 2^53, and the count
   // is about `target` by construction; the cap only guards against a rounding surprise.
   const long count = std::clamp(static_cast<long>(std::llround(last - first)), 0L, 1000L);
-  for (long k = 0; k <= count; ++k) axis.ticks.push_back((first + static_cast<double>(k)) * step);
+  for (long k = 0; k <= count; ++k) {
+    axis.ticks.push_back((first + static_cast<double>(k)) * step);
+  }
   return axis;
 }
 
@@ -202,11 +204,15 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
   for (const auto& s : spec.series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
     for (std::size_t j = 0; j < n; ++j) {
-      if (!std::isfinite(s.x[j])) continue;
+      if (!std::isfinite(s.x[j])) {
+        continue;
+      }
       x_lo = std::min(x_lo, s.x[j]);
       x_hi = std::max(x_hi, s.x[j]);
       any_x = true;
-      if (!std::isfinite(s.y[j])) continue;
+      if (!std::isfinite(s.y[j])) {
+        continue;
+      }
       y_lo = std::min(y_lo, s.y[j]);
       y_hi = std::max(y_hi, s.y[j]);
       any_y = true;
@@ -214,14 +220,18 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
   }
 
   bool has_legend = false;
-  for (const auto& s : spec.series) has_legend = has_legend || !s.label.empty();
+  for (const auto& s : spec.series) {
+    has_legend = has_legend || !s.label.empty();
+  }
 
   // Legend entries: a swatch of the series' line style and its label.
   cairo_set_font_size(cr, legend_font);
   const double swatch = 28.0 * scale;
   const double row_h = legend_font * 1.45;
   double text_w = 0.0;
-  for (const auto& s : spec.series) text_w = std::max(text_w, TextWidth(cr, s.label));
+  for (const auto& s : spec.series) {
+    text_w = std::max(text_w, TextWidth(cr, s.label));
+  }
   const double entry_w = swatch + 0.75 * pad + text_w;
   const std::size_t n_entries = has_legend ? spec.series.size() : 0;
 
@@ -229,8 +239,9 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
   double title_size = title_font;
   cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
   cairo_set_font_size(cr, title_size);
-  if (const double tw = TextWidth(cr, spec.title); tw > width - 2 * pad && tw > 0.0)
+  if (const double tw = TextWidth(cr, spec.title); tw > width - 2 * pad && tw > 0.0) {
     title_size *= std::max(0.3, (width - 2 * pad) / tw);
+  }
   cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
 
   const double top = spec.title.empty() ? pad * 1.5 : pad * 1.5 + title_size * 1.4;
@@ -253,7 +264,9 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
     l.ay = MakeAxis(y_lo, y_hi, any_y, std::clamp(static_cast<int>(plot_h / 50.0), 2, 10), false);
     cairo_set_font_size(cr, tick_font);
     double y_tick_w = 0.0;
-    for (double t : l.ay.ticks) y_tick_w = std::max(y_tick_w, TextWidth(cr, FormatTick(t, l.ay)));
+    for (double t : l.ay.ticks) {
+      y_tick_w = std::max(y_tick_w, TextWidth(cr, FormatTick(t, l.ay)));
+    }
     const double left =
         pad + (spec.y_label.empty() ? 0.0 : label_font * 1.6) + y_tick_w + tick_len + 0.5 * pad;
     l.box = Box{left, top, std::max(left + 1.0, width - right), top + plot_h};
@@ -296,9 +309,10 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
       }
     }
     if (framed) {
-      for (std::size_t i = 0; i < n_entries; ++i)
+      for (std::size_t i = 0; i < n_entries; ++i) {
         entry_at.push_back(
             {frame_x + pad, frame_y + 0.5 * pad + row_h * (static_cast<double>(i) + 0.5)});
+      }
     } else {
       const double col_w = entry_w + 1.5 * pad;
       const std::size_t cols = std::clamp<std::size_t>(
@@ -309,9 +323,10 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
       const double block_w = col_w * static_cast<double>(cols) - 1.5 * pad;
       const double x0 = std::max(pad, 0.5 * (width - block_w));
       const double y0 = height - block_h - 0.25 * pad;
-      for (std::size_t i = 0; i < n_entries; ++i)
+      for (std::size_t i = 0; i < n_entries; ++i) {
         entry_at.push_back({x0 + col_w * static_cast<double>(i % cols),
                             y0 + row_h * (static_cast<double>(i / cols) + 0.5)});
+      }
     }
   }
   const Box& box = lay.box;
@@ -364,10 +379,11 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
         run = 0;
         continue;
       }
-      if (run == 0)
+      if (run == 0) {
         cairo_move_to(cr, px(s.x[j]), py(s.y[j]));
-      else
+      } else {
         cairo_line_to(cr, px(s.x[j]), py(s.y[j]));
+      }
       ++run;
     }
     cairo_stroke(cr);
@@ -396,16 +412,19 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
   cairo_stroke(cr);
 
   cairo_set_font_size(cr, tick_font);
-  for (double t : ax.ticks)
+  for (double t : ax.ticks) {
     DrawText(cr, FormatTick(t, ax), px(t), box.y1 + tick_len + 0.4 * pad + tick_font, 0.5, false);
-  for (double t : ay.ticks)
+  }
+  for (double t : ay.ticks) {
     DrawText(cr, FormatTick(t, ay), box.x0 - tick_len - 0.5 * pad, py(t), 1.0, true);
+  }
 
   // Axis labels and title.
   cairo_set_font_size(cr, label_font);
-  if (!spec.x_label.empty())
+  if (!spec.x_label.empty()) {
     DrawText(cr, spec.x_label, 0.5 * (box.x0 + box.x1),
              box.y1 + tick_len + 0.4 * pad + tick_font * 1.4 + label_font * 1.1, 0.5, false);
+  }
   if (!spec.y_label.empty()) {
     cairo_save(cr);
     cairo_translate(cr, pad + label_font * 0.9, 0.5 * (box.y0 + box.y1));
@@ -455,7 +474,9 @@ cairo_status_t AppendToString(void* closure, const unsigned char* data, unsigned
 }
 
 std::string Lowercase(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char& c : s) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
   return s;
 }
 
@@ -476,7 +497,9 @@ std::string FormatTick(double v, const Axis& axis) {
   char buf[64];
   const double mag = std::max(std::abs(axis.lo), std::abs(axis.hi));
   if (axis.step > 0.0) {
-    if (std::abs(v) < 1e-9 * axis.step) v = 0.0;  // no "-0" or "1e-17" at the origin
+    if (std::abs(v) < 1e-9 * axis.step) {
+      v = 0.0;  // no "-0" or "1e-17" at the origin
+    }
     const int k = static_cast<int>(std::floor(std::log10(axis.step) + 1e-9));
     if (mag < 1e6 && k >= -6) {
       std::snprintf(buf, sizeof buf, "%.*f", std::max(0, -k), v);
@@ -511,8 +534,12 @@ void DrawText(cairo_t* cr, const std::string& s, double x, double y, double h_al
 
 ImageFormat ImageFormatOf(const fs::path& file, std::string_view what) {
   const std::string ext = Lowercase(file.extension().string());
-  if (ext == ".svg") return ImageFormat::kSvg;
-  if (ext == ".png") return ImageFormat::kPng;
+  if (ext == ".svg") {
+    return ImageFormat::kSvg;
+  }
+  if (ext == ".png") {
+    return ImageFormat::kPng;
+  }
   throw std::invalid_argument(std::string(what) + " file '" + file.string() +
                               "' must end in .svg or .png (got '" + file.extension().string() +
                               "')");
@@ -535,31 +562,37 @@ void WriteCairoImage(const fs::path& file, ImageFormat format, int width_px, int
     {
       CairoPtr cr(cairo_create(surface.get()));
       render(cr.get(), w, h);
-      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
+      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
         fail(cairo_status_to_string(cairo_status(cr.get())));
+      }
     }
     // The SVG is only complete once the surface is finished; errors surface here.
     cairo_surface_finish(surface.get());
-    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
+    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS) {
       fail(cairo_status_to_string(st));
+    }
   } else {
     SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, height_px));
-    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
+    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS) {
       fail(cairo_status_to_string(st));
+    }
     {
       CairoPtr cr(cairo_create(surface.get()));
       render(cr.get(), w, h);
-      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
+      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
         fail(cairo_status_to_string(cairo_status(cr.get())));
+      }
     }
     cairo_surface_flush(surface.get());
     if (const cairo_status_t st =
             cairo_surface_write_to_png_stream(surface.get(), AppendToString, &bytes);
-        st != CAIRO_STATUS_SUCCESS)
+        st != CAIRO_STATUS_SUCCESS) {
       fail(cairo_status_to_string(st));
+    }
     cairo_surface_finish(surface.get());
-    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS)
+    if (const cairo_status_t st = cairo_surface_status(surface.get()); st != CAIRO_STATUS_SUCCESS) {
       fail(cairo_status_to_string(st));
+    }
   }
   WriteFileAtomically(file, bytes);
 }
@@ -569,15 +602,18 @@ void WriteCairoImage(const fs::path& file, ImageFormat format, int width_px, int
 void WritePlot(const PlotSpec& spec, const std::filesystem::path& file) {
   const detail::ImageFormat format = detail::ImageFormatOf(file, "plot");
   if (spec.width_px < 1 || spec.width_px > kMaxSidePx || spec.height_px < 1 ||
-      spec.height_px > kMaxSidePx)
+      spec.height_px > kMaxSidePx) {
     throw std::invalid_argument("plot size must be 1 to " + std::to_string(kMaxSidePx) +
                                 " pixels a side, got " + std::to_string(spec.width_px) + " x " +
                                 std::to_string(spec.height_px));
-  for (const auto& s : spec.series)
-    if (s.x.size() != s.y.size())
+  }
+  for (const auto& s : spec.series) {
+    if (s.x.size() != s.y.size()) {
       throw std::invalid_argument("plot series '" + s.label + "' has " +
                                   std::to_string(s.x.size()) + " x values but " +
                                   std::to_string(s.y.size()) + " y values");
+    }
+  }
   detail::WriteCairoImage(file, format, spec.width_px, spec.height_px, "plot",
                           [&](cairo_t* cr, double w, double h) { Render(cr, spec, w, h); });
 }

@@ -13,7 +13,9 @@ namespace {
 using detail::Fmt;
 
 std::string Percent(double vl) {
-  if (std::isinf(vl)) return vl > 0 ? "never" : "-inf";
+  if (std::isinf(vl)) {
+    return vl > 0 ? "never" : "-inf";
+  }
   return Fmt("%.2f", 100.0 * vl);
 }
 
@@ -25,7 +27,9 @@ double Tenth(double v) {
 
 // The cups' share of the case that needs the most vacuum.
 void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& os) {
-  if (!r || r->cups.size() < 2) return;
+  if (!r || r->cups.size() < 2) {
+    return;
+  }
   os << "cups in case " << r->name << " (at vacuum level "
      << Fmt("%.1f", 100 * inst.hold.vacuum_level) << " %):\n";
   char line[256];
@@ -52,17 +56,21 @@ void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& o
 void Needed(const Instance& inst, const std::vector<CaseResult>& results, const WorstCase& w,
             std::ostringstream& os) {
   os << "vacuum needed " << Percent(w.vl_required) << " % ";
-  if (w.vl_required < 0.0)
+  if (w.vl_required < 0.0) {
     os << "(none: " << kPressedOn << "; ";
-  else
+  } else {
     os << "(";
+  }
   os << w.governs << ", case " << w.vl_required_case << ", safety detach "
      << inst.hold.safety_detach;
-  if (inst.hold.friction) os << ", slip " << inst.hold.safety_slip;
+  if (inst.hold.friction) {
+    os << ", slip " << inst.hold.safety_slip;
+  }
   os << ")";
-  if (std::isfinite(w.vl_upper))
+  if (std::isfinite(w.vl_upper)) {
     os << "; holds up to " << Percent(w.vl_upper) << " % (" << w.governs_upper << ", case "
        << w.vl_upper_case << ")";
+  }
   os << "\n";
   if (!w.common_level()) {
     os << NoCommonLevelReason(results, inst.hold) << "\n";
@@ -71,9 +79,10 @@ void Needed(const Instance& inst, const std::vector<CaseResult>& results, const 
     auto margins = [&](const char* what, double level) {
       os << what << " " << Fmt("%.2f", 100 * level) << " %: margin "
          << Percent(level - w.vl_required) << " points";
-      if (std::isfinite(w.vl_upper))
+      if (std::isfinite(w.vl_upper)) {
         os << " over the need and " << Percent(w.vl_upper - level)
            << " points under the upper bound";
+      }
     };
     margins("operating level", inst.hold.vacuum_level);
     if (inst.vacuum_max) {
@@ -82,7 +91,9 @@ void Needed(const Instance& inst, const std::vector<CaseResult>& results, const 
     }
     os << "\n";
   }
-  if (!inst.hold.friction) os << "(no part.friction given: slip is not checked)\n";
+  if (!inst.hold.friction) {
+    os << "(no part.friction given: slip is not checked)\n";
+  }
 }
 
 void Rules(const Instance& inst, const SizingComparison& s, std::ostringstream& os) {
@@ -132,9 +143,12 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   std::ostringstream os;
   os << "instance " << inst.name << ": " << inst.cups.size() << " cup(s), vacuum level "
      << Fmt("%.1f", 100 * inst.hold.vacuum_level) << " %, p_atm " << inst.p_atm << " Pa";
-  if (inst.hold.friction) os << ", friction " << *inst.hold.friction;
-  if (inst.hold.safety_detach != 1.0 || inst.hold.safety_slip != 1.0)
+  if (inst.hold.friction) {
+    os << ", friction " << *inst.hold.friction;
+  }
+  if (inst.hold.safety_detach != 1.0 || inst.hold.safety_slip != 1.0) {
     os << ", safety detach " << inst.hold.safety_detach << " slip " << inst.hold.safety_slip;
+  }
   os << "\n";
   char line[512];
   std::snprintf(line, sizeof line, "%-16s %9s %9s %9s %10s %11s %11s %10s %8s %10s %10s %5s  %s\n",
@@ -153,19 +167,22 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     } else if (r.friction.status == FrictionStatus::kNoTangentialLoad) {
       note = "no tangential load";
     }
-    if (r.needed.single_level)
+    if (r.needed.single_level) {
       note = "holds only at one level";
-    else if (!r.needed.open())
+    } else if (!r.needed.open()) {
       note = "no level holds";
-    else if (r.detaches && inst.hold.vacuum_level > r.detachment.vl_max)
+    } else if (r.detaches && inst.hold.vacuum_level > r.detachment.vl_max) {
       note = "too much vacuum";
-    else if (r.detaches)
+    } else if (r.detaches) {
       note = "detaches";
-    else if (r.slips)
+    } else if (r.slips) {
       note = "slips";
-    else if (r.detachment.vl_min < 0.0)
+    } else if (r.detachment.vl_min < 0.0) {
       note = note.empty() ? std::string(kPressedOn) : std::string(kPressedOn) + "; " + note;
-    if (!r.solved()) note = r.failure();
+    }
+    if (!r.solved()) {
+      note = r.failure();
+    }
     const std::string upto = std::isinf(r.needed.upper) ? "-" : Percent(r.needed.upper);
     std::snprintf(
         line, sizeof line, "%-16s %9s %9s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
@@ -176,15 +193,26 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   }
   const WorstCase w = FindWorst(results);
   os << "worst vl_min " << Percent(w.vl_min) << " % at " << w.vl_min_case;
-  if (w.vl_min < 0.0) os << ": every case " << kPressedOn;
-  if (w.f_min) os << "; worst f_min " << Fmt("%.4f", *w.f_min) << " at " << w.f_min_case;
+  if (w.vl_min < 0.0) {
+    os << ": every case " << kPressedOn;
+  }
+  if (w.f_min) {
+    os << "; worst f_min " << Fmt("%.4f", *w.f_min) << " at " << w.f_min_case;
+  }
   os << "\n";
-  for (const auto& r : results)
-    if (every_case_cups || r.name == w.vl_required_case) CupsOfCase(inst, &r, os);
+  for (const auto& r : results) {
+    if (every_case_cups || r.name == w.vl_required_case) {
+      CupsOfCase(inst, &r, os);
+    }
+  }
   Needed(inst, results, w, os);
-  if (rules) Rules(inst, *rules, os);
+  if (rules) {
+    Rules(inst, *rules, os);
+  }
   bool holds = true;
-  for (const auto& r : results) holds = holds && r.holds();
+  for (const auto& r : results) {
+    holds = holds && r.holds();
+  }
   os << (holds ? "the design holds in every load case\n"
                : "the design does NOT hold in every load case\n");
   return os.str();

@@ -21,7 +21,9 @@ json NeededToJson(const VacuumNeeded& n) {
   if (n.slip) {
     j["slip"] = Number(n.slip->vl);
     j["slip_status"] = std::string(ToString(n.slip->status));
-    if (!n.slip->message.empty()) j["slip_message"] = n.slip->message;
+    if (!n.slip->message.empty()) {
+      j["slip_message"] = n.slip->message;
+    }
   } else {
     j["slip"] = nullptr;
   }
@@ -43,7 +45,9 @@ json CaseToJson(const CaseResult& r) {
   json c;
   c["name"] = r.name;
   json w = json::array();
-  for (double v : r.wrench.ToArray()) w.push_back(v);
+  for (double v : r.wrench.ToArray()) {
+    w.push_back(v);
+  }
   c["wrench"] = w;
   c["p0"] = r.field.p0;
   c["a"] = r.field.a;
@@ -51,7 +55,9 @@ json CaseToJson(const CaseResult& r) {
   c["p_min"] = r.p_min.value;
   c["p_min_point"] = Point(r.p_min.point);
   c["vl_min"] = Number(r.detachment.vl_min);
-  if (!std::isfinite(r.detachment.vl_min)) c["vl_min_infinite"] = true;
+  if (!std::isfinite(r.detachment.vl_min)) {
+    c["vl_min_infinite"] = true;
+  }
   c["lifts_first"] = {{"cup", r.detachment.cup}, {"point", Point(r.detachment.point)}};
   if (std::isfinite(r.detachment.vl_max)) {
     c["vl_max"] = r.detachment.vl_max;
@@ -73,8 +79,9 @@ json CaseToJson(const CaseResult& r) {
       {"residual", r.friction.residual},
       {"iterations", r.friction.iterations}};
   json corners = json::array();
-  for (const auto& k : r.corners)
+  for (const auto& k : r.corners) {
     corners.push_back({{"cup", k.cup}, {"point", Point(k.point)}, {"p", k.p}});
+  }
   c["corners"] = corners;
   json cups = json::array();
   for (std::size_t i = 0; i < r.cups.size(); ++i) {
@@ -97,13 +104,14 @@ json CaseToJson(const CaseResult& r) {
 
 json RulesToJson(const SizingComparison& s) {
   json rules = json::array();
-  for (const auto& r : s.rules)
+  for (const auto& r : s.rules) {
     rules.push_back({{"rule", r.rule},
                      {"safety", r.safety},
                      {"holding_force", r.holding_force},
                      {"vl_rule", Number(r.vl_rule)},
                      {"rule_holds", r.rule_holds},
                      {"model_holds_at_vl_rule", r.model_holds}});
+  }
   return {{"load_force", s.load_force},
           {"load_force_case", s.load_case},
           {"vacuum_force", s.vacuum_force},
@@ -127,7 +135,7 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
   doc["friction"] = inst.hold.friction ? json(*inst.hold.friction) : json(nullptr);
   doc["safety"] = {{"detach", inst.hold.safety_detach}, {"slip", inst.hold.safety_slip}};
   json cups = json::array();
-  for (const auto& c : inst.cups)
+  for (const auto& c : inst.cups) {
     cups.push_back({{"name", c.name},
                     {"catalog", c.catalog_id.empty() ? json(nullptr) : json(c.catalog_id)},
                     {"shape", std::string(ToString(c.lip.shape()))},
@@ -135,6 +143,7 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
                     {"area", c.lip.Area()},
                     {"stiffness", c.stiffness},
                     {"vacuum_level", c.vacuum_ratio * inst.hold.vacuum_level}});
+  }
   doc["cups"] = cups;
   json cases = json::array();
   bool holds = true;
@@ -162,7 +171,9 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
       {"vl_upper_case", w.vl_upper_case},
       {"governs_upper", w.governs_upper.empty() ? json(nullptr) : json(w.governs_upper)},
       {"common_level", common}};
-  if (!common) doc["worst"]["no_common_level"] = NoCommonLevelReason(results, inst.hold);
+  if (!common) {
+    doc["worst"]["no_common_level"] = NoCommonLevelReason(results, inst.hold);
+  }
   auto margin = [&](double level) -> json {
     return common ? Number(level - w.vl_required) : json(nullptr);
   };
@@ -174,7 +185,9 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
       {"vacuum_level_upper", margin_up(inst.hold.vacuum_level)},
       {"vacuum_max", inst.vacuum_max ? margin(*inst.vacuum_max) : json(nullptr)},
       {"vacuum_max_upper", inst.vacuum_max ? margin_up(*inst.vacuum_max) : json(nullptr)}};
-  if (rules) doc["sizing_rules"] = RulesToJson(*rules);
+  if (rules) {
+    doc["sizing_rules"] = RulesToJson(*rules);
+  }
   doc["holds"] = holds;
   return doc.dump(2);
 }

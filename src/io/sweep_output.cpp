@@ -30,8 +30,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Shortest text that reads back to the same double ("inf" for vl_min when no vacuum holds);
 // an undefined value (NaN) is an empty cell.
 std::string Number(double v) {
-  if (std::isnan(v)) return {};
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) {
+    return {};
+  }
+  if (std::isinf(v)) {
+    return v > 0 ? "inf" : "-inf";
+  }
   char buf[64];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
@@ -39,10 +43,14 @@ std::string Number(double v) {
 
 // RFC 4180: quote a cell only when it holds a separator, a quote or a line break.
 std::string CsvCell(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  if (s.find_first_of(",\"\r\n") == std::string::npos) {
+    return s;
+  }
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"') out += '"';
+    if (c == '"') {
+      out += '"';
+    }
     out += c;
   }
   out += '"';
@@ -68,7 +76,9 @@ std::string ParameterText(const CaseKey& key) {
 const CaseKey* CommonParameter(const std::vector<CaseKey>& keys) {
   const CaseKey* common = nullptr;
   for (const auto& k : keys) {
-    if (!k.parameter) continue;
+    if (!k.parameter) {
+      continue;
+    }
     if (!common) {
       common = &k;
     } else if (k.parameter_name != common->parameter_name ||
@@ -83,7 +93,9 @@ std::vector<CaseKey> FindKeys(const Instance& instance, const std::vector<CaseRe
   // Results normally come in the instance's load order; fall back to the name otherwise
   // (a subset, or a caller that reordered them).
   std::unordered_map<std::string, const LoadCase*> by_name;
-  for (const auto& l : instance.loads) by_name.emplace(l.name, &l);
+  for (const auto& l : instance.loads) {
+    by_name.emplace(l.name, &l);
+  }
   std::vector<CaseKey> keys(results.size());
   for (std::size_t i = 0; i < results.size(); ++i) {
     const LoadCase* load = nullptr;
@@ -92,7 +104,9 @@ std::vector<CaseKey> FindKeys(const Instance& instance, const std::vector<CaseRe
     } else if (auto it = by_name.find(results[i].name); it != by_name.end()) {
       load = it->second;
     }
-    if (!load) continue;
+    if (!load) {
+      continue;
+    }
     keys[i] = {load->group, load->parameter, load->parameter_name, load->parameter_unit};
     // A swept parameter without a name is the pose angle, the only one there was.
     if (keys[i].parameter && keys[i].parameter_name.empty()) {
@@ -122,7 +136,9 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
     out += ',';
     out += text;
   };
-  for (std::size_t i = 0; i < corners.size(); ++i) cell(CornerColumn(i, corners[i].cup));
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    cell(CornerColumn(i, corners[i].cup));
+  }
   out += '\n';
   for (std::size_t r = 0; r < results.size(); ++r) {
     const CaseResult& c = results[r];
@@ -133,19 +149,23 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
     cell(keys[r].parameter ? Number(*keys[r].parameter) : std::string());
     cell(keys[r].parameter ? CsvCell(keys[r].parameter_name) : std::string());
     cell(keys[r].parameter ? CsvCell(keys[r].parameter_unit) : std::string());
-    for (double v : c.wrench.ToArray()) cell(Number(v));
+    for (double v : c.wrench.ToArray()) {
+      cell(Number(v));
+    }
     for (double v : {c.field.p0, c.field.a, c.field.b, c.p_min.value, c.detachment.vl_min,
                      has_f ? c.friction.f_min : kNaN, has_k ? c.friction.k.x() : kNaN,
-                     has_k ? c.friction.k.y() : kNaN})
+                     has_k ? c.friction.k.y() : kNaN}) {
       cell(Number(v));
+    }
     cell(has_f ? std::to_string(c.friction.sense) : std::string());
     cell(c.holds() ? "true" : "false");
     cell(Number(c.needed.required));
     cell(Number(c.detachment.vl_max));
     cell(Number(c.needed.upper));
     // Corners are the same for every case of one instance; a short list gives empty cells.
-    for (std::size_t i = 0; i < corners.size(); ++i)
+    for (std::size_t i = 0; i < corners.size(); ++i) {
       cell(i < c.corners.size() ? Number(c.corners[i].p) : std::string());
+    }
     out += '\n';
   }
   return out;
@@ -158,7 +178,9 @@ std::string Millimetres(double v) {
   const double mm = std::round(v * 1e4) / 10.0 + 0.0;  // + 0.0 turns -0 into 0
   std::snprintf(buf, sizeof buf, "%.1f", mm);
   std::string s = buf;
-  if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) s.resize(s.size() - 2);
+  if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) {
+    s.resize(s.size() - 2);
+  }
   return s;
 }
 
@@ -169,9 +191,10 @@ std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
                                               const std::filesystem::path& out_dir) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir))
+  if (ec || !fs::is_directory(out_dir)) {
     throw std::runtime_error("cannot create output folder '" + out_dir.string() +
                              "': " + (ec ? ec.message() : "not a directory"));
+  }
 
   const std::vector<CaseKey> keys = FindKeys(instance, results);
   std::vector<fs::path> written;
@@ -191,20 +214,24 @@ std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
   const CaseKey* common = CommonParameter(keys);
   const bool by_parameter = all_parameters && common != nullptr;
   std::vector<double> x(results.size());
-  for (std::size_t i = 0; i < results.size(); ++i)
+  for (std::size_t i = 0; i < results.size(); ++i) {
     x[i] = by_parameter ? *keys[i].parameter : static_cast<double>(i);
+  }
   std::string x_label = "load case index";
-  if (by_parameter)
+  if (by_parameter) {
     x_label = (one_group && !keys.front().group.empty() ? "'" + keys.front().group + "' "
                                                         : std::string("sweep ")) +
               ParameterText(*common);
+  }
 
   auto series = [&](std::string label, auto value) {
     PlotSeries s;
     s.label = std::move(label);
     s.x = x;
     s.y.reserve(results.size());
-    for (const auto& r : results) s.y.push_back(value(r));
+    for (const auto& r : results) {
+      s.y.push_back(value(r));
+    }
     return s;
   };
   // A horizontal reference line across the plotted range (an operating level, a limit).
@@ -230,18 +257,20 @@ std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
     p.series.push_back(
         series("vl_min", [](const CaseResult& r) { return 100.0 * r.detachment.vl_min; }));
     p.series.push_back(level("operating level vl", 100.0 * instance.hold.vacuum_level));
-    if (instance.hold.safety_detach != 1.0)
+    if (instance.hold.safety_detach != 1.0) {
       p.series.push_back(
           series("S_detach vl_min", [&](const CaseResult& r) { return 100.0 * r.needed.detach; }));
+    }
     // The window's upper bound, where the vacuum itself lifts a lip (cups of different
     // stiffness): drawn only where some case has one.
     const bool bounded = std::any_of(results.begin(), results.end(), [](const CaseResult& r) {
       return std::isfinite(r.detachment.vl_max);
     });
-    if (bounded)
+    if (bounded) {
       p.series.push_back(series("vl_max (more vacuum lifts a lip)", [](const CaseResult& r) {
         return std::isfinite(r.detachment.vl_max) ? 100.0 * r.detachment.vl_max : kNaN;
       }));
+    }
     plots.emplace_back("vl_min", std::move(p));
   }
   {
@@ -288,21 +317,24 @@ std::vector<std::filesystem::path> WriteSweep(const Instance& instance,
     p.y_label = "f_min (-)";
     p.series.push_back(series(
         "f_min", [](const CaseResult& r) { return r.friction.ok() ? r.friction.f_min : kNaN; }));
-    if (instance.hold.friction)
+    if (instance.hold.friction) {
       p.series.push_back(level("available friction mu", *instance.hold.friction));
-    if (instance.hold.safety_slip != 1.0)
+    }
+    if (instance.hold.safety_slip != 1.0) {
       p.series.push_back(series("S_slip f_min", [&](const CaseResult& r) {
         return r.friction.ok() ? instance.hold.safety_slip * r.friction.f_min : kNaN;
       }));
+    }
     plots.emplace_back("f_min", std::move(p));
   }
 
-  for (const auto& [stem, spec] : plots)
+  for (const auto& [stem, spec] : plots) {
     for (const char* ext : {".svg", ".png"}) {
       const fs::path file = out_dir / (stem + ext);
       WritePlot(spec, file);
       written.push_back(file);
     }
+  }
   return written;
 }
 

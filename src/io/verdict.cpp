@@ -21,13 +21,17 @@ std::string Name(const CaseResult& r) { return "load case '" + r.name + "'"; }
 
 // What happens above the window's upper bound, after "above X %".
 std::string AboveWhat(const CaseResult& r) {
-  if (r.needed.governs_upper == "slip") return "it slips again (the friction it needs rises)";
+  if (r.needed.governs_upper == "slip") {
+    return "it slips again (the friction it needs rises)";
+  }
   return "the vacuum itself lifts a lip of cup " + std::to_string(r.detachment.upper_cup);
 }
 
 // "it holds between X % and Y %" for a bounded open window, else "".
 std::string HoldsBetween(const VacuumNeeded& n) {
-  if (!n.open() || !std::isfinite(n.upper)) return {};
+  if (!n.open() || !std::isfinite(n.upper)) {
+    return {};
+  }
   const auto [lo, hi] = PercentApart(std::max(n.required, 0.0), n.upper);
   return "it holds between " + lo + " and " + hi;
 }
@@ -39,8 +43,9 @@ std::string Between(const VacuumNeeded& n) {
 
 // The generator's best level, named when it lies in the window; else where the case holds.
 std::string WouldDo(const VacuumNeeded& n, std::optional<double> vacuum_max) {
-  if (vacuum_max && n.Contains(*vacuum_max))
+  if (vacuum_max && n.Contains(*vacuum_max)) {
     return " (the generator's vacuum.max of " + Percent(*vacuum_max) + " would do)";
+  }
   return Between(n);
 }
 
@@ -48,21 +53,25 @@ std::string WouldDo(const VacuumNeeded& n, std::optional<double> vacuum_max) {
 std::string NoLevelReason(const CaseResult& r, const HoldCriteria& hold) {
   const VacuumNeeded& n = r.needed;
   const Detachment& d = r.detachment;
-  if (n.single_level)
+  if (n.single_level) {
     return Name(r) + " holds only at exactly " + Percent(d.vl_min) +
            " vacuum: below it a lip of cup " + std::to_string(d.cup) +
            " lifts, above it the vacuum itself lifts a lip of cup " + std::to_string(d.upper_cup) +
            ", and at that level the lips carry no load: it detaches";
-  if (!std::isfinite(d.vl_min) || (!d.possible() && !std::isfinite(d.vl_max)))
+  }
+  if (!std::isfinite(d.vl_min) || (!d.possible() && !std::isfinite(d.vl_max))) {
     return "no vacuum holds " + Name(r) +
            ": the load lifts a lip off the part whatever the vacuum level (move the cups under "
            "the load or reduce it)";
+  }
   if (!std::isfinite(n.required) && n.governs == "slip") {
     // The friction never suffices: the slip search reached the window's top.
     std::string s = "no vacuum level holds " + Name(r) + ": it needs more friction than " +
                     "part.friction " + Fmt("%g", hold.friction.value_or(0.0)) +
                     SafetyNote(hold.safety_slip) + " at every level";
-    if (std::isfinite(n.upper)) s += " up to " + Percent(n.upper) + ", above which " + AboveWhat(r);
+    if (std::isfinite(n.upper)) {
+      s += " up to " + Percent(n.upper) + ", above which " + AboveWhat(r);
+    }
     return s;
   }
   if (!std::isfinite(n.upper)) {
@@ -72,10 +81,11 @@ std::string NoLevelReason(const CaseResult& r, const HoldCriteria& hold) {
   }
   const auto [lo, hi] = PercentApart(n.required, n.upper);
   std::string need = "against " + n.governs + " it needs at least " + lo;
-  if (n.governs == "detach" && hold.safety_detach > 1.0)
+  if (n.governs == "detach" && hold.safety_detach > 1.0) {
     need += " (" + Fmt("%g", hold.safety_detach) + " x " + Percent(d.vl_min) + ")";
-  else if (n.governs == "slip" && hold.safety_slip > 1.0)
+  } else if (n.governs == "slip" && hold.safety_slip > 1.0) {
     need += SafetyNote(hold.safety_slip);
+  }
   return "no vacuum level holds " + Name(r) + ": " + need + ", but above " + hi + " " +
          AboveWhat(r);
 }
@@ -84,10 +94,11 @@ std::string NoLevelReason(const CaseResult& r, const HoldCriteria& hold) {
 std::string BelowReason(const CaseResult& r, const HoldCriteria& hold,
                         std::optional<double> vacuum_max) {
   const double need = r.needed.detach;
-  if (need > 1.0)
+  if (need > 1.0) {
     return "no vacuum holds " + Name(r) + ": against detachment it needs " +
            PercentApart(need, 1.0).first + " vacuum" + SafetyNote(hold.safety_detach) +
            ", more than a perfect vacuum (100 %); use more or larger cups, or reduce the load";
+  }
   const auto [x, y] = PercentApart(need, hold.vacuum_level);
   return Name(r) + " detaches: it needs " + x + " vacuum" + SafetyNote(hold.safety_detach) +
          ", more than vacuum.level " + y + WouldDo(r.needed, vacuum_max);
@@ -110,14 +121,21 @@ std::string SlipReason(const CaseResult& r, const HoldCriteria& hold,
                   " at vacuum.level " + Percent(hold.vacuum_level) + " but part.friction is " +
                   have_f;
   const VacuumNeeded& n = r.needed;
-  if (!n.slip) return s;
+  if (!n.slip) {
+    return s;
+  }
   const double vl = n.slip->vl;
-  if (!std::isfinite(vl)) return s + ", and no vacuum level lowers the need that far";
-  if (vl > 1.0)
+  if (!std::isfinite(vl)) {
+    return s + ", and no vacuum level lowers the need that far";
+  }
+  if (vl > 1.0) {
     return s + "; no vacuum holds it: it would take " + PercentApart(vl, 1.0).first +
            ", more than a perfect vacuum (100 %)";
+  }
   const std::string between = HoldsBetween(n);
-  if ((!vacuum_max || !n.Contains(*vacuum_max)) && !between.empty()) return s + "; " + between;
+  if ((!vacuum_max || !n.Contains(*vacuum_max)) && !between.empty()) {
+    return s + "; " + between;
+  }
   // Here WouldDo names vacuum.max when it lies in the window, and adds nothing otherwise.
   return s + "; it would hold at " + Percent(n.required) + " vacuum" + WouldDo(n, vacuum_max);
 }
@@ -125,10 +143,18 @@ std::string SlipReason(const CaseResult& r, const HoldCriteria& hold,
 // Which failing case the sentence is about: first one that no level holds, then the one below
 // its window needing the most vacuum, then one above its window, then one that slips.
 int Rank(const CaseResult& r, const HoldCriteria& hold) {
-  if (!r.needed.open() || !std::isfinite(r.detachment.vl_min)) return 0;
-  if (r.detaches && !(r.needed.detach <= hold.vacuum_level)) return 1;
-  if (r.detaches && hold.vacuum_level > r.detachment.vl_max) return 2;
-  if (r.slips) return 3;
+  if (!r.needed.open() || !std::isfinite(r.detachment.vl_min)) {
+    return 0;
+  }
+  if (r.detaches && !(r.needed.detach <= hold.vacuum_level)) {
+    return 1;
+  }
+  if (r.detaches && hold.vacuum_level > r.detachment.vl_max) {
+    return 2;
+  }
+  if (r.slips) {
+    return 3;
+  }
   return 4;
 }
 
@@ -145,9 +171,13 @@ std::pair<std::string, std::string> PercentApart(double a, double b) {
 
 std::pair<std::string, std::string> NumberApart(double a, double b, int decimals) {
   auto show = [](double v, int d) {
-    if (std::isinf(v)) return std::string(v > 0 ? "infinity" : "-infinity");
+    if (std::isinf(v)) {
+      return std::string(v > 0 ? "infinity" : "-infinity");
+    }
     std::string s = Fmt(("%." + std::to_string(d) + "f").c_str(), v);
-    if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);
+    if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') {
+      s.erase(0, 1);
+    }
     return s;
   };
   if (decimals < 0) {
@@ -155,30 +185,44 @@ std::pair<std::string, std::string> NumberApart(double a, double b, int decimals
     for (int sig = 3; sig <= 12; ++sig) {
       const std::string f = "%." + std::to_string(sig) + "g";
       std::string x = Fmt(f.c_str(), a), y = Fmt(f.c_str(), b);
-      if (a == b || x != y || sig == 12) return {x, y};
+      if (a == b || x != y || sig == 12) {
+        return {x, y};
+      }
     }
   }
   int d = decimals;
-  while (d < 9 && a != b && show(a, d) == show(b, d)) ++d;
+  while (d < 9 && a != b && show(a, d) == show(b, d)) {
+    ++d;
+  }
   return {show(a, d), show(b, d)};
 }
 
 std::string NoCommonLevelReason(const std::vector<CaseResult>& results, const HoldCriteria& hold) {
   const WorstCase w = FindWorst(results);
-  if (w.common_level()) return {};
+  if (w.common_level()) {
+    return {};
+  }
   auto find = [&](const std::string& name) -> const CaseResult* {
-    for (const auto& r : results)
-      if (r.name == name) return &r;
+    for (const auto& r : results) {
+      if (r.name == name) {
+        return &r;
+      }
+    }
     return nullptr;
   };
   if (!w.single_level_case.empty()) {
-    if (const CaseResult* r = find(w.single_level_case)) return NoLevelReason(*r, hold);
+    if (const CaseResult* r = find(w.single_level_case)) {
+      return NoLevelReason(*r, hold);
+    }
   }
   const CaseResult* low = find(w.vl_required_case);
   const CaseResult* high = find(w.vl_upper_case);
-  if (!low || !high) return "no single vacuum level holds every load case";
-  if (low == high || !low->needed.open() || !high->needed.open())
+  if (!low || !high) {
+    return "no single vacuum level holds every load case";
+  }
+  if (low == high || !low->needed.open() || !high->needed.open()) {
     return NoLevelReason(!low->needed.open() ? *low : *high, hold);
+  }
   const auto [lo, hi] = PercentApart(w.vl_required, w.vl_upper);
   return "no single vacuum level holds every load case: " + Name(*low) + " needs at least " + lo +
          " (against " + low->needed.governs + ") but " + Name(*high) + " holds only up to " + hi +
@@ -190,13 +234,18 @@ std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const Hold
   const CaseResult* worst = nullptr;
   std::size_t failing = 0;
   for (const auto& r : results) {
-    if (r.holds()) continue;
+    if (r.holds()) {
+      continue;
+    }
     ++failing;
     if (!worst || Rank(r, hold) < Rank(*worst, hold) ||
-        (Rank(r, hold) == Rank(*worst, hold) && Needs(r) > Needs(*worst)))
+        (Rank(r, hold) == Rank(*worst, hold) && Needs(r) > Needs(*worst))) {
       worst = &r;
+    }
   }
-  if (!worst) return {};
+  if (!worst) {
+    return {};
+  }
   const CaseResult& r = *worst;
   std::string s;
   switch (Rank(r, hold)) {
@@ -219,11 +268,14 @@ std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const Hold
   // Every case has levels that hold it, but no one level holds them all.
   if (Rank(r, hold) > 0) {
     const std::string apart = NoCommonLevelReason(results, hold);
-    if (!apart.empty()) s += "; " + apart;
+    if (!apart.empty()) {
+      s += "; " + apart;
+    }
   }
-  if (failing > 1)
+  if (failing > 1) {
     s += " (" + std::to_string(failing) + " of " + std::to_string(results.size()) +
          " load cases do not hold)";
+  }
   return s;
 }
 
@@ -238,23 +290,30 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
                   Fmt("%.4g", 1000.0 * options.gap) + " mm";
   // "Cannot fit" only with a proof (RunLayout's `proof`, or no position for one cup at all);
   // otherwise what was searched.
-  if (!run.proof.empty()) return s + ": they cannot fit, " + run.proof;
-  if (run.region.empty())
+  if (!run.proof.empty()) {
+    return s + ": they cannot fit, " + run.proof;
+  }
+  if (run.region.empty()) {
     return s + ": no position of one cup was found that keeps the margin, within " +
            Fmt("%.3g", 1000.0 * run.region.polygon_excess) + " mm (" + run.message + ")";
+  }
   const SearchStats& st = run.stats;
   s += "; the search found none, which is not a proof that none exists (" +
        std::to_string(st.starts) + " starts, " + std::to_string(st.packings) +
        " packings of the whole region";
-  if (st.packings == 0)
+  if (st.packings == 0) {
     s += "; the packer placed at most " + std::to_string(st.most_placed) + " of " +
          std::to_string(n);
-  if (st.largest_placed > 0.0)
+  }
+  if (st.largest_placed > 0.0) {
     s += "; it placed all " + std::to_string(n) + " with lips up to " +
          Fmt("%.3g", 1000.0 * st.largest_placed) + " mm across (this one is " +
          Fmt("%.3g", 2000.0 * cup.lip.Radius()) + " mm)";
+  }
   s += "); use fewer or smaller cups, or a smaller margin or gap";
-  if (!run.message.empty()) s += " (optimiser: " + run.message + ")";
+  if (!run.message.empty()) {
+    s += " (optimiser: " + run.message + ")";
+  }
   return s;
 }
 

@@ -27,7 +27,9 @@ Sinusoid OnArc(const PressureField& f, double k, const LipPiece& arc) {
 void AppendAnglesIn(double phi, double lo, double span, std::vector<double>* out) {
   for (int j = -4; j <= 4; ++j) {
     const double th = phi + j * std::numbers::pi;
-    if (th >= lo && th <= lo + span) out->push_back(th);
+    if (th >= lo && th <= lo + span) {
+      out->push_back(th);
+    }
   }
 }
 
@@ -58,15 +60,20 @@ PressureMinimum MinimumPressureOnCup(const Gripper& gripper, int cup, const Pres
   for (const auto& piece : c.lip.pieces()) {
     Consider(field.At(piece.start, k), cup, piece.start, &best);
     Consider(field.At(piece.end, k), cup, piece.end, &best);
-    if (piece.kind != LipPiece::Kind::kArc) continue;
+    if (piece.kind != LipPiece::Kind::kArc) {
+      continue;
+    }
     // Interior minimum where the lip faces -(a, b).
-    if (field.a == 0.0 && field.b == 0.0) continue;
+    if (field.a == 0.0 && field.b == 0.0) {
+      continue;
+    }
     double lo, span;
     ArcInterval(piece, &lo, &span);
     std::vector<double> ths;
     AppendAnglesIn(std::atan2(-field.b, -field.a), lo, span, &ths);
-    for (double th : ths)
+    for (double th : ths) {
       Consider(field.At(ArcPoint(piece, th), k), cup, ArcPoint(piece, th), &best);
+    }
   }
   return best;
 }
@@ -83,7 +90,9 @@ PressureMinimum MinimumPressure(const Gripper& gripper, const PressureField& fie
 std::string LipsUnloadedReason(const Gripper& gripper, const PressureField& field) {
   const PressureMinimum pmin = MinimumPressure(gripper, field);
   const double p_scale = std::abs(field.p0) + gripper.Extent() * std::hypot(field.a, field.b);
-  if (pmin.value >= -1e-12 * p_scale && gripper.TotalLineLoad(field) > 0.0) return {};
+  if (pmin.value >= -1e-12 * p_scale && gripper.TotalLineLoad(field) > 0.0) {
+    return {};
+  }
   std::ostringstream os;
   os << "the lip pressure is negative (" << pmin.value << " N/m at cup " << pmin.cup
      << "): the cup detaches before it can slip";
@@ -161,29 +170,42 @@ Detachment MinimumVacuum(const Gripper& gripper, const Wrench& load) {
       if (rho > 0.0 && std::abs(gamma) <= rho) {
         // rho cos(th - phi) = -gamma with (alpha, beta) = rho (sin phi, cos phi).
         const double phi = std::atan2(alpha, beta), dth = std::acos(-gamma / rho);
-        for (double base : {phi + dth, phi - dth})
+        for (double base : {phi + dth, phi - dth}) {
           for (int j = -3; j <= 3; ++j) {
             const double th = base + j * kTwoPi;
-            if (th >= lo && th <= lo + span) ths.push_back(th);
+            if (th >= lo && th <= lo + span) {
+              ths.push_back(th);
+            }
           }
+        }
       }
       // Zeros of p_vac on the arc (only if the vacuum alone lifts part of it).
       const double rv = std::hypot(V.A, V.B);
       if (rv > 0.0 && std::abs(V.c) <= rv) {
         const double phi = std::atan2(V.B, V.A), dth = std::acos(-V.c / rv);
-        for (double base : {phi + dth, phi - dth})
+        for (double base : {phi + dth, phi - dth}) {
           for (int j = -3; j <= 3; ++j) {
             const double th = base + j * kTwoPi;
-            if (th >= lo && th <= lo + span) st.Point(L.At(th), 0.0, i, ArcPoint(piece, th));
+            if (th >= lo && th <= lo + span) {
+              st.Point(L.At(th), 0.0, i, ArcPoint(piece, th));
+            }
           }
+        }
       }
       // Minimum of p_load over the arc where p_vac <= 0 is covered by the zeros above and the
       // extremes of p_load inside that region:
       std::vector<double> ext;
-      if (L.A != 0.0 || L.B != 0.0) AppendAnglesIn(std::atan2(L.B, L.A), lo, span, &ext);
-      for (double th : ext)
-        if (V.At(th) <= 0.0) st.Point(L.At(th), 0.0, i, ArcPoint(piece, th));
-      for (double th : ths) st.Point(L.At(th), V.At(th), i, ArcPoint(piece, th));
+      if (L.A != 0.0 || L.B != 0.0) {
+        AppendAnglesIn(std::atan2(L.B, L.A), lo, span, &ext);
+      }
+      for (double th : ext) {
+        if (V.At(th) <= 0.0) {
+          st.Point(L.At(th), 0.0, i, ArcPoint(piece, th));
+        }
+      }
+      for (double th : ths) {
+        st.Point(L.At(th), V.At(th), i, ArcPoint(piece, th));
+      }
     }
   }
   return st.d;

@@ -16,38 +16,55 @@ constexpr const char* kOneLevel =
 
 bool HoldCriteria::IsValid(std::string* why) const {
   auto fail = [&](const char* m) {
-    if (why) *why = m;
+    if (why) {
+      *why = m;
+    }
     return false;
   };
-  if (!(vacuum_level >= 0.0 && vacuum_level <= 1.0)) return fail("vacuum level must be in [0, 1]");
-  if (friction && !(std::isfinite(*friction) && *friction >= 0.0))
+  if (!(vacuum_level >= 0.0 && vacuum_level <= 1.0)) {
+    return fail("vacuum level must be in [0, 1]");
+  }
+  if (friction && !(std::isfinite(*friction) && *friction >= 0.0)) {
     return fail("friction must be a non-negative number");
-  if (!(std::isfinite(safety_detach) && safety_detach >= 1.0))
+  }
+  if (!(std::isfinite(safety_detach) && safety_detach >= 1.0)) {
     return fail("safety.detach must be a number >= 1");
-  if (!(std::isfinite(safety_slip) && safety_slip >= 1.0))
+  }
+  if (!(std::isfinite(safety_slip) && safety_slip >= 1.0)) {
     return fail("safety.slip must be a number >= 1");
+  }
   return true;
 }
 
 bool EvaluateOptions::IsValid(std::string* why) const {
-  if (!friction.IsValid(why)) return false;
+  if (!friction.IsValid(why)) {
+    return false;
+  }
   if (!(vl_search_max > 0.0 && std::isfinite(vl_search_max))) {
-    if (why) *why = "vl_search_max must be a positive number";
+    if (why) {
+      *why = "vl_search_max must be a positive number";
+    }
     return false;
   }
   if (threads < 0) {
-    if (why) *why = "threads must be >= 0";
+    if (why) {
+      *why = "threads must be >= 0";
+    }
     return false;
   }
   return true;
 }
 
 std::string CaseResult::failure() const {
-  if (!(friction.ok() || friction.status == FrictionStatus::kLipsUnloaded)) return friction.message;
-  if (needed.slip && needed.slip->status == SlipVacuumStatus::kFailed)
+  if (!(friction.ok() || friction.status == FrictionStatus::kLipsUnloaded)) {
+    return friction.message;
+  }
+  if (needed.slip && needed.slip->status == SlipVacuumStatus::kFailed) {
     return "vacuum against slip: " + needed.slip->message;
-  if (needed.slip_upper && needed.slip_upper->status == SlipVacuumStatus::kFailed)
+  }
+  if (needed.slip_upper && needed.slip_upper->status == SlipVacuumStatus::kFailed) {
     return "most vacuum against slip: " + needed.slip_upper->message;
+  }
   return {};
 }
 
@@ -61,8 +78,9 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
   r.detachment = MinimumVacuum(gripper, load.wrench);
   const auto& cups = gripper.cups();
   for (int i = 0; i < static_cast<int>(cups.size()); ++i) {
-    for (const auto& v : cups[i].lip.Vertices())
+    for (const auto& v : cups[i].lip.Vertices()) {
       r.corners.push_back({i, v, r.field.At(v, cups[i].stiffness)});
+    }
     r.cups.push_back({gripper.VacuumForce(i, hold.vacuum_level), gripper.CupLineLoad(i, r.field),
                       MinimumPressureOnCup(gripper, i, r.field)});
   }
@@ -84,8 +102,9 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
             hold.safety_slip * r.friction.f_min > *hold.friction;
 
   r.detach_factor = vl_min > 0.0 ? hold.vacuum_level / vl_min : kInf;
-  if (hold.friction && r.friction.ok())
+  if (hold.friction && r.friction.ok()) {
     r.slip_factor = r.friction.f_min > 0.0 ? *hold.friction / r.friction.f_min : kInf;
+  }
 
   // The window of levels that hold the case (VacuumNeeded): against detachment
   // [S_detach vl_min, vl_max]; against slip the levels at which S_slip f_min = mu (docs/model.md
@@ -95,7 +114,9 @@ CaseResult EvaluateCase(const Gripper& gripper, const LoadCase& load, const Hold
   need.required = need.detach;
   need.governs = "detach";
   need.upper = vl_max;
-  if (std::isfinite(vl_max)) need.governs_upper = "detach";
+  if (std::isfinite(vl_max)) {
+    need.governs_upper = "detach";
+  }
   if (hold.friction && options.vacuum_needed) {
     const double lo = std::max(vl_min, 0.0);
     const double hi = std::min(vl_max, options.vl_search_max);
@@ -136,7 +157,9 @@ std::vector<CaseResult> EvaluateCases(const Gripper& gripper, const std::vector<
   // Each case is independent and written to its own slot: the results do not depend on the
   // thread count or the schedule.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1 && n > 1)
-  for (int i = 0; i < n; ++i) results[i] = EvaluateCase(gripper, loads[i], hold, options);
+  for (int i = 0; i < n; ++i) {
+    results[i] = EvaluateCase(gripper, loads[i], hold, options);
+  }
   return results;
 }
 
@@ -164,7 +187,9 @@ WorstCase FindWorst(const std::vector<CaseResult>& results) {
       w.vl_upper_case = r.name;
       w.governs_upper = r.needed.governs_upper;
     }
-    if (r.needed.single_level && w.single_level_case.empty()) w.single_level_case = r.name;
+    if (r.needed.single_level && w.single_level_case.empty()) {
+      w.single_level_case = r.name;
+    }
     first = false;
     if (r.friction.ok() && (!w.f_min || r.friction.f_min > *w.f_min)) {
       w.f_min = r.friction.f_min;

@@ -21,14 +21,26 @@ namespace holdfast {
 
 bool ConvexFrictionOptions::IsValid(std::string* why) const {
   auto fail = [&](const char* msg) {
-    if (why) *why = msg;
+    if (why) {
+      *why = msg;
+    }
     return false;
   };
-  if (panels_per_piece < 1) return fail("panels_per_piece must be at least 1");
-  if (order < 1 || order > 16) return fail("order must be in [1, 16] (Gauss-Legendre table)");
-  if (!(tolerance > 0 && tolerance < 1)) return fail("tolerance must be in (0, 1)");
-  if (max_iterations < 1) return fail("max_iterations must be at least 1");
-  if (refine_levels < 0 || refine_levels > 3) return fail("refine_levels must be in [0, 3]");
+  if (panels_per_piece < 1) {
+    return fail("panels_per_piece must be at least 1");
+  }
+  if (order < 1 || order > 16) {
+    return fail("order must be in [1, 16] (Gauss-Legendre table)");
+  }
+  if (!(tolerance > 0 && tolerance < 1)) {
+    return fail("tolerance must be in (0, 1)");
+  }
+  if (max_iterations < 1) {
+    return fail("max_iterations must be at least 1");
+  }
+  if (refine_levels < 0 || refine_levels > 3) {
+    return fail("refine_levels must be in [0, 3]");
+  }
   return true;
 }
 
@@ -113,7 +125,9 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
       x_l[i] = -kNone;
       x_u[i] = kNone;
     }
-    for (int r = 0; r < 3; ++r) g_l[r] = g_u[r] = data_->rhs(r);
+    for (int r = 0; r < 3; ++r) {
+      g_l[r] = g_u[r] = data_->rhs(r);
+    }
     for (Index j = 0; j < Samples(); ++j) {
       g_l[3 + j] = -kNone;
       g_u[3 + j] = 0.0;
@@ -125,9 +139,13 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
                           Number* /*z_U*/, Index /*m*/, bool init_lambda,
                           Number* /*lambda*/) override {
     // Only a primal start: no friction yet, every cone strictly feasible.
-    if (!init_x || init_z || init_lambda) return false;
+    if (!init_x || init_z || init_lambda) {
+      return false;
+    }
     x[0] = s_start_;
-    for (Index i = 1; i < n; ++i) x[i] = 0.0;
+    for (Index i = 1; i < n; ++i) {
+      x[i] = 0.0;
+    }
     return true;
   }
 
@@ -138,7 +156,9 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
 
   bool eval_grad_f(Index n, const Number* /*x*/, bool /*new_x*/, Number* grad_f) override {
     grad_f[0] = 1.0;
-    for (Index i = 1; i < n; ++i) grad_f[i] = 0.0;
+    for (Index i = 1; i < n; ++i) {
+      grad_f[i] = 0.0;
+    }
     return true;
   }
 
@@ -246,7 +266,9 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
       outcome_.finalized = true;
       outcome_.s = x[0];
       outcome_.u.resize(Samples());
-      for (Index j = 0; j < Samples(); ++j) outcome_.u[j] = {x[1 + 2 * j], x[2 + 2 * j]};
+      for (Index j = 0; j < Samples(); ++j) {
+        outcome_.u[j] = {x[1 + 2 * j], x[2 + 2 * j]};
+      }
       outcome_.lambda = Eigen::Vector3d(lambda[0], lambda[1], lambda[2]);
       if (status == Ipopt::SUCCESS && !callback_failed_) {
         outcome_.status = ConvexFrictionStatus::kSolved;
@@ -259,7 +281,9 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
         std::ostringstream os;
         os << "Ipopt stopped with " << SolverReturnName(status) << " after " << outcome_.iterations
            << " iterations";
-        if (callback_failed_) os << " (callback error: " << callback_error_ << ")";
+        if (callback_failed_) {
+          os << " (callback error: " << callback_error_ << ")";
+        }
         outcome_.message = os.str();
       }
     } catch (...) {
@@ -292,7 +316,9 @@ class ConvexFrictionNlp : public Ipopt::TNLP {
   void Record(const char* what) noexcept {
     callback_failed_ = true;
     try {
-      if (callback_error_.empty()) callback_error_ = what;
+      if (callback_error_.empty()) {
+        callback_error_ = what;
+      }
     } catch (...) {
     }
   }
@@ -359,9 +385,10 @@ class LevelSampling {
     int first = 0;
     for (const LipPiece& piece : lip->pieces()) {
       int n = 1;
-      if (piece.kind == LipPiece::Kind::kArc)
+      if (piece.kind == LipPiece::Kind::kArc) {
         n = std::max(1, static_cast<int>(
                             std::ceil(std::abs(piece.sweep) / (0.5 * std::numbers::pi) - 1e-9)));
+      }
       first_.push_back(first);
       count_.push_back(n);
       first += n;
@@ -380,9 +407,10 @@ class LevelSampling {
       const int l = static_cast<int>(levels_.size());
       levels_.push_back(SampleLip(*lip_, panels_per_piece_ * Factor(l), order_));
       if (static_cast<long>(levels_.back().size()) !=
-          static_cast<long>(total_) * panels_per_piece_ * Factor(l) * order_)
+          static_cast<long>(total_) * panels_per_piece_ * Factor(l) * order_) {
         throw std::logic_error(
             "SampleLip's panel layout is not the one SolveFrictionConvex assumes");
+      }
     }
     const long offset =
         (static_cast<long>(first_[piece]) * panels_per_piece_ * Factor(level) + index) * order_;
@@ -392,7 +420,9 @@ class LevelSampling {
  private:
   static int Factor(int level) {
     int f = 1;
-    for (int l = 0; l < level; ++l) f *= kRefineFactor;
+    for (int l = 0; l < level; ++l) {
+      f *= kRefineFactor;
+    }
     return f;
   }
   const Lip* lip_;
@@ -412,7 +442,9 @@ struct PanelId {
 ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureField& field,
                                          const Wrench& load, const ConvexFrictionOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("ConvexFrictionOptions: " + why);
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("ConvexFrictionOptions: " + why);
+  }
   ConvexFrictionResult result;
   const Eigen::Vector2d& cen = gripper.LipCentroid();
   const double ext = gripper.Extent();
@@ -466,8 +498,11 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
   std::vector<detail::PanelId> panels;
   for (int c = 0; c < static_cast<int>(cups.size()); ++c) {
     sampling.emplace_back(&cups[c].lip, options.panels_per_piece, options.order);
-    for (int i = 0; i < sampling[c].pieces(); ++i)
-      for (int k = 0; k < sampling[c].Panels(0, i); ++k) panels.push_back({c, i, 0, k});
+    for (int i = 0; i < sampling[c].pieces(); ++i) {
+      for (int k = 0; k < sampling[c].Panels(0, i); ++k) {
+        panels.push_back({c, i, 0, k});
+      }
+    }
   }
 
   for (int round = 0;; ++round) {
@@ -478,7 +513,9 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
       const LipSample* s = sampling[id.cup].Panel(id.level, id.piece, id.index);
       for (int i = 0; i < options.order; ++i) {
         const double c = field.At(s[i].point, cups[id.cup].stiffness) * s[i].weight;
-        if (!(c > 0.0)) continue;  // no normal load, no friction: tau_j = 0
+        if (!(c > 0.0)) {
+          continue;  // no normal load, no friction: tau_j = 0
+        }
         points.push_back(s[i].point);
         line_load.push_back(c);
         data.load.push_back(c / n_total);
@@ -522,13 +559,16 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
       const Eigen::Vector2d v(xi.x() - xi.z() * points[j].y(), xi.y() + xi.z() * points[j].x());
       power += line_load[j] * outcome.u[j].dot(v);
     }
-    if (power > 0.0) xi = -xi;
+    if (power > 0.0) {
+      xi = -xi;
+    }
     const Eigen::Vector3d scaled(xi.x(), xi.y(), xi.z() * ext);
     result.twist =
         scaled.norm() > 0.0 ? Eigen::Vector3d(scaled.normalized()) : Eigen::Vector3d::Zero();
     if (result.status != ConvexFrictionStatus::kSolved || round >= options.refine_levels ||
-        xi.z() == 0.0)
+        xi.z() == 0.0) {
       return result;
+    }
 
     // With K on or next to a lip, |v| has a kink (or nearly) between samples: the sampled
     // dissipation is then only O(h^2) accurate in f and O(h) in K, where it is spectrally
@@ -545,14 +585,17 @@ ConvexFrictionResult SolveFrictionConvex(const Gripper& gripper, const PressureF
         dist = std::min(dist, (s[i].point - k).norm());
       }
       if (id.level < options.refine_levels && dist < 1.5 * length) {
-        for (int m = 0; m < detail::kRefineFactor; ++m)
+        for (int m = 0; m < detail::kRefineFactor; ++m) {
           next.push_back({id.cup, id.piece, id.level + 1, id.index * detail::kRefineFactor + m});
+        }
         refined = true;
       } else {
         next.push_back(id);
       }
     }
-    if (!refined) return result;
+    if (!refined) {
+      return result;
+    }
     panels = std::move(next);
   }
 }

@@ -23,7 +23,9 @@ PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& seg, const AffineLineP
   PointIntegrals out;
   const Eigen::Vector2d ab = seg.end - seg.start;
   const double len = ab.norm();
-  if (!(len > 0.0)) return out;
+  if (!(len > 0.0)) {
+    return out;
+  }
   const Eigen::Vector2d u = ab / len, n(-u.y(), u.x());
   const Eigen::Vector2d d = seg.start - k;
   const double e = d.dot(u), h = d.dot(n);
@@ -43,7 +45,9 @@ PointIntegrals SegmentIntegralsAboutPoint(const LipPiece& seg, const AffineLineP
   const double wu = pa * d_r + pb * 0.5 * (d_sr - h2_f0);
   const double wn = pa * h_f0 + pb * h * d_r;
   out.w = wu * u + wn * n;
-  if (!with_s) return out;
+  if (!with_s) {
+    return out;
+  }
   // S is log-infinite only when the piece passes through K (s1 < 0 < s2, h = 0): there |h| is
   // held at 1e-9 of the length. K on the line beyond the piece (h = 0, s1 s2 > 0) is finite.
   const double floor = 1e-9 * len;
@@ -99,7 +103,9 @@ PointIntegrals CircleIntegralsAboutPoint(const LipPiece& circle, const AffineLin
   const double r = circle.radius;
   const Eigen::Vector2d d = k - circle.center;
   const double rho = d.norm();
-  if (!(rho > 0.0)) throw std::invalid_argument("CircleIntegralsAboutPoint: K at the centre");
+  if (!(rho > 0.0)) {
+    throw std::invalid_argument("CircleIntegralsAboutPoint: K at the centre");
+  }
   // Axes at the centre: e towards K, n = e turned by +90 degrees; t is measured from e, so that
   // P - K = (r cos t - rho) e + r sin t n and p = pc + pe cos t + pn sin t along the circle.
   const Eigen::Vector2d e = d / rho, n(-e.y(), e.x());
@@ -119,7 +125,9 @@ PointIntegrals CircleIntegralsAboutPoint(const LipPiece& circle, const AffineLin
       (pc * (delta * qm1 - q1) + pe * (big_a * delta * qm1 - 2.0 * r * r * q1 + q3) * ib);
   const double wn = 4.0 * r * r * pn * (2.0 * big_a * q1 - q3 - delta * delta * qm1) * ib * ib;
   out.w = we * e + wn * n;
-  if (!with_s) return out;
+  if (!with_s) {
+    return out;
+  }
   const double t3 = q3 - 4.0 * r * r * q1 + delta * (3.0 * r * r + rho * rho) * qm1;
   const double c3 = 4.0 * r * r * r * ib * ib;
   const double see = c3 * (2.0 * pc * (q1 - delta * qm1) - pe * t3 * ib);
@@ -138,7 +146,7 @@ PointIntegrals QuadratureIntegralsAboutPoint(const LipPiece& piece, const Affine
   GaussLegendre01(order, &x, &w);
   PointIntegrals out;
   const double len = piece.Length();
-  for (int j = 0; j < panels; ++j)
+  for (int j = 0; j < panels; ++j) {
     for (int i = 0; i < order; ++i) {
       const Eigen::Vector2d p = piece.PointAt((j + x[i]) / panels);
       const double dl = w[i] * len / panels, pp = pr.At(p);
@@ -150,6 +158,7 @@ PointIntegrals QuadratureIntegralsAboutPoint(const LipPiece& piece, const Affine
         out.s += dl * pp * dk * dk.transpose() / (r * r * r);
       }
     }
+  }
   return out;
 }
 
@@ -169,7 +178,9 @@ namespace {
 // Gauss-Legendre nodes and weights on [0, 1] of every order up to 64, computed once per thread.
 const std::vector<double>& CachedGauss(int order, const std::vector<double>** weights) {
   static thread_local std::vector<double> nodes[65], wts[65];
-  if (nodes[order].empty()) GaussLegendre01(order, &nodes[order], &wts[order]);
+  if (nodes[order].empty()) {
+    GaussLegendre01(order, &nodes[order], &wts[order]);
+  }
   *weights = &wts[order];
   return nodes[order];
 }
@@ -224,8 +235,9 @@ TwistIntegrals FixedGauss(const LipPiece& piece, const AffineLinePressure& pr,
   const std::vector<double>& x = CachedGauss(8, &w);
   TwistIntegrals acc;
   const double len = piece.Length();
-  for (size_t i = 0; i < x.size(); ++i)
+  for (size_t i = 0; i < x.size(); ++i) {
     Accumulate(piece.PointAt(x[i]), (*w)[i] * len, pr, xi, with_h, 0.0, &acc);
+  }
   return Symmetrised(acc);
 }
 
@@ -240,10 +252,14 @@ int ArcPanelsFromBound(const LipPiece& arc, const Eigen::Vector3d& xi) {
   const double quarter = 0.5 * std::numbers::pi;
   int panels = std::max(1, static_cast<int>(std::ceil(span / quarter - 1e-9)));
   const double omega = xi.z();
-  if (omega == 0.0) return panels;  // translation: v is constant along the lip
+  if (omega == 0.0) {
+    return panels;  // translation: v is constant along the lip
+  }
   const Eigen::Vector2d k(-xi.y() / omega, xi.x() / omega);
   const double rho = (k - arc.center).norm();
-  if (!(rho > 0.0)) return panels;  // K at the centre: |v| constant on the arc
+  if (!(rho > 0.0)) {
+    return panels;  // K at the centre: |v| constant on the arc
+  }
   const double a = std::abs(std::log(rho / arc.radius));
   const double hw = std::min(0.5 * quarter, a / 1.2);
   const double n = std::ceil(span / (2.0 * hw) - 1e-9);  // +inf when K is on the circle
@@ -255,11 +271,12 @@ int ArcPanelsFromBound(const LipPiece& arc, const Eigen::Vector3d& xi) {
 const std::vector<Eigen::Vector2d>& TrapezoidNodes(int n) {
   static thread_local std::vector<Eigen::Vector2d> table[29];
   std::vector<Eigen::Vector2d>& nodes = table[n];
-  if (nodes.empty())
+  if (nodes.empty()) {
     for (int j = 0; j < n; ++j) {
       const double th = 2.0 * std::numbers::pi * j / n;
       nodes.emplace_back(std::cos(th), std::sin(th));
     }
+  }
   return nodes;
 }
 
@@ -277,16 +294,18 @@ TwistIntegrals CircleTwist(const LipPiece& circle, const AffineLinePressure& pr,
   if (omega != 0.0) {
     const Eigen::Vector2d k(-xi.y() / omega, xi.x() / omega);
     const double x = (k - circle.center).norm() / circle.radius;
-    if (x >= 0.2 && x <= 100.0)
+    if (x >= 0.2 && x <= 100.0) {
       return TwistFromPoint(CircleIntegralsAboutPoint(circle, pr, k, with_h), k, omega);
+    }
     a = std::abs(std::log(x));
   }
   const int n = std::max(8, 4 * static_cast<int>(std::ceil((3.0 + 37.0 / a) / 4.0)));
   const std::vector<Eigen::Vector2d>& nodes = TrapezoidNodes(n);
   const double dl = 2.0 * std::numbers::pi * circle.radius / n, eps2 = ArcEps2(circle, xi);
   TwistIntegrals acc;
-  for (const Eigen::Vector2d& u : nodes)
+  for (const Eigen::Vector2d& u : nodes) {
     Accumulate(circle.center + circle.radius * u, dl, pr, xi, with_h, eps2, &acc);
+  }
   return Symmetrised(acc);
 }
 
@@ -297,13 +316,14 @@ TwistIntegrals GaussArc(const LipPiece& arc, const AffineLinePressure& pr,
   TwistIntegrals acc;
   const double dth = arc.sweep / panels, dl = arc.radius * std::abs(dth);
   const double eps2 = ArcEps2(arc, xi);
-  for (int j = 0; j < panels; ++j)
+  for (int j = 0; j < panels; ++j) {
     for (size_t i = 0; i < x.size(); ++i) {
       const double th = arc.theta0 + (j + x[i]) * dth;
       const Eigen::Vector2d p =
           arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
       Accumulate(p, (*w)[i] * dl, pr, xi, with_h, eps2, &acc);
     }
+  }
   return Symmetrised(acc);
 }
 
@@ -360,10 +380,14 @@ SinhSide SizeSide(double a, double b, const SinhSingularities& sing) {
   SinhSide sd;
   sd.a = a;
   sd.b = b;
-  if (!(b > a)) return sd;
+  if (!(b > a)) {
+    return sd;
+  }
   auto worst_of = [&](double lo, double hi) {
     double rho = std::numeric_limits<double>::infinity();
-    for (const auto& z : sing.z) rho = std::min(rho, Bernstein(lo, hi, z));
+    for (const auto& z : sing.z) {
+      rho = std::min(rho, Bernstein(lo, hi, z));
+    }
     return rho;
   };
   for (int k = 1; k <= 64; ++k) {
@@ -386,13 +410,19 @@ SinhSide SizeSide(double a, double b, const SinhSingularities& sing) {
 SinhMap MakeSinhMap(const LipPiece& arc, const Eigen::Vector3d& xi) {
   SinhMap m;
   const double omega = xi.z();
-  if (omega == 0.0) return m;
+  if (omega == 0.0) {
+    return m;
+  }
   const Eigen::Vector2d k(-xi.y() / omega, xi.x() / omega);
   const Eigen::Vector2d dk = k - arc.center;
   const double rho = dk.norm(), r = arc.radius;
-  if (!(rho > 0.0)) return m;
+  if (!(rho > 0.0)) {
+    return m;
+  }
   m.eps = std::max(std::abs(rho - r) / (2.0 * std::sqrt(rho * r)), 1e-10);
-  if (m.eps > 1.0) return m;
+  if (m.eps > 1.0) {
+    return m;
+  }
   const double lo = arc.sweep >= 0 ? arc.theta0 : arc.theta0 + arc.sweep;
   const double span = std::abs(arc.sweep);
   const double two_pi = 2.0 * std::numbers::pi;
@@ -420,11 +450,13 @@ TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr, const 
   TwistIntegrals acc;
   const double eps2 = ArcEps2(arc, xi);
   for (const SinhSide& sd : m.side) {
-    if (sd.panels == 0) continue;
+    if (sd.panels == 0) {
+      continue;
+    }
     const std::vector<double>* w = nullptr;
     const std::vector<double>& x = CachedGauss(sd.order, &w);
     const double dtau = (sd.b - sd.a) / sd.panels;
-    for (int j = 0; j < sd.panels; ++j)
+    for (int j = 0; j < sd.panels; ++j) {
       for (int i = 0; i < sd.order; ++i) {
         const double tau = sd.a + (j + x[i]) * dtau;
         const double e = std::exp(tau), ie = 1.0 / e;  // sinh and cosh from one exponential
@@ -434,6 +466,7 @@ TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr, const 
             arc.center + arc.radius * Eigen::Vector2d(std::cos(th), std::sin(th));
         Accumulate(p, arc.radius * dth, pr, xi, with_h, eps2, &acc);
       }
+    }
   }
   return Symmetrised(acc);
 }
@@ -443,15 +476,17 @@ TwistIntegrals SinhArc(const LipPiece& arc, const AffineLinePressure& pr, const 
 TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& pr,
                               const Eigen::Vector3d& xi, bool with_hessian) {
   if (piece.kind == LipPiece::Kind::kArc) {
-    if (std::abs(piece.sweep) >= 2.0 * std::numbers::pi * (1 - 1e-12))
+    if (std::abs(piece.sweep) >= 2.0 * std::numbers::pi * (1 - 1e-12)) {
       return CircleTwist(piece, pr, xi, with_hessian);
+    }
     // Whichever of the two a-priori rules needs fewer points; both err below ~1e-14. One of
     // them always applies: the plain rule fails only for K within 6 % of the radius from the
     // arc (eps < 0.03), where the sinh rule is at its best.
     const int plain = ArcPanelsFromBound(piece, xi);
     const SinhMap map = MakeSinhMap(piece, xi);
-    if (map.points > 0 && (plain < 0 || map.points < 16 * plain))
+    if (map.points > 0 && (plain < 0 || map.points < 16 * plain)) {
       return SinhArc(piece, pr, xi, with_hessian, map);
+    }
     return GaussArc(piece, pr, xi, with_hessian, plain);
   }
   const double omega = xi.z();
@@ -462,8 +497,9 @@ TwistIntegrals IntegrateTwist(const LipPiece& piece, const AffineLinePressure& p
     // Near K: the closed form, exact. Far from K (more than 20 lengths), v varies by a few
     // percent along the piece and 8-point Gauss is exact to rounding, while the closed form
     // would lose digits to cancellation.
-    if ((k - mid).norm() < 20.0 * len)
+    if ((k - mid).norm() < 20.0 * len) {
       return TwistFromPoint(SegmentIntegralsAboutPoint(piece, pr, k, with_hessian), k, omega);
+    }
   }
   return FixedGauss(piece, pr, xi, with_hessian);
 }

@@ -11,13 +11,20 @@ namespace holdfast {
 
 bool FrictionOptions::IsValid(std::string* why) const {
   auto fail = [&](const char* msg) {
-    if (why) *why = msg;
+    if (why) {
+      *why = msg;
+    }
     return false;
   };
-  if (!(tolerance > 0 && tolerance < 1)) return fail("tolerance must be in (0, 1)");
-  if (!(accept_tolerance >= tolerance && accept_tolerance < 1))
+  if (!(tolerance > 0 && tolerance < 1)) {
+    return fail("tolerance must be in (0, 1)");
+  }
+  if (!(accept_tolerance >= tolerance && accept_tolerance < 1)) {
     return fail("accept_tolerance must be in [tolerance, 1)");
-  if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  }
+  if (max_iterations < 1) {
+    return fail("max_iterations must be at least 1");
+  }
   return true;
 }
 
@@ -49,7 +56,9 @@ TwistIntegrals SumTwistIntegrals(const Gripper& gripper, bool local, const Press
     pr.c = k * field.p0;
     pr.g = k * Eigen::Vector2d(field.a, field.b);
     const Lip& lip = local ? gripper.LocalLips()[i] : cups[i].lip;
-    for (const auto& piece : lip.pieces()) total += IntegrateTwist(piece, pr, xi, with_hessian);
+    for (const auto& piece : lip.pieces()) {
+      total += IntegrateTwist(piece, pr, xi, with_hessian);
+    }
   }
   return total;
 }
@@ -103,7 +112,9 @@ struct Eval {
 double FrictionResidual(const Gripper& gripper, const PressureField& field, const Wrench& load,
                         const FrictionSolution& s) {
   const Eigen::Vector3d l(load.force.x(), load.force.y(), load.torque.z() / gripper.Extent());
-  if (s.status == FrictionStatus::kNoTangentialLoad) return l.norm();
+  if (s.status == FrictionStatus::kNoTangentialLoad) {
+    return l.norm();
+  }
   const Eigen::Vector3d xi(s.twist.x(), s.twist.y(), s.twist.z() / gripper.Extent());
   const TwistIntegrals t = GripperTwistIntegrals(gripper, field, xi, false);
   const Eigen::Vector3d g(t.g.x(), t.g.y(), t.g.z() / gripper.Extent());
@@ -114,7 +125,9 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
                                const Wrench& load, const FrictionOptions& options) {
   FrictionSolution sol;
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("FrictionOptions: " + why);
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("FrictionOptions: " + why);
+  }
   const double n_total = gripper.TotalLineLoad(field);
   if (std::string reason = LipsUnloadedReason(gripper, field); !reason.empty()) {
     sol.status = FrictionStatus::kLipsUnloaded;
@@ -144,7 +157,9 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
     e.phi = e.t.d;
     const Eigen::Vector3d gp = chart.m.transpose() * e.t.g;
     e.grad = chart.n.transpose() * gp;
-    if (with_h) e.hess = chart.n.transpose() * chart.m.transpose() * e.t.h * chart.m * chart.n;
+    if (with_h) {
+      e.hess = chart.n.transpose() * chart.m.transpose() * e.t.h * chart.m * chart.n;
+    }
     // Eqs. 15, 16, 20 in the chart: L' = f G' with f = 1/D at the optimum.
     e.residual = (chart.l - gp / e.phi).norm() / chart.l.norm();
     return e;
@@ -156,7 +171,9 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
   for (; it < options.max_iterations && cur.residual > options.tolerance; ++it) {
     Eigen::Vector2d d;
     Eigen::LLT<Eigen::Matrix2d> llt(cur.hess);
-    if (llt.info() == Eigen::Success && cur.hess.allFinite()) d = -llt.solve(cur.grad);
+    if (llt.info() == Eigen::Success && cur.hess.allFinite()) {
+      d = -llt.solve(cur.grad);
+    }
     if (!d.allFinite() || d.dot(cur.grad) >= 0.0) {
       const double tr = cur.hess.trace();
       d = -cur.grad / (tr > 0 && std::isfinite(tr) ? tr : 1.0);
@@ -228,14 +245,18 @@ FrictionSolution SolveFriction(const Gripper& gripper, const PressureField& fiel
 }
 
 Eigen::Vector2d FrictionDirection(const FrictionSolution& friction, const Eigen::Vector2d& point) {
-  if (friction.status != FrictionStatus::kSolved) return Eigen::Vector2d::Zero();
+  if (friction.status != FrictionStatus::kSolved) {
+    return Eigen::Vector2d::Zero();
+  }
   if (friction.translation) {
     const Eigen::Vector2d slide(friction.twist.x(), friction.twist.y());
     return slide.norm() > 0.0 ? Eigen::Vector2d(-slide.normalized()) : Eigen::Vector2d::Zero();
   }
   const Eigen::Vector2d d = point - friction.k;
   const double r = d.norm();
-  if (!(r > 0.0)) return Eigen::Vector2d::Zero();
+  if (!(r > 0.0)) {
+    return Eigen::Vector2d::Zero();
+  }
   return friction.sense * Eigen::Vector2d(d.y(), -d.x()) / r;
 }
 

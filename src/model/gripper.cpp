@@ -31,39 +31,48 @@ LipPiece InFrame(LipPiece p, const Eigen::Vector2d& c, double scale) {
 }  // namespace
 
 Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), p_atm_(p_atm) {
-  if (cups_.empty()) throw std::invalid_argument("a gripper needs at least one cup");
-  if (!(std::isfinite(p_atm_) && p_atm_ > 0.0))
+  if (cups_.empty()) {
+    throw std::invalid_argument("a gripper needs at least one cup");
+  }
+  if (!(std::isfinite(p_atm_) && p_atm_ > 0.0)) {
     throw std::invalid_argument("p_atm must be a positive finite pressure");
+  }
   for (size_t i = 0; i < cups_.size(); ++i) {
     const double k = cups_[i].stiffness;
-    if (!(std::isfinite(k) && k > 0.0))
+    if (!(std::isfinite(k) && k > 0.0)) {
       throw std::invalid_argument("cup " + std::to_string(i) + ": stiffness must be positive");
+    }
     const double ratio = cups_[i].vacuum_ratio;
-    if (!(std::isfinite(ratio) && ratio >= 0.0))
+    if (!(std::isfinite(ratio) && ratio >= 0.0)) {
       throw std::invalid_argument("cup " + std::to_string(i) +
                                   ": vacuum ratio must be a non-negative number");
+    }
     cup_moments_.push_back(ComputeMoments(cups_[i].lip).Scaled(k));
     moments_ += cup_moments_.back();
   }
   const LipMoments& m = moments_;
-  if (!(std::isfinite(m.m0) && m.m0 > 0.0))
+  if (!(std::isfinite(m.m0) && m.m0 > 0.0)) {
     throw DegenerateLips(
         "the lips are degenerate: their total stiffness-weighted length is zero, so no "
         "pressure is determined");
+  }
   // The gripper's own frame: origin at the stiffness-weighted lip centroid c, lengths in units
   // of the lips' extent about c. There the normal system's entries are all of one order (about
   // the total lip length), whatever the position of the lips relative to O and their size.
   lip_centroid_ = Eigen::Vector2d(m.mx / m.m0, m.my / m.m0);
-  for (const auto& cup : cups_)
+  for (const auto& cup : cups_) {
     for (const auto& p : cup.lip.pieces()) {
       extent_ = std::max(extent_, (p.start - lip_centroid_).norm());
-      if (p.kind == LipPiece::Kind::kArc)
+      if (p.kind == LipPiece::Kind::kArc) {
         extent_ = std::max(extent_, (p.center - lip_centroid_).norm() + p.radius);
+      }
     }
-  if (!(std::isfinite(extent_) && extent_ > 0.0))
+  }
+  if (!(std::isfinite(extent_) && extent_ > 0.0)) {
     throw DegenerateLips(
         "the lips are degenerate: every lip point lies at one point, so no linear pressure is "
         "determined");
+  }
   // Areas and area centroids from the lips moved to c: Green's theorem about O, far from the
   // lips, would cancel terms of order |c|^2 r to a result of order |c| r^2.
   for (const auto& cup : cups_) {
@@ -77,18 +86,20 @@ Gripper::Gripper(std::vector<Cup> cups, double p_atm) : cups_(std::move(cups)), 
   LipMoments f;
   for (size_t i = 0; i < cups_.size(); ++i) {
     LipMoments cup;
-    for (const auto& p : cups_[i].lip.pieces())
+    for (const auto& p : cups_[i].lip.pieces()) {
       cup += ComputeMoments(InFrame(p, lip_centroid_, extent_));
+    }
     f += cup.Scaled(cups_[i].stiffness * extent_);
   }
   // Rows: eq. 17, eq. 18, eq. 19 (with Ty's sign moved to the right-hand side) about c and
   // divided by the extent; unknowns (p0', a', b') = (p(c), a L, b L), all N/m.
   matrix_ << f.m0, f.mx, f.my, f.my, f.mxy, f.myy, f.mx, f.mxx, f.mxy;
   const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(matrix_).singularValues();
-  if (!(std::isfinite(sv(0)) && sv(0) > 0.0 && sv(2) > kCollinear * sv(0)))
+  if (!(std::isfinite(sv(0)) && sv(0) > 0.0 && sv(2) > kCollinear * sv(0))) {
     throw DegenerateLips(
         "the lips are degenerate: every lip point lies on one line, so no linear pressure is "
         "determined");
+  }
   inverse_ = Eigen::FullPivLU<Eigen::Matrix3d>(matrix_).inverse();
   // The vacuum forces' moments about c.
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
@@ -106,7 +117,9 @@ double Gripper::VacuumForce(int cup, double vl) const {
 
 double Gripper::TotalVacuumForce(double vl) const {
   double sum = 0.0;
-  for (int i = 0; i < static_cast<int>(cups_.size()); ++i) sum += VacuumForce(i, vl);
+  for (int i = 0; i < static_cast<int>(cups_.size()); ++i) {
+    sum += VacuumForce(i, vl);
+  }
   return sum;
 }
 

@@ -34,8 +34,11 @@ constexpr std::array<ParameterInfo, 13> kParameters = {{
 }};
 
 const ParameterInfo& Info(SweepParameter p) {
-  for (const auto& info : kParameters)
-    if (info.p == p) return info;
+  for (const auto& info : kParameters) {
+    if (info.p == p) {
+      return info;
+    }
+  }
   throw std::invalid_argument("unknown SweepParameter");  // unreachable: every one is listed
 }
 
@@ -50,13 +53,18 @@ double SnapToGrid(double value) {
 // 0.5 10^-d is at most dt / 20. Trailing zeros dropped: 0.50 -> "0.5", 2.0 -> "2".
 std::string FormatTime(double t, double dt) {
   int decimals = 0;
-  if (dt > 0.0 && std::isfinite(dt))
+  if (dt > 0.0 && std::isfinite(dt)) {
     decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(dt))) + 1, 0, 30);
+  }
   char buf[400];  // fixed notation of any double with 30 decimals fits
   char* end = std::to_chars(buf, buf + sizeof buf, t, std::chars_format::fixed, decimals).ptr;
   if (decimals > 0) {
-    while (end[-1] == '0') --end;
-    if (end[-1] == '.') --end;
+    while (end[-1] == '0') {
+      --end;
+    }
+    if (end[-1] == '.') {
+      --end;
+    }
   }
   return std::string(buf, end);
 }
@@ -100,8 +108,11 @@ LoadCase MakePoseCase(const std::string& name, const PartProperties& part, const
 std::string_view ToString(SweepParameter p) { return Info(p).name; }
 
 SweepParameter SweepParameterFromString(std::string_view name) {
-  for (const auto& info : kParameters)
-    if (info.name == name) return info.p;
+  for (const auto& info : kParameters) {
+    if (info.name == name) {
+      return info.p;
+    }
+  }
   throw std::invalid_argument("unknown sweep parameter '" + std::string(name) +
                               "' (valid: " + SweepParameterNames() + ")");
 }
@@ -109,7 +120,9 @@ SweepParameter SweepParameterFromString(std::string_view name) {
 std::string SweepParameterNames() {
   std::string out;
   for (const auto& info : kParameters) {
-    if (!out.empty()) out += ", ";
+    if (!out.empty()) {
+      out += ", ";
+    }
     out += info.name;
   }
   return out;
@@ -129,9 +142,10 @@ bool IsAngularParameter(SweepParameter p) {
 void SetParameter(Motion& motion, SweepParameter p, double value) {
   using Form = Orientation::Form;
   auto require_form = [&](Form form, const char* form_name) {
-    if (motion.orientation.form != form)
+    if (motion.orientation.form != form) {
       throw std::invalid_argument("sweep parameter '" + std::string(ToString(p)) +
                                   "' needs the orientation in the " + form_name + " form");
+    }
   };
   switch (p) {
     case SweepParameter::kAngle:
@@ -174,11 +188,14 @@ std::string FormatParameter(double value) {
 std::vector<LoadCase> ExpandSweep(const std::string& name, const PartProperties& part,
                                   const Motion& base, SweepParameter p, double from, double to,
                                   double step, double g) {
-  if (!(step > 0.0) || !std::isfinite(step) || !std::isfinite(from) || !std::isfinite(to))
+  if (!(step > 0.0) || !std::isfinite(step) || !std::isfinite(from) || !std::isfinite(to)) {
     throw std::invalid_argument("sweep needs finite bounds and a positive step");
+  }
   const double span = to - from;
   const double count_real = std::abs(span) / step;
-  if (count_real > 1e6) throw std::invalid_argument("sweep has more than a million steps");
+  if (count_real > 1e6) {
+    throw std::invalid_argument("sweep has more than a million steps");
+  }
   const long count = static_cast<long>(std::floor(count_real + 1e-9));
   const double dir = span >= 0 ? 1.0 : -1.0;
   std::vector<LoadCase> out;
@@ -212,8 +229,9 @@ TrapezoidalProfile StraightMove::Profile() const {
 std::vector<LoadCase> ExpandStraightMove(const std::string& name, const PartProperties& part,
                                          const StraightMove& move, double g) {
   const Eigen::Vector3d delta = move.to - move.from;
-  if (!(delta.norm() > 0.0))
+  if (!(delta.norm() > 0.0)) {
     throw std::invalid_argument("a straight move needs distinct 'from' and 'to' points");
+  }
   const Eigen::Vector3d direction = delta / delta.norm();
   const TrapezoidalProfile profile = move.Profile();
   const std::vector<ProfileSample> samples = SampleProfileEvenly(profile, move.samples);

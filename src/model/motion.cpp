@@ -32,8 +32,12 @@ std::string_view ToString(Frame frame) {
 }
 
 Frame FrameFromString(std::string_view name) {
-  if (name == "world") return Frame::kWorld;
-  if (name == "gripper") return Frame::kGripper;
+  if (name == "world") {
+    return Frame::kWorld;
+  }
+  if (name == "gripper") {
+    return Frame::kGripper;
+  }
   throw std::invalid_argument("unknown frame '" + std::string(name) +
                               "' (valid: \"world\", \"gripper\")");
 }
@@ -47,7 +51,9 @@ Eigen::Matrix3d RollPitchYawRotation(double roll, double pitch, double yaw) {
 
 bool IsRotation(const Eigen::Matrix3d& m, double tol, std::string* why) {
   if (!m.allFinite()) {
-    if (why) *why = "has a non-finite entry";
+    if (why) {
+      *why = "has a non-finite entry";
+    }
     return false;
   }
   const double orthogonality =
@@ -92,7 +98,9 @@ namespace {
 // omega and alpha in gripper axes.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> AngularInGripperAxes(const Motion& motion,
                                                                  const Eigen::Matrix3d& r) {
-  if (motion.angular_frame == Frame::kGripper) return {motion.omega, motion.alpha};
+  if (motion.angular_frame == Frame::kGripper) {
+    return {motion.omega, motion.alpha};
+  }
   // The angular acceleration is the same vector in both frames (d/dt differs by
   // omega x omega = 0), so both turn with R^T.
   return {r.transpose() * motion.omega, r.transpose() * motion.alpha};
@@ -117,7 +125,9 @@ Eigen::Vector3d CenterOfMassAcceleration(const PartProperties& part, const Motio
   const Eigen::Matrix3d r = motion.orientation.Rotation();
   const auto [omega, alpha] = AngularInGripperAxes(motion, r);
   Eigen::Vector3d a = GripperAxesAcceleration(part, motion, omega, alpha);
-  if (motion.acceleration_frame == Frame::kWorld) a += r.transpose() * motion.acceleration;
+  if (motion.acceleration_frame == Frame::kWorld) {
+    a += r.transpose() * motion.acceleration;
+  }
   return a;
 }
 
@@ -142,17 +152,23 @@ Wrench MotionWrench(const PartProperties& part, const Motion& motion,
 
 bool TrapezoidalProfile::IsValid(std::string* why) const {
   auto fail = [why](const std::string& text) {
-    if (why) *why = text;
+    if (why) {
+      *why = text;
+    }
     return false;
   };
-  if (!(std::isfinite(distance) && distance > 0.0))
+  if (!(std::isfinite(distance) && distance > 0.0)) {
     return fail("distance must be a positive finite number, m");
-  if (!(std::isfinite(v_max) && v_max > 0.0))
+  }
+  if (!(std::isfinite(v_max) && v_max > 0.0)) {
     return fail("v_max must be a positive finite number, m/s");
-  if (!(std::isfinite(a_max) && a_max > 0.0))
+  }
+  if (!(std::isfinite(a_max) && a_max > 0.0)) {
     return fail("a_max must be a positive finite number, m/s^2");
-  if (!std::isfinite(Duration()) || !std::isfinite(PeakSpeed()) || !(PeakSpeed() > 0.0))
+  }
+  if (!std::isfinite(Duration()) || !std::isfinite(PeakSpeed()) || !(PeakSpeed() > 0.0)) {
     return fail("the move's duration or peak speed is not finite");
+  }
   return true;
 }
 
@@ -166,7 +182,9 @@ double TrapezoidalProfile::AccelerationEnd() const { return PeakSpeed() / a_max;
 
 double TrapezoidalProfile::CruiseEnd() const {
   const double v = PeakSpeed();
-  if (v < v_max) return AccelerationEnd();
+  if (v < v_max) {
+    return AccelerationEnd();
+  }
   // Cruise covers what the two ramps (v^2 / (2 a) each) leave.
   return AccelerationEnd() + std::max(0.0, distance - v * v / a_max) / v;
 }
@@ -201,8 +219,12 @@ ProfileSample SampleProfile(const TrapezoidalProfile& profile, double t) {
 
 std::vector<ProfileSample> SampleProfileEvenly(const TrapezoidalProfile& profile, int count) {
   std::string why;
-  if (!profile.IsValid(&why)) throw std::invalid_argument("trapezoidal profile: " + why);
-  if (count < 2) throw std::invalid_argument("a sampled move needs at least 2 samples");
+  if (!profile.IsValid(&why)) {
+    throw std::invalid_argument("trapezoidal profile: " + why);
+  }
+  if (count < 2) {
+    throw std::invalid_argument("a sampled move needs at least 2 samples");
+  }
   const double duration = profile.Duration();
   std::vector<ProfileSample> out;
   out.reserve(count);

@@ -28,9 +28,10 @@ double SignedAngle(const Vec& from, const Vec& to) {
 
 std::vector<FencePoint> FencePolyline(const Lip& lip, const PressureField& field, double k,
                                       double scale, int samples_per_piece) {
-  if (samples_per_piece < 2)
+  if (samples_per_piece < 2) {
     throw std::invalid_argument("FencePolyline: samples_per_piece must be >= 2, got " +
                                 std::to_string(samples_per_piece));
+  }
   std::vector<FencePoint> out;
   auto push = [&](const Vec& p, const Vec& n) {
     const double value = field.At(p, k);
@@ -54,13 +55,14 @@ std::vector<FencePoint> FencePolyline(const Lip& lip, const PressureField& field
     // The normal turns through the corner where the fence goes round its outside: a convex
     // corner for p > 0, a concave one for p < 0. On the other side the two edges' fences cross
     // each other, and nothing is added.
-    if (!smooth && turn * field.At(piece.end, k) > 0.0)
+    if (!smooth && turn * field.At(piece.end, k) > 0.0) {
       for (int i = 1; i < kFenceCornerSteps; ++i) {
         const double a = turn * i / kFenceCornerSteps;
         const Vec n(std::cos(a) * n_end.x() - std::sin(a) * n_end.y(),
                     std::sin(a) * n_end.x() + std::cos(a) * n_end.y());
         push(piece.end, n);
       }
+    }
   }
   return out;
 }

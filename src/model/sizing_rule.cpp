@@ -5,11 +5,14 @@
 namespace holdfast {
 
 bool SizingRuleOptions::IsValid(std::string* why) const {
-  for (double s : safety)
+  for (double s : safety) {
     if (!(std::isfinite(s) && s >= 1.0)) {
-      if (why) *why = "every rule safety factor must be a number >= 1";
+      if (why) {
+        *why = "every rule safety factor must be a number >= 1";
+      }
       return false;
     }
+  }
   return true;
 }
 
@@ -18,7 +21,9 @@ SizingComparison CompareSizingRules(const Gripper& gripper, const std::vector<Lo
                                     const HoldCriteria& hold, const EvaluateOptions& options,
                                     const SizingRuleOptions& rules) {
   std::string why;
-  if (!rules.IsValid(&why)) throw std::invalid_argument("SizingRuleOptions: " + why);
+  if (!rules.IsValid(&why)) {
+    throw std::invalid_argument("SizingRuleOptions: " + why);
+  }
   SizingComparison out;
   for (const auto& load : loads) {
     const double f = load.wrench.force.norm();
@@ -69,9 +74,14 @@ SizingComparison CompareSizingRules(const Gripper& gripper, const std::vector<Lo
     c.model_governs = need.governs;
     out.rules.push_back(c);
   };
-  for (double s : rules.safety) add("horizontal", s, out.load_force * s);
-  if (hold.friction && *hold.friction > 0.0)
-    for (double s : rules.safety) add("vertical", s, out.load_force * s / *hold.friction);
+  for (double s : rules.safety) {
+    add("horizontal", s, out.load_force * s);
+  }
+  if (hold.friction && *hold.friction > 0.0) {
+    for (double s : rules.safety) {
+      add("vertical", s, out.load_force * s / *hold.friction);
+    }
+  }
   return out;
 }
 

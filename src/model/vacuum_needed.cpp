@@ -83,7 +83,9 @@ SlipVacuum Search(const Gripper& gripper, const Wrench& load, double f_allow, do
     lo = Evaluate(gripper, load, from, options);
     ++out.iterations;
   }
-  if (!lo.ok) return fail(from, lo.message);
+  if (!lo.ok) {
+    return fail(from, lo.message);
+  }
   const double target = f_allow > 0.0 ? 1.0 / f_allow : std::numeric_limits<double>::infinity();
   if (lo.no_tangential || lo.h >= target) {
     out.status = SlipVacuumStatus::kNotBinding;
@@ -109,17 +111,23 @@ SlipVacuum Search(const Gripper& gripper, const Wrench& load, double f_allow, do
     double next;
     if (slope_a > 0.0) {
       next = a + (target - ha) / slope_a;  // Newton: from below on a concave h
-      if (!(next > a) || next >= b) next = std::isfinite(b) ? 0.5 * (a + b) : 2.0 * next;
+      if (!(next > a) || next >= b) {
+        next = std::isfinite(b) ? 0.5 * (a + b) : 2.0 * next;
+      }
     } else {
       next = std::isfinite(b) ? 0.5 * (a + b) : a + std::max(1.0, 2.0 * std::abs(a));
     }
     if (next > u_end) {
-      if (a >= u_end) break;
+      if (a >= u_end) {
+        break;
+      }
       next = u_end;
     }
     const Sample s = Evaluate(gripper, load, level(next), options);
     ++out.iterations;
-    if (!s.ok) return fail(level(next), s.message);
+    if (!s.ok) {
+      return fail(level(next), s.message);
+    }
     if (s.no_tangential || std::abs(s.h - target) <= tol) {
       out.status = SlipVacuumStatus::kSolved;
       out.vl = level(next);
@@ -129,7 +137,9 @@ SlipVacuum Search(const Gripper& gripper, const Wrench& load, double f_allow, do
       a = next;
       ha = s.h;
       slope_a = dir * s.slope;
-      if (a >= u_end) break;
+      if (a >= u_end) {
+        break;
+      }
     } else {
       b = next;
     }
@@ -160,15 +170,17 @@ SlipVacuum Search(const Gripper& gripper, const Wrench& load, double f_allow, do
 
 SlipVacuum VacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double f_allow,
                              double vl_low, double vl_high, const FrictionOptions& options) {
-  if (!(vl_low <= vl_high) || !std::isfinite(vl_low))
+  if (!(vl_low <= vl_high) || !std::isfinite(vl_low)) {
     throw std::invalid_argument("VacuumAgainstSlip: need a finite vl_low <= vl_high");
+  }
   return Search(gripper, load, f_allow, vl_low, vl_high, options);
 }
 
 SlipVacuum HighestVacuumAgainstSlip(const Gripper& gripper, const Wrench& load, double f_allow,
                                     double vl_low, double vl_high, const FrictionOptions& options) {
-  if (!(vl_low <= vl_high) || !std::isfinite(vl_high))
+  if (!(vl_low <= vl_high) || !std::isfinite(vl_high)) {
     throw std::invalid_argument("HighestVacuumAgainstSlip: need vl_low <= a finite vl_high");
+  }
   return Search(gripper, load, f_allow, vl_high, vl_low, options);
 }
 

@@ -23,7 +23,9 @@ std::optional<InjectedFault>& Scoped() {
 }  // namespace
 
 InjectedFault::Kind InjectedFault::For(LayoutSolver s, int start) const {
-  if (kind == Kind::kNone || (only_solver && s != solver)) return Kind::kNone;
+  if (kind == Kind::kNone || (only_solver && s != solver)) {
+    return Kind::kNone;
+  }
   const bool hit = starts.empty() || std::find(starts.begin(), starts.end(), start) != starts.end();
   return hit ? kind : Kind::kNone;
 }
@@ -48,10 +50,14 @@ InjectedFault FaultFromWord(std::string_view word) {
 InjectedFault ActiveFault() {
   {
     const std::lock_guard<std::mutex> lock(FaultMutex());
-    if (Scoped()) return *Scoped();
+    if (Scoped()) {
+      return *Scoped();
+    }
   }
   const char* word = std::getenv("HOLDFAST_INJECT_FAULT");
-  if (word == nullptr || *word == '\0') return {};
+  if (word == nullptr || *word == '\0') {
+    return {};
+  }
   return FaultFromWord(word);
 }
 

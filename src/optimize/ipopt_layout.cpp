@@ -201,18 +201,21 @@ class LayoutNlp : public Ipopt::TNLP {
         if (!valid_) {
           error_ = why;
         }
-        if (fault_ == internal::InjectedFault::Kind::kThrow)
+        if (fault_ == internal::InjectedFault::Kind::kThrow) {
           throw std::runtime_error("injected fault");
-        if (fault_ == internal::InjectedFault::Kind::kNanRows)
+        }
+        if (fault_ == internal::InjectedFault::Kind::kNanRows) {
           g_(0) = std::numeric_limits<double>::quiet_NaN();
+        }
         // A NaN row is a failed evaluation: Ipopt shortens its step, and stops if it cannot.
         if (!g_.allFinite() || !jac_.allFinite()) {
           valid_ = false;
-          for (Index r = 0; r < m_; ++r)
+          for (Index r = 0; r < m_; ++r) {
             if (!std::isfinite(g_(r)) || !jac_.row(r).allFinite()) {
               error_ = "the rows are not finite (NaN or inf) at " + problem_->RowName(r);
               break;
             }
+          }
         }
       }
       return valid_;

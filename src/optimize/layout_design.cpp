@@ -9,23 +9,38 @@ namespace holdfast {
 
 bool LayoutDesignOptions::IsValid(std::string* why) const {
   auto fail = [&](const char* m) {
-    if (why) *why = m;
+    if (why) {
+      *why = m;
+    }
     return false;
   };
-  if (count_min < 1) return fail("count_min must be at least 1");
-  if (count_max < count_min) return fail("count_max must be at least count_min");
-  if (count_max > 64) return fail("count_max must be at most 64");
-  if (!(vacuum_available > 0.0 && vacuum_available <= 1.0))
+  if (count_min < 1) {
+    return fail("count_min must be at least 1");
+  }
+  if (count_max < count_min) {
+    return fail("count_max must be at least count_min");
+  }
+  if (count_max > 64) {
+    return fail("count_max must be at most 64");
+  }
+  if (!(vacuum_available > 0.0 && vacuum_available <= 1.0)) {
     return fail("vacuum_available must be in (0, 1]");
-  if (!std::isfinite(angle_step)) return fail("angle_step must be finite");
+  }
+  if (!std::isfinite(angle_step)) {
+    return fail("angle_step must be finite");
+  }
   return run.IsValid(why);
 }
 
 namespace {
 
 std::string TypeName(const Cup& cup, int index) {
-  if (!cup.catalog_id.empty()) return cup.catalog_id;
-  if (!cup.name.empty()) return cup.name;
+  if (!cup.catalog_id.empty()) {
+    return cup.catalog_id;
+  }
+  if (!cup.name.empty()) {
+    return cup.name;
+  }
   return "type " + std::to_string(index);
 }
 
@@ -45,11 +60,16 @@ std::optional<double> MatchTurn(const Cup& type, const Cup& placed) {
   };
   if (a.shape() != b.shape() || !near(a.Area(), b.Area()) || !near(a.Length(), b.Length()) ||
       !near(type.rim, placed.rim) || !near(type.stiffness, placed.stiffness) ||
-      !near(type.vacuum_ratio, placed.vacuum_ratio))
+      !near(type.vacuum_ratio, placed.vacuum_ratio)) {
     return std::nullopt;
-  if (IsRound(type)) return 0.0;
+  }
+  if (IsRound(type)) {
+    return 0.0;
+  }
   const std::vector<Eigen::Vector2d> va = a.Vertices(), vb = b.Vertices();
-  if (va.size() != vb.size() || va.empty()) return std::nullopt;
+  if (va.size() != vb.size() || va.empty()) {
+    return std::nullopt;
+  }
   const Eigen::Vector2d pb = vb[0] - b.center();
   for (std::size_t k = 0; k < va.size(); ++k) {
     const Eigen::Vector2d pa = va[k] - a.center();
@@ -59,10 +79,14 @@ std::optional<double> MatchTurn(const Cup& type, const Cup& placed) {
     bool all = true;
     for (const auto& v : vb) {
       bool hit = false;
-      for (const auto& w : vm) hit = hit || (v - w).norm() <= 1e-9 * scale;
+      for (const auto& w : vm) {
+        hit = hit || (v - w).norm() <= 1e-9 * scale;
+      }
       all = all && hit;
     }
-    if (all) return turn;
+    if (all) {
+      return turn;
+    }
   }
   return std::nullopt;
 }
@@ -70,11 +94,15 @@ std::optional<double> MatchTurn(const Cup& type, const Cup& placed) {
 }  // namespace
 
 std::optional<InitialLayout> MatchLayout(const Cup& type, const std::vector<Cup>& cups) {
-  if (cups.empty()) return std::nullopt;
+  if (cups.empty()) {
+    return std::nullopt;
+  }
   InitialLayout layout;
   for (const auto& c : cups) {
     const std::optional<double> turn = MatchTurn(type, c);
-    if (!turn) return std::nullopt;
+    if (!turn) {
+      return std::nullopt;
+    }
     layout.centres.push_back(c.lip.center());
     layout.angles.push_back(*turn);
   }
@@ -85,8 +113,12 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
                           const std::vector<LoadCase>& loads, const HoldCriteria& hold,
                           const Eigen::Vector3d& com, const LayoutDesignOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("LayoutDesignOptions: " + why);
-  if (types.empty()) throw std::invalid_argument("DesignLayout: no cup types");
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("LayoutDesignOptions: " + why);
+  }
+  if (types.empty()) {
+    throw std::invalid_argument("DesignLayout: no cup types");
+  }
   constexpr double kInf = std::numeric_limits<double>::infinity();
   LayoutDesign design;
   int holding_count = -1;
@@ -94,10 +126,12 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
     for (int t = 0; t < static_cast<int>(types.size()); ++t) {
       LayoutRunOptions run_options = options.run;
       run_options.count = n;
-      if (run_options.angles.empty())
+      if (run_options.angles.empty()) {
         run_options.angles = CandidateAngles(types[t], options.angle_step);
-      if (static_cast<int>(options.user_cups.size()) == n)
+      }
+      if (static_cast<int>(options.user_cups.size()) == n) {
         run_options.initial = MatchLayout(types[t], options.user_cups);
+      }
       LayoutCandidate c;
       c.type = t;
       c.cup = TypeName(types[t], t);
@@ -111,15 +145,21 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
         const std::vector<CaseResult> results =
             EvaluateCases(Gripper(c.run.cups, p_atm), loads, hold, eval);
         bool solved = true;
-        for (const auto& r : results) solved = solved && r.solved();
+        for (const auto& r : results) {
+          solved = solved && r.solved();
+        }
         if (solved) {
           const WorstCase w = FindWorst(results);
-          if (w.common_level()) c.vl_required = w.vl_required;
+          if (w.common_level()) {
+            c.vl_required = w.vl_required;
+          }
           c.vl_upper = w.vl_upper;
         }
         c.holds = c.vl_required <= options.vacuum_available;
       }
-      if (c.holds) holding_count = n;
+      if (c.holds) {
+        holding_count = n;
+      }
       design.tried.push_back(std::move(c));
     }
   }
@@ -127,7 +167,9 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
   // without any, the least vacuum needed (ties to the later, larger count), else any layout.
   for (int i = 0; i < static_cast<int>(design.tried.size()); ++i) {
     const LayoutCandidate& c = design.tried[i];
-    if (!c.run.ok()) continue;
+    if (!c.run.ok()) {
+      continue;
+    }
     if (design.chosen < 0) {
       design.chosen = i;
       continue;
@@ -136,24 +178,34 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
     const bool better = holding_count >= 0
                             ? c.holds && (!b.holds || c.run.value.objective < b.run.value.objective)
                             : c.vl_required <= b.vl_required;
-    if (better) design.chosen = i;
+    if (better) {
+      design.chosen = i;
+    }
   }
   const bool range = options.count_max > options.count_min;
   const bool several = types.size() > 1;
   std::string what = range ? std::to_string(options.count_min) + " to " +
                                  std::to_string(options.count_max) + " cups"
                            : std::to_string(options.count_min) + " cups";
-  if (several) what += " of " + std::to_string(types.size()) + " types";
+  if (several) {
+    what += " of " + std::to_string(types.size()) + " types";
+  }
   if (design.chosen < 0) {
     int failed = 0;
-    for (const auto& c : design.tried) failed += c.run.solver_failed ? 1 : 0;
+    for (const auto& c : design.tried) {
+      failed += c.run.solver_failed ? 1 : 0;
+    }
     design.solver_failed = failed > 0;
-    for (const auto& c : design.tried)
-      if (!c.run.solver_failed && !c.run.region.empty()) design.solver_failed = false;
+    for (const auto& c : design.tried) {
+      if (!c.run.solver_failed && !c.run.region.empty()) {
+        design.solver_failed = false;
+      }
+    }
     // "Cannot fit" only when every (type, count) tried has a proof (or no room for one cup).
     bool proven = !design.tried.empty();
-    for (const auto& c : design.tried)
+    for (const auto& c : design.tried) {
       proven = proven && (!c.run.proof.empty() || c.run.region.empty());
+    }
     std::string first;
     if (!design.tried.empty()) {
       const LayoutRun& r = design.tried.front().run;
@@ -170,14 +222,17 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
   design.holds = b.holds;
   const std::string pick = std::to_string(b.count) + " x " + b.cup;
   if (b.holds) {
-    if (b.vl_upper < options.vacuum_available)
+    if (b.vl_upper < options.vacuum_available) {
       design.message = pick + " holds between " + Percent(b.vl_required) + " and " +
                        Percent(b.vl_upper) + " vacuum (more lifts a lip; " +
                        Percent(options.vacuum_available) + " available)";
-    else
+    } else {
       design.message = pick + " holds at " + Percent(options.vacuum_available) + " vacuum (needs " +
                        Percent(b.vl_required) + ")";
-    if (range) design.message += ": the fewest cups of " + what + " that hold";
+    }
+    if (range) {
+      design.message += ": the fewest cups of " + what + " that hold";
+    }
   } else {
     design.message = "no layout of " + what + " holds at " + Percent(options.vacuum_available) +
                      " vacuum: the best, " + pick + ", needs " +

@@ -77,9 +77,14 @@ std::string_view ToString(OptimizeStatus s) {
 }
 
 bool OptimizeResult::solver_failed() const {
-  if (ok() || starts.empty()) return false;
-  for (const auto& s : starts)
-    if (s.status == LocalStatus::kInfeasible) return false;
+  if (ok() || starts.empty()) {
+    return false;
+  }
+  for (const auto& s : starts) {
+    if (s.status == LocalStatus::kInfeasible) {
+      return false;
+    }
+  }
   return true;
 }
 
@@ -222,7 +227,9 @@ struct GlobalContext {
 // The model's objective at the centres; a layout the model cannot evaluate is worse than any.
 double GlobalObjective(unsigned n, const double* x, double* grad, void* data) {
   auto* ctx = static_cast<GlobalContext*>(data);
-  if (grad) std::fill(grad, grad + n, 0.0);  // ISRES asks for none
+  if (grad) {
+    std::fill(grad, grad + n, 0.0);  // ISRES asks for none
+  }
   ++ctx->evaluations;
   try {
     const LayoutValue v = ctx->problem->EvaluateLayout(Eigen::Map<const Eigen::VectorXd>(x, n));
@@ -238,7 +245,9 @@ void GlobalConstraints(unsigned m, double* result, unsigned n, const double* x, 
                        void* data) {
   const auto& ctx = *static_cast<GlobalContext*>(data);
   const LayoutProblem& p = *ctx.problem;
-  if (grad) std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
+  if (grad) {
+    std::fill(grad, grad + static_cast<std::size_t>(m) * n, 0.0);
+  }
   unsigned k = 0;
   const int cups = p.num_cups();
   for (int i = 0; i < cups; ++i) {
@@ -248,7 +257,9 @@ void GlobalConstraints(unsigned m, double* result, unsigned n, const double* x, 
       result[k++] = (*ctx.outside)(i, c);
       continue;
     }
-    for (int e = 0; e < r.a.rows(); ++e) result[k++] = r.a.row(e).dot(c) - r.b(e);
+    for (int e = 0; e < r.a.rows(); ++e) {
+      result[k++] = r.a.row(e).dot(c) - r.b(e);
+    }
   }
   for (int i = 0; i < cups; ++i) {
     for (int j = i + 1; j < cups; ++j) {
@@ -267,8 +278,9 @@ std::optional<Eigen::VectorXd> GlobalSearch(
   const int cups = problem.num_cups();
   const unsigned n = static_cast<unsigned>(2 * cups);
   unsigned m = static_cast<unsigned>(cups * (cups - 1) / 2);
-  for (const auto& r : problem.data().regions)
+  for (const auto& r : problem.data().regions) {
     m += outside ? 1u : static_cast<unsigned>(r.a.rows());
+  }
   GlobalContext ctx{&problem, &outside};
   std::vector<double> x(n);
   const Eigen::VectorXd start = StartCentres(problem, options, 0);

@@ -44,21 +44,28 @@ std::vector<Eigen::Vector2d> RegionPolygon(const LinearRegion& r) {
   if (!r.hull.empty()) {
     // Sutherland-Hodgman: the hull clipped by each row in turn.
     std::vector<Eigen::Vector2d> poly = r.hull;
-    for (int i = 0; i < r.b.size() && poly.size() >= 3; ++i)
+    for (int i = 0; i < r.b.size() && poly.size() >= 3; ++i) {
       poly = ClipConvexPolygon(poly, r.a.row(i).transpose(), r.b(i));
+    }
     // Drop repeats: a degenerate (zero-area) result counts as empty.
     std::vector<Eigen::Vector2d> v;
-    for (const auto& p : poly)
-      if (v.empty() || (p - v.back()).norm() > 1e-15 * std::max(1.0, p.norm())) v.push_back(p);
-    if (v.size() >= 2 && (v.front() - v.back()).norm() <= 1e-15 * std::max(1.0, v.front().norm()))
+    for (const auto& p : poly) {
+      if (v.empty() || (p - v.back()).norm() > 1e-15 * std::max(1.0, p.norm())) {
+        v.push_back(p);
+      }
+    }
+    if (v.size() >= 2 && (v.front() - v.back()).norm() <= 1e-15 * std::max(1.0, v.front().norm())) {
       v.pop_back();
+    }
     double area = 0.0;
     for (std::size_t j = 0; j < v.size(); ++j) {
       const auto& p = v[j];
       const auto& q = v[(j + 1) % v.size()];
       area += p.x() * q.y() - p.y() * q.x();
     }
-    if (v.size() < 3 || !(area > 0.0)) v.clear();
+    if (v.size() < 3 || !(area > 0.0)) {
+      v.clear();
+    }
     return v;
   }
   std::vector<Eigen::Vector2d> v;
@@ -433,15 +440,18 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
       dfields_top(has_top_rows_ ? nload : 0);
   for (int c = 0; c < nload; ++c) {
     fields[c] = field_at(data_.loads[c].wrench, s_press, ds_press, jac ? &dfields[c] : nullptr);
-    if (has_top_rows_)
+    if (has_top_rows_) {
       fields_top[c] = field_at(data_.loads[c].wrench, t, 1.0, jac ? &dfields_top[c] : nullptr);
+    }
   }
 
   // The rows are independent: the slip rows (a K solve each) dominate and run on OpenMP
   // threads over the rows when asked for and not already inside a parallel region (the
   // multistart); each writes only its own entries, so the result is the same on any count.
   std::optional<Gripper> gripper;
-  if (has_slip_rows_) gripper.emplace(MakeGripper(x));
+  if (has_slip_rows_) {
+    gripper.emplace(MakeGripper(x));
+  }
   const int nrows = num_constraints();
   std::vector<char> failed(nrows, 0);
   std::vector<std::string> failure(nrows);
@@ -566,7 +576,9 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
   }
   for (int r = 0; r < nrows; ++r) {
     if (failed[r]) {
-      if (why) *why = RowName(r) + ": " + failure[r];
+      if (why) {
+        *why = RowName(r) + ": " + failure[r];
+      }
       return false;
     }
   }

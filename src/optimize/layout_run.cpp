@@ -20,14 +20,25 @@ namespace holdfast {
 
 bool LayoutRunOptions::IsValid(std::string* why) const {
   auto fail = [&](const char* m) {
-    if (why) *why = m;
+    if (why) {
+      *why = m;
+    }
     return false;
   };
-  if (count < 1) return fail("count must be at least 1");
-  if (!(margin >= 0.0 && std::isfinite(margin))) return fail("margin must be >= 0");
-  if (!(gap >= 0.0 && std::isfinite(gap))) return fail("gap must be >= 0");
-  for (double a : angles)
-    if (!std::isfinite(a)) return fail("angles must be finite");
+  if (count < 1) {
+    return fail("count must be at least 1");
+  }
+  if (!(margin >= 0.0 && std::isfinite(margin))) {
+    return fail("margin must be >= 0");
+  }
+  if (!(gap >= 0.0 && std::isfinite(gap))) {
+    return fail("gap must be >= 0");
+  }
+  for (double a : angles) {
+    if (!std::isfinite(a)) {
+      return fail("angles must be finite");
+    }
+  }
   return optimize.IsValid(why);
 }
 
@@ -37,8 +48,11 @@ constexpr double kSlack = 1e-6;  // m
 
 Eigen::AlignedBox2d RegionBox(const PlacementRegion& region) {
   Eigen::AlignedBox2d box;
-  for (const auto& p : region.pieces)
-    for (const auto& v : p.vertices) box.extend(v);
+  for (const auto& p : region.pieces) {
+    for (const auto& v : p.vertices) {
+      box.extend(v);
+    }
+  }
   return box;
 }
 
@@ -48,22 +62,27 @@ std::vector<Eigen::Vector2d> BoxTargets(const PlacementRegion& region, int n) {
   const Eigen::AlignedBox2d box = RegionBox(region);
   const Eigen::Vector2d lo = box.min(), hi = box.max();
   std::vector<Eigen::Vector2d> t;
-  if (n == 1) return {box.center()};
+  if (n == 1) {
+    return {box.center()};
+  }
   const Eigen::Vector2d d = hi - lo;
   const double perimeter = 2.0 * (d.x() + d.y());
   for (int i = 0; i < n; ++i) {
     // Start at a corner and walk the perimeter counter-clockwise: 4 cups land on the corners.
     double s = perimeter * i / n;
     Eigen::Vector2d p;
-    if (n == 4) s = std::array<double, 4>{0, d.x(), d.x() + d.y(), 2 * d.x() + d.y()}[i];
-    if (s <= d.x())
+    if (n == 4) {
+      s = std::array<double, 4>{0, d.x(), d.x() + d.y(), 2 * d.x() + d.y()}[i];
+    }
+    if (s <= d.x()) {
       p = lo + Eigen::Vector2d(s, 0);
-    else if (s <= d.x() + d.y())
+    } else if (s <= d.x() + d.y()) {
       p = Eigen::Vector2d(hi.x(), lo.y() + s - d.x());
-    else if (s <= 2 * d.x() + d.y())
+    } else if (s <= 2 * d.x() + d.y()) {
       p = Eigen::Vector2d(hi.x() - (s - d.x() - d.y()), hi.y());
-    else
+    } else {
       p = Eigen::Vector2d(lo.x(), hi.y() - (s - 2 * d.x() - d.y()));
+    }
     t.push_back(p);
   }
   return t;
@@ -93,11 +112,15 @@ Eigen::Vector2d Snap(const ConvexPiece& piece, const Eigen::Vector2d& p) {
       const double len2 = (b - a).squaredNorm();
       const double s = len2 > 0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
       const Eigen::Vector2d q = a + s * (b - a);
-      if ((q - p).norm() < (best - p).norm()) best = q;
+      if ((q - p).norm() < (best - p).norm()) {
+        best = q;
+      }
     }
   }
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& v : piece.vertices) c += v;
+  for (const auto& v : piece.vertices) {
+    c += v;
+  }
   c /= n;
   const double d = (c - best).norm();
   return d > 4.0 * kSlack ? Eigen::Vector2d(best + 2.0 * kSlack * (c - best) / d) : c;
@@ -132,9 +155,10 @@ std::vector<Cup> Placed(const Cup& cup, const std::vector<Eigen::Vector2d>& cent
   std::vector<Cup> cups;
   for (std::size_t i = 0; i < centres.size(); ++i) {
     cups.push_back(PlaceCup(cup, centres[i], angles[i]));
-    if (cups.back().name.empty() || centres.size() > 1)
+    if (cups.back().name.empty() || centres.size() > 1) {
       cups.back().name =
           (cup.name.empty() ? std::string("cup") : cup.name) + "-" + std::to_string(i + 1);
+    }
   }
   return cups;
 }
@@ -170,14 +194,26 @@ bool Close(double a, double b) {
 }
 bool Better(const LayoutValue& a, const LayoutValue& b, std::string* criterion = nullptr) {
   auto decide = [&](double x, double y, const char* name) -> int {
-    if (Close(x, y) || (!std::isfinite(x) && !std::isfinite(y))) return 0;
-    if (criterion) *criterion = name;
+    if (Close(x, y) || (!std::isfinite(x) && !std::isfinite(y))) {
+      return 0;
+    }
+    if (criterion) {
+      *criterion = name;
+    }
     return x < y ? 1 : -1;
   };
-  if (int d = decide(a.objective, b.objective, "objective")) return d > 0;
-  if (int d = decide(a.vl_min, b.vl_min, "worst vl_min")) return d > 0;
-  if (int d = decide(a.f_min, b.f_min, "worst f_min")) return d > 0;
-  if (criterion) criterion->clear();
+  if (int d = decide(a.objective, b.objective, "objective")) {
+    return d > 0;
+  }
+  if (int d = decide(a.vl_min, b.vl_min, "worst vl_min")) {
+    return d > 0;
+  }
+  if (int d = decide(a.f_min, b.f_min, "worst f_min")) {
+    return d > 0;
+  }
+  if (criterion) {
+    criterion->clear();
+  }
   return false;
 }
 
@@ -197,8 +233,9 @@ class Runner {
   LayoutProblem Problem(const Layout& l, const std::vector<ConvexPiece>& pieces) const {
     const int n = static_cast<int>(l.angle.size());
     LayoutProblemData data;
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n; ++i) {
       data.cups.push_back(PlaceCup(cup_, Eigen::Vector2d::Zero(), regions_[l.angle[i]].angle));
+    }
     data.p_atm = p_atm_;
     data.loads = loads_;
     data.hold = hold_;
@@ -207,14 +244,17 @@ class Runner {
     data.gap = options_.gap + kSlack;
     data.objective = options_.objective;
     data.threads = 1;  // the descents run in parallel instead
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n; ++i) {
       data.regions.push_back({pieces[i].a, pieces[i].b.array() - kSlack, pieces[i].vertices});
+    }
     return LayoutProblem(std::move(data));
   }
 
   std::vector<double> Angles(const Layout& l) const {
     std::vector<double> a;
-    for (int k : l.angle) a.push_back(regions_[k].angle);
+    for (int k : l.angle) {
+      a.push_back(regions_[k].angle);
+    }
     return a;
   }
 
@@ -225,8 +265,12 @@ class Runner {
   bool Settle(Layout* l) const {
     for (std::size_t i = 0; i < l->centre.size(); ++i) {
       const AngleRegion& r = regions_[l->angle[i]];
-      if (r.region.empty()) return false;
-      if (r.boundary->SignedDistance(l->centre[i]) >= 2.0 * kSlack) continue;
+      if (r.region.empty()) {
+        return false;
+      }
+      if (r.boundary->SignedDistance(l->centre[i]) >= 2.0 * kSlack) {
+        continue;
+      }
       l->centre[i] = Assign(r.region, {l->centre[i]}).start[0];
     }
     return true;
@@ -235,10 +279,14 @@ class Runner {
   // The model's values at a layout, or nullopt when it fails the exact check or the model
   // cannot evaluate it.
   std::optional<LayoutValue> Value(const Layout& l, const LayoutProblem& problem) const {
-    if (!CheckLayout(face_, Cups(l), options_.margin, options_.gap).feasible) return std::nullopt;
+    if (!CheckLayout(face_, Cups(l), options_.margin, options_.gap).feasible) {
+      return std::nullopt;
+    }
     try {
       const LayoutValue v = problem.EvaluateLayout(Centres(l));
-      if (v.solved && std::isfinite(v.objective)) return v;
+      if (v.solved && std::isfinite(v.objective)) {
+        return v;
+      }
     } catch (const std::exception&) {
     }
     return std::nullopt;
@@ -246,7 +294,9 @@ class Runner {
 
   static Eigen::VectorXd Centres(const Layout& l) {
     Eigen::VectorXd x(2 * static_cast<int>(l.centre.size()));
-    for (std::size_t i = 0; i < l.centre.size(); ++i) x.segment<2>(2 * i) = l.centre[i];
+    for (std::size_t i = 0; i < l.centre.size(); ++i) {
+      x.segment<2>(2 * i) = l.centre[i];
+    }
     return x;
   }
 
@@ -269,28 +319,38 @@ class Runner {
       std::vector<ConvexPiece> pieces;
       for (int i = 0; i < n; ++i) {
         grown.push_back(GrowConvexPiece(*regions_[cur.angle[i]].boundary, cur.centre[i]));
-        if (grown.back().empty()) break;
+        if (grown.back().empty()) {
+          break;
+        }
         pieces.push_back(grown.back().piece);
       }
       if (static_cast<int>(pieces.size()) < n) {
-        if (!d.ok) d.why = "a centre lies on the region's boundary";
+        if (!d.ok) {
+          d.why = "a centre lies on the region's boundary";
+        }
         break;
       }
       std::optional<LayoutProblem> problem;
       try {
         problem.emplace(Problem(cur, pieces));
       } catch (const std::exception& e) {
-        if (!d.ok) d.why = e.what();
+        if (!d.ok) {
+          d.why = e.what();
+        }
         break;
       }
-      if (round == 0) start_value = Value(cur, *problem);
+      if (round == 0) {
+        start_value = Value(cur, *problem);
+      }
       OptimizeOptions opt = base;
       opt.starts = 1;
       opt.global_evaluations = 0;
       opt.threads = 1;
       opt.initial = Centres(cur);
       ++d.solves;
-      if (round > 0) ++d.regrowths;
+      if (round > 0) {
+        ++d.regrowths;
+      }
       OptimizeResult res = OptimizeLayout(*problem, opt);
       if (!res.ok()) {
         const std::string first = res.message;
@@ -302,26 +362,33 @@ class Runner {
         if (!res.ok()) {
           if (!d.ok) {
             d.why = first + "; and " + res.message;
-            if (first_failed && res.solver_failed()) d.why = "the solvers failed: " + d.why;
+            if (first_failed && res.solver_failed()) {
+              d.why = "the solvers failed: " + d.why;
+            }
           }
           break;
         }
       }
       Layout next = cur;
-      for (int i = 0; i < n; ++i) next.centre[i] = res.centres.segment<2>(2 * i);
+      for (int i = 0; i < n; ++i) {
+        next.centre[i] = res.centres.segment<2>(2 * i);
+      }
       std::optional<LayoutValue> v = Value(next, *problem);
       if (round == 0 && start_value && (!v || Better(*start_value, *v))) {
         next = cur;
         v = start_value;
       }
       if (!v) {
-        if (!d.ok) d.why = "the solver's layout fails the exact check";
+        if (!d.ok) {
+          d.why = "the solver's layout fails the exact check";
+        }
         break;
       }
       if (d.ok &&
           !(v->objective < d.value.objective - 1e-9 * std::max(1.0, std::abs(d.value.objective))) &&
-          !Better(*v, d.value))
+          !Better(*v, d.value)) {
         break;
+      }
       d.layout = next;
       d.value = *v;
       d.ok = true;
@@ -334,12 +401,16 @@ class Runner {
         const double scale = regions_[cur.angle[i]].boundary->scale();
         for (int r = 0; r < piece.b.size() && !against_cut; ++r) {
           const double room = piece.b(r) - piece.a.row(r).dot(c);
-          if (room > 2.0 * kSlack + 1e-7 * scale || !grown[i].touch[r].allFinite()) continue;
+          if (room > 2.0 * kSlack + 1e-7 * scale || !grown[i].touch[r].allFinite()) {
+            continue;
+          }
           const Eigen::Vector2d foot = c + room * piece.a.row(r).transpose();
           against_cut = (foot - grown[i].touch[r]).norm() > 10.0 * kSlack + 1e-6 * scale;
         }
       }
-      if (!against_cut) break;
+      if (!against_cut) {
+        break;
+      }
       cur = next;
     }
     return d;
@@ -365,23 +436,27 @@ int CountDistinct(const std::vector<const Descent*>& ends, double tol) {
       bool same = true;
       for (std::size_t i = 0; i < d->layout.centre.size() && same; ++i) {
         int hit = -1;
-        for (std::size_t j = 0; j < s->centre.size(); ++j)
+        for (std::size_t j = 0; j < s->centre.size(); ++j) {
           if (!used[j] && s->angle[j] == d->layout.angle[i] &&
               (s->centre[j] - d->layout.centre[i]).norm() <= tol) {
             hit = static_cast<int>(j);
             break;
           }
-        if (hit < 0)
+        }
+        if (hit < 0) {
           same = false;
-        else
+        } else {
           used[hit] = true;
+        }
       }
       if (same) {
         fresh = false;
         break;
       }
     }
-    if (fresh) seen.push_back(&d->layout);
+    if (fresh) {
+      seen.push_back(&d->layout);
+    }
   }
   return static_cast<int>(seen.size());
 }
@@ -401,8 +476,9 @@ double PositiveTurning(const Ring& ring) {
 
 double Perimeter(const Ring& ring) {
   double sum = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i)
+  for (std::size_t i = 0; i < ring.size(); ++i) {
     sum += (ring[(i + 1) % ring.size()] - ring[i]).norm();
+  }
   return sum;
 }
 
@@ -443,10 +519,14 @@ double LargestPacked(const Face& face, const Cup& cup, int n, const LayoutRunOpt
 std::optional<PlacementRegion> HoldingRegion(const Face& face, const Cup& cup, double margin,
                                              const PlacementRegion& inner) {
   const int sides = inner.disc_sides;
-  if (sides == 0) return inner;  // no disc: the region is exact
+  if (sides == 0) {
+    return inner;  // no disc: the region is exact
+  }
   const double rho = cup.lip.Radius() + cup.rim;
   const double lowered = (rho + margin) * std::cos(std::numbers::pi / sides) - rho;
-  if (lowered < 0.0) return std::nullopt;
+  if (lowered < 0.0) {
+    return std::nullopt;
+  }
   PlacementOptions po;
   po.min_disc_sides = sides;
   try {
@@ -466,9 +546,10 @@ std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunO
   double one = cup.lip.Area();
   const LipShape shape = cup.lip.shape();
   if (shape !=
-      LipShape::kPolygon)  // convex lips: Steiner's formula for the lip grown by rim + delta
+      LipShape::kPolygon) {  // convex lips: Steiner's formula for the lip grown by rim + delta
     one += cup.lip.Length() * (cup.rim + delta) +
            std::numbers::pi * (cup.rim + delta) * (cup.rim + delta);
+  }
   const double material = Area(face);
   if (n * one > material) {
     std::snprintf(buf, sizeof buf,
@@ -480,11 +561,15 @@ std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunO
   // 2. Per component of a region that holds every feasible centre (round cups): disjoint discs
   // of radius D / 2 about centres D apart lie in the component grown by D / 2, whose area is at
   // most A + L r + (positive turning) r^2 / 2; a component narrower than D holds one.
-  if (!IsRound(cup) || regions.empty()) return {};
+  if (!IsRound(cup) || regions.empty()) {
+    return {};
+  }
   const double rho = cup.lip.Radius() + cup.rim;
   const std::optional<PlacementRegion> holding =
       HoldingRegion(face, cup, options.margin, regions.front().region);
-  if (!holding) return {};
+  if (!holding) {
+    return {};
+  }
   const PlacementRegion& outer = *holding;
   const double d = 2.0 * rho + options.gap;
   const double r = 0.5 * d;
@@ -500,7 +585,9 @@ std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunO
       long cells = std::numeric_limits<long>::max();
       for (int kx = 1; kx <= 256; ++kx) {
         const double a = w / kx;
-        if (a >= d) continue;
+        if (a >= d) {
+          continue;
+        }
         const double b_max = std::sqrt(d * d - a * a) * (1.0 - 1e-12);
         const long ky = static_cast<long>(std::floor(h / b_max)) + 1;
         cells = std::min(cells, static_cast<long>(kx) * ky);
@@ -517,9 +604,13 @@ std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunO
       b = static_cast<int>(std::max(1.0, std::min<double>(by_area, static_cast<double>(cells))));
     }
     bound += b;
-    if (!parts.empty()) parts += " + ";
+    if (!parts.empty()) {
+      parts += " + ";
+    }
     parts += std::to_string(b);
-    if (bound >= n) return {};
+    if (bound >= n) {
+      return {};
+    }
   }
   const std::string held = outer.components.size() == 1
                                ? std::string("the region of the cup centres holds")
@@ -537,9 +628,13 @@ std::string ProveNoFit(const Face& face, const Cup& cup, int n, const LayoutRunO
 // bounds of the global phase.
 ConvexPiece BoxPiece(const std::vector<AngleRegion>& regions) {
   Eigen::AlignedBox2d box;
-  for (const auto& r : regions)
-    for (const auto& p : r.region.pieces)
-      for (const auto& v : p.vertices) box.extend(v);
+  for (const auto& r : regions) {
+    for (const auto& p : r.region.pieces) {
+      for (const auto& v : p.vertices) {
+        box.extend(v);
+      }
+    }
+  }
   ConvexPiece piece;
   const Eigen::Vector2d lo = box.min(), hi = box.max();
   piece.vertices = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
@@ -561,7 +656,9 @@ ConvexPiece BoxPiece(const std::vector<AngleRegion>& regions) {
 bool IsRound(const Cup& cup) { return cup.lip.shape() == LipShape::kCircle; }
 
 std::vector<double> CandidateAngles(const Cup& cup, double step) {
-  if (IsRound(cup) || !(step > 0.0)) return {0.0};
+  if (IsRound(cup) || !(step > 0.0)) {
+    return {0.0};
+  }
   double period = 2.0 * std::numbers::pi;
   const Eigen::Vector2d size = cup.lip.BoundingBox().sizes();
   switch (cup.lip.shape()) {
@@ -579,7 +676,9 @@ std::vector<double> CandidateAngles(const Cup& cup, double step) {
   }
   const int count = std::max(1, static_cast<int>(std::ceil(period / step - 1e-9)));
   std::vector<double> angles;
-  for (int k = 0; k < count; ++k) angles.push_back(period * k / count);
+  for (int k = 0; k < count; ++k) {
+    angles.push_back(period * k / count);
+  }
   return angles;
 }
 
@@ -587,7 +686,9 @@ namespace {
 
 Ring Shifted(const Ring& ring, const Eigen::Vector2d& t) {
   Ring out;
-  for (const auto& v : ring) out.push_back(v + t);
+  for (const auto& v : ring) {
+    out.push_back(v + t);
+  }
   return out;
 }
 
@@ -608,7 +709,9 @@ LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
                     const std::vector<LoadCase>& loads, const HoldCriteria& hold,
                     const Eigen::Vector3d& com, const LayoutRunOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("LayoutRunOptions: " + why);
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("LayoutRunOptions: " + why);
+  }
   // The face's own frame: origin at the centre of its box. The layout problem's normal system
   // and moments are built about the origin; a face drawn in plant coordinates, far from it,
   // would otherwise cost digits (issue 13). Every value of the model is the same in either
@@ -617,28 +720,46 @@ LayoutRun RunLayout(const Face& face, const Cup& cup, double p_atm,
   const Eigen::Vector2d shift = BoundingBox(face).center();
   Face local = face;
   local.outer = Shifted(face.outer, -shift);
-  for (auto& h : local.holes) h = Shifted(h, -shift);
-  for (auto& k : local.keep_outs) k = Shifted(k, -shift);
+  for (auto& h : local.holes) {
+    h = Shifted(h, -shift);
+  }
+  for (auto& k : local.keep_outs) {
+    k = Shifted(k, -shift);
+  }
   local.envelope = Shifted(face.envelope, -shift);
   std::vector<LoadCase> moved = loads;
-  for (auto& l : moved) l.wrench = l.wrench.PlanarTransformed(Eigen::Matrix2d::Identity(), -shift);
+  for (auto& l : moved) {
+    l.wrench = l.wrench.PlanarTransformed(Eigen::Matrix2d::Identity(), -shift);
+  }
   LayoutRunOptions opt = options;
-  if (opt.initial)
-    for (auto& c : opt.initial->centres) c -= shift;
+  if (opt.initial) {
+    for (auto& c : opt.initial->centres) {
+      c -= shift;
+    }
+  }
   const Eigen::Vector3d com_local = com - Eigen::Vector3d(shift.x(), shift.y(), 0.0);
   LayoutRun run = RunLayoutInFrame(local, cup, p_atm, moved, hold, com_local, opt);
-  for (auto& c : run.cups) c = ShiftedCup(c, shift);
-  for (auto& h : run.hands)
-    for (auto& c : h.cups) c = ShiftedCup(c, shift);
+  for (auto& c : run.cups) {
+    c = ShiftedCup(c, shift);
+  }
+  for (auto& h : run.hands) {
+    for (auto& c : h.cups) {
+      c = ShiftedCup(c, shift);
+    }
+  }
   for (auto& comp : run.region.components) {
     comp.outer = Shifted(comp.outer, shift);
-    for (auto& h : comp.holes) h = Shifted(h, shift);
+    for (auto& h : comp.holes) {
+      h = Shifted(h, shift);
+    }
   }
   for (auto& piece : run.region.pieces) {
     piece.vertices = Shifted(piece.vertices, shift);
     piece.b += piece.a * shift;
   }
-  if (!run.cups.empty()) run.check = CheckLayout(face, run.cups, options.margin, options.gap);
+  if (!run.cups.empty()) {
+    run.check = CheckLayout(face, run.cups, options.margin, options.gap);
+  }
   return run;
 }
 
@@ -648,16 +769,19 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
                            const std::vector<LoadCase>& loads, const HoldCriteria& hold,
                            const Eigen::Vector3d& com, const LayoutRunOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("LayoutRunOptions: " + why);
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("LayoutRunOptions: " + why);
+  }
   const auto clock_start = std::chrono::steady_clock::now();
   LayoutRun run;
   run.objective = options.objective;
   const int n = options.count;
   if (options.initial && (options.initial->centres.size() != static_cast<std::size_t>(n) ||
-                          options.initial->angles.size() != static_cast<std::size_t>(n)))
+                          options.initial->angles.size() != static_cast<std::size_t>(n))) {
     throw std::invalid_argument(
         "LayoutRunOptions: the initial layout needs one centre and one "
         "angle per cup");
+  }
   const Cup at_origin = PlaceCup(cup, Eigen::Vector2d::Zero(), 0.0);
   std::vector<double> angles =
       IsRound(cup) ? std::vector<double>{0.0}
@@ -669,9 +793,11 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
       int k = 0;
       if (!IsRound(cup)) {
         k = -1;
-        for (std::size_t j = 0; j < angles.size() && k < 0; ++j)
-          if (std::abs(std::remainder(a - angles[j], 2.0 * std::numbers::pi)) <= 1e-9)
+        for (std::size_t j = 0; j < angles.size() && k < 0; ++j) {
+          if (std::abs(std::remainder(a - angles[j], 2.0 * std::numbers::pi)) <= 1e-9) {
             k = static_cast<int>(j);
+          }
+        }
         if (k < 0) {
           k = static_cast<int>(angles.size());
           angles.push_back(a);
@@ -686,7 +812,9 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
     regions[k].angle = angles[k];
     regions[k].region = ComputePlacementRegion(face, at_origin, angles[k], options.margin);
     regions[k].boundary = std::make_unique<RegionBoundary>(regions[k].region);
-    if (first_fit < 0 && !regions[k].region.empty()) first_fit = static_cast<int>(k);
+    if (first_fit < 0 && !regions[k].region.empty()) {
+      first_fit = static_cast<int>(k);
+    }
   }
   if (first_fit < 0) {
     run.region = regions.front().region;
@@ -697,9 +825,10 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
     if (IsRound(cup)) {
       const std::optional<PlacementRegion> holding =
           HoldingRegion(face, at_origin, options.margin, regions.front().region);
-      if (holding && holding->empty())
+      if (holding && holding->empty()) {
         run.proof =
             "no position of one cup keeps the margin (" + regions.front().region.message + ")";
+      }
     }
     return run;
   }
@@ -733,7 +862,9 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
   std::string packing_account;
   for (std::size_t k = 0; k < regions.size(); ++k) {
     const PlacementRegion& region = regions[k].region;
-    if (region.empty()) continue;
+    if (region.empty()) {
+      continue;
+    }
     const std::string at = angles.size() > 1 ? " at " + FormatDegrees(angles[k]) : std::string();
     const std::vector<std::pair<std::string, std::vector<Eigen::Vector2d>>> plans = {
         {"inset corners", BoxTargets(region, n)},
@@ -746,9 +877,10 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
         hand.name = plan;
         hand.cups = runner.Cups(s.layout);
         hand.feasible = CheckLayout(face, hand.cups, options.margin, options.gap).feasible;
-        if (hand.feasible)
+        if (hand.feasible) {
           hand.value = runner.Problem(s.layout, std::vector<ConvexPiece>(n, BoxPiece(regions)))
                            .EvaluateLayout(Runner::Centres(s.layout));
+        }
         run.hands.push_back(hand);
       }
       starts.push_back(std::move(s));
@@ -759,7 +891,9 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
     po.clearance = 2.0 * kSlack;
     const PackingResult packed = PackCentres(region, *regions[k].boundary, n, distance, po);
     most_placed = std::max(most_placed, packed.most_placed);
-    if (packing_account.empty() || !packed.packings.empty()) packing_account = packed.message + at;
+    if (packing_account.empty() || !packed.packings.empty()) {
+      packing_account = packed.message + at;
+    }
     for (std::size_t p = 0; p < packed.packings.size(); ++p) {
       ++packings;
       starts.push_back(
@@ -784,8 +918,11 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
   // The global phase over the whole region, at the best start's angle (ISRES: serial).
   auto best_of = [&]() {
     int best = -1;
-    for (int s = 0; s < static_cast<int>(ends.size()); ++s)
-      if (ends[s].ok && (best < 0 || Better(ends[s].value, ends[best].value))) best = s;
+    for (int s = 0; s < static_cast<int>(ends.size()); ++s) {
+      if (ends[s].ok && (best < 0 || Better(ends[s].value, ends[best].value))) {
+        best = s;
+      }
+    }
     return best;
   };
   std::string global_account;
@@ -793,7 +930,9 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
     int b = best_of();
     const int k = b >= 0 ? ends[b].layout.angle[0] : first_fit;
     Layout seed_layout = b >= 0 ? ends[b].layout : starts.back().layout;
-    if (b >= 0) seed_layout.angle.assign(n, k);
+    if (b >= 0) {
+      seed_layout.angle.assign(n, k);
+    }
     const LayoutProblem box_problem =
         runner.Problem(seed_layout, std::vector<ConvexPiece>(n, BoxPiece(regions)));
     OptimizeOptions go = o;
@@ -807,7 +946,9 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
         GlobalSearch(box_problem, go, &value, &global_account, outside);
     if (point) {
       Layout l = seed_layout;
-      for (int i = 0; i < n; ++i) l.centre[i] = point->segment<2>(2 * i);
+      for (int i = 0; i < n; ++i) {
+        l.centre[i] = point->segment<2>(2 * i);
+      }
       starts.push_back({"global phase", l});
       ends.push_back(runner.Descend("global phase", l, o));
     }
@@ -822,45 +963,59 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
   for (const auto& e : ends) {
     stats.solves += e.solves;
     stats.regrowths += e.regrowths;
-    if (e.ok) feasible.push_back(&e);
+    if (e.ok) {
+      feasible.push_back(&e);
+    }
   }
   stats.feasible = static_cast<int>(feasible.size());
   {
     double tol = 1e-4;
-    for (const auto& r : regions)
-      if (!r.region.empty()) tol = 1e-4 * r.boundary->scale();
+    for (const auto& r : regions) {
+      if (!r.region.empty()) {
+        tol = 1e-4 * r.boundary->scale();
+      }
+    }
     stats.local_optima = CountDistinct(feasible, tol);
   }
   {
     double best = std::numeric_limits<double>::infinity();
     for (int s = 0; s < static_cast<int>(ends.size()); ++s) {
-      if (ends[s].ok) best = std::min(best, ends[s].value.objective);
+      if (ends[s].ok) {
+        best = std::min(best, ends[s].value.objective);
+      }
       const int count = s + 1;
-      if ((count & (count - 1)) == 0 || count == static_cast<int>(ends.size()))
+      if ((count & (count - 1)) == 0 || count == static_cast<int>(ends.size())) {
         stats.convergence.emplace_back(count, best);
+      }
     }
   }
   int best = best_of();
   if (best < 0) {
     run.region = regions[first_fit].region;
     int solver_failures = 0;
-    for (const auto& e : ends)
-      if (e.why.rfind("the solvers failed", 0) == 0) ++solver_failures;
+    for (const auto& e : ends) {
+      if (e.why.rfind("the solvers failed", 0) == 0) {
+        ++solver_failures;
+      }
+    }
     run.solver_failed =
         !ends.empty() && solver_failures == static_cast<int>(ends.size()) && packings > 0;
     run.proof = ProveNoFit(face, at_origin, n, options, regions);
-    if (run.proof.empty() && packings == 0 && IsRound(cup))
+    if (run.proof.empty() && packings == 0 && IsRound(cup)) {
       stats.largest_placed = LargestPacked(face, at_origin, n, options, o.seed);
+    }
     std::ostringstream os;
     os << "none found: " << ends.size() << " starts (" << packings
        << " packings: " << packing_account << ")";
-    if (packings == 0)
+    if (packings == 0) {
       os << "; the packer placed at most " << most_placed << " of " << n << " cups";
-    for (const auto& e : ends)
+    }
+    for (const auto& e : ends) {
       if (!e.why.empty()) {
         os << "; " << e.name << ": " << e.why;
         break;
       }
+    }
     run.message = os.str();
     stats.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
@@ -871,9 +1026,11 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
   {
     // The runner-up: the best of the others; what separates the winner from it.
     int second = -1;
-    for (int s = 0; s < static_cast<int>(ends.size()); ++s)
-      if (s != best && ends[s].ok && (second < 0 || Better(ends[s].value, ends[second].value)))
+    for (int s = 0; s < static_cast<int>(ends.size()); ++s) {
+      if (s != best && ends[s].ok && (second < 0 || Better(ends[s].value, ends[second].value))) {
         second = s;
+      }
+    }
     if (second >= 0) {
       std::string criterion;
       Better(ends[best].value, ends[second].value, &criterion);
@@ -888,7 +1045,9 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
   if (angles.size() > 1) {
     for (int i = 0; i < n; ++i) {
       for (int k = 0; k < static_cast<int>(angles.size()); ++k) {
-        if (k == chosen.layout.angle[i] || regions[k].region.empty()) continue;
+        if (k == chosen.layout.angle[i] || regions[k].region.empty()) {
+          continue;
+        }
         Layout trial = chosen.layout;
         trial.angle[i] = k;
         Descent d = runner.Descend(chosen.name, trial, o);
@@ -914,12 +1073,15 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
                " descents with piece hopping from " + std::to_string(stats.starts) + " starts (" +
                std::to_string(packings) + " packings of the whole region), seed " +
                std::to_string(o.seed);
-  if (o.global_evaluations > 0)
+  if (o.global_evaluations > 0) {
     run.search += "; global phase: " + std::to_string(o.global_evaluations) +
                   " ISRES evaluations over the whole region" +
                   (global_account.empty() ? std::string() : " (" + global_account + ")");
+  }
   run.message = "optimised from " + chosen.name;
-  if (turned > 0) run.message += ", then " + std::to_string(turned) + " cup turns";
+  if (turned > 0) {
+    run.message += ", then " + std::to_string(turned) + " cup turns";
+  }
   stats.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return run;

@@ -40,16 +40,20 @@ struct NloptContext {
       error = why;
     }
     have = true;
-    if (fault == internal::InjectedFault::Kind::kThrow) throw std::runtime_error("injected fault");
-    if (fault == internal::InjectedFault::Kind::kNanRows)
+    if (fault == internal::InjectedFault::Kind::kThrow) {
+      throw std::runtime_error("injected fault");
+    }
+    if (fault == internal::InjectedFault::Kind::kNanRows) {
       g(0) = std::numeric_limits<double>::quiet_NaN();
+    }
     // SLSQP cannot step around a NaN: stop with the row named.
     if (!g.allFinite() || !jac.allFinite()) {
-      for (int r = 0; r < g.size(); ++r)
+      for (int r = 0; r < g.size(); ++r) {
         if (!std::isfinite(g(r)) || !jac.row(r).allFinite()) {
           error = "the rows are not finite (NaN or inf) at " + problem->RowName(r);
           break;
         }
+      }
       throw nlopt::forced_stop();
     }
   }

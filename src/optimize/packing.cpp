@@ -26,7 +26,9 @@ std::mt19937_64 Generator(std::uint64_t seed, std::uint32_t stream) {
 
 Eigen::Vector2d Centroid(const ConvexPiece& piece) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& v : piece.vertices) c += v;
+  for (const auto& v : piece.vertices) {
+    c += v;
+  }
   return c / static_cast<double>(piece.vertices.size());
 }
 
@@ -35,15 +37,18 @@ Eigen::Vector2d SampleInPiece(const ConvexPiece& piece, std::mt19937_64& rng) {
   const auto& v = piece.vertices;
   const int k = static_cast<int>(v.size());
   double total = 0.0;
-  for (int i = 1; i + 1 < k; ++i)
+  for (int i = 1; i + 1 < k; ++i) {
     total += 0.5 * std::abs((v[i] - v[0]).x() * (v[i + 1] - v[0]).y() -
                             (v[i] - v[0]).y() * (v[i + 1] - v[0]).x());
+  }
   double pick = Uniform(rng) * total;
   int t = 1;
   for (; t + 2 < k; ++t) {
     const double a = 0.5 * std::abs((v[t] - v[0]).x() * (v[t + 1] - v[0]).y() -
                                     (v[t] - v[0]).y() * (v[t + 1] - v[0]).x());
-    if (pick < a) break;
+    if (pick < a) {
+      break;
+    }
     pick -= a;
   }
   double r1 = Uniform(rng), r2 = Uniform(rng);
@@ -64,7 +69,9 @@ Candidates MakeCandidates(const PlacementRegion& region, const PackingOptions& o
   Candidates c;
   std::vector<double> cumulative;
   double total = 0.0;
-  for (const auto& p : region.pieces) cumulative.push_back(total += p.area);
+  for (const auto& p : region.pieces) {
+    cumulative.push_back(total += p.area);
+  }
   std::mt19937_64 rng = Generator(options.seed, 1);
   const double clear = options.clearance;
   for (int s = 0; s < options.samples && total > 0.0; ++s) {
@@ -72,13 +79,17 @@ Candidates MakeCandidates(const PlacementRegion& region, const PackingOptions& o
     const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), u);
     const std::size_t k = std::min<std::size_t>(it - cumulative.begin(), region.pieces.size() - 1);
     const Eigen::Vector2d p = SampleInPiece(region.pieces[k], rng);
-    if (region.pieces[k].Violation(p) <= -clear) c.points.push_back(p);
+    if (region.pieces[k].Violation(p) <= -clear) {
+      c.points.push_back(p);
+    }
   }
   for (const auto& piece : region.pieces) {
     const Eigen::Vector2d g = Centroid(piece);
     for (const auto& v : piece.vertices) {
       const double d = (g - v).norm();
-      if (d <= 0.0) continue;
+      if (d <= 0.0) {
+        continue;
+      }
       for (double s = std::max(2.0 * clear / d, 1e-9); s <= 0.5; s *= 2.0) {
         const Eigen::Vector2d p = v + s * (g - v);
         if (piece.Violation(p) <= -clear) {
@@ -98,9 +109,15 @@ std::vector<Eigen::Vector2d> GreedyInOrder(const std::vector<Eigen::Vector2d>& p
   const double d2 = distance * distance;
   for (int i : order) {
     bool ok = true;
-    for (const auto& q : chosen) ok = ok && (pts[i] - q).squaredNorm() >= d2;
-    if (ok) chosen.push_back(pts[i]);
-    if (static_cast<int>(chosen.size()) == n) break;
+    for (const auto& q : chosen) {
+      ok = ok && (pts[i] - q).squaredNorm() >= d2;
+    }
+    if (ok) {
+      chosen.push_back(pts[i]);
+    }
+    if (static_cast<int>(chosen.size()) == n) {
+      break;
+    }
   }
   return chosen;
 }
@@ -122,7 +139,9 @@ std::vector<Eigen::Vector2d> Spread(const std::vector<Eigen::Vector2d>& pts, int
         best = static_cast<int>(i);
       }
     }
-    if (best < 0) break;
+    if (best < 0) {
+      break;
+    }
     chosen.push_back(pts[best]);
   }
   return chosen;
@@ -133,12 +152,15 @@ bool SamePacking(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen:
   std::vector<bool> used(b.size(), false);
   for (const auto& p : a) {
     int hit = -1;
-    for (std::size_t j = 0; j < b.size(); ++j)
+    for (std::size_t j = 0; j < b.size(); ++j) {
       if (!used[j] && (b[j] - p).norm() <= tol) {
         hit = static_cast<int>(j);
         break;
       }
-    if (hit < 0) return false;
+    }
+    if (hit < 0) {
+      return false;
+    }
     used[hit] = true;
   }
   return true;
@@ -153,7 +175,9 @@ struct Relaxation {
 // Squared overlaps and squared depth below the clearance, over scale^2; exact gradient.
 double Penalty(unsigned dim, const double* x, double* grad, void* data) {
   const auto& r = *static_cast<Relaxation*>(data);
-  if (grad) std::fill(grad, grad + dim, 0.0);
+  if (grad) {
+    std::fill(grad, grad + dim, 0.0);
+  }
   double f = 0.0;
   const double s2 = r.scale * r.scale;
   for (int i = 0; i < r.n; ++i) {
@@ -162,7 +186,9 @@ double Penalty(unsigned dim, const double* x, double* grad, void* data) {
       const Eigen::Vector2d d = ci - Eigen::Vector2d(x[2 * j], x[2 * j + 1]);
       const double len = d.norm();
       const double over = r.distance - len;
-      if (over <= 0.0) continue;
+      if (over <= 0.0) {
+        continue;
+      }
       f += over * over / s2;
       if (grad && len > 0.0) {
         const Eigen::Vector2d g = -2.0 * over / s2 * d / len;
@@ -175,7 +201,9 @@ double Penalty(unsigned dim, const double* x, double* grad, void* data) {
     Eigen::Vector2d q;
     const double sd = r.boundary->SignedDistance(ci, &q);
     const double depth = r.clearance - sd;
-    if (depth <= 0.0) continue;
+    if (depth <= 0.0) {
+      continue;
+    }
     f += depth * depth / s2;
     const double len = (q - ci).norm();
     if (grad && len > 0.0) {
@@ -191,9 +219,14 @@ double Penalty(unsigned dim, const double* x, double* grad, void* data) {
 bool Feasible(const std::vector<Eigen::Vector2d>& c, const RegionBoundary& boundary,
               double distance, double clearance) {
   for (std::size_t i = 0; i < c.size(); ++i) {
-    if (boundary.SignedDistance(c[i]) < clearance) return false;
-    for (std::size_t j = i + 1; j < c.size(); ++j)
-      if ((c[i] - c[j]).norm() < distance) return false;
+    if (boundary.SignedDistance(c[i]) < clearance) {
+      return false;
+    }
+    for (std::size_t j = i + 1; j < c.size(); ++j) {
+      if ((c[i] - c[j]).norm() < distance) {
+        return false;
+      }
+    }
   }
   return true;
 }
@@ -202,23 +235,38 @@ bool Feasible(const std::vector<Eigen::Vector2d>& c, const RegionBoundary& bound
 
 bool PackingOptions::IsValid(std::string* why) const {
   auto fail = [&](const char* m) {
-    if (why) *why = m;
+    if (why) {
+      *why = m;
+    }
     return false;
   };
-  if (packings < 1) return fail("packings must be at least 1");
-  if (samples < 1) return fail("samples must be at least 1");
-  if (relaxations < 0) return fail("relaxations must be >= 0");
-  if (!(clearance >= 0.0 && std::isfinite(clearance))) return fail("clearance must be >= 0");
+  if (packings < 1) {
+    return fail("packings must be at least 1");
+  }
+  if (samples < 1) {
+    return fail("samples must be at least 1");
+  }
+  if (relaxations < 0) {
+    return fail("relaxations must be >= 0");
+  }
+  if (!(clearance >= 0.0 && std::isfinite(clearance))) {
+    return fail("clearance must be >= 0");
+  }
   return true;
 }
 
 PackingResult PackCentres(const PlacementRegion& region, const RegionBoundary& boundary, int n,
                           double distance, const PackingOptions& options) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("PackingOptions: " + why);
-  if (n < 1) throw std::invalid_argument("PackCentres: n must be at least 1");
-  if (!(distance >= 0.0 && std::isfinite(distance)))
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument("PackingOptions: " + why);
+  }
+  if (n < 1) {
+    throw std::invalid_argument("PackCentres: n must be at least 1");
+  }
+  if (!(distance >= 0.0 && std::isfinite(distance))) {
     throw std::invalid_argument("PackCentres: distance must be >= 0");
+  }
   PackingResult result;
   if (region.empty()) {
     result.message = "the region is empty";
@@ -234,9 +282,14 @@ PackingResult PackCentres(const PlacementRegion& region, const RegionBoundary& b
   auto offer = [&](std::vector<Eigen::Vector2d> c, const char* method) {
     ++result.greedy_passes;
     result.most_placed = std::max(result.most_placed, static_cast<int>(c.size()));
-    if (static_cast<int>(c.size()) < n) return;
-    for (const auto& f : found)
-      if (SamePacking(f.centres, c, tol)) return;
+    if (static_cast<int>(c.size()) < n) {
+      return;
+    }
+    for (const auto& f : found) {
+      if (SamePacking(f.centres, c, tol)) {
+        return;
+      }
+    }
     found.push_back({std::move(c), method});
   };
   if (!pts.empty()) {
@@ -247,8 +300,11 @@ PackingResult PackCentres(const PlacementRegion& region, const RegionBoundary& b
       const double a = 2.0 * std::numbers::pi * k / kDirections;
       const Eigen::Vector2d dir(std::cos(a), std::sin(a));
       int extreme = 0;
-      for (std::size_t i = 1; i < pts.size(); ++i)
-        if (pts[i].dot(dir) > pts[extreme].dot(dir)) extreme = static_cast<int>(i);
+      for (std::size_t i = 1; i < pts.size(); ++i) {
+        if (pts[i].dot(dir) > pts[extreme].dot(dir)) {
+          extreme = static_cast<int>(i);
+        }
+      }
       offer(Spread(pts, extreme, n, distance), "spread");
     }
     for (int k = 0; k < kDirections && static_cast<int>(found.size()) < options.packings; ++k) {
@@ -266,8 +322,9 @@ PackingResult PackCentres(const PlacementRegion& region, const RegionBoundary& b
     }
     for (int k = 0; k < 2 * kDirections && static_cast<int>(found.size()) < options.packings; ++k) {
       std::iota(order.begin(), order.end(), 0);
-      for (std::size_t i = order.size(); i > 1; --i)
+      for (std::size_t i = order.size(); i > 1; --i) {
         std::swap(order[i - 1], order[static_cast<std::size_t>(Uniform(rng) * i)]);
+      }
       offer(GreedyInOrder(pts, order, n, distance), "random");
     }
   }
@@ -298,23 +355,34 @@ PackingResult PackCentres(const PlacementRegion& region, const RegionBoundary& b
         // roundoff or a failed line search: x holds the last point; it is checked below
       }
       std::vector<Eigen::Vector2d> c;
-      for (int i = 0; i < n; ++i) c.emplace_back(x[2 * i], x[2 * i + 1]);
+      for (int i = 0; i < n; ++i) {
+        c.emplace_back(x[2 * i], x[2 * i + 1]);
+      }
       if (Feasible(c, boundary, distance, options.clearance)) {
-        for (const auto& f : found)
-          if (SamePacking(f.centres, c, tol)) goto next;
+        for (const auto& f : found) {
+          if (SamePacking(f.centres, c, tol)) {
+            goto next;
+          }
+        }
         found.push_back({std::move(c), "relaxation"});
         result.most_placed = n;
       }
     next:;
     }
   }
-  if (static_cast<int>(found.size()) > options.packings) found.resize(options.packings);
+  if (static_cast<int>(found.size()) > options.packings) {
+    found.resize(options.packings);
+  }
   result.packings = std::move(found);
   std::ostringstream os;
   os << result.packings.size() << " distinct packing(s) of " << n << " from "
      << result.greedy_passes << " greedy passes over " << result.candidates << " points";
-  if (result.relaxations > 0) os << " and " << result.relaxations << " penalty relaxations";
-  if (result.packings.empty()) os << "; the most placed was " << result.most_placed;
+  if (result.relaxations > 0) {
+    os << " and " << result.relaxations << " penalty relaxations";
+  }
+  if (result.packings.empty()) {
+    os << "; the most placed was " << result.most_placed;
+  }
   result.message = os.str();
   return result;
 }

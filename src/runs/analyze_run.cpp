@@ -27,23 +27,30 @@ Gripper MakeGripper(const Instance& inst) {
 
 // The verdict's sentence on `out`, or its failure on `err`; the status.
 ExitStatus Report(const CaseVerdict& v, std::ostream& out, std::ostream& err) {
-  if (v.status == ExitStatus::kFailure)
+  if (v.status == ExitStatus::kFailure) {
     err << "holdfast: error: " << v.message << "\n";
-  else if (!v.message.empty())
+  } else if (!v.message.empty()) {
     out << v.message << "\n";
+  }
   return v.status;
 }
 
 }  // namespace
 
 void PrintWarnings(const Instance& inst, std::ostream& err) {
-  for (const auto& w : inst.warnings) err << "holdfast: warning: " << w << "\n";
+  for (const auto& w : inst.warnings) {
+    err << "holdfast: warning: " << w << "\n";
+  }
 }
 
 Instance LoadAnalyzable(const std::filesystem::path& file) {
   Instance inst = LoadInstance(file);
-  if (inst.cups.empty()) throw InputError(file.string(), "cups", "no cups to evaluate");
-  if (inst.loads.empty()) throw InputError(file.string(), "loads", "no load cases");
+  if (inst.cups.empty()) {
+    throw InputError(file.string(), "cups", "no cups to evaluate");
+  }
+  if (inst.loads.empty()) {
+    throw InputError(file.string(), "loads", "no load cases");
+  }
   return inst;
 }
 
@@ -60,7 +67,9 @@ CaseVerdict JudgeCases(const Instance& inst, const std::vector<CaseResult>& resu
                        bool check_face) {
   bool holds = true;
   for (const auto& r : results) {
-    if (!r.solved()) return {ExitStatus::kFailure, "load case '" + r.name + "': " + r.failure()};
+    if (!r.solved()) {
+      return {ExitStatus::kFailure, "load case '" + r.name + "': " + r.failure()};
+    }
     holds = holds && r.holds();
   }
   // Cups given with a face must lie on it, apart: a cup off the part holds nothing.
@@ -69,18 +78,22 @@ CaseVerdict JudgeCases(const Instance& inst, const std::vector<CaseResult>& resu
     const LayoutCheck on_face = CheckLayout(*inst.face, inst.cups, 0.0, 0.0);
     if (!on_face.feasible) {
       off_face = "the cups do not fit on part.face: " + on_face.violations.front();
-      if (on_face.violations.size() > 1)
+      if (on_face.violations.size() > 1) {
         off_face += " (and " + std::to_string(on_face.violations.size() - 1) + " more)";
+      }
     }
   }
-  if (holds && off_face.empty()) return {};
+  if (holds && off_face.empty()) {
+    return {};
+  }
   std::string why = "does not hold: ";
-  if (off_face.empty())
+  if (off_face.empty()) {
     why += DoesNotHoldReason(results, inst.hold, inst.vacuum_max);
-  else if (holds)
+  } else if (holds) {
     why += "every load case holds, but " + off_face;
-  else
+  } else {
     why += off_face + "; and " + DoesNotHoldReason(results, inst.hold, inst.vacuum_max);
+  }
   return {ExitStatus::kDoesNotHold, why};
 }
 
@@ -88,9 +101,13 @@ void WriteWorstCasePicture(const Instance& inst, const Analysis& a,
                            const std::filesystem::path& file, const std::string& option) {
   const WorstCase w = FindWorst(a.results);
   for (const auto& r : a.results) {
-    if (r.name != w.vl_required_case) continue;
+    if (r.name != w.vl_required_case) {
+      continue;
+    }
     std::optional<Eigen::Vector3d> com;
-    if (inst.has_part) com = inst.part.com;
+    if (inst.has_part) {
+      com = inst.part.com;
+    }
     try {
       WriteGripperPicture(file, a.gripper, r, inst.hold.vacuum_level, com);
     } catch (const std::runtime_error& e) {
@@ -104,7 +121,9 @@ void WriteWorstCasePicture(const Instance& inst, const Analysis& a,
 
 bool AnalyzeOptions::IsValid(std::string* why) const {
   if (threads < 0) {
-    if (why) *why = "threads must be >= 0 (0: OpenMP's default)";
+    if (why) {
+      *why = "threads must be >= 0 (0: OpenMP's default)";
+    }
     return false;
   }
   return true;
@@ -112,11 +131,15 @@ bool AnalyzeOptions::IsValid(std::string* why) const {
 
 bool SweepOptions::IsValid(std::string* why) const {
   if (out_dir.empty()) {
-    if (why) *why = "out_dir is empty";
+    if (why) {
+      *why = "out_dir is empty";
+    }
     return false;
   }
   if (threads < 0) {
-    if (why) *why = "threads must be >= 0 (0: OpenMP's default)";
+    if (why) {
+      *why = "threads must be >= 0 (0: OpenMP's default)";
+    }
     return false;
   }
   return true;
@@ -130,7 +153,9 @@ std::pair<Instance, Analysis> LoadAndAnalyze(const std::filesystem::path& file,
                                              const Options& options, const char* what,
                                              std::ostream& err) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument(std::string(what) + ": " + why);
+  if (!options.IsValid(&why)) {
+    throw std::invalid_argument(std::string(what) + ": " + why);
+  }
   Instance inst = LoadAnalyzable(file);
   PrintWarnings(inst, err);
   Analysis a = Analyze(inst, options.threads);
@@ -142,7 +167,9 @@ std::pair<Instance, Analysis> LoadAndAnalyze(const std::filesystem::path& file,
 ExitStatus RunAnalyze(const std::filesystem::path& file, const AnalyzeOptions& options,
                       std::ostream& out, std::ostream& err) {
   const auto [inst, a] = LoadAndAnalyze(file, options, "AnalyzeOptions", err);
-  if (!options.picture.empty()) WriteWorstCasePicture(inst, a, options.picture);
+  if (!options.picture.empty()) {
+    WriteWorstCasePicture(inst, a, options.picture);
+  }
   const CaseVerdict verdict = JudgeCases(inst, a.results);
   if (options.json) {
     out << AnalysisToJson(inst, a.results, &a.rules) << "\n";
@@ -172,7 +199,9 @@ ExitStatus RunSweep(const std::filesystem::path& file, const SweepOptions& optio
     written.push_back(pic);
   }
   out << AnalysisTable(inst, a.results, &a.rules);
-  for (const auto& p : written) out << "wrote " << p.string() << "\n";
+  for (const auto& p : written) {
+    out << "wrote " << p.string() << "\n";
+  }
   return Report(JudgeCases(inst, a.results), out, err);
 }
 

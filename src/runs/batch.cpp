@@ -36,14 +36,19 @@ constexpr const char* kInstanceFile = "instance.json";
 using detail::Fmt;
 
 std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char& c : s) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
   return s;
 }
 
 // One line: newlines of nested messages would break the summary's rows.
 std::string OneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') {
+      c = ' ';
+    }
+  }
   return s;
 }
 
@@ -86,10 +91,13 @@ Json ReadJson(const fs::path& file) {
 
 // Makes `field` (a relative file name) of `obj` absolute against `base`.
 void AbsolutePath(Json& obj, const char* field, const fs::path& base) {
-  if (!obj.is_object() || !obj.contains(field) || !obj[field].is_string()) return;
+  if (!obj.is_object() || !obj.contains(field) || !obj[field].is_string()) {
+    return;
+  }
   const fs::path p = obj[field].get<std::string>();
-  if (p.is_relative() && !p.empty())
+  if (p.is_relative() && !p.empty()) {
     obj[field] = (fs::absolute(base) / p).lexically_normal().string();
+  }
 }
 
 Defaults ReadDefaults(const fs::path& file) {
@@ -97,40 +105,48 @@ Defaults ReadDefaults(const fs::path& file) {
   d.file = file;
   d.doc = ReadJson(file);
   const std::string name = file.string();
-  if (!d.doc.is_object())
+  if (!d.doc.is_object()) {
     throw InputError(name, "",
                      "expected a JSON object at the top level (an instance without a face)");
+  }
   if (d.doc.contains("part") && d.doc["part"].is_object() && d.doc["part"].contains("face")) {
     Json& face = d.doc["part"]["face"];
-    if (!face.is_object())
+    if (!face.is_object()) {
       throw InputError(name, "part.face", "expected an object {\"scale\": m per unit}");
-    for (const auto& [key, value] : face.items())
-      if (key != "scale" && key != "ignore_layers" && key != "subtract_holes")
+    }
+    for (const auto& [key, value] : face.items()) {
+      if (key != "scale" && key != "ignore_layers" && key != "subtract_holes") {
         throw InputError(name, "part.face." + key,
                          "a defaults file gives no face (each part brings its own): only "
                          "part.face.scale, ignore_layers and subtract_holes may be given");
+      }
+    }
     if (face.contains("scale")) {
       const Json& s = face["scale"];
-      if (!s.is_number() || !(s.get<double>() > 0.0) || !(s.get<double>() <= 1e6))
+      if (!s.is_number() || !(s.get<double>() > 0.0) || !(s.get<double>() <= 1e6)) {
         throw InputError(name, "part.face.scale",
                          "must be a positive number of metres per drawing unit, at most 1e6 (got " +
                              s.dump() + ")");
+      }
       d.scale = s.get<double>();
     }
     if (face.contains("ignore_layers")) {
       d.ignore_layers = face["ignore_layers"];
       bool ok = d.ignore_layers.is_array();
-      for (const auto& l : d.ignore_layers)
+      for (const auto& l : d.ignore_layers) {
         ok = ok && l.is_string() && !l.get<std::string>().empty();
-      if (!ok)
+      }
+      if (!ok) {
         throw InputError(name, "part.face.ignore_layers",
                          "must be a list of layer-name prefixes (non-empty strings), got " +
                              d.ignore_layers.dump());
+      }
     }
     if (face.contains("subtract_holes")) {
-      if (!face["subtract_holes"].is_boolean())
+      if (!face["subtract_holes"].is_boolean()) {
         throw InputError(name, "part.face.subtract_holes",
                          "expected true or false, got " + face["subtract_holes"].dump());
+      }
       d.subtract_holes = face["subtract_holes"].get<bool>();
     }
     d.doc["part"].erase("face");
@@ -143,8 +159,9 @@ Defaults ReadDefaults(const fs::path& file) {
 Instance ParseDefaults(const Defaults& d) {
   Json doc = d.doc;
   if (!doc.contains("part") || !doc["part"].is_object()) {
-    if (doc.contains("part"))
+    if (doc.contains("part")) {
       return ParseInstance(doc.dump(), d.file.string(), d.file.parent_path());
+    }
     doc["part"] = Json::object();
   }
   doc["part"]["face"] = {{"outer", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
@@ -159,8 +176,11 @@ const std::set<std::string> kMaterialFields = {"areal_density", "density", "thic
 const std::set<std::string> kMassFields = {"mass", "com"};
 
 bool HasAny(const Json& obj, const std::set<std::string>& keys) {
-  for (const auto& k : keys)
-    if (obj.contains(k)) return true;
+  for (const auto& k : keys) {
+    if (obj.contains(k)) {
+      return true;
+    }
+  }
   return false;
 }
 
@@ -176,8 +196,9 @@ void Merge(Json& base, const Json& over, const std::string& path, const std::str
       Merge(*it, value, field, defaults, warnings);
       continue;
     }
-    if (it != base.end() && *it != value)
+    if (it != base.end() && *it != value) {
       warnings->push_back("the instance's " + field + " replaces the defaults' (" + defaults + ")");
+    }
     base[key] = value;
   }
 }
@@ -185,9 +206,13 @@ void Merge(Json& base, const Json& over, const std::string& path, const std::str
 // Metres per unit of a document's lengths ("units.length": m, cm, mm; anything else is left
 // for the instance parser to reject).
 double LengthUnit(const Json& doc) {
-  if (!doc.is_object() || !doc.contains("units") || !doc["units"].is_object()) return 1.0;
+  if (!doc.is_object() || !doc.contains("units") || !doc["units"].is_object()) {
+    return 1.0;
+  }
   const Json& u = doc["units"];
-  if (!u.contains("length") || !u["length"].is_string()) return 1.0;
+  if (!u.contains("length") || !u["length"].is_string()) {
+    return 1.0;
+  }
   const std::string l = u["length"].get<std::string>();
   return l == "mm" ? 0.001 : l == "cm" ? 0.01 : 1.0;
 }
@@ -196,7 +221,9 @@ void ScaleNumbers(Json& v, double f) {
   if (v.is_number()) {
     v = v.get<double>() * f;
   } else if (v.is_array()) {
-    for (auto& e : v) ScaleNumbers(e, f);
+    for (auto& e : v) {
+      ScaleNumbers(e, f);
+    }
   }
 }
 
@@ -206,33 +233,52 @@ void ScaleNumbers(Json& v, double f) {
 // lengths (rotation_center, trajectories) are not converted: with other units they are an error.
 void ToUnitsOf(const Json& inst, const std::string& defaults_file, Json* doc) {
   const double from = LengthUnit(*doc), to = LengthUnit(inst);
-  if (from == to) return;
+  if (from == to) {
+    return;
+  }
   const double f = from / to;
-  if (doc->contains("part") && (*doc)["part"].is_object())
-    for (const char* k : {"thickness", "com"})
-      if ((*doc)["part"].contains(k)) ScaleNumbers((*doc)["part"][k], f);
+  if (doc->contains("part") && (*doc)["part"].is_object()) {
+    for (const char* k : {"thickness", "com"}) {
+      if ((*doc)["part"].contains(k)) {
+        ScaleNumbers((*doc)["part"][k], f);
+      }
+    }
+  }
   if (doc->contains("optimize") && (*doc)["optimize"].is_object()) {
     Json& o = (*doc)["optimize"];
-    for (const char* k : {"margin", "gap"})
-      if (o.contains(k)) ScaleNumbers(o[k], f);
+    for (const char* k : {"margin", "gap"}) {
+      if (o.contains(k)) {
+        ScaleNumbers(o[k], f);
+      }
+    }
     // One cup type, or a list of them (each converted).
     auto cup_lengths = [f](Json& cup) {
-      if (!cup.is_object()) return;
-      for (const char* k : {"diameter", "radius", "side", "size", "corner_radius", "lip", "center"})
-        if (cup.contains(k)) ScaleNumbers(cup[k], f);
+      if (!cup.is_object()) {
+        return;
+      }
+      for (const char* k :
+           {"diameter", "radius", "side", "size", "corner_radius", "lip", "center"}) {
+        if (cup.contains(k)) {
+          ScaleNumbers(cup[k], f);
+        }
+      }
     };
-    if (o.contains("cup") && o["cup"].is_array())
-      for (Json& cup : o["cup"]) cup_lengths(cup);
-    else if (o.contains("cup"))
+    if (o.contains("cup") && o["cup"].is_array()) {
+      for (Json& cup : o["cup"]) {
+        cup_lengths(cup);
+      }
+    } else if (o.contains("cup")) {
       cup_lengths(o["cup"]);
+    }
   }
   if (doc->contains("loads") && !inst.contains("loads")) {
     const std::string dump = (*doc)["loads"].dump();
     if (dump.find("\"rotation_center\"") != std::string::npos ||
-        dump.find("\"trajectory\"") != std::string::npos)
+        dump.find("\"trajectory\"") != std::string::npos) {
       throw InputError(defaults_file, "loads",
                        "carry lengths in other units than the instance's units.length: give the "
                        "instance its own loads, or both files the same units");
+    }
   }
   (*doc)["units"] = inst.contains("units") ? inst["units"] : Json{{"length", "m"}};
 }
@@ -249,8 +295,11 @@ std::string PartInstance(const Part& part, const Defaults* defaults, const Batch
     doc["name"] = part.name;
     doc["description"] =
         "batch part " + part.source + " with the defaults " + defaults->file.string();
-    for (const auto& [key, value] : defaults->doc.items())
-      if (key != "name" && key != "description") doc[key] = value;
+    for (const auto& [key, value] : defaults->doc.items()) {
+      if (key != "name" && key != "description") {
+        doc[key] = value;
+      }
+    }
     Json face = {{"dxf", fs::absolute(part.file).lexically_normal().string()}};
     if (part.scale) {
       face["scale"] = *part.scale;
@@ -258,20 +307,33 @@ std::string PartInstance(const Part& part, const Defaults* defaults, const Batch
       face["scale"] = *defaults->scale;
     }
     std::vector<std::string> layers = o.ignored_layer_prefixes;
-    if (defaults->ignore_layers.is_array())
-      for (const auto& l : defaults->ignore_layers)
-        if (l.is_string()) layers.push_back(l.get<std::string>());
-    if (!layers.empty()) face["ignore_layers"] = layers;
-    if (defaults->subtract_holes) face["subtract_holes"] = true;
+    if (defaults->ignore_layers.is_array()) {
+      for (const auto& l : defaults->ignore_layers) {
+        if (l.is_string()) {
+          layers.push_back(l.get<std::string>());
+        }
+      }
+    }
+    if (!layers.empty()) {
+      face["ignore_layers"] = layers;
+    }
+    if (defaults->subtract_holes) {
+      face["subtract_holes"] = true;
+    }
     doc["part"]["face"] = face;
     return doc.dump(2) + "\n";
   }
   Json inst = ReadJson(part.file);
-  if (inst.contains("part") && inst["part"].is_object() && inst["part"].contains("face"))
+  if (inst.contains("part") && inst["part"].is_object() && inst["part"].contains("face")) {
     AbsolutePath(inst["part"]["face"], "dxf", part.file.parent_path());
+  }
   AbsolutePath(inst, "catalog", part.file.parent_path());
-  if (!inst.contains("name")) inst["name"] = stem;
-  if (!defaults) return inst.dump(2) + "\n";
+  if (!inst.contains("name")) {
+    inst["name"] = stem;
+  }
+  if (!defaults) {
+    return inst.dump(2) + "\n";
+  }
   doc = defaults->doc;
   doc.erase("name");
   doc.erase("description");
@@ -286,25 +348,28 @@ std::string PartInstance(const Part& part, const Defaults* defaults, const Batch
     if (HasAny(ip, kMassFields)) {
       // The defaults' material made both the mass and the centre of mass; the instance's own
       // mass replaces that material, so it must place its centre of mass too (and conversely).
-      for (const auto& [given, missing] : {std::pair{"mass", "com"}, std::pair{"com", "mass"}})
-        if (ip.contains(given) && !ip.contains(missing) && HasAny(dp, kMaterialFields))
+      for (const auto& [given, missing] : {std::pair{"mass", "com"}, std::pair{"com", "mass"}}) {
+        if (ip.contains(given) && !ip.contains(missing) && HasAny(dp, kMaterialFields)) {
           throw InputError(part.source, std::string("part.") + missing,
                            std::string("is required: the instance gives part.") + given +
                                ", which replaces the material of the defaults (" +
                                defaults->file.string() + "), so it must give part." + missing +
                                " too");
+        }
+      }
       drop = kMaterialFields;
       why = "its own mass and com";
     } else if (ip.contains("areal_density") || ip.contains("density")) {
       drop = {"mass", "com", "areal_density", "density"};
       why = "its own material";
     }
-    for (const auto& k : drop)
+    for (const auto& k : drop) {
       if (dp.contains(k) && !ip.contains(k)) {
         warnings->push_back("the defaults' part." + k + " is not used: the instance gives " + why +
                             " (" + defaults->file.string() + ")");
         dp.erase(k);
       }
+    }
   }
   Merge(doc, inst, "", defaults->file.string(), warnings);
   return doc.dump(2) + "\n";
@@ -337,17 +402,23 @@ std::string RecordJson(const BatchRow& r, const std::string& fingerprint) {
 
 std::optional<double> NumberOrNull(const Json& j, const char* key) {
   const Json& v = j.at(key);
-  if (v.is_null()) return std::nullopt;
+  if (v.is_null()) {
+    return std::nullopt;
+  }
   return v.get<double>();
 }
 
 // The record of a finished part, when it is there, whole, and of the same instance and options.
 std::optional<BatchRow> ReadRecord(const fs::path& file, const std::string& fingerprint) {
   std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  if (!fs::is_regular_file(file, ec)) {
+    return std::nullopt;
+  }
   try {
     const Json j = Json::parse(ReadInputFile(file, kMaxFileBytes));
-    if (j.at("fingerprint").get<std::string>() != fingerprint) return std::nullopt;
+    if (j.at("fingerprint").get<std::string>() != fingerprint) {
+      return std::nullopt;
+    }
     BatchRow r;
     r.name = j.at("name").get<std::string>();
     r.source = j.at("source").get<std::string>();
@@ -374,7 +445,9 @@ std::optional<BatchRow> ReadRecord(const fs::path& file, const std::string& fing
 bool IsInstanceJson(const fs::path& file, std::string* why) {
   try {
     const Json j = Json::parse(ReadInputFile(file, kMaxFileBytes));
-    if (j.is_object() && j.contains("part")) return true;
+    if (j.is_object() && j.contains("part")) {
+      return true;
+    }
     *why = "not an instance (no 'part' field)";
     return false;
   } catch (const std::exception&) {
@@ -390,14 +463,20 @@ std::vector<Part> FindParts(const BatchOptions& o, std::vector<std::string>* ski
   for (auto it =
            fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
        it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (ec) break;
+    if (ec) {
+      break;
+    }
     if (it->is_directory() && fs::weakly_canonical(it->path()) == out) {
       it.disable_recursion_pending();  // an OUT inside DIR holds instance.json files of its own
       continue;
     }
-    if (!it->is_regular_file()) continue;
+    if (!it->is_regular_file()) {
+      continue;
+    }
     const std::string ext = Lower(it->path().extension().string());
-    if (ext != ".json" && ext != ".dxf") continue;
+    if (ext != ".json" && ext != ".dxf") {
+      continue;
+    }
     Part p;
     p.file = it->path();
     p.source = it->path().lexically_relative(dir).generic_string();
@@ -409,7 +488,9 @@ std::vector<Part> FindParts(const BatchOptions& o, std::vector<std::string>* ski
     }
     parts.push_back(std::move(p));
   }
-  if (ec) throw InputError(o.dir.string(), "DIR", "cannot list the folder: " + ec.message());
+  if (ec) {
+    throw InputError(o.dir.string(), "DIR", "cannot list the folder: " + ec.message());
+  }
   std::sort(parts.begin(), parts.end(),
             [](const Part& a, const Part& b) { return a.source < b.source; });
   std::sort(skipped->begin(), skipped->end());
@@ -417,20 +498,26 @@ std::vector<Part> FindParts(const BatchOptions& o, std::vector<std::string>* ski
   auto base_name = [](const Part& p) {
     return (fs::path(p.source).parent_path() / fs::path(p.source).stem()).generic_string();
   };
-  for (const auto& p : parts) ++uses[base_name(p)];
+  for (const auto& p : parts) {
+    ++uses[base_name(p)];
+  }
   for (auto& p : parts) {
     p.name = base_name(p);
-    if (uses[p.name] > 1) p.name += p.dxf ? "_dxf" : "_json";
-    if (p.dxf)
+    if (uses[p.name] > 1) {
+      p.name += p.dxf ? "_dxf" : "_json";
+    }
+    if (p.dxf) {
       for (const auto& s : o.scales) {
         bool under = false;
-        for (const auto& component : fs::path(p.source).parent_path())
+        for (const auto& component : fs::path(p.source).parent_path()) {
           under = under || component.string() == s.folder;
+        }
         if (under) {
           p.scale = s.scale;
           break;
         }
       }
+    }
   }
   return parts;
 }
@@ -447,35 +534,50 @@ class Progress {
   }
 
   void Say(const std::string& line) {
-    if (quiet_) return;
+    if (quiet_) {
+      return;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
-    if (bar_ && drawn_) os_ << "\r\033[K";
+    if (bar_ && drawn_) {
+      os_ << "\r\033[K";
+    }
     os_ << "holdfast batch: " << line << "\n";
-    if (bar_ && drawn_) Draw();
+    if (bar_ && drawn_) {
+      Draw();
+    }
     os_.flush();
   }
 
   void Done(const BatchRow& r) {
-    if (quiet_) return;
+    if (quiet_) {
+      return;
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
-    if (r.status == PartStatus::kBadInput || r.status == PartStatus::kFailed) ++failed_;
+    if (r.status == PartStatus::kBadInput || r.status == PartStatus::kFailed) {
+      ++failed_;
+    }
     if (bar_) {
       Draw();
     } else {
       os_ << "holdfast batch: [" << done_ << "/" << total_ << "] " << r.name << ": "
           << ToString(r.status);
-      if (r.vl_required) os_ << ", vacuum needed " << Fmt("%.1f %%", 100 * *r.vl_required);
+      if (r.vl_required) {
+        os_ << ", vacuum needed " << Fmt("%.1f %%", 100 * *r.vl_required);
+      }
       if (r.status == PartStatus::kBadInput || r.status == PartStatus::kFailed ||
-          r.status == PartStatus::kNoLayout)
+          r.status == PartStatus::kNoLayout) {
         os_ << ": " << r.message;
+      }
       os_ << " (" << Fmt("%.1f s", r.seconds) << ")\n";
     }
     os_.flush();
   }
 
   void Finish() {
-    if (bar_ && drawn_) os_ << "\n";
+    if (bar_ && drawn_) {
+      os_ << "\n";
+    }
     os_.flush();
   }
 
@@ -495,8 +597,9 @@ class Progress {
     os_ << "\r\033[K[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] "
         << done_ << "/" << total_ << " parts, " << failed_ << " failed, " << Clock(elapsed)
         << " elapsed";
-    if (done_ > 0 && done_ < total_)
+    if (done_ > 0 && done_ < total_) {
       os_ << ", ~" << Clock(elapsed / done_ * (total_ - done_)) << " left";
+    }
     drawn_ = true;
   }
 
@@ -522,10 +625,14 @@ struct Prepared {
 std::vector<fs::path> ReferencedFiles(const std::string& text) {
   std::vector<fs::path> files;
   const Json doc = Json::parse(text, nullptr, false);
-  if (!doc.is_object()) return files;
+  if (!doc.is_object()) {
+    return files;
+  }
   for (const char* field : {"/part/face/dxf", "/catalog"}) {
     const Json::json_pointer at(field);
-    if (doc.contains(at) && doc[at].is_string()) files.emplace_back(doc[at].get<std::string>());
+    if (doc.contains(at) && doc[at].is_string()) {
+      files.emplace_back(doc[at].get<std::string>());
+    }
   }
   return files;
 }
@@ -572,13 +679,19 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
   row.source = part.source;
   row.warnings = prepared.warnings;
   try {
-    if (prepared.error) throw *prepared.error;
+    if (prepared.error) {
+      throw *prepared.error;
+    }
     fs::create_directories(folder);
     const fs::path inst_file = folder / kInstanceFile;
     WriteFileAtomically(inst_file, prepared.text);
     Instance inst = ParseInstance(prepared.text, part.source, part.file.parent_path());
-    for (auto& w : inst.warnings) row.warnings.push_back(OneLine(w));
-    if (inst.has_part) row.mass = inst.part.mass;
+    for (auto& w : inst.warnings) {
+      row.warnings.push_back(OneLine(w));
+    }
+    if (inst.has_part) {
+      row.mass = inst.part.mass;
+    }
     row.vacuum_level = inst.hold.vacuum_level;
     inst.source = inst_file.string();  // layout.json is the instance as run, with the cups
     PartRunOptions opt = o.part;
@@ -588,8 +701,12 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
     row.message = run.message;
     row.cups = static_cast<int>(run.run.cups.size());
     if (run.worst && run.run.ok()) {
-      if (run.worst->common_level()) row.vl_required = run.worst->vl_required;
-      if (std::isfinite(run.worst->vl_upper)) row.vl_upper = run.worst->vl_upper;
+      if (run.worst->common_level()) {
+        row.vl_required = run.worst->vl_required;
+      }
+      if (std::isfinite(run.worst->vl_upper)) {
+        row.vl_upper = run.worst->vl_upper;
+      }
       row.f_min = run.worst->f_min;
       row.governs = run.worst->governs;
       row.worst_case = run.worst->vl_required_case;
@@ -609,9 +726,13 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
 // ---- summary ------------------------------------------------------------------------------
 
 std::string Csv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  if (s.find_first_of(",\"\n") == std::string::npos) {
+    return s;
+  }
   std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (const char c : s) {
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
   return q + "\"";
 }
 
@@ -620,11 +741,12 @@ std::string Opt(const std::optional<double>& v, const char* f) { return v ? Fmt(
 std::string SummaryCsv(const BatchResult& r) {
   std::ostringstream os;
   os << "name,status,cups,vl_required,f_min,seconds,message,source,vl_upper\n";
-  for (const auto& row : r.rows)
+  for (const auto& row : r.rows) {
     os << Csv(row.name) << "," << ToString(row.status) << "," << row.cups << ","
        << Opt(row.vl_required, "%.6f") << "," << Opt(row.f_min, "%.6f") << ","
        << Fmt("%.3f", row.seconds) << "," << Csv(row.message) << "," << Csv(row.source) << ","
        << Opt(row.vl_upper, "%.6f") << "\n";
+  }
   return os.str();
 }
 
@@ -643,27 +765,37 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
   os << "Defaults: "
      << (o.defaults.empty() ? std::string("none") : "`" + o.defaults.generic_string() + "`") << "; "
      << r.rows.size() << " parts";
-  if (!r.skipped.empty()) os << " (" << r.skipped.size() << " other files skipped)";
+  if (!r.skipped.empty()) {
+    os << " (" << r.skipped.size() << " other files skipped)";
+  }
   os << ".\n\n| verdict | parts |\n| --- | --- |\n";
   for (const PartStatus s : {PartStatus::kHolds, PartStatus::kDoesNotHold, PartStatus::kNoLayout,
-                             PartStatus::kBadInput, PartStatus::kFailed})
+                             PartStatus::kBadInput, PartStatus::kFailed}) {
     os << "| " << ToString(s) << " | " << r.Count(s) << " |\n";
+  }
   std::vector<const BatchRow*> laid;
   std::map<int, int> cups;
-  for (const auto& row : r.rows)
+  for (const auto& row : r.rows) {
     if (row.vl_required) {
       laid.push_back(&row);
       ++cups[row.cups];
     }
+  }
   if (!laid.empty()) {
     std::vector<double> vl;
-    for (const auto* row : laid) vl.push_back(*row->vl_required);
+    for (const auto* row : laid) {
+      vl.push_back(*row->vl_required);
+    }
     os << "\n## Vacuum needed\n\nOver the " << laid.size() << " parts with a layout: median "
        << Pct(Median(vl)) << ", lowest " << Pct(*std::min_element(vl.begin(), vl.end()))
        << ", highest " << Pct(*std::max_element(vl.begin(), vl.end())) << ".\n\n";
-    if (histogram) os << "![vacuum needed](vacuum_needed.svg)\n\n";
+    if (histogram) {
+      os << "![vacuum needed](vacuum_needed.svg)\n\n";
+    }
     os << "## Cups needed\n\n| cups | parts |\n| --- | --- |\n";
-    for (const auto& [n, count] : cups) os << "| " << n << " | " << count << " |\n";
+    for (const auto& [n, count] : cups) {
+      os << "| " << n << " | " << count << " |\n";
+    }
     std::vector<const BatchRow*> worst = laid;
     std::stable_sort(worst.begin(), worst.end(), [](const BatchRow* a, const BatchRow* b) {
       return *a->vl_required > *b->vl_required;
@@ -671,39 +803,53 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
     worst.resize(std::min<std::size_t>(worst.size(), 10));
     os << "\n## The worst parts\n\n| part | verdict | vacuum needed | most vacuum | operating "
           "level | governs | case |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-    for (const auto* row : worst)
+    for (const auto* row : worst) {
       os << "| " << row->name << " | " << ToString(row->status) << " | " << Pct(*row->vl_required)
          << " | " << (row->vl_upper ? Pct(*row->vl_upper) : "-") << " | "
          << (row->vacuum_level ? Pct(*row->vacuum_level) : "-") << " | " << row->governs << " | "
          << row->worst_case << " |\n";
+    }
   }
   // Windows: parts with an upper bound on the vacuum, and parts that no single level holds.
   std::size_t bounded = 0, apart = 0;
   for (const auto& row : r.rows) {
-    if (row.vl_upper) ++bounded;
-    if (row.cups > 0 && !row.vl_required) ++apart;
+    if (row.vl_upper) {
+      ++bounded;
+    }
+    if (row.cups > 0 && !row.vl_required) {
+      ++apart;
+    }
   }
-  if (bounded + apart > 0)
+  if (bounded + apart > 0) {
     os << "\n## Vacuum windows\n\n"
        << bounded
        << " parts hold only up to a most vacuum (above it the vacuum itself lifts a lip, or the "
           "part slips); "
        << apart << " parts with a layout have no single level that holds every load case.\n";
+  }
   bool header = false;
   for (const auto& row : r.rows) {
-    if (row.status == PartStatus::kHolds || row.status == PartStatus::kDoesNotHold) continue;
-    if (!header)
+    if (row.status == PartStatus::kHolds || row.status == PartStatus::kDoesNotHold) {
+      continue;
+    }
+    if (!header) {
       os << "\n## Parts without a layout, and failures\n\n| part | verdict | reason |\n| --- | --- "
             "| --- |\n";
+    }
     header = true;
     std::string msg = row.message;
-    for (char& c : msg)
-      if (c == '|') c = '/';
+    for (char& c : msg) {
+      if (c == '|') {
+        c = '/';
+      }
+    }
     os << "| " << row.name << " | " << ToString(row.status) << " | " << msg << " |\n";
   }
   if (!r.skipped.empty()) {
     os << "\n## Files that are not parts\n\n";
-    for (const auto& s : r.skipped) os << "- " << s << "\n";
+    for (const auto& s : r.skipped) {
+      os << "- " << s << "\n";
+    }
   }
   return os.str();
 }
@@ -711,16 +857,23 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
 // The histogram of the vacuum needed as a step outline, drawn with the line plots.
 void WriteHistogram(const BatchResult& r, const fs::path& out, std::vector<fs::path>* written) {
   std::vector<double> vl;
-  for (const auto& row : r.rows)
-    if (row.vl_required && std::isfinite(*row.vl_required)) vl.push_back(100.0 * *row.vl_required);
-  if (vl.empty()) return;
+  for (const auto& row : r.rows) {
+    if (row.vl_required && std::isfinite(*row.vl_required)) {
+      vl.push_back(100.0 * *row.vl_required);
+    }
+  }
+  if (vl.empty()) {
+    return;
+  }
   constexpr double kBin = 5.0;  // % of p_atm
   const double lo = kBin * std::floor(*std::min_element(vl.begin(), vl.end()) / kBin);
   const double hi =
       std::max(lo + kBin, kBin * std::ceil(*std::max_element(vl.begin(), vl.end()) / kBin + 1e-12));
   const int bins = static_cast<int>(std::lround((hi - lo) / kBin));
   std::vector<int> count(bins, 0);
-  for (const double v : vl) ++count[std::clamp(static_cast<int>((v - lo) / kBin), 0, bins - 1)];
+  for (const double v : vl) {
+    ++count[std::clamp(static_cast<int>((v - lo) / kBin), 0, bins - 1)];
+  }
   PlotSeries s{"parts", {lo}, {0.0}};
   for (int b = 0; b < bins; ++b) {
     s.x.insert(s.x.end(), {lo + b * kBin, lo + (b + 1) * kBin});
@@ -748,17 +901,27 @@ std::size_t BatchResult::Count(PartStatus s) const {
 
 bool BatchOptions::IsValid(std::string* why) const {
   auto fail = [why](const std::string& m) {
-    if (why) *why = m;
+    if (why) {
+      *why = m;
+    }
     return false;
   };
-  if (dir.empty()) return fail("dir: is required");
-  if (out.empty()) return fail("out: is required");
-  if (threads < 1 || threads > 1024) return fail("threads: must be in [1, 1024]");
+  if (dir.empty()) {
+    return fail("dir: is required");
+  }
+  if (out.empty()) {
+    return fail("out: is required");
+  }
+  if (threads < 1 || threads > 1024) {
+    return fail("threads: must be in [1, 1024]");
+  }
   for (const auto& s : scales) {
-    if (s.folder.empty() || s.folder.find('/') != std::string::npos)
+    if (s.folder.empty() || s.folder.find('/') != std::string::npos) {
       return fail("scales: '" + s.folder + "' must be one folder name");
-    if (!(s.scale > 0.0 && s.scale <= 1e6))
+    }
+    if (!(s.scale > 0.0 && s.scale <= 1e6)) {
       return fail("scales: " + s.folder + ": must be in (0, 1e6] m per unit");
+    }
   }
   return part.IsValid(why);
 }
@@ -767,27 +930,39 @@ Instance CheckDefaults(const fs::path& file) { return ParseDefaults(ReadDefaults
 
 BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
   std::string why;
-  if (!o.IsValid(&why)) throw InputError("command line", "", why);
+  if (!o.IsValid(&why)) {
+    throw InputError("command line", "", why);
+  }
   std::error_code ec;
-  if (!fs::is_directory(o.dir, ec)) throw InputError(o.dir.string(), "DIR", "is not a folder");
+  if (!fs::is_directory(o.dir, ec)) {
+    throw InputError(o.dir.string(), "DIR", "is not a folder");
+  }
   std::optional<Defaults> defaults;
   if (!o.defaults.empty()) {
     defaults = ReadDefaults(o.defaults);
     const Instance checked = ParseDefaults(*defaults);
-    for (const auto& w : checked.warnings) progress << "holdfast: warning: " << w << "\n";
+    for (const auto& w : checked.warnings) {
+      progress << "holdfast: warning: " << w << "\n";
+    }
   }
   BatchResult result;
   const std::vector<Part> parts = FindParts(o, &result.skipped);
-  if (parts.empty())
+  if (parts.empty()) {
     throw InputError(o.dir.string(), "DIR", "holds no parts (*.json instances or *.dxf faces)");
-  if (!defaults)
-    for (const auto& p : parts)
-      if (p.dxf)
+  }
+  if (!defaults) {
+    for (const auto& p : parts) {
+      if (p.dxf) {
         throw InputError("command line", "--defaults",
                          "is required: " + p.source +
                              " is a DXF face (material, loads and cup come from the defaults)");
+      }
+    }
+  }
   fs::create_directories(o.out, ec);
-  if (ec) throw InputError(o.out.string(), "--out", "cannot create the folder: " + ec.message());
+  if (ec) {
+    throw InputError(o.out.string(), "--out", "cannot create the folder: " + ec.message());
+  }
 
   // What else a record depends on: the options every part is run with.
   const std::string objective =
@@ -812,9 +987,10 @@ BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
     }
   }
   Progress bar(progress, o.progress, todo.size());
-  if (result.resumed > 0)
+  if (result.resumed > 0) {
     bar.Say(std::to_string(result.resumed) + " of " + std::to_string(parts.size()) +
             " parts already finished in " + o.out.string() + ": not run again");
+  }
   bar.Say(std::to_string(todo.size()) + " parts to run on " + std::to_string(o.threads) +
           " thread" + (o.threads == 1 ? "" : "s"));
 

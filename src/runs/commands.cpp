@@ -40,7 +40,9 @@ ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options
   } catch (const std::runtime_error& e) {
     throw InputError(out_dir.string(), "--out", e.what());
   }
-  for (const auto& p : part.written) out << "wrote " << p.string() << "\n";
+  for (const auto& p : part.written) {
+    out << "wrote " << p.string() << "\n";
+  }
   if (!part.run.ok() && part.design.solver_failed) {
     err << "holdfast: " << part.message << "\n";
     return ExitStatus::kFailure;
@@ -55,9 +57,10 @@ ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options
   out << "layout of " << part.run.cups.size() << " cups (" << part.run.message << "): objective "
       << part.run.value.objective << "; vacuum needed " << 100 * w.vl_required << " % ("
       << w.governs << ", " << w.vl_required_case << ")";
-  if (std::isfinite(w.vl_upper))
+  if (std::isfinite(w.vl_upper)) {
     out << ", most vacuum that holds " << 100 * w.vl_upper << " % (" << w.governs_upper << ", "
         << w.vl_upper_case << ")";
+  }
   out << "\n";
   if (part.status == PartStatus::kFailed) {
     err << "holdfast: error: " << part.message << "\n";
@@ -65,31 +68,42 @@ ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options
   }
   // The designer's sentence when it does not hold (the layout was checked with margin and gap).
   const CaseVerdict verdict = JudgeCases(inst, part.results, /*check_face=*/false);
-  if (verdict.status == ExitStatus::kFailure)
+  if (verdict.status == ExitStatus::kFailure) {
     err << "holdfast: error: " << verdict.message << "\n";
-  else if (!verdict.message.empty())
+  } else if (!verdict.message.empty()) {
     out << verdict.message << "\n";
+  }
   return verdict.status;
 }
 
 ExitStatus BatchExit(const BatchResult& r) {
-  if (r.Count(PartStatus::kFailed) > 0) return ExitStatus::kFailure;
-  if (r.Count(PartStatus::kBadInput) > 0) return ExitStatus::kBadInput;
-  if (r.Count(PartStatus::kDoesNotHold) + r.Count(PartStatus::kNoLayout) > 0)
+  if (r.Count(PartStatus::kFailed) > 0) {
+    return ExitStatus::kFailure;
+  }
+  if (r.Count(PartStatus::kBadInput) > 0) {
+    return ExitStatus::kBadInput;
+  }
+  if (r.Count(PartStatus::kDoesNotHold) + r.Count(PartStatus::kNoLayout) > 0) {
     return ExitStatus::kDoesNotHold;
+  }
   return ExitStatus::kHolds;
 }
 
 ExitStatus RunBatchCommand(const BatchOptions& options, std::ostream& out, std::ostream& err) {
   const BatchResult r = RunBatch(options, err);
-  for (const auto& row : r.rows)
-    if (row.status == PartStatus::kBadInput) err << "holdfast: error: " << row.message << "\n";
+  for (const auto& row : r.rows) {
+    if (row.status == PartStatus::kBadInput) {
+      err << "holdfast: error: " << row.message << "\n";
+    }
+  }
   out << r.rows.size() << " parts (" << r.resumed << " finished before, " << r.computed
       << " run now): " << r.Count(PartStatus::kHolds) << " hold, "
       << r.Count(PartStatus::kDoesNotHold) << " do not hold, " << r.Count(PartStatus::kNoLayout)
       << " without a layout, " << r.Count(PartStatus::kBadInput) << " bad input, "
       << r.Count(PartStatus::kFailed) << " failed\n";
-  for (const auto& p : r.written) out << "wrote " << p.string() << "\n";
+  for (const auto& p : r.written) {
+    out << "wrote " << p.string() << "\n";
+  }
   return BatchExit(r);
 }
 
@@ -97,16 +111,22 @@ bool ParseFolderScale(std::string_view text, FolderScale* scale, std::string* wh
   const std::string s(text);
   const auto eq = s.find('=');
   try {
-    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("no FOLDER=");
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument("no FOLDER=");
+    }
     FolderScale fs;
     fs.folder = s.substr(0, eq);
     std::size_t used = 0;
     fs.scale = std::stod(s.substr(eq + 1), &used);
-    if (used != s.size() - eq - 1) throw std::invalid_argument("trailing text");
+    if (used != s.size() - eq - 1) {
+      throw std::invalid_argument("trailing text");
+    }
     *scale = fs;
     return true;
   } catch (const std::exception&) {
-    if (why) *why = "expected FOLDER=METRES_PER_UNIT (e.g. DAGLI=0.01), got '" + s + "'";
+    if (why) {
+      *why = "expected FOLDER=METRES_PER_UNIT (e.g. DAGLI=0.01), got '" + s + "'";
+    }
     return false;
   }
 }

@@ -26,15 +26,20 @@ constexpr std::array<std::pair<PartStatus, std::string_view>, 5> kStatusNames{{
 }  // namespace
 
 std::string_view ToString(PartStatus s) {
-  for (const auto& [status, name] : kStatusNames)
-    if (status == s) return name;
+  for (const auto& [status, name] : kStatusNames) {
+    if (status == s) {
+      return name;
+    }
+  }
   return "failed";
 }
 
 PartStatus PartStatusFromString(std::string_view s) {
   std::string valid;
   for (const auto& [status, name] : kStatusNames) {
-    if (name == s) return status;
+    if (name == s) {
+      return status;
+    }
     valid += (valid.empty() ? "" : ", ") + std::string(name);
   }
   throw std::invalid_argument("unknown part status '" + std::string(s) + "' (valid: " + valid +
@@ -43,34 +48,46 @@ PartStatus PartStatusFromString(std::string_view s) {
 
 bool PartRunOptions::IsValid(std::string* why) const {
   auto fail = [why](const std::string& m) {
-    if (why) *why = m;
+    if (why) {
+      *why = m;
+    }
     return false;
   };
   if ((count_min != 0 || count_max != 0) &&
-      !(count_min >= 1 && count_min <= count_max && count_max <= 64))
+      !(count_min >= 1 && count_min <= count_max && count_max <= 64)) {
     return fail("count: must be 1 <= count_min <= count_max <= 64");
+  }
   return optimize.IsValid(why);
 }
 
 void CheckOptimizable(const Instance& inst, std::optional<LayoutObjective> objective) {
   const std::string& file = inst.source;
-  if (!inst.face) throw InputError(file, "part.face", "is required to place cups");
-  if (!inst.optimize || !inst.optimize->cup)
+  if (!inst.face) {
+    throw InputError(file, "part.face", "is required to place cups");
+  }
+  if (!inst.optimize || !inst.optimize->cup) {
     throw InputError(file, "optimize.cup", "is required: the cup to place");
-  if (inst.loads.empty()) throw InputError(file, "loads", "no load cases");
-  if (!inst.has_part)
+  }
+  if (inst.loads.empty()) {
+    throw InputError(file, "loads", "no load cases");
+  }
+  if (!inst.has_part) {
     throw InputError(file, "part.com",
                      "is required to place cups (or part.areal_density and part.thickness)");
+  }
   const LayoutObjective o = objective.value_or(inst.optimize->objective);
-  if (o != LayoutObjective::kDetach && !inst.hold.friction)
+  if (o != LayoutObjective::kDetach && !inst.hold.friction) {
     throw InputError(file, "part.friction",
                      "is required for the '" + std::string(ToString(o)) + "' objective");
+  }
 }
 
 PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
                      const std::filesystem::path& out_dir) {
   std::string why;
-  if (!options.IsValid(&why)) throw InputError("command line", "", why);
+  if (!options.IsValid(&why)) {
+    throw InputError("command line", "", why);
+  }
   CheckOptimizable(inst, options.objective);
   LayoutRunOptions opt;
   opt.margin = inst.optimize->margin;
@@ -148,10 +165,13 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
       part.message = "load case '" + r.name + "': " + r.failure();
       return part;
     }
-    if (!r.holds()) part.status = PartStatus::kDoesNotHold;
+    if (!r.holds()) {
+      part.status = PartStatus::kDoesNotHold;
+    }
   }
-  if (part.status == PartStatus::kDoesNotHold)
+  if (part.status == PartStatus::kDoesNotHold) {
     part.message = "does not hold: " + DoesNotHoldReason(part.results, inst.hold, inst.vacuum_max);
+  }
   return part;
 }
 

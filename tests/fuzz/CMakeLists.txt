@@ -12,6 +12,7 @@ configure_file(${PROJECT_SOURCE_DIR}/src/io/builtin_catalog.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp @ONLY)
 set(S ${PROJECT_SOURCE_DIR}/src)
 add_library(holdfast_fuzz_parsers STATIC
+  ${S}/text/number_text.cpp
   ${S}/geometry/lip.cpp
   ${S}/geometry/lip_moments.cpp
   ${S}/geometry/face.cpp
@@ -43,7 +44,7 @@ target_include_directories(holdfast_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR}/in
 # evaluate.cpp calls OpenMP: clang's libomp (Debian libomp-14-dev).
 find_package(OpenMP REQUIRED)
 target_link_libraries(holdfast_fuzz_parsers PUBLIC Eigen3::Eigen CGAL::CGAL OpenMP::OpenMP_CXX
-                      PRIVATE nlohmann_json::nlohmann_json)
+                      PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 find_path(DXFLIB_INCLUDE_DIR dxflib/dl_dxf.h REQUIRED)
 find_library(DXFLIB_LIBRARY dxflib REQUIRED)
 target_include_directories(holdfast_fuzz_parsers SYSTEM PRIVATE ${DXFLIB_INCLUDE_DIR})

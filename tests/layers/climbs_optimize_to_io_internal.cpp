@@ -1,2 +1,2 @@
 // Must NOT compile with the optimize layer's include path: io's internal headers are above it.
-#include "io/format_number.h"
+#include "io/atomic_file.h"

@@ -1,0 +1,36 @@
+#include "text/number_text.h"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace holdfast::text {
+
+std::string Fixed(double v, int decimals) {
+  std::string s = fmt::format("{:.{}f}", v, decimals);
+  // "-0.00": a negative value that rounds to zero.
+  if (s.starts_with('-') && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+std::string Significant(double v, int digits) { return fmt::format("{:.{}g}", v, digits); }
+
+std::string Shortest(double v) { return fmt::format("{}", v); }
+
+std::string AsGiven(double v) {
+  if (std::isfinite(v) && std::abs(v) < 1e7 && v == std::trunc(v)) return Fixed(v, 0);
+  return Shortest(v);
+}
+
+std::string Percent(double fraction, int decimals) {
+  return Fixed(100.0 * fraction, decimals) + " %";
+}
+
+std::string Millimetres(double metres) { return Significant(metres * 1e3, 3) + " mm"; }
+
+std::string Degrees(double radians) {
+  return Significant(radians * 180.0 / std::numbers::pi, 4) + " deg";
+}
+
+}  // namespace holdfast::text
