@@ -6,7 +6,9 @@
 // one line on stderr naming the file, the field and the problem; 3 internal or solver failure.
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <exception>
+#include <initializer_list>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -24,13 +26,20 @@
 
 namespace {
 
-// The enum options' words, for CLI11's transformers (the value is the enum itself).
-const std::map<std::string, holdfast::LayoutObjective> kObjectives = {
-    {"detach", holdfast::LayoutObjective::kDetach},
-    {"slip", holdfast::LayoutObjective::kSlip},
-    {"hold", holdfast::LayoutObjective::kHold}};
-const std::map<std::string, holdfast::LayoutSolver> kSolvers = {
-    {"nlopt", holdfast::LayoutSolver::kNlopt}, {"ipopt", holdfast::LayoutSolver::kIpopt}};
+// The enum options' words (the library's names of the values), for CLI11's transformers.
+template <class E>
+std::map<std::string, E> Words(std::initializer_list<E> values) {
+  std::map<std::string, E> words;
+  for (const E v : values) {
+    words.emplace(std::string(holdfast::ToString(v)), v);
+  }
+  return words;
+}
+const std::map<std::string, holdfast::LayoutObjective> kObjectives =
+    Words({holdfast::LayoutObjective::kDetach, holdfast::LayoutObjective::kSlip,
+           holdfast::LayoutObjective::kHold});
+const std::map<std::string, holdfast::LayoutSolver> kSolvers =
+    Words({holdfast::LayoutSolver::kNlopt, holdfast::LayoutSolver::kIpopt});
 
 // An enum option: one of the words of `names` (CLI11's transformer turns it into the enum's
 // number, which CLI11 then reads into the enum); anything else, the enum's numbers too, is a
@@ -58,11 +67,9 @@ struct OptimizeArgs {
   holdfast::PartRunOptions options;
 };
 
-const std::map<std::string, holdfast::BatchOptions::Progress> kProgress = {
-    {"auto", holdfast::BatchOptions::Progress::kAuto},
-    {"bar", holdfast::BatchOptions::Progress::kBar},
-    {"lines", holdfast::BatchOptions::Progress::kLines},
-    {"none", holdfast::BatchOptions::Progress::kNone}};
+const std::map<std::string, holdfast::BatchOptions::Progress> kProgress =
+    Words({holdfast::BatchOptions::Progress::kAuto, holdfast::BatchOptions::Progress::kBar,
+           holdfast::BatchOptions::Progress::kLines, holdfast::BatchOptions::Progress::kNone});
 
 struct BatchArgs {
   holdfast::BatchOptions options;
@@ -92,9 +99,7 @@ holdfast::ExitStatus RunBatch(BatchArgs& args) {
   return holdfast::RunBatchCommand(args.options, std::cout, std::cerr);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Main(int argc, char** argv) {
   CLI::App app{"holdfast: vacuum gripper contact model (Mantriota 2007) and cup layout design"};
   app.set_version_flag("--version", std::string("holdfast ") + HOLDFAST_VERSION);
   app.require_subcommand(1);
@@ -251,6 +256,23 @@ int main(int argc, char** argv) {
     return holdfast::ToExitCode(holdfast::ExitStatus::kBadInput);
   } catch (const std::exception& e) {
     std::cerr << "holdfast: internal error: " << e.what() << "\n";
+  }
+  return holdfast::ToExitCode(holdfast::ExitStatus::kFailure);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // What Main lets through (the options' set-up failing, an exception while reporting one):
+  // one line and exit 3, never std::terminate.
+  try {
+    return Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fputs("holdfast: internal error: ", stderr);
+    std::fputs(e.what(), stderr);
+    std::fputs("\n", stderr);
+  } catch (...) {
+    std::fputs("holdfast: internal error: unknown exception\n", stderr);
   }
   return holdfast::ToExitCode(holdfast::ExitStatus::kFailure);
 }

@@ -12,7 +12,7 @@ double SignedArea(const Ring& ring) {
   if (ring.size() < 3) {
     return 0.0;
   }
-  const Eigen::Vector2d o = ring.front();
+  const Eigen::Vector2d& o = ring.front();
   double twice = 0.0;
   for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
     const Eigen::Vector2d a = ring[i] - o, b = ring[i + 1] - o;
@@ -30,7 +30,7 @@ void Moments(const Ring& ring, double* area, Eigen::Vector2d* moment) {
   if (ring.size() < 3) {
     return;
   }
-  const Eigen::Vector2d o = ring.front();
+  const Eigen::Vector2d& o = ring.front();
   Eigen::Vector2d m = Eigen::Vector2d::Zero();
   double a2 = 0.0;
   for (std::size_t i = 1; i + 1 < ring.size(); ++i) {

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "holdfast/geometry/face.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
@@ -19,12 +20,6 @@ using Point = K::Point_2;
 using Segment = K::Segment_2;
 // One box per edge; the info is the edge's global number (see Rings::edge_start).
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
-
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // One ring being validated: where it lives in the face, its name in messages and, for each
 // remaining vertex, its index in the ring as given (messages quote those).
@@ -94,9 +89,9 @@ class Validator {
 
   std::string At(const Eigen::Vector2d& p) const {
     std::string s(1, '(');  // appended, not "(" + ...: GCC 12 warns falsely (-Wrestrict) on that
-    s += Num(p.x() / options_.message_unit);
+    s += text::Significant(p.x() / options_.message_unit, 6);
     s += ", ";
-    s += Num(p.y() / options_.message_unit);
+    s += text::Significant(p.y() / options_.message_unit, 6);
     s += ')';
     return s;
   }
@@ -111,8 +106,8 @@ class Validator {
       }
       if (std::abs(p.x()) > bound || std::abs(p.y()) > bound) {
         return Fail(r, "vertex " + std::to_string(i) + " at " + At(p) + " lies beyond +-" +
-                           Num(bound / options_.message_unit) + " (the bound on coordinates, " +
-                           Num(bound) + " m)");
+                           text::Significant(bound / options_.message_unit, 6) +
+                           " (the bound on coordinates, " + text::Significant(bound, 6) + " m)");
       }
     }
     return true;

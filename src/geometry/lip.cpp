@@ -2,9 +2,12 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+
+#include "text/enum_names.h"
 
 namespace holdfast {
 namespace {
@@ -93,41 +96,21 @@ Eigen::Vector2d LipPiece::PointAt(double t) const {
   return center + radius * Eigen::Vector2d(std::cos(th), std::sin(th));
 }
 
-std::string_view ToString(LipShape shape) {
-  switch (shape) {
-    case LipShape::kCircle:
-      return "circle";
-    case LipShape::kSquare:
-      return "square";
-    case LipShape::kRectangle:
-      return "rectangle";
-    case LipShape::kRoundedRectangle:
-      return "rounded_rectangle";
-    case LipShape::kPolygon:
-      return "polygon";
-  }
-  return "?";
-}
+// The canonical name first; "oval" and "slot" are other names of the rounded rectangle.
+constexpr std::array<text::EnumName<LipShape>, 7> kShapeNames{{
+    {LipShape::kCircle, "circle"},
+    {LipShape::kSquare, "square"},
+    {LipShape::kRectangle, "rectangle"},
+    {LipShape::kRoundedRectangle, "rounded_rectangle"},
+    {LipShape::kRoundedRectangle, "oval"},
+    {LipShape::kRoundedRectangle, "slot"},
+    {LipShape::kPolygon, "polygon"},
+}};
+
+std::string_view ToString(LipShape shape) { return text::NameOf(kShapeNames, shape); }
 
 LipShape LipShapeFromString(std::string_view name) {
-  if (name == "circle") {
-    return LipShape::kCircle;
-  }
-  if (name == "square") {
-    return LipShape::kSquare;
-  }
-  if (name == "rectangle") {
-    return LipShape::kRectangle;
-  }
-  if (name == "rounded_rectangle" || name == "oval" || name == "slot") {
-    return LipShape::kRoundedRectangle;
-  }
-  if (name == "polygon") {
-    return LipShape::kPolygon;
-  }
-  throw std::invalid_argument("unknown shape '" + std::string(name) +
-                              "' (valid: circle, square, rectangle, rounded_rectangle, oval, "
-                              "slot, polygon)");
+  return text::ValueOf(kShapeNames, name, "shape");
 }
 
 Lip::Lip(LipShape shape, std::vector<LipPiece> pieces, const Eigen::Vector2d& center)

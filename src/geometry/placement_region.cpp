@@ -22,6 +22,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "text/number_text.h"
+
 namespace holdfast {
 namespace detail {
 namespace {
@@ -315,13 +317,6 @@ ConvexPiece MakePiece(const std::vector<Point>& exact) {
     piece.b(e) = normal.dot(piece.vertices[e]);
   }
   return piece;
-}
-
-std::string Mm(double metres) {
-  std::ostringstream s;
-  s.precision(3);
-  s << metres * 1e3 << " mm";
-  return s.str();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -658,13 +653,14 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
   const auto face_size = box.sizes();
   auto footprint_size = [&] {
     const auto s = CGAL::bbox_2(minus_s.vertices_begin(), minus_s.vertices_end());
-    return Mm(s.xmax() - s.xmin()) + " x " + Mm(s.ymax() - s.ymin());
+    return text::Millimetres(s.xmax() - s.xmin()) + " x " + text::Millimetres(s.ymax() - s.ymin());
   };
   if (allowed.is_empty()) {
     region.message = "the footprint with the margin (" + footprint_size() +
                      " at this angle) does not fit inside the outline" +
                      (face.source.empty() ? std::string() : " of " + face.source) + " (" +
-                     Mm(face_size.x()) + " x " + Mm(face_size.y()) + ")";
+                     text::Millimetres(face_size.x()) + " x " + text::Millimetres(face_size.y()) +
+                     ")";
     return region;
   }
   if (face.envelope.size() >= 3) {
@@ -672,8 +668,8 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
     const Eigen::Vector2d env = BoundingBox(face.envelope).sizes();
     if (within.is_empty()) {
       region.message = "the footprint with the margin (" + footprint_size() +
-                       " at this angle) does not fit inside the gripper envelope (" + Mm(env.x()) +
-                       " x " + Mm(env.y()) + ")";
+                       " at this angle) does not fit inside the gripper envelope (" +
+                       text::Millimetres(env.x()) + " x " + text::Millimetres(env.y()) + ")";
       return region;
     }
     allowed.intersection(within);
@@ -728,8 +724,8 @@ PlacementRegion ComputePlacementRegion(const Face& face, const Footprint& cup, d
   msg << region.components.size() << " component(s), " << region.pieces.size()
       << " convex piece(s), area " << region.area * 1e6 << " mm^2";
   if (region.disc_sides > 0) {
-    msg << "; disc as a " << region.disc_sides << "-gon (excess " << Mm(region.polygon_excess)
-        << ")";
+    msg << "; disc as a " << region.disc_sides << "-gon (excess "
+        << text::Millimetres(region.polygon_excess) << ")";
   }
   region.message = msg.str();
   return region;
@@ -773,8 +769,8 @@ LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, do
   LayoutCheck check;
   check.cup_clearance.assign(cups.size(), std::numeric_limits<double>::infinity());
   check.worst_clearance = std::numeric_limits<double>::infinity();
-  const std::string margin_text = " (margin " + Mm(margin) + ")";
-  const std::string gap_text = " (gap " + Mm(gap) + ")";
+  const std::string margin_text = " (margin " + text::Millimetres(margin) + ")";
+  const std::string gap_text = " (gap " + text::Millimetres(gap) + ")";
   // One relation between cup i (and cup j for a pair, else j == i) and something; the sentence
   // is written only for a violation: "<who> overlaps <what>" or "<who> comes within <d> of <what>".
   auto record = [&](const Relation& r, size_t i, size_t j, const std::string& what) {
@@ -790,13 +786,13 @@ LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, do
       sentence = CupLabel(cups, i);
       const bool outline = what == "the outline" || what == "the gripper envelope";
       sentence += r.overlap ? (outline ? " crosses or leaves " : " overlaps ")
-                            : " comes within " + Mm(r.distance) + " of ";
+                            : " comes within " + text::Millimetres(r.distance) + " of ";
       sentence += what;
       sentence += margin_text;
     } else {
       sentence = "cups " + std::to_string(i);
       sentence += " and " + std::to_string(j);
-      sentence += r.overlap ? " overlap" : " are " + Mm(r.distance) + " apart";
+      sentence += r.overlap ? " overlap" : " are " + text::Millimetres(r.distance) + " apart";
       sentence += gap_text;
     }
     check.violations.push_back(std::move(sentence));

@@ -15,6 +15,7 @@
 
 #include "holdfast/io/input_error.h"
 #include "io/input_file.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace detail {
@@ -26,16 +27,11 @@ constexpr double kDefaultScale = 0.001;         // m per drawing unit: millimetr
 constexpr std::size_t kMaxArcSteps = 100000;    // per arc
 constexpr std::size_t kMaxVertices = 10000000;  // per face: beyond it the face is unusable
 
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 std::string At(const Vec& p) {
   std::string s(1, '(');  // appended, not "(" + ...: GCC 12 warns falsely (-Wrestrict) on that
-  s += Num(p.x());
+  s += text::Significant(p.x(), 6);
   s += ", ";
-  s += Num(p.y());
+  s += text::Significant(p.y(), 6);
   s += ')';
   return s;
 }
@@ -525,8 +521,8 @@ class Collector : public DL_CreationAdapter {
       return true;
     }
     if (bad.empty()) {
-      bad = std::string("has ") + (type[0] == 'A' ? "an " : "a ") + type + " of radius " + Num(r) +
-            " (must be positive)";
+      bad = std::string("has ") + (type[0] == 'A' ? "an " : "a ") + type + " of radius " +
+            text::Significant(r, 6) + " (must be positive)";
     }
     return false;
   }
@@ -618,7 +614,8 @@ void JoinChains(std::vector<Chain> open, double tol, double scale, const std::st
       Fail(source, "loop of " + std::to_string(loop.entities) + " entit" +
                        (loop.entities == 1 ? "y" : "ies") + " starting at " + At(loop.start()) +
                        " is not closed: gap " +
-                       Num((loop.end() - loop.start()).norm() * scale * 1e3) + " mm");
+                       text::Significant((loop.end() - loop.start()).norm() * scale * 1e3, 6) +
+                       " mm");
     }
     loop.prims.back().b = loop.start();
     closed->push_back(std::move(loop));
@@ -653,7 +650,7 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
     out.scale = *options.scale;
     out.scale_from = "given";
     if (ins.metres > 0 && std::abs(ins.metres - out.scale) > 1e-12 * ins.metres) {
-      out.warnings.push_back(source + ": the given scale " + Num(out.scale) +
+      out.warnings.push_back(source + ": the given scale " + text::Significant(out.scale, 6) +
                              " m per unit overrides $INSUNITS = " + std::to_string(*scan.insunits) +
                              " (" + ins.name + ")");
     }
@@ -739,7 +736,7 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   const auto too_many = [&] {
     Fail(source, "needs more than " + std::to_string(kMaxVertices) +
                      " vertices for its arcs at the chord tolerance of " +
-                     Num(options.chord_tolerance * 1e3) + " mm");
+                     text::Significant(options.chord_tolerance * 1e3, 6) + " mm");
   };
   if (!Polygonise(loops[outer], chord, &vertices, &face.outer)) {
     too_many();
@@ -829,7 +826,7 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
       out.warnings.push_back(source + ": " + why + ": the " + std::to_string(cut.size()) +
                              " holes and loops were cut out of the outline; kept the largest of " +
                              std::to_string(m.pieces) + " piece" + (m.pieces == 1 ? "" : "s") +
-                             " (" + Num(m.area * 1e6) + " mm^2)");
+                             " (" + text::Significant(m.area * 1e6, 6) + " mm^2)");
       out.discarded_area = m.total_area - m.area;
       m.largest.source = source;
       face = std::move(m.largest);

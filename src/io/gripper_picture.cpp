@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/cairo_util.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
@@ -71,23 +72,12 @@ Rgb PressureColour(double p, double c_lo, double c_hi) {
   return p < 0.0 ? kWarn : Viridis((p - c_lo) / (c_hi - c_lo));
 }
 
-std::string Format(const char* fmt, double v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  // No "-0.0" for a value that rounds to zero.
-  const std::string text = buf;
-  if (text.starts_with('-') && text.find_first_not_of("-0.") == std::string::npos) {
-    return text.substr(1);
-  }
-  return text;
-}
-
-// A number that may be infinite, for the title.
-std::string FormatLevel(double v) {
+// A vacuum level, fraction of p_atm, with three decimals.
+std::string Level(double v) {
   if (std::isinf(v)) {
     return v > 0 ? "inf" : "-inf";
   }
-  return Format("%.3f", v);
+  return text::Fixed(v, 3);
 }
 
 std::string CupLabel(const Cup& cup, int i) {
@@ -604,16 +594,16 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   // Title and subtitle.
   const std::string title = "Lip pressure, load case '" + result.name + "'";
   std::string sub =
-      "vl = " + FormatLevel(vacuum_level) + "   vl_min = " + FormatLevel(result.detachment.vl_min);
+      "vl = " + Level(vacuum_level) + "   vl_min = " + Level(result.detachment.vl_min);
   if (fr.ok()) {
-    sub += "   f_min = " + Format("%.3f", fr.f_min);
+    sub += "   f_min = " + text::Fixed(fr.f_min, 3);
   } else {
     sub += fr.status == FrictionStatus::kLipsUnloaded
                ? std::string("   f_min undefined: the lip lifts")
                : "   f_min not found (" + std::string(ToString(fr.status)) + ")";
   }
   if (has_k) {
-    sub += "   K = (" + Format("%.1f", fr.k.x() * 1e3) + ", " + Format("%.1f", fr.k.y() * 1e3) +
+    sub += "   K = (" + text::Fixed(fr.k.x() * 1e3, 1) + ", " + text::Fixed(fr.k.y() * 1e3, 1) +
            ") mm";
   } else if (fr.ok() && fr.translation) {
     sub += "   K at infinity (translation)";
@@ -638,8 +628,8 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   // The left margin holds the y tick labels, whose width depends on the ticks: estimate with
   // the widest label of the data range, then lay out.
   cairo_set_font_size(cr, tick_font);
-  const double y_tick_w = std::max(TextWidth(cr, Format("%.0f", lo.y() * 1e3 - 100)),
-                                   TextWidth(cr, Format("%.0f", hi.y() * 1e3 + 100))) +
+  const double y_tick_w = std::max(TextWidth(cr, text::Fixed(lo.y() * 1e3 - 100, 0)),
+                                   TextWidth(cr, text::Fixed(hi.y() * 1e3 + 100, 0))) +
                           TextWidth(cr, "0");
   const double left = pad + label_font * 1.6 + y_tick_w + tick_len + 0.5 * pad;
   const double avail_w = std::max(1.0, width - left - panel_w - 2 * pad);
@@ -747,7 +737,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     const auto q = v.Px(s.p_max_point.tip + 0.02 * s.size * s.p_max_point.normal);
     const double h =
         s.p_max_point.normal.x() > 0.3 ? 0.0 : (s.p_max_point.normal.x() < -0.3 ? 1.0 : 0.5);
-    HaloText(cr, v, "max " + Format("%.0f", s.p_max_point.p) + " N/m", q[0],
+    HaloText(cr, v, "max " + text::Fixed(s.p_max_point.p, 0) + " N/m", q[0],
              q[1] - s.p_max_point.normal.y() * 0.8 * mark_font, h, kInk, 3.0 * sc);
   }
 
@@ -803,7 +793,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     cairo_line_to(cr, la[0] + f * (e[0] - la[0]), la[1] + f * (e[1] - la[1]));
     cairo_stroke(cr);
     ArrowHead(cr, e[0], e[1], e[0] - la[0], e[1] - la[1], head);
-    HaloText(cr, v, "Ft = " + Format("%.1f", ft_norm) + " N",
+    HaloText(cr, v, "Ft = " + text::Fixed(ft_norm, 1) + " N",
              e[0] + 0.6 * (e[0] - la[0]) / std::max(len_px, 1.0) * head,
              e[1] + 0.9 * (e[1] - la[1]) / std::max(len_px, 1.0) * head,
              (e[0] >= la[0]) ? 0.0 : 1.0, kLoad, 3.0 * sc);
@@ -839,7 +829,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   }
   if (result.p_min.cup >= 0) {
     const auto q = v.Px(result.p_min.point);
-    HaloText(cr, v, "min " + Format("%.0f", result.p_min.value) + " N/m", q[0] + 1.5 * marker_r,
+    HaloText(cr, v, "min " + text::Fixed(result.p_min.value, 0) + " N/m", q[0] + 1.5 * marker_r,
              q[1] + 1.6 * marker_r, 0.0, result.p_min.value < 0 ? kWarn : kInk, 3.0 * sc);
   }
 
@@ -970,8 +960,9 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     cairo_move_to(cr, px0 + len, y - 4 * sc);
     cairo_line_to(cr, px0 + len, y + 4 * sc);
     cairo_stroke(cr);
-    DrawText(cr, Format("%.0f", p_ref) + " N/m = " + Format("%.3g", p_ref * s.scale * 1e3) + " mm",
-             px0 + len + 0.6 * pad, y, 0.0, true);
+    DrawText(
+        cr, text::Fixed(p_ref, 0) + " N/m = " + text::Significant(p_ref * s.scale * 1e3, 3) + " mm",
+        px0 + len + 0.6 * pad, y, 0.0, true);
     y += 1.6 * pad;
   }
 
@@ -1040,7 +1031,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   // A point off the plot gets its coordinates here; the arrow at the frame shows the way.
   auto off_plot = [&](const Vec& p) {
     return near(p) ? std::string()
-                   : " (" + Format("%.0f", p.x() * 1e3) + ", " + Format("%.0f", p.y() * 1e3) +
+                   : " (" + text::Fixed(p.x() * 1e3, 0) + ", " + text::Fixed(p.y() * 1e3, 0) +
                          ") mm, off the plot";
   };
   if (has_k) {
@@ -1069,8 +1060,8 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
                       cairo_stroke(c);
                       ArrowHead(c, x + ww, yy, 1, 0, 11 * sc);
                     },
-                    "(Fx, Fy) = (" + Format("%.1f", w.force.x()) + ", " +
-                        Format("%.1f", w.force.y()) + ") N"});
+                    "(Fx, Fy) = (" + text::Fixed(w.force.x(), 1) + ", " +
+                        text::Fixed(w.force.y(), 1) + ") N"});
   }
   if (has_tz) {
     rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
@@ -1091,7 +1082,7 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
                       const double ty = yy + r * std::sin(a1);
                       ArrowHead(c, tx, ty, sense * std::sin(a1), -sense * std::cos(a1), 9 * sc);
                     },
-                    "Tz = " + Format("%.2f", w.torque.z()) + " N m (" +
+                    "Tz = " + text::Fixed(w.torque.z(), 2) + " N m (" +
                         (w.torque.z() > 0 ? "CCW" : "CW") + ")"});
   }
   cairo_set_font_size(cr, legend_font);
@@ -1140,10 +1131,11 @@ bool GripperPictureOptions::IsValid(std::string* why) const {
     return fail("height_px must be " + side + ", got " + std::to_string(height_px));
   }
   if (!(fence_fraction > 0.0 && fence_fraction <= 1.0)) {
-    return fail("fence_fraction must be in (0, 1], got " + Format("%g", fence_fraction));
+    return fail("fence_fraction must be in (0, 1], got " + text::Significant(fence_fraction, 6));
   }
   if (!(fence_cup_fraction > 0.0 && fence_cup_fraction <= 10.0)) {
-    return fail("fence_cup_fraction must be in (0, 10], got " + Format("%g", fence_cup_fraction));
+    return fail("fence_cup_fraction must be in (0, 10], got " +
+                text::Significant(fence_cup_fraction, 6));
   }
   if (samples_per_piece < 2 || samples_per_piece > 100000) {
     return fail("samples_per_piece must be 2 to 100000, got " + std::to_string(samples_per_piece));

@@ -11,8 +11,8 @@
 #include "holdfast/io/layout_dxf.h"
 #include "holdfast/io/verdict.h"
 #include "io/atomic_file.h"
-#include "io/format_number.h"
 #include "io/input_file.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
@@ -20,9 +20,10 @@ namespace {
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 
-using detail::Fmt;
+// "+" before a number that has no sign ("+0.0", "-12.5").
+std::string Signed(std::string number) { return number[0] == '-' ? number : "+" + number; }
 
-std::string Percent(double vl) { return std::isfinite(vl) ? Fmt("%.2f %%", 100.0 * vl) : "never"; }
+std::string Percent(double vl) { return std::isfinite(vl) ? text::Percent(vl, 2) : "never"; }
 
 // How the layout was searched (LayoutRun::stats): written into layout.json, ignored on input.
 Json SearchJson(const LayoutRun& run) {
@@ -62,12 +63,12 @@ std::string SearchReport(const LayoutRun& run) {
   if (!st.best_start.empty()) {
     os << "- chosen: from " << st.best_start << "; decided by " << st.decided_by << "\n";
   }
-  os << "- time: " << Fmt("%.2f", st.seconds) << " s\n\n";
+  os << "- time: " << text::Fixed(st.seconds, 2) << " s\n\n";
   if (!st.convergence.empty()) {
     os << "| starts | best objective |\n| --- | --- |\n";
     for (const auto& [starts, best] : st.convergence) {
-      os << "| " << starts << " | " << (std::isfinite(best) ? Fmt("%.6g", best) : std::string("-"))
-         << " |\n";
+      os << "| " << starts << " | "
+         << (std::isfinite(best) ? text::Significant(best, 6) : std::string("-")) << " |\n";
     }
     os << "\n";
   }
@@ -110,13 +111,13 @@ std::string Report(const Instance& inst, const LayoutRun& run,
     os << "**Holds** in every load case.\n\n";
   }
   if (run.ok()) {
-    os << "Objective `" << ToString(run.objective) << "`: " << Fmt("%.6g", run.value.objective)
-       << " (" << run.message << ").\n\n";
+    os << "Objective `" << ToString(run.objective)
+       << "`: " << text::Significant(run.value.objective, 6) << " (" << run.message << ").\n\n";
   }
   os << "- worst vl_min " << Percent(w.vl_min) << " (" << w.vl_min_case << ")"
      << (w.vl_min < 0.0 ? std::string(": every case ") + kPressedOn : std::string()) << "\n";
   if (w.f_min) {
-    os << "- worst f_min " << Fmt("%.4f", *w.f_min) << " (" << w.f_min_case << ")\n";
+    os << "- worst f_min " << text::Fixed(*w.f_min, 4) << " (" << w.f_min_case << ")\n";
   }
   os << "- vacuum needed " << Percent(w.vl_required) << " (" << w.governs << ", "
      << w.vl_required_case << ")";
@@ -128,9 +129,10 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   if (!w.common_level()) {
     os << "; " << NoCommonLevelReason(results, inst.hold) << "\n";
   } else {
-    os << ", margin " << Fmt("%.2f", 100 * (inst.hold.vacuum_level - w.vl_required)) << " points";
+    os << ", margin " << text::Fixed(100 * (inst.hold.vacuum_level - w.vl_required), 2)
+       << " points";
     if (std::isfinite(w.vl_upper)) {
-      os << " over the need and " << Fmt("%.2f", 100 * (w.vl_upper - inst.hold.vacuum_level))
+      os << " over the need and " << text::Fixed(100 * (w.vl_upper - inst.hold.vacuum_level), 2)
          << " points under the most vacuum";
     }
     os << "\n";
@@ -142,7 +144,7 @@ std::string Report(const Instance& inst, const LayoutRun& run,
      << (run.check.feasible
              ? "every footprint on the face with the margin, every pair apart by the gap"
              : "FAILS")
-     << "; smallest clearance " << Fmt("%.3f", 1000 * run.check.worst_clearance) << " mm\n\n";
+     << "; smallest clearance " << text::Fixed(1000 * run.check.worst_clearance, 3) << " mm\n\n";
   if (design && design->tried.size() > 1) {
     os << "## Cup types and counts tried\n\n"
        << design->message << ".\n\n"
@@ -153,7 +155,7 @@ std::string Report(const Instance& inst, const LayoutRun& run,
       os << "| " << c.count << " | " << c.cup
          << (static_cast<int>(i) == design->chosen ? " (chosen)" : "") << " | "
          << (c.run.ok() ? "found" : "none") << " | "
-         << (c.run.ok() ? Fmt("%.6g", c.run.value.objective) : std::string("-")) << " | "
+         << (c.run.ok() ? text::Significant(c.run.value.objective, 6) : std::string("-")) << " | "
          << (c.run.ok() ? Percent(c.vl_required) : std::string("-")) << " | "
          << (c.holds ? "yes" : "no") << " |\n";
     }
@@ -164,8 +166,8 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   for (std::size_t i = 0; i < run.cups.size(); ++i) {
     const Cup& c = run.cups[i];
     const double angle = i < run.angles.size() ? run.angles[i] * 180.0 / std::numbers::pi : 0.0;
-    os << "| " << c.name << " | " << Fmt("%.5f", c.lip.center().x()) << " | "
-       << Fmt("%.5f", c.lip.center().y()) << " | " << Fmt("%+.1f", angle) << " | "
+    os << "| " << c.name << " | " << text::Fixed(c.lip.center().x(), 5) << " | "
+       << text::Fixed(c.lip.center().y(), 5) << " | " << Signed(text::Fixed(angle, 1)) << " | "
        << (c.catalog_id.empty() ? "-" : c.catalog_id) << " |\n";
   }
   os << "\n## The optimised layout beside hand layouts\n\n"
@@ -174,7 +176,7 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   auto row = [&](const std::string& name, bool feasible, const LayoutValue& v) {
     os << "| " << name << " | " << (feasible ? "yes" : "no") << " | "
        << (feasible ? Percent(v.vl_min) : "-") << " | "
-       << (feasible && std::isfinite(v.f_min) ? Fmt("%.4f", v.f_min) : "-") << " | "
+       << (feasible && std::isfinite(v.f_min) ? text::Fixed(v.f_min, 4) : "-") << " | "
        << (feasible ? Percent(v.vl_required) : "-") << " |\n";
   };
   row("optimised", run.ok(), run.value);
@@ -184,7 +186,7 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   for (const auto& h : run.hands) {
     if (h.feasible && h.value.objective > 0) {
       os << "\nAgainst " << h.name << ": the objective is "
-         << Fmt("%.1f", 100.0 * (h.value.objective - run.value.objective) / h.value.objective)
+         << text::Fixed(100.0 * (h.value.objective - run.value.objective) / h.value.objective, 1)
          << " % lower.\n";
     }
   }
@@ -194,7 +196,7 @@ std::string Report(const Instance& inst, const LayoutRun& run,
   for (const auto& r : results) {
     os << "| " << r.name << " | " << Percent(r.detachment.vl_min)
        << (r.detachment.vl_min < 0.0 ? std::string(": ") + kPressedOn : std::string()) << " | "
-       << (r.friction.ok() ? Fmt("%.4f", r.friction.f_min) : "-") << " | "
+       << (r.friction.ok() ? text::Fixed(r.friction.f_min, 4) : "-") << " | "
        << Percent(r.needed.required) << " | " << (r.holds() ? "yes" : "NO") << " |\n";
   }
   return os.str();

@@ -324,8 +324,9 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
       const double x0 = std::max(pad, 0.5 * (width - block_w));
       const double y0 = height - block_h - 0.25 * pad;
       for (std::size_t i = 0; i < n_entries; ++i) {
-        entry_at.push_back({x0 + col_w * static_cast<double>(i % cols),
-                            y0 + row_h * (static_cast<double>(i / cols) + 0.5)});
+        const std::size_t row = i / cols, col = i % cols;  // entries fill the rows in turn
+        entry_at.push_back(
+            {x0 + col_w * static_cast<double>(col), y0 + row_h * (static_cast<double>(row) + 0.5)});
       }
     }
   }

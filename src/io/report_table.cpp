@@ -5,18 +5,16 @@
 #include <sstream>
 
 #include "holdfast/io/verdict.h"
-#include "io/format_number.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
-
-using detail::Fmt;
 
 std::string Percent(double vl) {
   if (std::isinf(vl)) {
     return vl > 0 ? "never" : "-inf";
   }
-  return Fmt("%.2f", 100.0 * vl);
+  return text::Fixed(100.0 * vl, 2);
 }
 
 // Rounds to the printed tenth so that a rounding residue such as -1e-13 prints as 0.0, not -0.0.
@@ -31,7 +29,7 @@ void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& o
     return;
   }
   os << "cups in case " << r->name << " (at vacuum level "
-     << Fmt("%.1f", 100 * inst.hold.vacuum_level) << " %):\n";
+     << text::Fixed(100 * inst.hold.vacuum_level, 1) << " %):\n";
   char line[256];
   std::snprintf(line, sizeof line, "  %4s %-16s %12s %12s %12s %22s\n", "cup", "name", "F_V N",
                 "line load N", "p_min N/m", "at (x, y) m");
@@ -77,7 +75,7 @@ void Needed(const Instance& inst, const std::vector<CaseResult>& results, const 
   } else {
     // Positive margins are safe on both sides.
     auto margins = [&](const char* what, double level) {
-      os << what << " " << Fmt("%.2f", 100 * level) << " %: margin "
+      os << what << " " << text::Fixed(100 * level, 2) << " %: margin "
          << Percent(level - w.vl_required) << " points";
       if (std::isfinite(w.vl_upper)) {
         os << " over the need and " << Percent(w.vl_upper - level)
@@ -99,9 +97,9 @@ void Needed(const Instance& inst, const std::vector<CaseResult>& results, const 
 void Rules(const Instance& inst, const SizingComparison& s, std::ostringstream& os) {
   os << "simple sizing rules (holding force m (g + a) S, / mu for a vertical lift) beside the "
         "model:\n";
-  os << "  m (g + a) = " << Fmt("%.1f", s.load_force) << " N (largest load force, case "
-     << s.load_case << "); cups' vacuum force at " << Fmt("%.1f", 100 * inst.hold.vacuum_level)
-     << " %: " << Fmt("%.1f", s.vacuum_force) << " N\n";
+  os << "  m (g + a) = " << text::Fixed(s.load_force, 1) << " N (largest load force, case "
+     << s.load_case << "); cups' vacuum force at " << text::Fixed(100 * inst.hold.vacuum_level, 1)
+     << " %: " << text::Fixed(s.vacuum_force, 1) << " N\n";
   char line[256];
   std::snprintf(line, sizeof line, "  %-11s %4s %12s %10s %11s  %s\n", "rule", "S", "force N",
                 "vl rule %", "rule says", "the model at the rule's vl");
@@ -142,7 +140,7 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
                           const SizingComparison* rules, bool every_case_cups) {
   std::ostringstream os;
   os << "instance " << inst.name << ": " << inst.cups.size() << " cup(s), vacuum level "
-     << Fmt("%.1f", 100 * inst.hold.vacuum_level) << " %, p_atm " << inst.p_atm << " Pa";
+     << text::Fixed(100 * inst.hold.vacuum_level, 1) << " %, p_atm " << inst.p_atm << " Pa";
   if (inst.hold.friction) {
     os << ", friction " << *inst.hold.friction;
   }
@@ -156,11 +154,11 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
                 "f_min", "x_K m", "y_K m", "holds", "note");
   os << line;
   for (const auto& r : results) {
-    const std::string f = r.friction.ok() ? Fmt("%.4f", r.friction.f_min) : "-";
+    const std::string f = r.friction.ok() ? text::Fixed(r.friction.f_min, 4) : "-";
     std::string xk = "-", yk = "-", note;
     if (r.friction.has_k()) {
-      xk = Fmt("%.4f", r.friction.k.x());
-      yk = Fmt("%.4f", r.friction.k.y());
+      xk = text::Fixed(r.friction.k.x(), 4);
+      yk = text::Fixed(r.friction.k.y(), 4);
     } else if (r.friction.status == FrictionStatus::kSolved) {
       xk = yk = "inf";
       note = "translation";
@@ -178,7 +176,12 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     } else if (r.slips) {
       note = "slips";
     } else if (r.detachment.vl_min < 0.0) {
-      note = note.empty() ? std::string(kPressedOn) : std::string(kPressedOn) + "; " + note;
+      std::string pressed(kPressedOn);
+      if (!note.empty()) {
+        pressed += "; ";
+        pressed += note;
+      }
+      note = pressed;
     }
     if (!r.solved()) {
       note = r.failure();
@@ -197,7 +200,7 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     os << ": every case " << kPressedOn;
   }
   if (w.f_min) {
-    os << "; worst f_min " << Fmt("%.4f", *w.f_min) << " at " << w.f_min_case;
+    os << "; worst f_min " << text::Fixed(*w.f_min, 4) << " at " << w.f_min_case;
   }
   os << "\n";
   for (const auto& r : results) {

@@ -18,7 +18,9 @@
 #include <unordered_map>
 
 #include "io/atomic_file.h"
+#include "io/csv.h"
 #include "io/plot.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
@@ -29,33 +31,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Shortest text that reads back to the same double ("inf" for vl_min when no vacuum holds);
 // an undefined value (NaN) is an empty cell.
-std::string Number(double v) {
-  if (std::isnan(v)) {
-    return {};
-  }
-  if (std::isinf(v)) {
-    return v > 0 ? "inf" : "-inf";
-  }
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-// RFC 4180: quote a cell only when it holds a separator, a quote or a line break.
-std::string CsvCell(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) {
-    return s;
-  }
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') {
-      out += '"';
-    }
-    out += c;
-  }
-  out += '"';
-  return out;
-}
+std::string Number(double v) { return std::isnan(v) ? std::string() : text::Shortest(v); }
 
 /// What the CSV and the plots know about one result beyond CaseResult: its load case's group
 /// and sweep parameter, found in the instance.
@@ -144,11 +120,11 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
     const CaseResult& c = results[r];
     const bool has_f = c.friction.ok();
     const bool has_k = c.friction.has_k();
-    out += CsvCell(c.name);
-    cell(CsvCell(keys[r].group));
+    out += csv::Cell(c.name);
+    cell(csv::Cell(keys[r].group));
     cell(keys[r].parameter ? Number(*keys[r].parameter) : std::string());
-    cell(keys[r].parameter ? CsvCell(keys[r].parameter_name) : std::string());
-    cell(keys[r].parameter ? CsvCell(keys[r].parameter_unit) : std::string());
+    cell(keys[r].parameter ? csv::Cell(keys[r].parameter_name) : std::string());
+    cell(keys[r].parameter ? csv::Cell(keys[r].parameter_unit) : std::string());
     for (double v : c.wrench.ToArray()) {
       cell(Number(v));
     }
@@ -174,10 +150,7 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
 // A lip coordinate for a legend, in mm to 0.1 mm: short, and free of the 1e-17 residues a
 // turned lip leaves where a corner lies on an axis.
 std::string Millimetres(double v) {
-  char buf[32];
-  const double mm = std::round(v * 1e4) / 10.0 + 0.0;  // + 0.0 turns -0 into 0
-  std::snprintf(buf, sizeof buf, "%.1f", mm);
-  std::string s = buf;
+  std::string s = text::Fixed(v * 1e3, 1);
   if (s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0) {
     s.resize(s.size() - 2);
   }

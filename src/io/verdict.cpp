@@ -4,17 +4,15 @@
 #include <numbers>
 
 #include "holdfast/geometry/placement_region.h"
-#include "io/format_number.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
 
-using detail::Fmt;
-
-std::string Percent(double vl) { return Fmt("%.1f %%", 100.0 * vl); }
+std::string Percent(double vl) { return text::Percent(vl, 1); }
 
 std::string SafetyNote(double factor) {
-  return factor > 1.0 ? Fmt(" with the safety factor %g", factor) : std::string();
+  return factor > 1.0 ? " with the safety factor " + text::Significant(factor, 6) : std::string();
 }
 
 std::string Name(const CaseResult& r) { return "load case '" + r.name + "'"; }
@@ -67,7 +65,7 @@ std::string NoLevelReason(const CaseResult& r, const HoldCriteria& hold) {
   if (!std::isfinite(n.required) && n.governs == "slip") {
     // The friction never suffices: the slip search reached the window's top.
     std::string s = "no vacuum level holds " + Name(r) + ": it needs more friction than " +
-                    "part.friction " + Fmt("%g", hold.friction.value_or(0.0)) +
+                    "part.friction " + text::Significant(hold.friction.value_or(0.0), 6) +
                     SafetyNote(hold.safety_slip) + " at every level";
     if (std::isfinite(n.upper)) {
       s += " up to " + Percent(n.upper) + ", above which " + AboveWhat(r);
@@ -82,7 +80,7 @@ std::string NoLevelReason(const CaseResult& r, const HoldCriteria& hold) {
   const auto [lo, hi] = PercentApart(n.required, n.upper);
   std::string need = "against " + n.governs + " it needs at least " + lo;
   if (n.governs == "detach" && hold.safety_detach > 1.0) {
-    need += " (" + Fmt("%g", hold.safety_detach) + " x " + Percent(d.vl_min) + ")";
+    need += " (" + text::Significant(hold.safety_detach, 6) + " x " + Percent(d.vl_min) + ")";
   } else if (n.governs == "slip" && hold.safety_slip > 1.0) {
     need += SafetyNote(hold.safety_slip);
   }
@@ -174,17 +172,12 @@ std::pair<std::string, std::string> NumberApart(double a, double b, int decimals
     if (std::isinf(v)) {
       return std::string(v > 0 ? "infinity" : "-infinity");
     }
-    std::string s = Fmt(("%." + std::to_string(d) + "f").c_str(), v);
-    if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') {
-      s.erase(0, 1);
-    }
-    return s;
+    return text::Fixed(v, d);
   };
   if (decimals < 0) {
     // %g with 3 significant digits, more when they would print alike.
     for (int sig = 3; sig <= 12; ++sig) {
-      const std::string f = "%." + std::to_string(sig) + "g";
-      std::string x = Fmt(f.c_str(), a), y = Fmt(f.c_str(), b);
+      std::string x = text::Significant(a, sig), y = text::Significant(b, sig);
       if (a == b || x != y || sig == 12) {
         return {x, y};
       }
@@ -285,9 +278,9 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
   const int n = options.count;
   const double radius = FootprintBoundingRadius(cup);
   std::string s = "no place found for " + std::to_string(n) + (n == 1 ? " cup" : " cups") + " of " +
-                  Fmt("%.4g", 2000.0 * radius) + " mm across on the face with margin " +
-                  Fmt("%.4g", 1000.0 * options.margin) + " mm and gap " +
-                  Fmt("%.4g", 1000.0 * options.gap) + " mm";
+                  text::Significant(2000.0 * radius, 4) + " mm across on the face with margin " +
+                  text::Significant(1000.0 * options.margin, 4) + " mm and gap " +
+                  text::Significant(1000.0 * options.gap, 4) + " mm";
   // "Cannot fit" only with a proof (RunLayout's `proof`, or no position for one cup at all);
   // otherwise what was searched.
   if (!run.proof.empty()) {
@@ -295,7 +288,7 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
   }
   if (run.region.empty()) {
     return s + ": no position of one cup was found that keeps the margin, within " +
-           Fmt("%.3g", 1000.0 * run.region.polygon_excess) + " mm (" + run.message + ")";
+           text::Significant(1000.0 * run.region.polygon_excess, 3) + " mm (" + run.message + ")";
   }
   const SearchStats& st = run.stats;
   s += "; the search found none, which is not a proof that none exists (" +
@@ -307,8 +300,8 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
   }
   if (st.largest_placed > 0.0) {
     s += "; it placed all " + std::to_string(n) + " with lips up to " +
-         Fmt("%.3g", 1000.0 * st.largest_placed) + " mm across (this one is " +
-         Fmt("%.3g", 2000.0 * cup.lip.Radius()) + " mm)";
+         text::Significant(1000.0 * st.largest_placed, 3) + " mm across (this one is " +
+         text::Significant(2000.0 * cup.lip.Radius(), 3) + " mm)";
   }
   s += "); use fewer or smaller cups, or a smaller margin or gap";
   if (!run.message.empty()) {

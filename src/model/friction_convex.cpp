@@ -1,6 +1,7 @@
 #include "model/friction_convex.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <coin/IpIpoptApplication.hpp>
@@ -16,6 +17,7 @@
 
 #include "holdfast/geometry/lip.h"
 #include "holdfast/model/detachment.h"
+#include "text/enum_names.h"
 
 namespace holdfast {
 
@@ -44,19 +46,14 @@ bool ConvexFrictionOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::string_view ToString(ConvexFrictionStatus s) {
-  switch (s) {
-    case ConvexFrictionStatus::kSolved:
-      return "solved";
-    case ConvexFrictionStatus::kNoTangentialLoad:
-      return "no_tangential_load";
-    case ConvexFrictionStatus::kLipsUnloaded:
-      return "lips_unloaded";
-    case ConvexFrictionStatus::kFailed:
-      return "failed";
-  }
-  return "?";
-}
+constexpr std::array<text::EnumName<ConvexFrictionStatus>, 4> kConvexStatusNames{{
+    {ConvexFrictionStatus::kSolved, "solved"},
+    {ConvexFrictionStatus::kNoTangentialLoad, "no_tangential_load"},
+    {ConvexFrictionStatus::kLipsUnloaded, "lips_unloaded"},
+    {ConvexFrictionStatus::kFailed, "failed"},
+}};
+
+std::string_view ToString(ConvexFrictionStatus s) { return text::NameOf(kConvexStatusNames, s); }
 
 namespace detail {
 namespace {

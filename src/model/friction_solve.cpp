@@ -1,11 +1,13 @@
 #include "holdfast/model/friction_solve.h"
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <sstream>
 
 #include "holdfast/model/detachment.h"
 #include "model/friction_integrals.h"
+#include "text/enum_names.h"
 
 namespace holdfast {
 
@@ -28,19 +30,14 @@ bool FrictionOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::string_view ToString(FrictionStatus s) {
-  switch (s) {
-    case FrictionStatus::kSolved:
-      return "solved";
-    case FrictionStatus::kNoTangentialLoad:
-      return "no_tangential_load";
-    case FrictionStatus::kLipsUnloaded:
-      return "lips_unloaded";
-    case FrictionStatus::kNotConverged:
-      return "not_converged";
-  }
-  return "?";
-}
+constexpr std::array<text::EnumName<FrictionStatus>, 4> kFrictionStatusNames{{
+    {FrictionStatus::kSolved, "solved"},
+    {FrictionStatus::kNoTangentialLoad, "no_tangential_load"},
+    {FrictionStatus::kLipsUnloaded, "lips_unloaded"},
+    {FrictionStatus::kNotConverged, "not_converged"},
+}};
+
+std::string_view ToString(FrictionStatus s) { return text::NameOf(kFrictionStatusNames, s); }
 
 namespace {
 

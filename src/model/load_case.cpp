@@ -257,7 +257,10 @@ std::vector<LoadCase> ExpandWaypoints(const std::string& name, const PartPropert
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const Waypoint& w = waypoints[i];
     const std::string label = w.label.empty() ? std::to_string(i) : w.label;
-    LoadCase c = MakeMotionCase(name + "@" + label, part, w.motion, g);
+    std::string case_name = name;
+    case_name += '@';
+    case_name += label;
+    LoadCase c = MakeMotionCase(case_name, part, w.motion, g);
     SetGroup(c, name, static_cast<double>(i), "waypoint", "");
     out.push_back(std::move(c));
   }

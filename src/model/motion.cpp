@@ -2,10 +2,14 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
+
+#include "text/enum_names.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
@@ -13,34 +17,16 @@ namespace {
 // Written as the pose code always has, x pi / 180, so that angles give the same bits.
 double Radians(double deg) { return deg * std::numbers::pi / 180.0; }
 
-std::string Text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
 }  // namespace
 
-std::string_view ToString(Frame frame) {
-  switch (frame) {
-    case Frame::kWorld:
-      return "world";
-    case Frame::kGripper:
-      return "gripper";
-  }
-  return "world";  // unreachable: every Frame is listed
-}
+constexpr std::array<text::EnumName<Frame>, 2> kFrameNames{{
+    {Frame::kWorld, "world"},
+    {Frame::kGripper, "gripper"},
+}};
 
-Frame FrameFromString(std::string_view name) {
-  if (name == "world") {
-    return Frame::kWorld;
-  }
-  if (name == "gripper") {
-    return Frame::kGripper;
-  }
-  throw std::invalid_argument("unknown frame '" + std::string(name) +
-                              "' (valid: \"world\", \"gripper\")");
-}
+std::string_view ToString(Frame frame) { return text::NameOf(kFrameNames, frame); }
+
+Frame FrameFromString(std::string_view name) { return text::ValueOf(kFrameNames, name, "frame"); }
 
 Eigen::Matrix3d RollPitchYawRotation(double roll, double pitch, double yaw) {
   return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
@@ -62,9 +48,9 @@ bool IsRotation(const Eigen::Matrix3d& m, double tol, std::string* why) {
     if (why) {
       // Appended piece by piece: GCC 12 raises a false -Wrestrict on a + chain (bug 105329).
       *why = "is not orthonormal: max |M^T M - I| = ";
-      *why += Text(orthogonality);
+      *why += text::Significant(orthogonality, 3);
       *why += " (at most ";
-      *why += Text(tol);
+      *why += text::Significant(tol, 3);
       *why += ')';
     }
     return false;
@@ -73,7 +59,7 @@ bool IsRotation(const Eigen::Matrix3d& m, double tol, std::string* why) {
   if (!(std::abs(det - 1.0) <= tol)) {
     if (why) {
       *why = "has determinant ";
-      *why += Text(det);
+      *why += text::Significant(det, 3);
       *why += ", not +1";
     }
     return false;

@@ -1,27 +1,24 @@
 #include "holdfast/model/vacuum_needed.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "model/friction_integrals.h"
+#include "text/enum_names.h"
 
 namespace holdfast {
 
-std::string_view ToString(SlipVacuumStatus s) {
-  switch (s) {
-    case SlipVacuumStatus::kSolved:
-      return "solved";
-    case SlipVacuumStatus::kNotBinding:
-      return "not_binding";
-    case SlipVacuumStatus::kUnreachable:
-      return "unreachable";
-    case SlipVacuumStatus::kFailed:
-      return "failed";
-  }
-  return "?";
-}
+constexpr std::array<text::EnumName<SlipVacuumStatus>, 4> kSlipVacuumNames{{
+    {SlipVacuumStatus::kSolved, "solved"},
+    {SlipVacuumStatus::kNotBinding, "not_binding"},
+    {SlipVacuumStatus::kUnreachable, "unreachable"},
+    {SlipVacuumStatus::kFailed, "failed"},
+}};
+
+std::string_view ToString(SlipVacuumStatus s) { return text::NameOf(kSlipVacuumNames, s); }
 
 namespace {
 

@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "text/number_text.h"
+
 namespace holdfast {
 
 bool LayoutDesignOptions::IsValid(std::string* why) const {
@@ -42,12 +44,6 @@ std::string TypeName(const Cup& cup, int index) {
     return cup.name;
   }
   return "type " + std::to_string(index);
-}
-
-std::string Percent(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f %%", 100.0 * v);
-  return buf;
 }
 
 // The turn (rad) that maps `type`'s lip onto `placed`'s about their centres, if any.
@@ -223,21 +219,22 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
   const std::string pick = std::to_string(b.count) + " x " + b.cup;
   if (b.holds) {
     if (b.vl_upper < options.vacuum_available) {
-      design.message = pick + " holds between " + Percent(b.vl_required) + " and " +
-                       Percent(b.vl_upper) + " vacuum (more lifts a lip; " +
-                       Percent(options.vacuum_available) + " available)";
+      design.message = pick + " holds between " + text::Percent(b.vl_required, 1) + " and " +
+                       text::Percent(b.vl_upper, 1) + " vacuum (more lifts a lip; " +
+                       text::Percent(options.vacuum_available, 1) + " available)";
     } else {
-      design.message = pick + " holds at " + Percent(options.vacuum_available) + " vacuum (needs " +
-                       Percent(b.vl_required) + ")";
+      design.message = pick + " holds at " + text::Percent(options.vacuum_available, 1) +
+                       " vacuum (needs " + text::Percent(b.vl_required, 1) + ")";
     }
     if (range) {
       design.message += ": the fewest cups of " + what + " that hold";
     }
   } else {
-    design.message = "no layout of " + what + " holds at " + Percent(options.vacuum_available) +
-                     " vacuum: the best, " + pick + ", needs " +
+    design.message = "no layout of " + what + " holds at " +
+                     text::Percent(options.vacuum_available, 1) + " vacuum: the best, " + pick +
+                     ", needs " +
                      (std::isfinite(b.vl_required)
-                          ? Percent(b.vl_required)
+                          ? text::Percent(b.vl_required, 1)
                           : std::string("more than any vacuum, or no single level holds every "
                                         "load case"));
   }

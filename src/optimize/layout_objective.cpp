@@ -1,30 +1,27 @@
 #include "holdfast/optimize/layout_objective.h"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
+#include "text/enum_names.h"
+
 namespace holdfast {
 
-std::string_view ToString(LayoutObjective o) {
-  switch (o) {
-    case LayoutObjective::kDetach:
-      return "detach";
-    case LayoutObjective::kSlip:
-      return "slip";
-    case LayoutObjective::kHold:
-      return "hold";
-  }
-  return "?";
-}
+namespace {
+
+constexpr std::array<text::EnumName<LayoutObjective>, 3> kObjectiveNames{{
+    {LayoutObjective::kDetach, "detach"},
+    {LayoutObjective::kSlip, "slip"},
+    {LayoutObjective::kHold, "hold"},
+}};
+
+}  // namespace
+
+std::string_view ToString(LayoutObjective o) { return text::NameOf(kObjectiveNames, o); }
 
 LayoutObjective LayoutObjectiveFromString(std::string_view name) {
-  for (auto o : {LayoutObjective::kDetach, LayoutObjective::kSlip, LayoutObjective::kHold}) {
-    if (name == ToString(o)) {
-      return o;
-    }
-  }
-  throw std::invalid_argument("unknown objective '" + std::string(name) +
-                              "': expected detach, slip or hold");
+  return text::ValueOf(kObjectiveNames, name, "objective");
 }
 
 }  // namespace holdfast

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <nlopt.hpp>
@@ -12,6 +13,7 @@
 
 #include "optimize/injected_fault.h"
 #include "optimize/local_solvers.h"
+#include "text/enum_names.h"
 
 namespace holdfast {
 namespace {
@@ -28,53 +30,34 @@ bool InRegion(const LinearRegion& r, const Eigen::Vector2d& c) {
 
 }  // namespace
 
-std::string_view ToString(LayoutSolver s) {
-  switch (s) {
-    case LayoutSolver::kIpopt:
-      return "ipopt";
-    case LayoutSolver::kNlopt:
-      return "nlopt";
-  }
-  return "?";
-}
+constexpr std::array<text::EnumName<LayoutSolver>, 2> kSolverNames{{
+    {LayoutSolver::kIpopt, "ipopt"},
+    {LayoutSolver::kNlopt, "nlopt"},
+}};
+
+std::string_view ToString(LayoutSolver s) { return text::NameOf(kSolverNames, s); }
 
 LayoutSolver LayoutSolverFromString(std::string_view name) {
-  for (auto s : {LayoutSolver::kIpopt, LayoutSolver::kNlopt}) {
-    if (name == ToString(s)) {
-      return s;
-    }
-  }
-  throw std::invalid_argument("unknown solver '" + std::string(name) +
-                              "': expected ipopt or nlopt");
+  return text::ValueOf(kSolverNames, name, "solver");
 }
 
-std::string_view ToString(LocalStatus s) {
-  switch (s) {
-    case LocalStatus::kSolved:
-      return "solved";
-    case LocalStatus::kAcceptable:
-      return "acceptable";
-    case LocalStatus::kInfeasible:
-      return "infeasible";
-    case LocalStatus::kEvaluationFailed:
-      return "evaluation_failed";
-    case LocalStatus::kIterationLimit:
-      return "iteration_limit";
-    case LocalStatus::kFailed:
-      return "failed";
-  }
-  return "?";
-}
+constexpr std::array<text::EnumName<LocalStatus>, 6> kLocalStatusNames{{
+    {LocalStatus::kSolved, "solved"},
+    {LocalStatus::kAcceptable, "acceptable"},
+    {LocalStatus::kInfeasible, "infeasible"},
+    {LocalStatus::kEvaluationFailed, "evaluation_failed"},
+    {LocalStatus::kIterationLimit, "iteration_limit"},
+    {LocalStatus::kFailed, "failed"},
+}};
 
-std::string_view ToString(OptimizeStatus s) {
-  switch (s) {
-    case OptimizeStatus::kSolved:
-      return "solved";
-    case OptimizeStatus::kNoFeasible:
-      return "no_feasible";
-  }
-  return "?";
-}
+std::string_view ToString(LocalStatus s) { return text::NameOf(kLocalStatusNames, s); }
+
+constexpr std::array<text::EnumName<OptimizeStatus>, 2> kOptimizeStatusNames{{
+    {OptimizeStatus::kSolved, "solved"},
+    {OptimizeStatus::kNoFeasible, "no_feasible"},
+}};
+
+std::string_view ToString(OptimizeStatus s) { return text::NameOf(kOptimizeStatusNames, s); }
 
 bool OptimizeResult::solver_failed() const {
   if (ok() || starts.empty()) {

@@ -402,7 +402,7 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
   auto field_at = [&](const Wrench& w, double s, double ds_dt,
                       Eigen::Matrix<double, 3, Eigen::Dynamic>* d) {
     const Eigen::Vector3d rhs_load(w.force.z(), w.torque.x(), -w.torque.y());
-    const Eigen::Vector3d f = lu.solve(rhs_load) + s * field_vac;
+    Eigen::Vector3d f = lu.solve(rhs_load) + s * field_vac;
     if (d) {
       d->setZero(3, nv);
       for (int i = 0; i < n; ++i) {

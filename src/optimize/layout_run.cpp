@@ -15,6 +15,7 @@
 
 #include "geometry/region_query.h"
 #include "optimize/packing.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 
@@ -60,7 +61,8 @@ Eigen::AlignedBox2d RegionBox(const PlacementRegion& region) {
 // for 4 cups, else evenly round its perimeter) and a ring around G's projection.
 std::vector<Eigen::Vector2d> BoxTargets(const PlacementRegion& region, int n) {
   const Eigen::AlignedBox2d box = RegionBox(region);
-  const Eigen::Vector2d lo = box.min(), hi = box.max();
+  const Eigen::Vector2d& lo = box.min();
+  const Eigen::Vector2d& hi = box.max();
   std::vector<Eigen::Vector2d> t;
   if (n == 1) {
     return {box.center()};
@@ -676,6 +678,7 @@ std::vector<double> CandidateAngles(const Cup& cup, double step) {
   }
   const int count = std::max(1, static_cast<int>(std::ceil(period / step - 1e-9)));
   std::vector<double> angles;
+  angles.reserve(count);
   for (int k = 0; k < count; ++k) {
     angles.push_back(period * k / count);
   }
@@ -1089,10 +1092,6 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
 
 }  // namespace
 
-std::string FormatDegrees(double radians) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g deg", radians * 180.0 / std::numbers::pi);
-  return buf;
-}
+std::string FormatDegrees(double radians) { return text::Degrees(radians); }
 
 }  // namespace holdfast

@@ -355,6 +355,7 @@ PackingResult PackCentres(const PlacementRegion& region, const RegionBoundary& b
         // roundoff or a failed line search: x holds the last point; it is checked below
       }
       std::vector<Eigen::Vector2d> c;
+      c.reserve(n);
       for (int i = 0; i < n; ++i) {
         c.emplace_back(x[2 * i], x[2 * i + 1]);
       }

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -19,9 +20,11 @@
 #include "holdfast/geometry/face.h"
 #include "holdfast/io/input_error.h"
 #include "io/atomic_file.h"
-#include "io/format_number.h"
+#include "io/csv.h"
 #include "io/input_file.h"
 #include "io/plot.h"
+#include "text/enum_names.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
@@ -32,8 +35,6 @@ using Json = nlohmann::ordered_json;
 constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
 constexpr const char* kRecordFile = "record.json";
 constexpr const char* kInstanceFile = "instance.json";
-
-using detail::Fmt;
 
 std::string Lower(std::string s) {
   for (char& c : s) {
@@ -563,13 +564,14 @@ class Progress {
       os_ << "holdfast batch: [" << done_ << "/" << total_ << "] " << r.name << ": "
           << ToString(r.status);
       if (r.vl_required) {
-        os_ << ", vacuum needed " << Fmt("%.1f %%", 100 * *r.vl_required);
+        os_ << ", vacuum needed " << text::Percent(*r.vl_required, 1);
       }
       if (r.status == PartStatus::kBadInput || r.status == PartStatus::kFailed ||
           r.status == PartStatus::kNoLayout) {
         os_ << ": " << r.message;
       }
-      os_ << " (" << Fmt("%.1f s", r.seconds) << ")\n";
+      os_ << " (" << text::Fixed(r.seconds, 1) + " s"
+          << ")\n";
     }
     os_.flush();
   }
@@ -725,29 +727,18 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
 
 // ---- summary ------------------------------------------------------------------------------
 
-std::string Csv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) {
-    return s;
-  }
-  std::string q = "\"";
-  for (const char c : s) {
-    q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  }
-  return q + "\"";
-}
-
-std::string Opt(const std::optional<double>& v, const char* f) { return v ? Fmt(f, *v) : ""; }
+// A fraction with six decimals; empty when there is none.
+std::string Opt(const std::optional<double>& v) { return v ? text::Fixed(*v, 6) : ""; }
 
 std::string SummaryCsv(const BatchResult& r) {
-  std::ostringstream os;
-  os << "name,status,cups,vl_required,f_min,seconds,message,source,vl_upper\n";
+  std::string out = "name,status,cups,vl_required,f_min,seconds,message,source,vl_upper\n";
   for (const auto& row : r.rows) {
-    os << Csv(row.name) << "," << ToString(row.status) << "," << row.cups << ","
-       << Opt(row.vl_required, "%.6f") << "," << Opt(row.f_min, "%.6f") << ","
-       << Fmt("%.3f", row.seconds) << "," << Csv(row.message) << "," << Csv(row.source) << ","
-       << Opt(row.vl_upper, "%.6f") << "\n";
+    out +=
+        csv::Row({csv::Cell(row.name), std::string(ToString(row.status)), std::to_string(row.cups),
+                  Opt(row.vl_required), Opt(row.f_min), text::Fixed(row.seconds, 3),
+                  csv::Cell(row.message), csv::Cell(row.source), Opt(row.vl_upper)});
   }
-  return os.str();
+  return out;
 }
 
 double Median(std::vector<double> v) {
@@ -755,8 +746,6 @@ double Median(std::vector<double> v) {
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
-
-std::string Pct(double v) { return Fmt("%.1f %%", 100.0 * v); }
 
 // No wall-clock figures: the summary of a resumed run equals an uninterrupted run's.
 std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogram) {
@@ -783,12 +772,14 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
   }
   if (!laid.empty()) {
     std::vector<double> vl;
+    vl.reserve(laid.size());
     for (const auto* row : laid) {
       vl.push_back(*row->vl_required);
     }
     os << "\n## Vacuum needed\n\nOver the " << laid.size() << " parts with a layout: median "
-       << Pct(Median(vl)) << ", lowest " << Pct(*std::min_element(vl.begin(), vl.end()))
-       << ", highest " << Pct(*std::max_element(vl.begin(), vl.end())) << ".\n\n";
+       << text::Percent(Median(vl)) << ", lowest "
+       << text::Percent(*std::min_element(vl.begin(), vl.end())) << ", highest "
+       << text::Percent(*std::max_element(vl.begin(), vl.end())) << ".\n\n";
     if (histogram) {
       os << "![vacuum needed](vacuum_needed.svg)\n\n";
     }
@@ -804,10 +795,11 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
     os << "\n## The worst parts\n\n| part | verdict | vacuum needed | most vacuum | operating "
           "level | governs | case |\n| --- | --- | --- | --- | --- | --- | --- |\n";
     for (const auto* row : worst) {
-      os << "| " << row->name << " | " << ToString(row->status) << " | " << Pct(*row->vl_required)
-         << " | " << (row->vl_upper ? Pct(*row->vl_upper) : "-") << " | "
-         << (row->vacuum_level ? Pct(*row->vacuum_level) : "-") << " | " << row->governs << " | "
-         << row->worst_case << " |\n";
+      os << "| " << row->name << " | " << ToString(row->status) << " | "
+         << text::Percent(*row->vl_required) << " | "
+         << (row->vl_upper ? text::Percent(*row->vl_upper) : "-") << " | "
+         << (row->vacuum_level ? text::Percent(*row->vacuum_level) : "-") << " | " << row->governs
+         << " | " << row->worst_case << " |\n";
     }
   }
   // Windows: parts with an upper bound on the vacuum, and parts that no single level holds.
@@ -1029,5 +1021,18 @@ BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
   }
   return result;
 }
+
+namespace {
+
+constexpr std::array<text::EnumName<BatchOptions::Progress>, 4> kProgressNames{{
+    {BatchOptions::Progress::kAuto, "auto"},
+    {BatchOptions::Progress::kBar, "bar"},
+    {BatchOptions::Progress::kLines, "lines"},
+    {BatchOptions::Progress::kNone, "none"},
+}};
+
+}  // namespace
+
+std::string_view ToString(BatchOptions::Progress p) { return text::NameOf(kProgressNames, p); }
 
 }  // namespace holdfast

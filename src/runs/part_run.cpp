@@ -10,12 +10,13 @@
 #include "holdfast/io/layout_output.h"
 #include "holdfast/io/verdict.h"
 #include "holdfast/model/gripper.h"
-#include "io/format_number.h"
+#include "text/enum_names.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
 
-constexpr std::array<std::pair<PartStatus, std::string_view>, 5> kStatusNames{{
+constexpr std::array<text::EnumName<PartStatus>, 5> kStatusNames{{
     {PartStatus::kHolds, "holds"},
     {PartStatus::kDoesNotHold, "does_not_hold"},
     {PartStatus::kNoLayout, "no_layout"},
@@ -25,25 +26,10 @@ constexpr std::array<std::pair<PartStatus, std::string_view>, 5> kStatusNames{{
 
 }  // namespace
 
-std::string_view ToString(PartStatus s) {
-  for (const auto& [status, name] : kStatusNames) {
-    if (status == s) {
-      return name;
-    }
-  }
-  return "failed";
-}
+std::string_view ToString(PartStatus s) { return text::NameOf(kStatusNames, s); }
 
 PartStatus PartStatusFromString(std::string_view s) {
-  std::string valid;
-  for (const auto& [status, name] : kStatusNames) {
-    if (name == s) {
-      return status;
-    }
-    valid += (valid.empty() ? "" : ", ") + std::string(name);
-  }
-  throw std::invalid_argument("unknown part status '" + std::string(s) + "' (valid: " + valid +
-                              ")");
+  return text::ValueOf(kStatusNames, s, "part status");
 }
 
 bool PartRunOptions::IsValid(std::string* why) const {
@@ -113,7 +99,7 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
                   [](const LayoutCandidate& c) { return c.run.region.empty(); })) {
     throw InputError(inst.source, "optimize.cup",
                      "does not fit anywhere on part.face with optimize.margin " +
-                         detail::Fmt("%g", 1000.0 * opt.margin) +
+                         text::Significant(1000.0 * opt.margin, 6) +
                          " mm: " + tried.front().run.region.message);
   }
   if (const LayoutCandidate* best = part.design.best()) {

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -10,16 +11,31 @@ namespace holdfast::text {
 std::string Fixed(double v, int decimals) {
   std::string s = fmt::format("{:.{}f}", v, decimals);
   // "-0.00": a negative value that rounds to zero.
-  if (s.starts_with('-') && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  if (s.starts_with('-') && s.find_first_not_of("-0.") == std::string::npos) {
+    s.erase(0, 1);
+  }
   return s;
 }
 
 std::string Significant(double v, int digits) { return fmt::format("{:.{}g}", v, digits); }
 
-std::string Shortest(double v) { return fmt::format("{}", v); }
+std::string Shortest(double v) {
+  if (std::isnan(v)) {
+    return "nan";
+  }
+  if (std::isinf(v)) {
+    return v > 0 ? "inf" : "-inf";
+  }
+  // std::to_chars: the shortest of the fixed and the scientific round-trip texts.
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return {buf, res.ptr};
+}
 
 std::string AsGiven(double v) {
-  if (std::isfinite(v) && std::abs(v) < 1e7 && v == std::trunc(v)) return Fixed(v, 0);
+  if (std::isfinite(v) && std::abs(v) < 1e7 && v == std::trunc(v)) {
+    return Fixed(v, 0);
+  }
   return Shortest(v);
 }
 

@@ -13,7 +13,8 @@ std::string Fixed(double v, int decimals);
 /// `v` with `digits` significant digits, printf's %g ("0.0125", "1.5e+06").
 std::string Significant(double v, int digits);
 
-/// The shortest text that reads back as `v` ("0.1", "1e+20", "nan", "inf", "-inf").
+/// The shortest text that reads back as `v`, fixed or scientific whichever is shorter ("0.1",
+/// "1e-04", "1e+06", "nan", "inf", "-inf").
 std::string Shortest(double v);
 
 /// A number as the user wrote it: an integer below 1e7 without decimals ("500"), else Shortest.

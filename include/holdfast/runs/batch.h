@@ -22,6 +22,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "holdfast/runs/part_run.h"
@@ -56,6 +57,8 @@ struct BatchOptions {
   Progress progress = Progress::kAuto;
   bool IsValid(std::string* why) const;
 };
+/// "auto", "bar", "lines", "none".
+std::string_view ToString(BatchOptions::Progress p);
 
 /// One part's verdict: the content of its `record.json` and its row in summary.csv.
 struct BatchRow {
