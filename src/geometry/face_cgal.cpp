@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <optional>
 #include <tuple>
 
+#include "geometry/exact_polygon.h"
 #include "holdfast/geometry/face.h"
+#include "holdfast/geometry/lip.h"  // GeometryError
 #include "text/number_text.h"
 
 namespace holdfast {
@@ -423,6 +426,68 @@ class Validator {
 
 FaceCheck ValidateFace(Face* face, const FaceCheckOptions& options) {
   return Validator(face, options).Run();
+}
+
+// The exact Boolean difference (CGAL's Polygon_set_2), then rounded to doubles.
+MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes) {
+  using exact::CounterClockwise;
+  const exact::Polygon outline = CounterClockwise(outer);
+  if (!outline.is_simple()) {
+    throw GeometryError("SubtractHoles: the outline is not simple");
+  }
+  exact::PolygonSet set(outline);
+  for (const Ring& h : holes) {
+    const exact::Polygon p = CounterClockwise(h);
+    if (!p.is_simple()) {
+      throw GeometryError("SubtractHoles: a hole is not simple");
+    }
+    set.difference(p);
+  }
+  std::vector<exact::PolygonWithHoles> parts;
+  set.polygons_with_holes(std::back_inserter(parts));
+  MaterialPieces out;
+  out.pieces = parts.size();
+  double best = -1.0;
+  for (const auto& part : parts) {
+    double area = CGAL::to_double(part.outer_boundary().area());
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
+      area -= std::abs(CGAL::to_double(h->area()));
+    }
+    out.total_area += area;
+    if (area <= best) {
+      continue;
+    }
+    best = area;
+    out.largest = Face{};
+    out.largest.outer = exact::ToRing(part.outer_boundary());
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
+      out.largest.holes.push_back(exact::ToRing(*h));
+    }
+  }
+  // The exact result rounded to doubles: where a cut passes within rounding error of a drawn
+  // vertex it leaves an edge of about 1e-15 of the part's size, and rounding may turn it across
+  // its neighbours. Vertices closer than 1e-9 of the part's size to the last one kept go.
+  const double snap = 1e-9 * BoundingBox(outer).diagonal().norm();
+  auto drop_close = [snap](Ring& ring) {
+    Ring kept;
+    kept.reserve(ring.size());
+    for (const Eigen::Vector2d& v : ring) {
+      if (kept.empty() || (v - kept.back()).norm() > snap) {
+        kept.push_back(v);
+      }
+    }
+    while (kept.size() > 1 && (kept.front() - kept.back()).norm() <= snap) {
+      kept.pop_back();
+    }
+    ring = std::move(kept);
+  };
+  drop_close(out.largest.outer);
+  for (Ring& h : out.largest.holes) {
+    drop_close(h);
+  }
+  std::erase_if(out.largest.holes, [](const Ring& h) { return h.size() < 3; });
+  out.area = std::max(best, 0.0);
+  return out;
 }
 
 }  // namespace holdfast

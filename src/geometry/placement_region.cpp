@@ -2,12 +2,8 @@
 // includes CGAL's Minkowski sums, Boolean set operations and triangulations: they compile slowly.
 #include "holdfast/geometry/placement_region.h"
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
-#include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_triangulation_decomposition_2.h>
-#include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/convex_hull_2.h>
 #include <CGAL/minkowski_sum_2.h>
 
@@ -22,19 +18,24 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/exact_polygon.h"
 #include "text/number_text.h"
 
 namespace holdfast {
 namespace detail {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using FT = Kernel::FT;
-using Point = Kernel::Point_2;
-using Segment = Kernel::Segment_2;
-using Polygon = CGAL::Polygon_2<Kernel>;
-using PolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
-using PolygonSet = CGAL::Polygon_set_2<Kernel>;
+using exact::CounterClockwise;
+using exact::FT;
+using exact::Kernel;
+using exact::Point;
+using exact::Polygon;
+using exact::PolygonSet;
+using exact::PolygonWithHoles;
+using exact::Segment;
+using exact::ToEigen;
+using exact::ToPoint;
+using exact::ToRing;
 
 constexpr double kPi = std::numbers::pi;
 
@@ -43,33 +44,6 @@ Eigen::Matrix2d Rotation(double angle) {
   Eigen::Matrix2d q;
   q << c, -s, s, c;
   return q;
-}
-
-Point ToPoint(const Eigen::Vector2d& v) { return Point(v.x(), v.y()); }
-Eigen::Vector2d ToEigen(const Point& p) {
-  return Eigen::Vector2d(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
-}
-
-// The ring as an exact polygon, counter-clockwise whatever its given orientation (the face is
-// meant to arrive validated, but a clockwise outline would silently invert every sum).
-Polygon CounterClockwise(const Ring& ring) {
-  Polygon p;
-  for (const auto& v : ring) {
-    p.push_back(ToPoint(v));
-  }
-  if (p.orientation() == CGAL::CLOCKWISE) {
-    p.reverse_orientation();
-  }
-  return p;
-}
-
-Ring ToRing(const Polygon& p) {
-  Ring r;
-  r.reserve(p.size());
-  for (const auto& v : p.container()) {
-    r.push_back(ToEigen(v));
-  }
-  return r;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -818,68 +792,6 @@ LayoutCheck CheckLayout(const Face& face, const std::vector<Footprint>& cups, do
     }
   }
   return check;
-}
-
-// Declared in face.h; defined here, the translation unit that has CGAL's Boolean operations.
-MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes) {
-  using detail::CounterClockwise;
-  const detail::Polygon outline = CounterClockwise(outer);
-  if (!outline.is_simple()) {
-    throw GeometryError("SubtractHoles: the outline is not simple");
-  }
-  detail::PolygonSet set(outline);
-  for (const Ring& h : holes) {
-    const detail::Polygon p = CounterClockwise(h);
-    if (!p.is_simple()) {
-      throw GeometryError("SubtractHoles: a hole is not simple");
-    }
-    set.difference(p);
-  }
-  std::vector<detail::PolygonWithHoles> parts;
-  set.polygons_with_holes(std::back_inserter(parts));
-  MaterialPieces out;
-  out.pieces = parts.size();
-  double best = -1.0;
-  for (const auto& part : parts) {
-    double area = CGAL::to_double(part.outer_boundary().area());
-    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
-      area -= std::abs(CGAL::to_double(h->area()));
-    }
-    out.total_area += area;
-    if (area <= best) {
-      continue;
-    }
-    best = area;
-    out.largest = Face{};
-    out.largest.outer = detail::ToRing(part.outer_boundary());
-    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) {
-      out.largest.holes.push_back(detail::ToRing(*h));
-    }
-  }
-  // The exact result rounded to doubles: where a cut passes within rounding error of a drawn
-  // vertex it leaves an edge of about 1e-15 of the part's size, and rounding may turn it across
-  // its neighbours. Vertices closer than 1e-9 of the part's size to the last one kept go.
-  const double snap = 1e-9 * BoundingBox(outer).diagonal().norm();
-  auto drop_close = [snap](Ring& ring) {
-    Ring kept;
-    kept.reserve(ring.size());
-    for (const Eigen::Vector2d& v : ring) {
-      if (kept.empty() || (v - kept.back()).norm() > snap) {
-        kept.push_back(v);
-      }
-    }
-    while (kept.size() > 1 && (kept.front() - kept.back()).norm() <= snap) {
-      kept.pop_back();
-    }
-    ring = std::move(kept);
-  };
-  drop_close(out.largest.outer);
-  for (Ring& h : out.largest.holes) {
-    drop_close(h);
-  }
-  std::erase_if(out.largest.holes, [](const Ring& h) { return h.size() < 3; });
-  out.area = std::max(best, 0.0);
-  return out;
 }
 
 }  // namespace holdfast

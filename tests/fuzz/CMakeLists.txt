@@ -17,7 +17,7 @@ add_library(holdfast_fuzz_parsers STATIC
   ${S}/geometry/lip_moments.cpp
   ${S}/geometry/face.cpp
   ${S}/geometry/face_cgal.cpp
-  ${S}/geometry/placement_region.cpp  # SubtractHoles, for part.face.subtract_holes in DXF faces
+  ${S}/geometry/placement_region.cpp
   ${S}/model/wrench.cpp
   ${S}/model/load_case.cpp
   ${S}/model/motion.cpp

@@ -98,6 +98,7 @@ struct MaterialPieces {
 /// then closer than 1e-9 of the outline's box diagonal to their predecessor are dropped (the
 /// slivers of a cut passing within rounding error of a drawn vertex). The largest piece may
 /// still have a hole that touches its outline at a vertex; ValidateFace says so.
+/// (Defined with the face code that has CGAL, src/geometry/face_cgal.cpp.)
 MaterialPieces SubtractHoles(const Ring& outer, const std::vector<Ring>& holes);
 
 /// Separates the rings of `face` where they meet at a vertex: the outline touching itself, a hole
