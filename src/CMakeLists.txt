@@ -82,7 +82,13 @@ holdfast_layer(io
   io/atomic_file.cpp
   io/input_error.cpp
   io/input_file.cpp
+  io/field_reader.cpp
   io/instance.cpp
+  io/instance_part.cpp
+  io/instance_face.cpp
+  io/instance_cups.cpp
+  io/instance_loads.cpp
+  io/instance_optimize.cpp
   io/dxf_face.cpp
   io/layout_dxf.cpp
   io/catalog.cpp
@@ -106,6 +112,7 @@ holdfast_layer(runs
   runs/analyze_run.cpp
   runs/part_run.cpp
   runs/batch.cpp
+  runs/batch_defaults.cpp
   runs/commands.cpp)
 target_link_libraries(holdfast_runs PUBLIC holdfast_io
                       PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -496,7 +496,7 @@ TEST(InstanceTest, OptimizeTakesCupTypesACountRangeAndAnEnvelope) {
   EXPECT_NEAR(inst.optimize->types[1].lip.Radius(), 0.015, 1e-15);
   EXPECT_EQ(inst.optimize->count, 2);
   EXPECT_EQ(inst.optimize->count_max, 5);
-  EXPECT_DOUBLE_EQ(inst.optimize->angle_step_deg, 15.0);
+  EXPECT_DOUBLE_EQ(inst.optimize->angle_step, 15.0 * kPi / 180.0);
   ASSERT_EQ(inst.optimize->envelope.size(), 4u);
   EXPECT_NEAR(SignedArea(inst.optimize->envelope), 0.2 * 0.1, 1e-15);
   const Instance arr = ParseInstance(R"({"optimize": {"count": [3, 4]}})", "a.json");

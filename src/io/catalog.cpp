@@ -3,7 +3,15 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/field_reader.h"
+#include "io/input_file.h"
+#include "io/instance_sections.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace internal {
@@ -31,7 +39,126 @@ Eigen::Vector2d OuterSize(const Cup& cup) {
   return cup.lip.BoundingBox().sizes() + Eigen::Vector2d::Constant(2.0 * cup.rim);
 }
 
+// ---- reading a catalogue ----------------------------------------------------------------------
+
+using detail::Field;
+using detail::FieldReader;
+using detail::Find;
+using detail::Item;
+using detail::Json;
+using detail::Printable;
+using detail::ReadCup;
+using text::Compact;
+
+// Half the difference between the footprint ("outer_diameter" of a circle, "outer_size" of
+// the others) and the lip; 0 when neither is given.
+double Rim(FieldReader& reader, const Json& obj, const std::string& path, const Lip& lip) {
+  const Json* od = Find(obj, "outer_diameter");
+  const Json* os = Find(obj, "outer_size");
+  if (od && os) {
+    reader.Fail(path, "give either 'outer_diameter' or 'outer_size', not both");
+  }
+  if (!od && !os) {
+    return 0.0;
+  }
+  const Eigen::Vector2d lip_size = lip.BoundingBox().sizes();
+  Eigen::Vector2d outer;
+  std::string field;
+  if (od) {
+    field = Field(path, "outer_diameter");
+    const double d = reader.Size(*od, field);
+    outer = {d, d};
+  } else {
+    field = Field(path, "outer_size");
+    const Json& a = reader.Tuple(*os, field, 2, "[width, height]");
+    outer = {reader.Size(a[0], Item(field, 0)), reader.Size(a[1], Item(field, 1))};
+  }
+  const double rim = 0.5 * (outer - lip_size).minCoeff();
+  if (rim < 0.0) {
+    reader.Fail(field, "is smaller than the lip (" + Compact(lip_size.x() / reader.length_unit()) +
+                           " x " + Compact(lip_size.y() / reader.length_unit()) +
+                           reader.LengthUnitSuffix() + ")");
+  }
+  return rim;
+}
+
+Catalog ReadCatalog(FieldReader& reader, const Json& root) {
+  if (!root.is_object()) {
+    reader.Fail("",
+                std::string("expected a JSON object at the top level, got ") + root.type_name());
+  }
+  reader.WarnUnknown(root, "", {"name", "note", "units", "cups"});
+  Catalog cat;
+  cat.source = reader.source();
+  if (const Json* v = Find(root, "name")) {
+    cat.name = reader.String(*v, "name");
+  }
+  if (const Json* v = Find(root, "note")) {
+    reader.String(*v, "note");
+  }
+  if (const Json* v = Find(root, "units")) {
+    reader.ReadUnits(*v);
+  }
+  const Json& cups = reader.Array(reader.Require(root, "", "cups"), "cups");
+  if (cups.empty()) {
+    reader.Fail("cups", "the catalogue has no cups");
+  }
+  for (std::size_t i = 0; i < cups.size(); ++i) {
+    const std::string path = Item("cups", i);
+    const Json& obj = reader.Object(cups[i], path);
+    const std::string id = reader.String(reader.Require(obj, path, "id"), Field(path, "id"));
+    if (id.empty()) {
+      reader.Fail(Field(path, "id"), "must not be empty");
+    }
+    if (cat.Find(id)) {
+      reader.Fail(Field(path, "id"), "cup '" + Printable(id) + "' is listed twice");
+    }
+    std::string family, description;
+    if (const Json* f = Find(obj, "family")) {
+      family = reader.String(*f, Field(path, "family"));
+    }
+    if (const Json* d = Find(obj, "description")) {
+      description = reader.String(*d, Field(path, "description"));
+    }
+    // The geometry is an instance cup's, without placement or a circuit of its own.
+    Json geometry = obj;
+    for (const char* key : {"id", "family", "description", "outer_diameter", "outer_size"}) {
+      geometry.erase(key);
+    }
+    for (const char* key : {"center", "angle_deg", "vacuum_level", "catalog"}) {
+      if (geometry.contains(key)) {
+        reader.Fail(Field(path, key),
+                    "does not belong in a catalogue entry (give it where the cup is used)");
+      }
+    }
+    std::optional<double> level;  // none: "vacuum_level" failed above
+    CatalogEntry e{id, std::move(family), std::move(description),
+                   ReadCup(reader, geometry, path, nullptr, &level)};
+    e.cup.name = id;
+    e.cup.catalog_id = id;
+    e.cup.rim = Rim(reader, obj, path, e.cup.lip);
+    cat.entries.push_back(std::move(e));
+  }
+  return cat;
+}
+
 }  // namespace
+
+Catalog ParseCatalog(const std::string& text, const std::string& source) {
+  const Json root = detail::ParseJson(text, source);
+  // The warnings about unknown fields of a catalogue are not reported (Catalog has no list).
+  std::vector<std::string> warnings;
+  FieldReader reader(source, {}, &warnings);
+  try {
+    return ReadCatalog(reader, root);
+  } catch (const Json::exception& e) {
+    reader.FailUnexpected(e);
+  }
+}
+
+Catalog LoadCatalog(const std::filesystem::path& path) {
+  return ParseCatalog(ReadInputFile(path, detail::kMaxFileBytes), path.string());
+}
 
 const CatalogEntry* Catalog::Find(const std::string& id) const {
   for (const auto& e : entries) {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <numbers>
 #include <stdexcept>
 #include <utility>
 
@@ -99,7 +98,7 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
   design.count_max = options.count_min > 0 ? options.count_max : inst.optimize->count_max;
   design.run = opt;
   design.vacuum_available = inst.vacuum_max.value_or(inst.hold.vacuum_level);
-  design.angle_step = inst.optimize->angle_step_deg * std::numbers::pi / 180.0;
+  design.angle_step = inst.optimize->angle_step;
   design.user_cups = inst.cups;
   Face face = *inst.face;
   face.envelope = inst.optimize->envelope;

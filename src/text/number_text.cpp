@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -21,6 +22,21 @@ std::string Shortest(double v) { return fmt::format("{}", v); }
 std::string AsGiven(double v) {
   if (std::isfinite(v) && std::abs(v) < 1e7 && v == std::trunc(v)) return Fixed(v, 0);
   return Shortest(v);
+}
+
+std::string Compact(double v) {
+  if (std::isnan(v)) {
+    return "nan";
+  }
+  if (std::isinf(v)) {
+    return v > 0 ? "inf" : "-inf";
+  }
+  if (std::abs(v) < 1e7 && v == std::trunc(v)) {
+    return fmt::format("{:.0f}", v);
+  }
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 std::string Percent(double fraction, int decimals) {

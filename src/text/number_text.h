@@ -19,6 +19,12 @@ std::string Shortest(double v);
 /// A number as the user wrote it: an integer below 1e7 without decimals ("500"), else Shortest.
 std::string AsGiven(double v);
 
+/// The shorter of the fixed and the exponent form that reads back as `v`, std::to_chars's choice
+/// ("0.05", "12345678.9", "1e+09", "1e-04"), an integer below 1e7 without decimals ("100000",
+/// "-0"); "nan" whatever its sign, "inf", "-inf". The numbers of the input files' error messages
+/// (the instance parser's bounds and the values it rejects).
+std::string Compact(double v);
+
 /// A fraction as a percentage with `decimals` decimals: 0.617 -> "61.7 %".
 std::string Percent(double fraction, int decimals = 1);
 

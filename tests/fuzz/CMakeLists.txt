@@ -30,7 +30,13 @@ add_library(holdfast_fuzz_parsers STATIC
   ${S}/optimize/layout_objective.cpp  # optimize.objective's words
   ${S}/io/input_error.cpp
   ${S}/io/input_file.cpp
+  ${S}/io/field_reader.cpp
   ${S}/io/instance.cpp
+  ${S}/io/instance_part.cpp
+  ${S}/io/instance_face.cpp
+  ${S}/io/instance_cups.cpp
+  ${S}/io/instance_loads.cpp
+  ${S}/io/instance_optimize.cpp
   ${S}/io/dxf_face.cpp
   ${S}/io/catalog.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp

@@ -30,7 +30,6 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -216,8 +215,7 @@ Attempt Attack(const holdfast::Instance& inst, int count, double seconds) {
     const std::string name =
         cup.catalog_id.empty() ? (cup.name.empty() ? "cup" : cup.name) : cup.catalog_id;
     const double rf = holdfast::FootprintBoundingRadius(cup);
-    const std::vector<double> angles =
-        holdfast::CandidateAngles(cup, inst.optimize->angle_step_deg * std::numbers::pi / 180.0);
+    const std::vector<double> angles = holdfast::CandidateAngles(cup, inst.optimize->angle_step);
     for (const double angle : angles) {
       if (Clock::now() >= deadline) break;
       const holdfast::PlacementRegion region =

@@ -3,68 +3,17 @@
 /// The instance file of docs/outputs.md: part, cups, vacuum, load cases, safety factors.
 
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <string_view>
-#include <vector>
 
-#include "holdfast/geometry/face.h"
 #include "holdfast/io/input_error.h"
-#include "holdfast/model/cup.h"
-#include "holdfast/model/evaluate.h"
-#include "holdfast/model/load_case.h"
-#include "holdfast/optimize/layout_objective.h"
+#include "holdfast/optimize/design_spec.h"
 
 namespace holdfast {
 
-/// Everything `analyze` and `sweep` need, in SI units (lengths converted from `units.length`).
-struct Instance {
-  std::string name;          ///< "name", else the file stem
-  std::string source;        ///< the file it was read from, as given
-  double length_unit = 1.0;  ///< metres per unit of the file's lengths
-  double p_atm = 101325.0;   ///< environment.p_atm, Pa
-  double g = 9.81;           ///< environment.g, m/s^2
-  PartProperties part;       ///< mass (kg), com (m), inertia (kg m^2)
-  bool has_part = false;     ///< part.mass and part.com were given or derived (material)
-  /// part.areal_density (or density * thickness) and part.thickness, when the file gives the
-  /// material instead of mass and com. With a face, `part.mass` = areal_density * Area(face)
-  /// and `part.com` = (Centroid(face), -thickness / 2); without one (a batch defaults file) the
-  /// mass waits for each part's face.
-  struct Material {
-    double areal_density = 0.0;  ///< kg/m^2
-    double thickness = 0.0;      ///< m
-  };
-  std::optional<Material> material;
-  std::vector<Cup> cups;             ///< placed in the gripper frame
-  HoldCriteria hold;                 ///< vacuum.level, part.friction, safety factors
-  std::optional<double> vacuum_max;  ///< vacuum.max, the generator's best level
-  std::vector<LoadCase> loads;       ///< every load case, sweeps expanded, in file order
-  /// part.face in metres, validated and normalised (ValidateFace: outer counter-clockwise, holes
-  /// clockwise, keep-outs counter-clockwise); from `outer`/`holes`/`keep_out` (file units) or
-  /// from `dxf` (ReadDxfFace, `scale` m per drawing unit) plus `keep_out` (file units). Unset
-  /// when the file gives no face.
-  std::optional<Face> face;
-  /// The `optimize` block: what `holdfast optimize` places (docs/outputs.md).
-  struct OptimizeSpec {
-    std::optional<Cup> cup;  ///< optimize.cup: an instance cup (catalogue or geometry)
-    /// optimize.cup as an array: the cup types to choose from (one type: {cup}).
-    std::vector<Cup> types;
-    int count = 4;  ///< optimize.count, cups to place (the range's low end)
-    /// optimize.count as "MIN..MAX" or [MIN, MAX]: the most cups tried (count when fixed).
-    int count_max = 4;
-    /// optimize.envelope: the gripper's envelope, a simple polygon the footprints must lie in
-    /// (face coordinates, m, counter-clockwise); empty: none.
-    std::vector<Eigen::Vector2d> envelope;
-    /// optimize.angle_step_deg: step of the angles tried for cups that are not round, deg
-    /// (0: each at its own angle). Default 30.
-    double angle_step_deg = 30.0;
-    LayoutObjective objective = LayoutObjective::kHold;  ///< optimize.objective
-    double margin = 0.005;  ///< optimize.margin, m: footprint to face edges and holes
-    double gap = 0.005;     ///< optimize.gap, m: between footprints
-  };
-  std::optional<OptimizeSpec> optimize;
-  std::vector<std::string> warnings;  ///< unknown fields and other non-fatal remarks
-};
+/// The instance file read into the design spec (optimize/design_spec.h): the parser below fills
+/// a DesignSpec from the file's JSON, its lengths in metres and its angles in radians.
+using Instance = DesignSpec;
 
 /// Parses a cup count "N" or a range "MIN..MAX" (whole numbers in [1, 64], MIN <= MAX) into
 /// lo and hi (equal for "N"). Returns false with the reason in `why`.

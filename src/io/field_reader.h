@@ -1,0 +1,145 @@
+#pragma once
+// The JSON field reader of the input files (internal to io and the runs): the instance file's
+// sections (instance*.cpp), the cup catalogue (catalog.cpp) and the batch defaults file
+// (runs/batch_defaults.cpp) read their fields through it. Its typed getters check the JSON type
+// and the range before they convert, and name the field's JSON path in the InputError they
+// throw; it warns about unknown fields and converts lengths from the file's units to metres.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "holdfast/geometry/face.h"
+
+namespace holdfast::detail {
+
+// Ordered, so that warnings about unknown fields come in the order of the file.
+using Json = nlohmann::ordered_json;
+
+// Bounds on the numbers of a sensible instance. Beyond them the model overflows or loses all
+// precision (1e308 m squared is infinite) long before any physical gripper is described, so they
+// are rejected as input errors rather than left to turn into NaN in a solve (exit 3).
+constexpr double kMaxLength = 1e6;         // m: sizes and coordinates
+constexpr double kMinSize = 1e-9;          // m: below this the lip moments underflow
+constexpr double kMaxMass = 1e9;           // kg
+constexpr double kMaxPressure = 1e9;       // Pa
+constexpr double kMaxAcceleration = 1e6;   // m/s^2: g and the load's acceleration
+constexpr double kMaxAngleDeg = 1e6;       // deg: beyond it sin/cos of the angle are noise
+constexpr double kMaxWrench = 1e12;        // N, N m
+constexpr double kMaxInertia = 1e12;       // kg m^2
+constexpr double kMaxFactor = 1e6;         // dimensionless: stiffness, friction, safety factors
+constexpr double kMinStiffness = 1e-6;     // relative; smaller makes the normal system singular
+constexpr double kMaxSweepSteps = 100000;  // per sweep
+constexpr std::size_t kMaxLoadCases = 1000000;  // over the whole file, sweeps expanded
+constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+
+// "path.key", or "key" at the top level.
+std::string Field(const std::string& path, std::string_view key);
+
+// "path[i]".
+std::string Item(const std::string& path, std::size_t i);
+
+// Text quoted back to the user (a key, a value, nlohmann's error text): on one printable line
+// and short.
+std::string Printable(std::string_view s, std::size_t max_len = 160);
+
+// "syntax error while parsing value - unexpected end of input; ..." out of
+// "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ...".
+std::string ShortReason(std::string what);
+
+// The JSON document, or InputError (source, "", "malformed JSON at line L, column C: reason").
+Json ParseJson(const std::string& text, const std::string& source);
+
+// The value of `key` in the object `obj`, or nullptr.
+const Json* Find(const Json& obj, std::string_view key);
+
+// Reads the fields of one JSON document named `source`; warnings go to `warnings` as
+// "SOURCE: message". Every getter takes the field's JSON path ("cups[1].diameter") and throws
+// InputError(source, path, problem) when the value is not what it should be. Lengths are read in
+// the document's unit (ReadUnits; metres by default) and returned in metres.
+class FieldReader {
+ public:
+  FieldReader(std::string source, std::filesystem::path base_dir,
+              std::vector<std::string>* warnings)
+      : source_(std::move(source)), base_dir_(std::move(base_dir)), warnings_(warnings) {}
+
+  const std::string& source() const { return source_; }
+  // The folder that relative file names in the document resolve against.
+  const std::filesystem::path& base_dir() const { return base_dir_; }
+
+  [[noreturn]] void Fail(const std::string& field, const std::string& problem) const;
+  void Warn(const std::string& message);
+  // Warns about every key of `obj` not in `known`: a typo must not pass silently, but a newer
+  // file with more fields still reads.
+  void WarnUnknown(const Json& obj, const std::string& path,
+                   std::initializer_list<std::string_view> known);
+
+  // The field being read, for the last resort: a JSON type error that escaped the checks.
+  void SetCurrent(const std::string& path) { current_ = path; }
+  // InputError at the field being read: "unexpected JSON value: ...".
+  [[noreturn]] void FailUnexpected(const Json::exception& e) const;
+
+  // `key` of `obj`, or InputError at path.key "is required" + hint.
+  const Json& Require(const Json& obj, const std::string& path, std::string_view key,
+                      const std::string& hint = {});
+  // InputError "expected EXPECTED, got TYPE".
+  [[noreturn]] void TypeError(const Json& v, const std::string& path, std::string_view expected);
+
+  const Json& Object(const Json& v, const std::string& path);
+  const Json& Array(const Json& v, const std::string& path);
+  std::string String(const Json& v, const std::string& path);
+  bool Boolean(const Json& v, const std::string& path);
+
+  // A finite number with |v| <= max; `unit` names the bound's unit in the message.
+  double Number(const Json& v, const std::string& path, double max = kMaxFactor,
+                const std::string& unit = {});
+  // A number in (0, max].
+  double Positive(const Json& v, const std::string& path, double max, const std::string& unit = {});
+  // A number in [lo, hi].
+  double InRange(const Json& v, const std::string& path, double lo, double hi);
+  // A number in [lo, max].
+  double AtLeast(const Json& v, const std::string& path, double lo, double max);
+  // An angle in degrees (not converted), |v| <= kMaxAngleDeg.
+  double AngleDeg(const Json& v, const std::string& path);
+
+  // An array of exactly n elements; `form` shows the expected shape, e.g. "[x, y]".
+  const Json& Tuple(const Json& v, const std::string& path, std::size_t n, std::string_view form);
+  // Three numbers |v| <= max, in `unit` (not converted).
+  Eigen::Vector3d Vector3(const Json& v, const std::string& path, std::string_view form, double max,
+                          const std::string& unit);
+
+  // "units": {"length": "m" | "cm" | "mm"}, the unit of the document's lengths from here on.
+  void ReadUnits(const Json& v);
+  // Metres per unit of the document's lengths (1 until ReadUnits reads another).
+  double length_unit() const { return unit_; }
+  // " m" or " mm": the unit of the file's lengths, for bounds quoted in file units.
+  std::string LengthUnitSuffix() const { return " " + unit_name_; }
+
+  // A coordinate in file units, returned in metres.
+  double Coordinate(const Json& v, const std::string& path);
+  // A size (a cup's side, diameter, ...; a thickness) in file units, returned in metres.
+  double Size(const Json& v, const std::string& path);
+  // [x, y] and [x, y, z] in file units, in metres.
+  Eigen::Vector2d Point2(const Json& v, const std::string& path);
+  Eigen::Vector3d Point3(const Json& v, const std::string& path);
+  // A list of [x, y] points, in metres.
+  std::vector<Eigen::Vector2d> Points(const Json& v, const std::string& path);
+  // At least three [x, y] points, in metres.
+  Ring Polygon(const Json& v, const std::string& path);
+
+ private:
+  std::string source_;
+  std::filesystem::path base_dir_;
+  std::vector<std::string>* warnings_;
+  double unit_ = 1.0;  // metres per file length unit
+  std::string unit_name_ = "m";
+  std::string current_;  // the field being read, for the last-resort error
+};
+
+}  // namespace holdfast::detail

@@ -1,0 +1,61 @@
+#pragma once
+// The readers of the instance file's sections (internal to io), each in its own file and all on
+// one FieldReader: instance.cpp reads the top level (name, units, environment, vacuum, safety)
+// and calls them in the order of docs/input.md; catalog.cpp reads a catalogue's cups with
+// ReadCup.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "holdfast/geometry/face.h"
+#include "holdfast/io/catalog.h"
+#include "holdfast/model/cup.h"
+#include "holdfast/optimize/design_spec.h"
+#include "io/field_reader.h"
+
+namespace holdfast::detail {
+
+// Which of part.mass and part.com the part has, given or derived from its material.
+struct PartGiven {
+  bool mass = false;
+  bool com = false;
+};
+
+// "part" (instance_part.cpp): mass, com, inertia, friction, face (ReadFace) and material into
+// `spec` (part, hold.friction, face, material, has_part).
+PartGiven ReadPart(FieldReader& reader, const Json& v, DesignSpec* spec);
+
+// part.face at `path` (instance_face.cpp): validated, in metres.
+Face ReadFace(FieldReader& reader, const Json& v, const std::string& path);
+
+// A cup's own vacuum level, cups[index].vacuum_level (fraction of p_atm).
+struct CupLevel {
+  std::size_t index = 0;
+  double level = 0.0;
+};
+
+// One cup at `path` (instance_cups.cpp): a catalogue cup {"catalog": ID, "center", "angle_deg",
+// "name", "vacuum_level"} of `catalog` (null: the built-in one) or a cup's geometry; its own
+// "vacuum_level", when given, in `vacuum_level`.
+Cup ReadCup(FieldReader& reader, const Json& v, const std::string& path, const Catalog* catalog,
+            std::optional<double>* vacuum_level);
+
+// "cups": appended to `cups`, their own vacuum levels to `levels`.
+void ReadCups(FieldReader& reader, const Json& v, const Catalog* catalog, std::vector<Cup>* cups,
+              std::vector<CupLevel>* levels);
+
+// The cups' own vacuum levels as Cup::vacuum_ratio, relative to vacuum.level.
+void ApplyCupVacuumLevels(FieldReader& reader, const std::vector<CupLevel>& levels,
+                          double vacuum_level, std::vector<Cup>* cups);
+
+// "loads" (instance_loads.cpp) into spec->loads, sweeps and trajectories expanded, with the part
+// and g read before; `given` names what the part lacks.
+void ReadLoads(FieldReader& reader, const Json& v, PartGiven given, DesignSpec* spec);
+
+// "optimize" (instance_optimize.cpp), its form only; optimize.cup's catalogue cups from
+// `catalog` (null: the built-in one).
+DesignSpec::OptimizeSpec ReadOptimize(FieldReader& reader, const Json& v, const Catalog* catalog);
+
+}  // namespace holdfast::detail
