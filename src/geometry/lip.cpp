@@ -113,6 +113,8 @@ LipShape LipShapeFromString(std::string_view name) {
   return text::ValueOf(kShapeNames, name, "shape");
 }
 
+std::string LipShapeNames() { return text::NameList(kShapeNames); }
+
 Lip::Lip(LipShape shape, std::vector<LipPiece> pieces, const Eigen::Vector2d& center)
     : shape_(shape), pieces_(std::move(pieces)), center_(center) {}
 

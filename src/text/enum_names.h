@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "text/printable.h"
+
 namespace holdfast::text {
 
 template <class E>
@@ -37,12 +39,13 @@ std::string NameList(const std::array<EnumName<E>, N>& table) {
   return out;
 }
 
-/// The value named `name`; throws std::invalid_argument "unknown <what> '<name>' (valid: ...)".
+/// The value named `name`; throws std::invalid_argument "unknown <what> '<name>' (valid: ...)",
+/// the name made printable (Printable).
 template <class E, std::size_t N>
 E ValueOf(const std::array<EnumName<E>, N>& table, std::string_view name, std::string_view what) {
   for (const auto& entry : table)
     if (entry.name == name) return entry.value;
-  throw std::invalid_argument("unknown " + std::string(what) + " '" + std::string(name) +
+  throw std::invalid_argument("unknown " + std::string(what) + " '" + Printable(name) +
                               "' (valid: " + NameList(table) + ")");
 }
 

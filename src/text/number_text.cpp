@@ -32,9 +32,9 @@ std::string Shortest(double v) {
   return {buf, res.ptr};
 }
 
-std::string AsGiven(double v) {
-  if (std::isfinite(v) && std::abs(v) < 1e7 && v == std::trunc(v)) {
-    return Fixed(v, 0);
+std::string Compact(double v) {
+  if (std::abs(v) < 1e7 && v == std::trunc(v)) {
+    return fmt::format("{:.0f}", v);
   }
   return Shortest(v);
 }

@@ -50,6 +50,8 @@ std::string_view ToString(LipShape shape);
 /// Inverse of ToString; also accepts "oval" and "slot" for kRoundedRectangle. Throws
 /// std::invalid_argument listing the valid names.
 LipShape LipShapeFromString(std::string_view name);
+/// Every name LipShapeFromString takes, ", "-separated.
+std::string LipShapeNames();
 
 /// A closed, simple, counter-clockwise lip curve placed in the gripper frame.
 class Lip {
