@@ -58,7 +58,9 @@ Face DxfFacePart(FieldReader& reader, const Json& obj, const Json& dxf, const st
   try {
     DxfFace read = ReadDxfFace(p, options);
     for (const std::string& w : read.warnings) {
-      reader.Warn("field '" + dxf_path + "': " + w);
+      std::string warning = "field '" + dxf_path + "': ";
+      warning += w;
+      reader.Warn(warning);
     }
     return std::move(read.face);
   } catch (const InputError& e) {

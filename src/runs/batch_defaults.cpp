@@ -60,7 +60,10 @@ void Merge(Json& base, const Json& over, const std::string& path, const std::str
       continue;
     }
     if (it != base.end() && *it != value) {
-      warnings->push_back("the instance's " + field + " replaces the defaults' (" + defaults + ")");
+      std::string w = "the instance's " + field + " replaces the defaults' (";
+      w += defaults;
+      w += ')';
+      warnings->push_back(std::move(w));
     }
     base[key] = value;
   }
@@ -301,8 +304,10 @@ std::string PartInstance(const BatchPart& part, const BatchDefaults* defaults,
     }
     for (const auto& k : drop) {
       if (dp.contains(k) && !ip.contains(k)) {
-        warnings->push_back("the defaults' part." + k + " is not used: the instance gives " + why +
-                            " (" + defaults->file.string() + ")");
+        std::string w = "the defaults' part." + k + " is not used: the instance gives ";
+        w += why;
+        w += " (" + defaults->file.string() + ")";
+        warnings->push_back(std::move(w));
         dp.erase(k);
       }
     }

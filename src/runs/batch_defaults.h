@@ -25,6 +25,9 @@ struct BatchPart {
 };
 
 // The defaults file as read: its document without part.face, and what part.face gave.
+// What bugprone-exception-escape sees in it is nlohmann::json's own destructor, which destroys
+// the document's containers and throws nothing.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct BatchDefaults {
   std::filesystem::path file;
   Json doc;                     // without part.face

@@ -23,8 +23,11 @@ struct EnumName {
 /// The canonical (first) name of `value` in `table`; "?" for a value the table lacks.
 template <class E, std::size_t N>
 constexpr std::string_view NameOf(const std::array<EnumName<E>, N>& table, E value) {
-  for (const auto& entry : table)
-    if (entry.value == value) return entry.name;
+  for (const auto& entry : table) {
+    if (entry.value == value) {
+      return entry.name;
+    }
+  }
   return "?";
 }
 
@@ -33,7 +36,9 @@ template <class E, std::size_t N>
 std::string NameList(const std::array<EnumName<E>, N>& table) {
   std::string out;
   for (const auto& entry : table) {
-    if (!out.empty()) out += ", ";
+    if (!out.empty()) {
+      out += ", ";
+    }
     out += entry.name;
   }
   return out;
@@ -43,8 +48,11 @@ std::string NameList(const std::array<EnumName<E>, N>& table) {
 /// the name made printable (Printable).
 template <class E, std::size_t N>
 E ValueOf(const std::array<EnumName<E>, N>& table, std::string_view name, std::string_view what) {
-  for (const auto& entry : table)
-    if (entry.name == name) return entry.value;
+  for (const auto& entry : table) {
+    if (entry.name == name) {
+      return entry.value;
+    }
+  }
   throw std::invalid_argument("unknown " + std::string(what) + " '" + Printable(name) +
                               "' (valid: " + NameList(table) + ")");
 }
