@@ -106,43 +106,38 @@ std::string CsvText(const std::vector<CaseResult>& results, const std::vector<Ca
       "case,group,parameter,parameter_name,parameter_unit"
       ",Fx,Fy,Fz,Tx,Ty,Tz,p0,a,b,p_min,vl_min,f_min,x_K,y_K,sense,holds,vl_required,vl_max,"
       "vl_upper";
-  // Cells are appended one by one rather than with "," + cell: fewer temporaries, and GCC 12
-  // raises a false -Wrestrict on the latter (GCC bug 105329).
-  auto cell = [&out](const std::string& text) {
-    out += ',';
-    out += text;
-  };
   for (std::size_t i = 0; i < corners.size(); ++i) {
-    cell(CornerColumn(i, corners[i].cup));
+    out += ',';
+    out += CornerColumn(i, corners[i].cup);
   }
   out += '\n';
   for (std::size_t r = 0; r < results.size(); ++r) {
     const CaseResult& c = results[r];
     const bool has_f = c.friction.ok();
     const bool has_k = c.friction.has_k();
-    out += csv::Cell(c.name);
-    cell(csv::Cell(keys[r].group));
-    cell(keys[r].parameter ? Number(*keys[r].parameter) : std::string());
-    cell(keys[r].parameter ? csv::Cell(keys[r].parameter_name) : std::string());
-    cell(keys[r].parameter ? csv::Cell(keys[r].parameter_unit) : std::string());
+    const CaseKey& key = keys[r];
+    std::vector<std::string> row = {csv::Cell(c.name), csv::Cell(key.group),
+                                    key.parameter ? Number(*key.parameter) : std::string(),
+                                    key.parameter ? csv::Cell(key.parameter_name) : std::string(),
+                                    key.parameter ? csv::Cell(key.parameter_unit) : std::string()};
     for (double v : c.wrench.ToArray()) {
-      cell(Number(v));
+      row.push_back(Number(v));
     }
     for (double v : {c.field.p0, c.field.a, c.field.b, c.p_min.value, c.detachment.vl_min,
                      has_f ? c.friction.f_min : kNaN, has_k ? c.friction.k.x() : kNaN,
                      has_k ? c.friction.k.y() : kNaN}) {
-      cell(Number(v));
+      row.push_back(Number(v));
     }
-    cell(has_f ? std::to_string(c.friction.sense) : std::string());
-    cell(c.holds() ? "true" : "false");
-    cell(Number(c.needed.required));
-    cell(Number(c.detachment.vl_max));
-    cell(Number(c.needed.upper));
+    row.push_back(has_f ? std::to_string(c.friction.sense) : std::string());
+    row.push_back(c.holds() ? "true" : "false");
+    row.push_back(Number(c.needed.required));
+    row.push_back(Number(c.detachment.vl_max));
+    row.push_back(Number(c.needed.upper));
     // Corners are the same for every case of one instance; a short list gives empty cells.
     for (std::size_t i = 0; i < corners.size(); ++i) {
-      cell(i < c.corners.size() ? Number(c.corners[i].p) : std::string());
+      row.push_back(i < c.corners.size() ? Number(c.corners[i].p) : std::string());
     }
-    out += '\n';
+    out += csv::Row(row);
   }
   return out;
 }

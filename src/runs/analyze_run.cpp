@@ -25,8 +25,9 @@ Gripper MakeGripper(const Instance& inst) {
   }
 }
 
-// The verdict's sentence on `out`, or its failure on `err`; the status.
-ExitStatus Report(const CaseVerdict& v, std::ostream& out, std::ostream& err) {
+}  // namespace
+
+ExitStatus ReportVerdict(const CaseVerdict& v, std::ostream& out, std::ostream& err) {
   if (v.status == ExitStatus::kFailure) {
     err << "holdfast: error: " << v.message << "\n";
   } else if (!v.message.empty()) {
@@ -34,8 +35,6 @@ ExitStatus Report(const CaseVerdict& v, std::ostream& out, std::ostream& err) {
   }
   return v.status;
 }
-
-}  // namespace
 
 void PrintWarnings(const Instance& inst, std::ostream& err) {
   for (const auto& w : inst.warnings) {
@@ -178,10 +177,10 @@ ExitStatus RunAnalyze(const std::filesystem::path& file, const AnalyzeOptions& o
       err << "holdfast: " << verdict.message << "\n";
       return verdict.status;
     }
-    return Report(verdict, out, err);
+    return ReportVerdict(verdict, out, err);
   }
   out << AnalysisTable(inst, a.results, &a.rules, options.per_cup);
-  return Report(verdict, out, err);
+  return ReportVerdict(verdict, out, err);
 }
 
 ExitStatus RunSweep(const std::filesystem::path& file, const SweepOptions& options,
@@ -202,7 +201,7 @@ ExitStatus RunSweep(const std::filesystem::path& file, const SweepOptions& optio
   for (const auto& p : written) {
     out << "wrote " << p.string() << "\n";
   }
-  return Report(JudgeCases(inst, a.results), out, err);
+  return ReportVerdict(JudgeCases(inst, a.results), out, err);
 }
 
 }  // namespace holdfast

@@ -30,7 +30,6 @@ ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options
                        const std::filesystem::path& out_dir, std::ostream& out, std::ostream& err) {
   const Instance inst = LoadInstance(file);
   PrintWarnings(inst, err);
-  CheckOptimizable(inst, options.objective);
   PartRun part;
   try {
     options.no_room_is_bad_input = true;
@@ -67,13 +66,7 @@ ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options
     return PartExit(part.status);
   }
   // The designer's sentence when it does not hold (the layout was checked with margin and gap).
-  const CaseVerdict verdict = JudgeCases(inst, part.results, /*check_face=*/false);
-  if (verdict.status == ExitStatus::kFailure) {
-    err << "holdfast: error: " << verdict.message << "\n";
-  } else if (!verdict.message.empty()) {
-    out << verdict.message << "\n";
-  }
-  return verdict.status;
+  return ReportVerdict(JudgeCases(inst, part.results, /*check_face=*/false), out, err);
 }
 
 ExitStatus BatchExit(const BatchResult& r) {

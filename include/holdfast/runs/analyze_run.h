@@ -45,6 +45,10 @@ struct CaseVerdict {
 CaseVerdict JudgeCases(const Instance& inst, const std::vector<CaseResult>& results,
                        bool check_face = true);
 
+/// The verdict's sentence on `out` (nothing when it holds), or its failure on `err` as
+/// "holdfast: error: ..."; returns its status.
+ExitStatus ReportVerdict(const CaseVerdict& verdict, std::ostream& out, std::ostream& err);
+
 /// The gripper with its lip pressure in the case that needs the most vacuum (.svg or .png);
 /// a file that cannot be written is an InputError naming `option`.
 void WriteWorstCasePicture(const Instance& inst, const Analysis& analysis,
