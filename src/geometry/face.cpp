@@ -8,6 +8,21 @@
 
 namespace holdfast {
 
+CurvedRing Straight(const Ring& ring) {
+  return CurvedRing{ring, std::vector<double>(ring.size(), 0.0)};
+}
+
+CurvedRing OuterCurve(const Face& face) {
+  return face.outer_curve.has_value() ? *face.outer_curve : Straight(face.outer);
+}
+
+CurvedRing HoleCurve(const Face& face, std::size_t i) {
+  if (i < face.hole_curves.size() && face.hole_curves[i].has_value()) {
+    return *face.hole_curves[i];
+  }
+  return Straight(face.holes.at(i));
+}
+
 double SignedArea(const Ring& ring) {
   if (ring.size() < 3) {
     return 0.0;

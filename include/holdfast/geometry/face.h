@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,18 @@ namespace holdfast {
 
 /// A closed polygon: vertices in order, the closing edge implied (no repeated last vertex), m.
 using Ring = std::vector<Eigen::Vector2d>;
+
+/// A closed loop of straight and circular edges, m, in the form of a DXF polyline with bulges:
+/// edge i runs from points[i] to points[(i + 1) % n] and bulges[i] = tan(sweep / 4) is its
+/// bulge (0: straight; > 0: an arc turning counter-clockwise); a full circle is two points with
+/// bulge 1 each. Either orientation.
+struct CurvedRing {
+  Ring points;
+  std::vector<double> bulges;  ///< one per point
+};
+
+/// A ring as a curved ring with straight edges (every bulge 0).
+CurvedRing Straight(const Ring& ring);
 
 struct Face {
   Ring outer;                   ///< counter-clockwise after validation
@@ -23,7 +36,20 @@ struct Face {
   /// lie inside with the margin (the gripper body's outline, a robot flange's reach); empty:
   /// none. Not part of the material: Area and Centroid ignore it.
   Ring envelope;
+  /// The exact curves the polygons `outer` and `holes` approximate, when the face was read from
+  /// a drawing with arcs, circles, ellipses or splines (ReadDxfFace): `outer_curve` for
+  /// `outer`, `hole_curves[i]` for `holes[i]` (empty: no curves known; otherwise one entry per
+  /// hole, std::nullopt for a hole drawn with straight edges only). Ellipses and splines are
+  /// kept as arcs within the reader's tolerance. For output (DXF arcs, STEP cylinders); the
+  /// model uses the polygons. Cleared by anything that changes the rings' shape.
+  std::optional<CurvedRing> outer_curve;
+  std::vector<std::optional<CurvedRing>> hole_curves;
 };
+
+/// The curve of the outline: `outer_curve` when known, else Straight(outer).
+CurvedRing OuterCurve(const Face& face);
+/// The curve of hole `i`: `hole_curves[i]` when known, else Straight(holes[i]).
+CurvedRing HoleCurve(const Face& face, std::size_t i);
 
 /// Signed area of a ring by the shoelace formula, m^2: positive when counter-clockwise.
 /// Summed about the first vertex, so that far-off coordinates lose no more than they must.
