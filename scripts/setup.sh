@@ -19,7 +19,8 @@ packages=(
   libclang-rt-14-dev     # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz targets
   libomp-14-dev          # clang's OpenMP runtime, for the model sources in the fuzz build
   llvm-14                # llvm-symbolizer: source lines in sanitizer and fuzzer reports
-  libfmt-dev             # {fmt}: every number written in text (src/io/format_number.h)
+  libfmt-dev             # {fmt}: every number written in text (src/text/number_text.h)
+  python3-ezdxf          # tests: the independent DXF reader and audit (tests/tools/audit_dxf.py)
   clang-format-14        # the layout check in .ci/run (scripts/check_style.sh)
   clang-tidy-14          # the static checks in .ci/run (scripts/check_style.sh)
 )

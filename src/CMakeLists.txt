@@ -90,6 +90,7 @@ holdfast_layer(io
   io/instance_loads.cpp
   io/instance_optimize.cpp
   io/dxf_face.cpp
+  io/dxf_writer.cpp
   io/layout_dxf.cpp
   io/catalog.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp

@@ -148,16 +148,82 @@ TEST(DxfFaceTest, ExtrusionMinusZMirrorsTheObjectCoordinates) {
   // The CIRCLE at OCS (20, 10) with extrusion (0, 0, -1) is at WCS (-20, 10): inside the plate.
   const DxfFace d = Read("mirrored_circle.dxf");
   ASSERT_EQ(d.face.holes.size(), 1u);
-  Face hole{d.face.holes[0], {}, {}, "", {}};
+  Face hole{d.face.holes[0], {}, {}, "", {}, {}, {}};
   const Eigen::Vector2d c = Centroid(hole);
   EXPECT_NEAR(c.x(), -0.020, 1e-9);
   EXPECT_NEAR(c.y(), 0.010, 1e-9);
 }
 
+TEST(DxfFaceTest, EllipsesAreArcsWithinAQuarterOfTheToleranceThenPolygonised) {
+  // An ELLIPSE outline (semi-axes 100 and 50 mm) and a hole of two half ellipses (20 and 10
+  // mm): A = pi (100 x 50 - 20 x 10) mm^2. The ellipses become arcs within tol / 4 and their
+  // polygon keeps within tol of the arcs: the area is within 1.25 tol times the perimeters
+  // (Ramanujan's: pi (3(a + b) - sqrt((3a + b)(a + 3b)))) of the exact one.
+  const DxfFace d = Read("ellipse_plate.dxf");
+  ASSERT_EQ(d.face.holes.size(), 1u);
+  auto perimeter = [](double a, double b) {
+    return kPi * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
+  };
+  const double p = perimeter(0.1, 0.05) + perimeter(0.02, 0.01);
+  EXPECT_NEAR(Area(d.face), kPi * (0.1 * 0.05 - 0.02 * 0.01), 1.25 * kTol * p);
+  // The outline's vertices are within 1.25 tol of the ellipse: the point of the ellipse in the
+  // axes' frame (x along (60, 80) / 100) satisfies (x/a)^2 + (y/b)^2 = 1 to first order.
+  const Eigen::Vector2d u(0.6, 0.8), v(-0.8, 0.6);
+  for (const Eigen::Vector2d& q : d.face.outer) {
+    const double x = q.dot(u) / 0.1, y = q.dot(v) / 0.05;
+    const double r = std::sqrt(x * x + y * y);  // 1 on the ellipse
+    EXPECT_NEAR(r, 1.0, 1.25 * kTol / 0.05 + 1e-9);
+  }
+  // The curves are kept for the output (arcs).
+  ASSERT_TRUE(d.face.outer_curve.has_value());
+  EXPECT_GT(d.face.outer_curve->points.size(), 4u);
+}
+
+TEST(DxfFaceTest, ARationalSplineCircleIsACircle) {
+  // A quadratic NURBS with nine control points on a square and weights sqrt(2)/2 at the
+  // corners is exactly a circle (radius 50 mm about (100, 100)): de Boor's algorithm on the
+  // weighted points must give it, area pi 50^2 within tol (and tol / 4 of the arc fit) times
+  // the circumference, every vertex within 1.25 tol of the circle.
+  const DxfFace d = Read("nurbs_circle.dxf");
+  EXPECT_TRUE(d.face.holes.empty());
+  EXPECT_NEAR(Area(d.face), kPi * 0.05 * 0.05, 1.25 * kTol * 2 * kPi * 0.05);
+  EXPECT_LE(Area(d.face), kPi * 0.05 * 0.05 + 0.25 * kTol * 2 * kPi * 0.05);
+  for (const Eigen::Vector2d& q : d.face.outer) {
+    EXPECT_NEAR((q - Eigen::Vector2d(0.1, 0.1)).norm(), 0.05, 1.25 * kTol);
+  }
+}
+
+TEST(DxfFaceTest, InsertsAreExpandedMovedTurnedScaledAndMirrored) {
+  // Block PLATE (base (5, 5)): a 40 x 20 rectangle and block HOLE (a circle of radius 4)
+  // inserted at (10, 10); the model inserts PLATE at (100, 50), scale 2, turned 30 degrees.
+  // Closed form: area 80 x 40 - pi 8^2 mm^2 (the hole's polygon holds the circle: within tol x
+  // its circumference), the hole's centre at (100, 50) + R(30 deg) (2 (10 - 5), 2 (10 - 5)), and
+  // with the x scale -2 at (100, 50) + R(30 deg) (-10, 10).
+  const double c = std::cos(kPi / 6), s = std::sin(kPi / 6);
+  for (const auto& [file, centre] :
+       {std::pair{"inserted_plate.dxf",
+                  Eigen::Vector2d(100 + 10 * c - 10 * s, 50 + 10 * s + 10 * c)},
+        {"inserted_plate_mirrored.dxf",
+         Eigen::Vector2d(100 - 10 * c - 10 * s, 50 - 10 * s + 10 * c)}}) {
+    SCOPED_TRACE(file);
+    const DxfFace d = Read(file);
+    EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
+    ASSERT_EQ(d.face.holes.size(), 1u);
+    EXPECT_NEAR(Area(d.face), 3200e-6 - kPi * 64e-6, kTol * 2 * kPi * 0.008);
+    EXPECT_LE(Area(d.face), 3200e-6 - kPi * 64e-6);
+    Face hole{d.face.holes[0], {}, {}, "", {}, {}, {}};
+    EXPECT_LT((Centroid(hole) - 1e-3 * centre).norm(), 1e-9);
+    ExpectOnSide(d.face.holes[0], 1e-3 * centre, 0.008, true);
+    // The outline's corners: the rectangle's, placed.
+    EXPECT_NEAR(BoundingBox(d.face).sizes().maxCoeff(),
+                std::max(0.08 * c + 0.04 * s, 0.08 * s + 0.04 * c), 1e-12);
+  }
+}
+
 TEST(DxfFaceTest, EachBadDrawingGivesOneLine) {
   ExpectError("open_loop.dxf", "loop of 3 entities starting at (0, 0) is not closed: gap 0.4 mm");
   ExpectError("unsupported_only.dxf", "has no supported entities: found 1 POINT, 1 TEXT");
-  ExpectError("spline.dxf", "has unsupported curves: 1 SPLINE");
+  ExpectError("spline.dxf", "loop of 1 entity starting at (0, 0) is not closed: gap 30 mm");
   ExpectError("no_entities.dxf", "has no entities");
   ExpectError("garbage.dxf", "is not a DXF file");
   ExpectError("two_parts.dxf", "1 closed loop lies outside the outline");

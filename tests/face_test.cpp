@@ -32,7 +32,7 @@ void ExpectFault(Face face, const std::string& field, const std::string& substri
 
 TEST(FaceTest, AreaAndCentroidOfARectangleWithASquareHole) {
   // Closed form: A = 0.6 * 0.4 - 0.05^2; centroid = (A_r c_r - A_h c_h) / A.
-  Face face{Rect(-0.3, -0.2, 0.3, 0.2), {Rect(0.0, 0.0, 0.05, 0.05)}, {}, "test", {}};
+  Face face{Rect(-0.3, -0.2, 0.3, 0.2), {Rect(0.0, 0.0, 0.05, 0.05)}, {}, "test", {}, {}, {}};
   ASSERT_TRUE(ValidateFace(&face).ok());
   const double a = 0.24 - 0.0025;
   EXPECT_NEAR(Area(face), a, 1e-15);
@@ -48,7 +48,7 @@ TEST(FaceTest, OrientationIsNormalisedOuterCounterClockwiseHolesClockwise) {
   Ring outer = Rect(0, 0, 1, 1), hole = Rect(0.4, 0.4, 0.6, 0.6), keep = Rect(0.9, 0.9, 1.2, 1.2);
   std::reverse(outer.begin(), outer.end());  // given clockwise
   std::reverse(keep.begin(), keep.end());
-  Face face{outer, {hole}, {keep}, "test", {}};  // hole given counter-clockwise
+  Face face{outer, {hole}, {keep}, "test", {}, {}, {}};  // hole given counter-clockwise
   const FaceCheck c = ValidateFace(&face);
   ASSERT_TRUE(c.ok()) << c.problem;
   EXPECT_GT(SignedArea(face.outer), 0);
@@ -58,7 +58,7 @@ TEST(FaceTest, OrientationIsNormalisedOuterCounterClockwiseHolesClockwise) {
 }
 
 TEST(FaceTest, RepeatedConsecutiveVerticesAreRemovedWithAWarning) {
-  Face face{{{0, 0}, {1, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}, {}, {}, "test", {}};
+  Face face{{{0, 0}, {1, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}}, {}, {}, "test", {}, {}, {}};
   const FaceCheck c = ValidateFace(&face);
   ASSERT_TRUE(c.ok()) << c.problem;
   EXPECT_EQ(face.outer.size(), 4u);
@@ -67,42 +67,45 @@ TEST(FaceTest, RepeatedConsecutiveVerticesAreRemovedWithAWarning) {
 }
 
 TEST(FaceTest, TooFewVerticesAndZeroAreaAreRejected) {
-  ExpectFault({{{0, 0}, {1, 0}, {0, 0}}, {}, {}, "", {}}, "outer", "has 2 distinct vertices");
-  ExpectFault({{{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {}, {}, "", {}}, "outer", "has zero area");
-  ExpectFault({Rect(0, 0, 1, 1), {{{0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}}}, {}, "", {}}, "holes[0]",
-              "has zero area");
+  ExpectFault({{{0, 0}, {1, 0}, {0, 0}}, {}, {}, "", {}, {}, {}}, "outer",
+              "has 2 distinct vertices");
+  ExpectFault({{{0, 0}, {1, 1}, {2, 2}, {3, 3}}, {}, {}, "", {}, {}, {}}, "outer", "has zero area");
+  ExpectFault({Rect(0, 0, 1, 1), {{{0.1, 0.1}, {0.2, 0.2}, {0.3, 0.3}}}, {}, "", {}, {}, {}},
+              "holes[0]", "has zero area");
 }
 
 TEST(FaceTest, SelfIntersectionNamesTheEdgesAndThePoint) {
   // A bowtie: edge 1 ((1,0)-(0,1)) and edge 3 ((1,1)-(0,0)) cross at (0.5, 0.5) exactly.
-  ExpectFault({{{0, 0}, {1, 0}, {0, 1}, {1, 1}}, {}, {}, "", {}}, "outer",
+  ExpectFault({{{0, 0}, {1, 0}, {0, 1}, {1, 1}}, {}, {}, "", {}, {}, {}}, "outer",
               "is self-intersecting: edges 1 and 3 cross at (0.5, 0.5)");
   // Two squares sharing the vertex (1, 1): the ring touches itself there.
-  ExpectFault({{{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}}, {}, {}, "", {}},
-              "outer", "touch at (1, 1)");
+  ExpectFault(
+      {{{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}}, {}, {}, "", {}, {}, {}},
+      "outer", "touch at (1, 1)");
   // A spike: (2, 0) -> (3, 0) -> (2.5, 0) folds back along the x axis.
-  ExpectFault({{{0, 0}, {2, 0}, {3, 0}, {2.5, 0}, {2, 1}, {0, 1}}, {}, {}, "", {}}, "outer",
+  ExpectFault({{{0, 0}, {2, 0}, {3, 0}, {2.5, 0}, {2, 1}, {0, 1}}, {}, {}, "", {}, {}, {}}, "outer",
               "fold back onto each other at (3, 0)");
   // A self-intersecting keep-out is rejected too.
-  ExpectFault({Rect(0, 0, 1, 1), {}, {{{0, 0}, {1, 0}, {0, 1}, {1, 1}}}, "", {}}, "keep_out[0]",
-              "is self-intersecting");
+  ExpectFault({Rect(0, 0, 1, 1), {}, {{{0, 0}, {1, 0}, {0, 1}, {1, 1}}}, "", {}, {}, {}},
+              "keep_out[0]", "is self-intersecting");
 }
 
 TEST(FaceTest, HolesMustLieInsideTheOutlineAndApart) {
   const Ring outer = Rect(0, 0, 1, 1);
-  ExpectFault({outer, {Rect(2, 2, 3, 3)}, {}, "", {}}, "holes[0]", "hole lies outside the outline");
-  ExpectFault({outer, {Rect(0.8, 0.4, 1.2, 0.6)}, {}, "", {}}, "holes[0]",
+  ExpectFault({outer, {Rect(2, 2, 3, 3)}, {}, "", {}, {}, {}}, "holes[0]",
+              "hole lies outside the outline");
+  ExpectFault({outer, {Rect(0.8, 0.4, 1.2, 0.6)}, {}, "", {}, {}, {}}, "holes[0]",
               "hole crosses the outline at (1, ");
-  ExpectFault({outer, {Rect(0.8, 0.4, 1.0, 0.6)}, {}, "", {}}, "holes[0]",
+  ExpectFault({outer, {Rect(0.8, 0.4, 1.0, 0.6)}, {}, "", {}, {}, {}}, "holes[0]",
               "hole touches the outline");
-  ExpectFault({outer, {Rect(0.1, 0.1, 0.3, 0.3), Rect(0.2, 0.2, 0.4, 0.4)}, {}, "", {}}, "holes[1]",
-              "hole crosses holes[0] at (");
-  ExpectFault({outer, {Rect(0.1, 0.1, 0.5, 0.5), Rect(0.2, 0.2, 0.3, 0.3)}, {}, "", {}}, "holes[1]",
-              "hole lies inside holes[0]");
-  ExpectFault({outer, {Rect(0.2, 0.2, 0.3, 0.3), Rect(0.1, 0.1, 0.5, 0.5)}, {}, "", {}}, "holes[1]",
-              "hole contains holes[0]");
+  ExpectFault({outer, {Rect(0.1, 0.1, 0.3, 0.3), Rect(0.2, 0.2, 0.4, 0.4)}, {}, "", {}, {}, {}},
+              "holes[1]", "hole crosses holes[0] at (");
+  ExpectFault({outer, {Rect(0.1, 0.1, 0.5, 0.5), Rect(0.2, 0.2, 0.3, 0.3)}, {}, "", {}, {}, {}},
+              "holes[1]", "hole lies inside holes[0]");
+  ExpectFault({outer, {Rect(0.2, 0.2, 0.3, 0.3), Rect(0.1, 0.1, 0.5, 0.5)}, {}, "", {}, {}, {}},
+              "holes[1]", "hole contains holes[0]");
   // A keep-out across the outline and over a hole is fine.
-  Face ok{outer, {Rect(0.1, 0.1, 0.3, 0.3)}, {Rect(0.2, -0.5, 0.5, 0.5)}, "", {}};
+  Face ok{outer, {Rect(0.1, 0.1, 0.3, 0.3)}, {Rect(0.2, -0.5, 0.5, 0.5)}, "", {}, {}, {}};
   EXPECT_TRUE(ValidateFace(&ok).ok());
 }
 
@@ -111,26 +114,28 @@ TEST(FaceTest, HolesOfAConcaveOutlineAreLocatedByTheRingNotItsBox) {
   // box but outside it; holes in the arms start at y = 1, the height of the notch's bottom edge
   // and two outline vertices, where a ray test must count each crossing once.
   const Ring u = {{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
-  ExpectFault({u, {Rect(1.2, 1.5, 1.8, 2)}, {}, "", {}}, "holes[0]",
+  ExpectFault({u, {Rect(1.2, 1.5, 1.8, 2)}, {}, "", {}, {}, {}}, "holes[0]",
               "hole lies outside the outline");
-  ExpectFault({u, {Rect(0.2, 1, 0.8, 1.5), Rect(1.2, 1.5, 1.8, 2)}, {}, "", {}}, "holes[1]",
+  ExpectFault({u, {Rect(0.2, 1, 0.8, 1.5), Rect(1.2, 1.5, 1.8, 2)}, {}, "", {}, {}, {}}, "holes[1]",
               "hole lies outside the outline");
   Face arms{
-      u, {Rect(0.2, 1, 0.8, 1.5), Rect(2.2, 1, 2.8, 1.5), Rect(1.2, 0.2, 1.8, 0.8)}, {}, "", {}};
+      u, {Rect(0.2, 1, 0.8, 1.5), Rect(2.2, 1, 2.8, 1.5), Rect(1.2, 0.2, 1.8, 0.8)}, {}, "", {}, {},
+      {}};
   EXPECT_TRUE(ValidateFace(&arms).ok());
   // A hole in a hole's box but not in the hole (an L-shaped hole and a square in its corner).
   const Ring l = {{0.5, 0.5}, {2.5, 0.5}, {2.5, 0.7}, {0.7, 0.7}, {0.7, 2.5}, {0.5, 2.5}};
-  Face beside{Rect(0, 0, 3, 3), {l, Rect(1.5, 1.5, 2, 2)}, {}, "", {}};
+  Face beside{Rect(0, 0, 3, 3), {l, Rect(1.5, 1.5, 2, 2)}, {}, "", {}, {}, {}};
   EXPECT_TRUE(ValidateFace(&beside).ok()) << ValidateFace(&beside).problem;
 }
 
 TEST(FaceTest, CoordinatesBeyondTheBoundAndNonFiniteAreRejected) {
-  ExpectFault({{{0, 0}, {1e12, 0}, {0, 1}}, {}, {}, "", {}}, "outer",
+  ExpectFault({{{0, 0}, {1e12, 0}, {0, 1}}, {}, {}, "", {}, {}, {}}, "outer",
               "vertex 1 at (1e+12, 0) lies beyond +-1e+06");
-  ExpectFault({{{0, 0}, {1, 0}, {0, NAN}}, {}, {}, "", {}}, "outer", "vertex 2 is not finite");
+  ExpectFault({{{0, 0}, {1, 0}, {0, NAN}}, {}, {}, "", {}, {}, {}}, "outer",
+              "vertex 2 is not finite");
   FaceCheckOptions mm;
   mm.message_unit = 0.001;  // messages in millimetres
-  Face face{{{0, 0}, {0.001, 0}, {0, 0.001}, {0.001, 0.001}}, {}, {}, "", {}};
+  Face face{{{0, 0}, {0.001, 0}, {0, 0.001}, {0.001, 0.001}}, {}, {}, "", {}, {}, {}};
   EXPECT_NE(ValidateFace(&face, mm).problem.find("(0.5, 0.5)"), std::string::npos);
 }
 
@@ -146,7 +151,7 @@ TEST(FaceTest, AMillionVerticesValidateInSeconds) {
   // Not a timed test (the benchmarks are): the bound only catches a quadratic algorithm, which
   // would take hours. Area against the closed form of the regular n-gon, n r^2 sin(2 pi / n) / 2.
   const int n = 1000000;
-  Face face{Circle(n, 1.0), {Circle(1000, 0.1, {0.5, 0})}, {}, "", {}};
+  Face face{Circle(n, 1.0), {Circle(1000, 0.1, {0.5, 0})}, {}, "", {}, {}, {}};
   // Processor time, not the wall clock (a machine busy with the other tests of ctest -j2 or the
   // sanitizer build must not fail it), with the sanitizers' slowdown allowed, as instance_test.
   const std::clock_t t0 = std::clock();
@@ -158,7 +163,7 @@ TEST(FaceTest, AMillionVerticesValidateInSeconds) {
                hole = 0.5 * 1000 * 0.01 * std::sin(2 * kPi / 1000);
   EXPECT_NEAR(Area(face), outer - hole, 1e-9);
   // One vertex pushed across the ring: found among a million edges.
-  Face bad{Circle(n, 1.0), {}, {}, "", {}};
+  Face bad{Circle(n, 1.0), {}, {}, "", {}, {}, {}};
   bad.outer[500000] = {1.5, 0.0};
   const FaceCheck b = ValidateFace(&bad);
   EXPECT_FALSE(b.ok());
@@ -244,10 +249,10 @@ TEST(FaceTest, SeparatePinchesPartsAnOutlineTouchingItself) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    Face drawn{c.outer, {}, {}, "", {}};
+    Face drawn{c.outer, {}, {}, "", {}, {}, {}};
     const FaceCheck before = ValidateFace(&drawn);
     EXPECT_FALSE(before.ok());
-    Face f{c.outer, {}, {}, "", {}};
+    Face f{c.outer, {}, {}, "", {}, {}, {}};
     ASSERT_EQ(SeparatePinches(&f, 1e-6), 1u);
     std::size_t second = 0;
     for (std::size_t i = 0; i < f.outer.size(); ++i)

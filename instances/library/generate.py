@@ -23,19 +23,35 @@ import math
 
 
 def dxf(loops, circles=()):
-    """ASCII DXF (AC1015, mm): closed LWPOLYLINEs [(points, bulges)] and CIRCLEs [(c, r)]."""
-    out = ["0", "SECTION", "2", "HEADER", "9", "$ACADVER", "1", "AC1015", "9", "$INSUNITS",
-           "70", "4", "0", "ENDSEC", "0", "SECTION", "2", "ENTITIES"]
+    """DXF R2000 (AC1015) in mm, $INSUNITS = 4, written by ezdxf (Debian python3-ezdxf) so that
+    CAD programs and ezdxf's audit take it as it is: closed LWPOLYLINEs [(points, bulges)] and
+    CIRCLEs [(c, r)] on layer 0. ezdxf's fixed metadata makes the output the same on every run."""
+    import io
+
+    import ezdxf
+
+    ezdxf.options.write_fixed_meta_data_for_testing = True
+    doc = ezdxf.new("R2000", setup=False)
+    doc.units = 4  # mm
+    doc.header["$MEASUREMENT"] = 1  # metric
+    msp = doc.modelspace()
     for points, bulges in loops:
-        out += ["0", "LWPOLYLINE", "8", "0", "90", str(len(points)), "70", "1"]
-        for i, (x, y) in enumerate(points):
-            out += ["10", f"{x:.4f}", "20", f"{y:.4f}"]
-            if bulges and bulges[i]:
-                out += ["42", f"{bulges[i]:.6f}"]
+        vertices = [(round(x, 4), round(y, 4), round(bulges[i], 6) if bulges else 0.0)
+                    for i, (x, y) in enumerate(points)]
+        msp.add_lwpolyline(vertices, format="xyb", close=True)
     for (cx, cy), r in circles:
-        out += ["0", "CIRCLE", "8", "0", "10", f"{cx:.4f}", "20", f"{cy:.4f}", "30", "0.0",
-                "40", f"{r:.4f}"]
-    return "\n".join(out + ["0", "ENDSEC", "0", "EOF"]) + "\n"
+        msp.add_circle((round(cx, 4), round(cy, 4)), round(r, 4))
+    doc.header["$EXTMIN"], doc.header["$EXTMAX"] = _extents(msp)
+    stream = io.StringIO()
+    doc.write(stream)
+    return stream.getvalue()
+
+
+def _extents(msp):
+    from ezdxf import bbox
+
+    box = bbox.extents(msp)
+    return (box.extmin.x, box.extmin.y, 0.0), (box.extmax.x, box.extmax.y, 0.0)
 
 
 def rect(x0, y0, x1, y1):

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -47,7 +48,8 @@ struct Prim {
 struct Chain {
   std::vector<Prim> prims;
   std::size_t entities = 1;
-  std::string kind;  // the first entity's type, for messages
+  std::string kind;   // the first entity's type, for messages
+  std::string layer;  // its layer
   Vec start() const { return prims.front().a; }
   Vec end() const { return prims.back().b; }
   void Reverse() {
@@ -340,26 +342,123 @@ Unit InsUnits(int code) {
   }
 }
 
-// Collects the drawn geometry of the ENTITIES section from dxflib's callbacks.
+// A parametric curve of the drawing (an ELLIPSE or a SPLINE) as arcs: recursively, the arc
+// through the ends and the middle of a parameter interval, split while a point of the curve
+// between them (at 1/8, ..., 7/8 of the interval) lies farther than `tol` from the arc's
+// circle; a straight piece when the three points are collinear. Appends to `out`; false when
+// it needs more than kMaxArcSteps pieces.
+template <typename Curve>
+bool FitArcs(const Curve& curve, double t0, double t1, double tol, int depth,
+             std::vector<Prim>* out) {
+  const Vec a = curve(t0), b = curve(t1), m = curve(0.5 * (t0 + t1));
+  const double cross = (m - a).x() * (b - m).y() - (m - a).y() * (b - m).x();
+  const double chord = (b - a).norm();
+  bool fits = true;
+  Prim prim{a, b, 0.0};
+  // The circle through a, m and b (its centre: where the perpendicular bisectors meet).
+  const double d = 2.0 * ((a.x() - m.x()) * (m.y() - b.y()) - (m.x() - b.x()) * (a.y() - m.y()));
+  if (std::abs(cross) <= 1e-15 * std::max(1.0, chord * chord) || d == 0.0) {
+    for (int k = 1; k < 8 && fits; ++k) {  // straight: the distance to the chord
+      const Vec q = curve(t0 + (t1 - t0) * k / 8.0);
+      const Vec u = chord > 0 ? Vec((b - a) / chord) : Vec(1.0, 0.0);
+      fits = std::abs(u.x() * (q - a).y() - u.y() * (q - a).x()) <= tol;
+    }
+  } else {
+    const double a2 = a.squaredNorm(), m2 = m.squaredNorm(), b2 = b.squaredNorm();
+    const Vec c((a2 * (m.y() - b.y()) + m2 * (b.y() - a.y()) + b2 * (a.y() - m.y())) / d,
+                (a2 * (b.x() - m.x()) + m2 * (a.x() - b.x()) + b2 * (m.x() - a.x())) / d);
+    const double r = (a - c).norm();
+    for (int k = 1; k < 8 && fits; ++k) {
+      fits = std::abs((curve(t0 + (t1 - t0) * k / 8.0) - c).norm() - r) <= tol;
+    }
+    // The sweep from a to b through m: the side m lies on says the direction.
+    const double a0 = std::atan2(a.y() - c.y(), a.x() - c.x());
+    const double a1 = std::atan2(b.y() - c.y(), b.x() - c.x());
+    double sweep = a1 - a0;
+    if (cross > 0) {
+      while (sweep <= 0) sweep += 2 * kPi;
+    } else {
+      while (sweep >= 0) sweep -= 2 * kPi;
+    }
+    prim.bulge = std::tan(sweep / 4.0);
+    fits = fits && std::abs(sweep) <= kPi;  // no more than a half turn per piece
+  }
+  if (fits || depth >= 40) {
+    out->push_back(prim);
+    return out->size() <= kMaxArcSteps;
+  }
+  const double tm = 0.5 * (t0 + t1);
+  return FitArcs(curve, t0, tm, tol, depth + 1, out) && FitArcs(curve, tm, t1, tol, depth + 1, out);
+}
+
+// A point of a NURBS curve by de Boor's algorithm in homogeneous coordinates: degree p, knots
+// U (non-decreasing, n + p + 1 of them), control points P with weights w (n of them).
+Vec DeBoor(int p, const std::vector<double>& U, const std::vector<Eigen::Vector3d>& Pw, double t) {
+  const int n = static_cast<int>(Pw.size());
+  int k = p;  // the span: U[k] <= t < U[k + 1], within [U[p], U[n]]
+  while (k < n - 1 && t >= U[static_cast<std::size_t>(k + 1)]) {
+    ++k;
+  }
+  std::vector<Eigen::Vector3d> d(static_cast<std::size_t>(p + 1));
+  for (int j = 0; j <= p; ++j) {
+    d[static_cast<std::size_t>(j)] = Pw[static_cast<std::size_t>(j + k - p)];
+  }
+  for (int r = 1; r <= p; ++r) {
+    for (int j = p; j >= r; --j) {
+      const double lo = U[static_cast<std::size_t>(j + k - p)];
+      const double hi = U[static_cast<std::size_t>(j + 1 + k - r)];
+      const double alpha = hi > lo ? (t - lo) / (hi - lo) : 0.0;
+      d[static_cast<std::size_t>(j)] = (1.0 - alpha) * d[static_cast<std::size_t>(j - 1)] +
+                                       alpha * d[static_cast<std::size_t>(j)];
+    }
+  }
+  const Eigen::Vector3d& h = d[static_cast<std::size_t>(p)];
+  return {h.x() / h.z(), h.y() / h.z()};
+}
+
+// A placement of a block: p -> origin + R(angle) * (diag(sx, sy) * (p - base)).
+struct Placement {
+  Eigen::Matrix2d linear = Eigen::Matrix2d::Identity();
+  Vec offset = Vec::Zero();
+  Vec Apply(const Vec& p) const { return linear * p + offset; }
+  Placement Then(const Placement& outer) const {  // this one, then `outer`
+    return {outer.linear * linear, outer.linear * offset + outer.offset};
+  }
+};
+
+// What one space holds: chains (each with its entity's layer) and references to blocks.
+struct Space {
+  std::vector<Chain> closed, open;
+  struct Reference {
+    std::string block, layer;
+    Placement placement;
+  };
+  std::vector<Reference> inserts;
+  Vec base = Vec::Zero();  // a block's base point
+};
+
+// Collects the drawn geometry from dxflib's callbacks: the ENTITIES section and every block.
 class Collector : public DL_CreationAdapter {
  public:
-  explicit Collector(const std::vector<std::string>& ignored_layer_prefixes)
-      : ignored_(ignored_layer_prefixes) {}
-  std::vector<Chain> closed, open;
-  std::map<std::string, std::size_t> rejected;  // SPLINE, ELLIPSE, 3D polylines and meshes
+  std::map<std::string, Space> blocks;
+  Space model;
+  std::map<std::string, std::size_t> rejected;  // 3D polylines and meshes, splines by fit points
   std::string bad;             // the first entity with impossible numbers, as a problem
   std::size_t degenerate = 0;  // LINEs of zero length, skipped
+  double fit_tolerance = 0.0;  // drawing units: ellipses and splines as arcs within it
 
-  void addBlock(const DL_BlockData&) override { Flush(), in_block_ = true; }
-  void endBlock() override { Flush(), in_block_ = false; }
+  void addBlock(const DL_BlockData& d) override {
+    Flush();
+    space_ = &blocks[d.name];
+    space_->base = Vec(d.bpx, d.bpy);
+  }
+  void endBlock() override { Flush(), space_ = &model; }
   // Not endSection: dxflib calls it at every group code 0, between a POLYLINE and its VERTEX.
   void endSequence() override { Flush(); }
   void endEntity() override {}
 
   void addLine(const DL_LineData& d) override {
-    if (Skip()) {
-      return;
-    }
+    Flush();
     if (!Finite({d.x1, d.y1, d.x2, d.y2}, "LINE")) {
       return;
     }
@@ -367,15 +466,12 @@ class Collector : public DL_CreationAdapter {
       ++degenerate;
       return;
     }
-    Chain c;
-    c.kind = "LINE";
+    Chain c = New("LINE");
     c.prims.push_back({Vec(d.x1, d.y1), Vec(d.x2, d.y2), 0.0});
-    open.push_back(std::move(c));
+    space_->open.push_back(std::move(c));
   }
   void addArc(const DL_ArcData& d) override {
-    if (Skip()) {
-      return;
-    }
+    Flush();
     if (!Finite({d.cx, d.cy, d.radius, d.angle1, d.angle2}, "ARC") || !Radius(d.radius, "ARC")) {
       return;
     }
@@ -394,13 +490,12 @@ class Collector : public DL_CreationAdapter {
       }
       return p;
     };
-    Chain ch;
-    ch.kind = "ARC";
+    Chain ch = New("ARC");
     const double sign = mirror ? -1.0 : 1.0;
     if (sweep >= 360.0 - 1e-9) {  // a full circle drawn as an ARC
       ch.prims.push_back({at(a1), at(a1 + 180.0), sign});
       ch.prims.push_back({at(a1 + 180.0), at(a1), sign});
-      closed.push_back(std::move(ch));
+      space_->closed.push_back(std::move(ch));
       return;
     }
     // Split beyond a half turn so that no bulge exceeds 1 (better conditioned centres).
@@ -409,12 +504,10 @@ class Collector : public DL_CreationAdapter {
       const double s0 = a1 + sweep * k / pieces, s1 = a1 + sweep * (k + 1) / pieces;
       ch.prims.push_back({at(s0), at(s1), sign * std::tan((s1 - s0) * kPi / 180.0 / 4.0)});
     }
-    open.push_back(std::move(ch));
+    space_->open.push_back(std::move(ch));
   }
   void addCircle(const DL_CircleData& d) override {
-    if (Skip()) {
-      return;
-    }
+    Flush();
     if (!Finite({d.cx, d.cy, d.radius}, "CIRCLE") || !Radius(d.radius, "CIRCLE")) {
       return;
     }
@@ -422,17 +515,77 @@ class Collector : public DL_CreationAdapter {
     if (Mirrored()) {
       c.x() = -c.x();
     }
-    Chain ch;
-    ch.kind = "CIRCLE";
+    Chain ch = New("CIRCLE");
     const Vec e(d.radius, 0.0);
     ch.prims.push_back({c + e, c - e, 1.0});
     ch.prims.push_back({c - e, c + e, 1.0});
-    closed.push_back(std::move(ch));
+    space_->closed.push_back(std::move(ch));
   }
-  void addPolyline(const DL_PolylineData& d) override {
-    if (Skip()) {
+  void addEllipse(const DL_EllipseData& d) override {
+    Flush();
+    if (!Finite({d.cx, d.cy, d.mx, d.my, d.ratio, d.angle1, d.angle2}, "ELLIPSE")) {
       return;
     }
+    const Vec c(d.cx, d.cy), major(d.mx, d.my);
+    if (!(major.norm() > 0.0) || !(d.ratio > 0.0) || d.ratio > 1.0 + 1e-9) {
+      if (bad.empty()) {
+        bad = "has an ELLIPSE with a major axis of length " + text::Significant(major.norm(), 6) +
+              " and an axis ratio of " + text::Significant(d.ratio, 6) +
+              " (must be positive, the ratio at most 1)";
+      }
+      return;
+    }
+    // The minor axis: extrusion x major, times the ratio (the arbitrary axis of a (0, 0, -1)
+    // extrusion turns the other way).
+    const Vec minor = (Mirrored() ? -1.0 : 1.0) * d.ratio * Vec(-major.y(), major.x());
+    double t0 = d.angle1, t1 = d.angle2;
+    while (t1 <= t0) {
+      t1 += 2 * kPi;
+    }
+    const bool full = t1 - t0 >= 2 * kPi - 1e-9;
+    if (full) {
+      t1 = t0 + 2 * kPi;
+    }
+    const auto curve = [&](double t) { return Vec(c + std::cos(t) * major + std::sin(t) * minor); };
+    Chain ch = New("ELLIPSE");
+    const int quarters = std::max(1, static_cast<int>(std::ceil((t1 - t0) / (kPi / 2) - 1e-9)));
+    for (int k = 0; k < quarters; ++k) {
+      const double s0 = t0 + (t1 - t0) * k / quarters, s1 = t0 + (t1 - t0) * (k + 1) / quarters;
+      if (!FitArcs(curve, s0, s1, fit_tolerance, 0, &ch.prims)) {
+        TooFine("ELLIPSE");
+        return;
+      }
+    }
+    if (full) {
+      ch.prims.back().b = ch.prims.front().a;
+    }
+    (full ? space_->closed : space_->open).push_back(std::move(ch));
+  }
+  void addSpline(const DL_SplineData& d) override {
+    Flush();
+    spline_ = true;
+    spline_degree_ = static_cast<int>(d.degree);
+    spline_closed_ = (d.flags & 1) != 0;
+    spline_mirror_ = Mirrored();
+    spline_layer_ = Layer();
+    knots_.clear();
+    control_.clear();
+    fit_points_ = 0;
+  }
+  void addKnot(const DL_KnotData& d) override {
+    if (spline_) {
+      knots_.push_back(d.k);
+    }
+  }
+  void addControlPoint(const DL_ControlPointData& d) override {
+    if (spline_) {
+      const double w = d.w > 0 ? d.w : 1.0;
+      control_.emplace_back(w * (spline_mirror_ ? -d.x : d.x), w * d.y, w);
+    }
+  }
+  void addFitPoint(const DL_FitPointData&) override { ++fit_points_; }
+  void addPolyline(const DL_PolylineData& d) override {
+    Flush();
     if (d.flags & (8 | 16 | 64)) {  // 3D polyline, polygon mesh, polyface mesh
       ++rejected["3D POLYLINE"];
       return;
@@ -440,6 +593,7 @@ class Collector : public DL_CreationAdapter {
     poly_ = true;
     poly_closed_ = (d.flags & 1) != 0;
     poly_mirror_ = Mirrored();
+    poly_layer_ = Layer();
     vertices_.clear();
   }
   void addVertex(const DL_VertexData& d) override {
@@ -451,18 +605,45 @@ class Collector : public DL_CreationAdapter {
     }
     vertices_.push_back({Vec(poly_mirror_ ? -d.x : d.x, d.y), poly_mirror_ ? -d.bulge : d.bulge});
   }
-  void addSpline(const DL_SplineData&) override { Reject("SPLINE"); }
-  void addEllipse(const DL_EllipseData&) override { Reject("ELLIPSE"); }
+  void addInsert(const DL_InsertData& d) override {
+    Flush();
+    if (!Finite({d.ipx, d.ipy, d.sx, d.sy, d.angle, d.colSp, d.rowSp}, "INSERT")) {
+      return;
+    }
+    const int cols = std::max(1, d.cols), rows = std::max(1, d.rows);
+    if (static_cast<long long>(cols) * rows > 10000) {
+      if (bad.empty()) {
+        bad = "has an INSERT of block '" + d.name + "' as an array of " + std::to_string(cols) +
+              " x " + std::to_string(rows) + " copies (at most 10000)";
+      }
+      return;
+    }
+    const double turn = d.angle * kPi / 180.0;
+    const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(turn).toRotationMatrix();
+    Vec origin(d.ipx, d.ipy);
+    Eigen::Matrix2d mirror = Eigen::Matrix2d::Identity();
+    if (Mirrored()) {
+      mirror(0, 0) = -1.0;
+    }
+    for (int r = 0; r < rows; ++r) {
+      for (int k = 0; k < cols; ++k) {
+        Placement p;
+        p.linear = mirror * rotation * Eigen::Vector2d(d.sx, d.sy).asDiagonal();
+        p.offset = mirror * (origin + rotation * Vec(k * d.colSp, r * d.rowSp));
+        space_->inserts.push_back({d.name, Layer(), p});
+      }
+    }
+  }
 
   // Other entities end a polyline too (LWPOLYLINE has no SEQEND).
   void addPoint(const DL_PointData&) override { Flush(); }
   void addText(const DL_TextData&) override { Flush(); }
   void addMText(const DL_MTextData&) override { Flush(); }
-  void addInsert(const DL_InsertData&) override { Flush(); }
   void addHatch(const DL_HatchData&) override { Flush(); }
   void addSolid(const DL_SolidData&) override { Flush(); }
 
   void Flush() {
+    FlushSpline();
     if (!poly_) {
       return;
     }
@@ -472,6 +653,7 @@ class Collector : public DL_CreationAdapter {
     }
     Chain c;
     c.kind = "POLYLINE";
+    c.layer = poly_layer_;
     for (std::size_t i = 0; i + 1 < vertices_.size(); ++i) {
       c.prims.push_back({vertices_[i].p, vertices_[i + 1].p, vertices_[i].bulge});
     }
@@ -480,9 +662,9 @@ class Collector : public DL_CreationAdapter {
       if (vertices_.back().p != vertices_.front().p) {
         c.prims.push_back({vertices_.back().p, vertices_.front().p, vertices_.back().bulge});
       }
-      closed.push_back(std::move(c));
+      space_->closed.push_back(std::move(c));
     } else {
-      open.push_back(std::move(c));
+      space_->open.push_back(std::move(c));
     }
   }
 
@@ -491,19 +673,68 @@ class Collector : public DL_CreationAdapter {
     Vec p;
     double bulge;
   };
-  // Ends any polyline; true for an entity not to be read (in a block, on an ignored layer).
-  bool Skip() {
-    Flush();
-    if (in_block_) {
-      return true;
+  std::string Layer() { return getAttributes().getLayer(); }
+  Chain New(const char* kind) {
+    Chain c;
+    c.kind = kind;
+    c.layer = Layer();
+    return c;
+  }
+  void FlushSpline() {
+    if (!spline_) {
+      return;
     }
-    const std::string layer = getAttributes().getLayer();
-    for (const std::string& prefix : ignored_) {
-      if (layer.rfind(prefix, 0) == 0) {
-        return true;
+    spline_ = false;
+    const int p = spline_degree_;
+    const std::size_t n = control_.size();
+    if (n == 0 && fit_points_ > 0) {
+      ++rejected["SPLINE by fit points only"];
+      return;
+    }
+    for (const Eigen::Vector3d& c : control_) {
+      if (!c.allFinite()) {
+        Finite({std::numeric_limits<double>::quiet_NaN()}, "SPLINE");
+        return;
       }
     }
-    return false;
+    if (p < 1 || p > 10 || n < static_cast<std::size_t>(p) + 1 ||
+        knots_.size() != n + static_cast<std::size_t>(p) + 1 ||
+        !std::is_sorted(knots_.begin(), knots_.end()) ||
+        !(knots_[n] > knots_[static_cast<std::size_t>(p)])) {
+      if (bad.empty()) {
+        bad = "has a SPLINE of degree " + std::to_string(p) + " with " + std::to_string(n) +
+              " control points and " + std::to_string(knots_.size()) +
+              " knots (needs at least degree + 1 control points, their number + degree + 1 "
+              "knots, non-decreasing)";
+      }
+      return;
+    }
+    Chain ch;
+    ch.kind = "SPLINE";
+    ch.layer = spline_layer_;
+    const auto curve = [&](double t) { return DeBoor(p, knots_, control_, t); };
+    // Span by span: the curve is a rational polynomial on each.
+    for (std::size_t k = static_cast<std::size_t>(p); k < n; ++k) {
+      if (knots_[k + 1] > knots_[k] &&
+          !FitArcs(curve, knots_[k], knots_[k + 1], fit_tolerance, 0, &ch.prims)) {
+        TooFine("SPLINE");
+        return;
+      }
+    }
+    const bool closes =
+        spline_closed_ || (ch.start() - ch.end()).norm() <= 1e-9 * std::max(1.0, ch.start().norm());
+    if (closes && ch.prims.size() > 1) {
+      ch.prims.back().b = ch.prims.front().a;
+      space_->closed.push_back(std::move(ch));
+    } else {
+      space_->open.push_back(std::move(ch));
+    }
+  }
+  void TooFine(const char* type) {
+    if (bad.empty()) {
+      bad = std::string("has an ") + type + " that needs more than " +
+            std::to_string(kMaxArcSteps) + " arcs at the chord tolerance";
+    }
   }
   bool Finite(std::initializer_list<double> values, const char* type) {
     for (const double v : values) {
@@ -526,22 +757,84 @@ class Collector : public DL_CreationAdapter {
     }
     return false;
   }
-  void Reject(const char* type) {
-    if (!Skip()) {
-      ++rejected[type];
-    }
-  }
   // The entity's OCS: an extrusion of (0, 0, -1) mirrors x (the arbitrary axis algorithm).
   bool Mirrored() {
     const double* dir = getExtrusion()->getDirection();
     return dir[2] < 0.0;
   }
 
-  const std::vector<std::string>& ignored_;
-  bool in_block_ = false;
+  Space* space_ = &model;
   bool poly_ = false, poly_closed_ = false, poly_mirror_ = false;
+  std::string poly_layer_;
   std::vector<Vertex> vertices_;
+  bool spline_ = false, spline_closed_ = false, spline_mirror_ = false;
+  int spline_degree_ = 0;
+  std::string spline_layer_;
+  std::vector<double> knots_;
+  std::vector<Eigen::Vector3d> control_;  // (w x, w y, w)
+  std::size_t fit_points_ = 0;
 };
+
+// A chain moved by a placement; false when the placement scales unevenly and the chain has
+// arcs (they would become ellipses).
+bool Place(const Placement& p, Chain* c) {
+  const double det = p.linear.determinant();
+  const Eigen::Matrix2d gram = p.linear.transpose() * p.linear;
+  const bool conformal = std::abs(gram(0, 0) - gram(1, 1)) <= 1e-9 * gram.trace() &&
+                         std::abs(gram(0, 1)) <= 1e-9 * gram.trace();
+  for (Prim& prim : c->prims) {
+    if (prim.bulge != 0.0 && !conformal) {
+      return false;
+    }
+    prim.a = p.Apply(prim.a);
+    prim.b = p.Apply(prim.b);
+    if (det < 0) {
+      prim.bulge = -prim.bulge;  // a mirror turns every arc the other way
+    }
+  }
+  return true;
+}
+
+// Every chain of `space` and of the blocks it inserts (recursively), placed in the model: a
+// block's entities on layer "0" take the INSERT's layer. Throws for an unknown block, nesting
+// deeper than 16 (a block that inserts itself), more than kMaxVertices pieces, and arcs in a
+// block inserted with unequal x and y scales.
+void Expand(const std::map<std::string, Space>& blocks, const Space& space,
+            const Placement& placement, const std::string& layer, int depth,
+            const std::string& source, Space* out) {
+  const auto take = [&](const std::vector<Chain>& from, std::vector<Chain>* to) {
+    for (Chain c : from) {
+      if (!Place(placement, &c)) {
+        Fail(source,
+             "a block with arcs is inserted with different x and y scales (explode "
+             "it in CAD first)");
+      }
+      if (!layer.empty() && c.layer == "0") {
+        c.layer = layer;
+      }
+      to->push_back(std::move(c));
+      if (to->size() > kMaxVertices) {
+        Fail(source, "inserts more than " + std::to_string(kMaxVertices) + " curves");
+      }
+    }
+  };
+  take(space.closed, &out->closed);
+  take(space.open, &out->open);
+  for (const Space::Reference& ref : space.inserts) {
+    const auto found = blocks.find(ref.block);
+    if (found == blocks.end()) {
+      Fail(source, "has an INSERT of block '" + ref.block + "', which is not defined");
+    }
+    if (depth >= 16) {
+      Fail(source,
+           "has blocks inserted more than 16 deep (does block '" + ref.block + "' insert itself?)");
+    }
+    Placement to_block;
+    to_block.offset = -found->second.base;
+    Expand(blocks, found->second, to_block.Then(ref.placement).Then(placement),
+           ref.layer == "0" && !layer.empty() ? layer : ref.layer, depth + 1, source, out);
+  }
+}
 
 // Joins open chains end to end (ends within `tol`) into closed chains; throws for a chain that
 // does not close.
@@ -622,6 +915,38 @@ void JoinChains(std::vector<Chain> open, double tol, double scale, const std::st
   }
 }
 
+constexpr const char* kSupported[] = {"LWPOLYLINE", "POLYLINE", "LINE",   "ARC",
+                                      "CIRCLE",     "ELLIPSE",  "SPLINE", "INSERT"};
+constexpr const char* kSupportedList =
+    "LWPOLYLINE, POLYLINE, LINE, ARC, CIRCLE, ELLIPSE, SPLINE and INSERTs of blocks of them";
+
+// DXF layer names are compared without case.
+std::string Upper(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::toupper(ch)); });
+  return s;
+}
+
+// A drawing with its face on a layer named FACE: a holdfast layout (layout.dxf).
+bool IsLayoutDrawing(const Space& drawn) {
+  const auto on_face = [](const Chain& c) { return Upper(c.layer) == "FACE"; };
+  return std::any_of(drawn.closed.begin(), drawn.closed.end(), on_face) ||
+         std::any_of(drawn.open.begin(), drawn.open.end(), on_face);
+}
+
+// The exact curve of a loop (m), when it has arcs; the polygon says the rest.
+std::optional<CurvedRing> CurveOf(const Chain& c, double scale) {
+  if (std::all_of(c.prims.begin(), c.prims.end(), [](const Prim& p) { return p.bulge == 0.0; })) {
+    return std::nullopt;
+  }
+  CurvedRing ring;
+  for (const Prim& p : c.prims) {
+    ring.points.push_back(scale * p.a);
+    ring.bulges.push_back(p.bulge);
+  }
+  return ring;
+}
+
 }  // namespace
 }  // namespace detail
 
@@ -665,7 +990,10 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
     throw std::invalid_argument("ParseDxfFace: scale must be positive and finite");
   }
 
-  Collector collector(options.ignored_layer_prefixes);
+  Collector collector;
+  // Ellipses and splines become arcs within a quarter of the chord tolerance; the polygon of
+  // those arcs then keeps to the material side within the tolerance (Polygonise).
+  collector.fit_tolerance = 0.25 * options.chord_tolerance / out.scale;
   {
     std::istringstream in(text);
     DL_Dxf dxf;
@@ -686,11 +1014,8 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
     for (const auto& [type, n] : collector.rejected) {
       list += (list.empty() ? "" : ", ") + std::to_string(n) + " " + type;
     }
-    Fail(source, "has unsupported curves: " + list +
-                     " (convert them to polylines; supported: LWPOLYLINE, POLYLINE, LINE, ARC, "
-                     "CIRCLE)");
+    Fail(source, "has unsupported curves: " + list + " (supported: " + kSupportedList + ")");
   }
-  static const char* const kSupported[] = {"LWPOLYLINE", "POLYLINE", "LINE", "ARC", "CIRCLE"};
   std::string ignored;
   std::size_t supported = 0;
   for (const auto& [type, n] : scan.entities) {
@@ -698,19 +1023,55 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
       supported += n;
       continue;
     }
+    if (type == "ATTRIB" || type == "SEQEND") {
+      continue;  // an INSERT's attributes: part of it
+    }
     ignored += (ignored.empty() ? "" : ", ") + std::to_string(n) + " " + type;
   }
   if (supported == 0) {
-    Fail(source, "has no supported entities: found " + ignored +
-                     " (supported: LWPOLYLINE, POLYLINE, LINE, ARC, CIRCLE)");
+    Fail(source,
+         "has no supported entities: found " + ignored + " (supported: " + kSupportedList + ")");
   }
-  if (!ignored.empty()) {
+  // The model space with every INSERT expanded, less the ignored layers.
+  Space drawn;
+  Expand(collector.blocks, collector.model, Placement{}, "", 0, source, &drawn);
+  const auto keep = [&](std::vector<Chain>* chains) {
+    std::erase_if(*chains, [&](const Chain& c) {
+      return std::any_of(options.ignored_layer_prefixes.begin(),
+                         options.ignored_layer_prefixes.end(),
+                         [&](const std::string& prefix) { return c.layer.rfind(prefix, 0) == 0; });
+    });
+  };
+  keep(&drawn.closed);
+  keep(&drawn.open);
+  // A holdfast layout drawing (a FACE layer): its FACE and HOLES layers are the face, KEEP_OUT
+  // and ENVELOPE the keep-outs and the envelope; the cups and marks on the other layers are not
+  // the part.
+  std::vector<Chain> keep_out_chains[2], envelope_chains[2];  // closed, open
+  if (IsLayoutDrawing(drawn)) {
+    out.layout_layers = true;
+    for (const bool closed : {true, false}) {
+      std::vector<Chain>& all = closed ? drawn.closed : drawn.open;
+      std::vector<Chain> face_chains;
+      for (Chain& c : all) {
+        const std::string layer = Upper(c.layer);
+        if (layer == "FACE" || layer == "HOLES") {
+          face_chains.push_back(std::move(c));
+        } else if (layer == "KEEP_OUT") {
+          keep_out_chains[closed ? 0 : 1].push_back(std::move(c));
+        } else if (layer == "ENVELOPE") {
+          envelope_chains[closed ? 0 : 1].push_back(std::move(c));
+        }
+      }
+      all = std::move(face_chains);
+    }
+  } else if (!ignored.empty()) {
     out.warnings.push_back(source + ": ignored entities: " + ignored);
   }
 
   const double tol = options.join_tolerance / out.scale;
-  std::vector<Chain> loops = std::move(collector.closed);
-  JoinChains(std::move(collector.open), tol, out.scale, source, &loops);
+  std::vector<Chain> loops = std::move(drawn.closed);
+  JoinChains(std::move(drawn.open), tol, out.scale, source, &loops);
   const std::string truncated = scan.has_eof ? "" : " (no EOF marker: is the file truncated?)";
   if (loops.empty()) {
     Fail(source, "has no closed loop" + truncated);
@@ -741,6 +1102,7 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   if (!Polygonise(loops[outer], chord, &vertices, &face.outer)) {
     too_many();
   }
+  face.outer_curve = CurveOf(loops[outer], out.scale);
   std::vector<std::string> names{"outline (loop starting at " + At(loops[outer].start()) + ")"};
   std::size_t outside = 0;
   std::optional<Vec> first_outside;
@@ -770,7 +1132,36 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
     if (!Polygonise(loops[i], chord, &vertices, &face.holes.emplace_back())) {
       too_many();
     }
+    face.hole_curves.push_back(CurveOf(loops[i], out.scale));
     names.push_back("hole (loop starting at " + At(loops[i].start()) + ")");
+  }
+  if (std::none_of(face.hole_curves.begin(), face.hole_curves.end(),
+                   [](const auto& c) { return c.has_value(); })) {
+    face.hole_curves.clear();
+  }
+  // A layout's keep-outs (polygons that hold the drawn region: a hole's side) and envelope
+  // (inside the drawn one: an outline's side).
+  for (const bool envelope : {false, true}) {
+    std::vector<Chain> rings = std::move(envelope ? envelope_chains[0] : keep_out_chains[0]);
+    JoinChains(std::move(envelope ? envelope_chains[1] : keep_out_chains[1]), tol, out.scale,
+               source, &rings);
+    if (envelope && rings.size() > 1) {
+      Fail(source, "layer ENVELOPE has " + std::to_string(rings.size()) +
+                       " closed loops: a gripper has one envelope");
+    }
+    for (Chain& c : rings) {
+      if ((ChainArea(c) > 0) != envelope) {
+        c.Reverse();
+      }
+      Ring ring;
+      if (!Polygonise(c, chord, &vertices, &ring)) {
+        too_many();
+      }
+      for (Vec& p : ring) {
+        p *= out.scale;
+      }
+      (envelope ? face.envelope : face.keep_outs.emplace_back()) = std::move(ring);
+    }
   }
   if (outside > 0 && !options.subtract_holes) {
     Fail(source, std::to_string(outside) + " closed loop" + (outside == 1 ? " lies" : "s lie") +
@@ -829,6 +1220,8 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
                              " (" + text::Significant(m.area * 1e6, 6) + " mm^2)");
       out.discarded_area = m.total_area - m.area;
       m.largest.source = source;
+      m.largest.keep_outs = std::move(face.keep_outs);
+      m.largest.envelope = std::move(face.envelope);
       face = std::move(m.largest);
       // Where a cut reached the edge at a point: 1 um apart, far below any cup's margin.
       SeparatePinches(&face, 1e-6);
@@ -869,6 +1262,15 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
                 problem.substr(close + 1);
     }
     Fail(source, name_of(check.field) + ": " + problem);
+  }
+  if (!face.envelope.empty()) {
+    Face envelope;
+    envelope.outer = face.envelope;
+    const FaceCheck e = ValidateFace(&envelope, check_options);
+    if (!e.ok()) {
+      Fail(source, "layer ENVELOPE: " + e.problem);
+    }
+    face.envelope = envelope.outer;
   }
   return out;
 }

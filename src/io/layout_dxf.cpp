@@ -1,30 +1,19 @@
 #include "holdfast/io/layout_dxf.h"
 
-#include <dxflib/dl_dxf.h>
-#include <dxflib/dl_writer_ascii.h>
-#include <unistd.h>
-
-#include <atomic>
-#include <cerrno>
+#include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <memory>
 #include <numbers>
-#include <sstream>
-#include <stdexcept>
 #include <string>
-#include <system_error>
 
 #include "io/atomic_file.h"
+#include "io/dxf_writer.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 namespace {
 
 constexpr double kMm = 1000.0;  // mm per m
-const char* const kLayers[] = {"FACE", "HOLES",     "KEEP_OUT", "ENVELOPE",
-                               "LIPS", "FOOTPRINT", "CENTRES",  "LABELS"};
-const int kColours[] = {7, 1, 6, 4, 5, 3, 2, 2};
+constexpr double kPi = std::numbers::pi;
 
 // A closed polyline in mm: vertex i starts an edge with bulge[i] (0 straight, tan(sweep/4) arc).
 struct Polyline {
@@ -107,159 +96,143 @@ Polyline FootprintPolyline(const Lip& lip, double rim) {
   return p;
 }
 
-// Colour, width and line type from the layer (DXF colour 256 is BYLAYER, width -1 too).
-DL_Attributes ByLayer(const std::string& layer) {
-  return DL_Attributes(layer, 256, -1, "BYLAYER", 1.0);
-}
-
-void WriteRing(DL_Dxf& dxf, DL_WriterA& dw, const Polyline& p, const std::string& layer) {
-  const DL_Attributes attributes = ByLayer(layer);
-  dxf.writePolyline(dw, DL_PolylineData(static_cast<int>(p.points.size()), 0, 0, 1), attributes);
-  for (std::size_t i = 0; i < p.points.size(); ++i) {
-    dxf.writeVertex(dw, DL_VertexData(p.points[i].x(), p.points[i].y(), 0.0, p.bulges[i]));
+// A closed polyline in mm, or a CIRCLE when it is one full circle (two half-turn arcs about one
+// centre).
+void DrawLoop(dxf::Entities& e, const std::string& layer, const Polyline& p) {
+  if (p.points.size() == 2 && std::abs(std::abs(p.bulges[0]) - 1.0) < 1e-12 &&
+      std::abs(p.bulges[1] - p.bulges[0]) < 1e-12) {
+    const Eigen::Vector2d c = 0.5 * (p.points[0] + p.points[1]);
+    e.Circle(layer, c, 0.5 * (p.points[1] - p.points[0]).norm());
+    return;
   }
-  dxf.writePolylineEnd(dw);
+  e.ClosedPolyline(layer, p.points, p.bulges);
 }
 
-void WriteRing(DL_Dxf& dxf, DL_WriterA& dw, const Ring& ring, const std::string& layer) {
+Polyline FromCurve(const CurvedRing& ring) {
   Polyline p;
-  for (const Eigen::Vector2d& v : ring) {
-    p.Add(v, 0.0);
+  for (std::size_t i = 0; i < ring.points.size(); ++i) {
+    p.Add(ring.points[i], ring.bulges[i]);
   }
-  WriteRing(dxf, dw, p, layer);
+  return p;
 }
 
-void WriteCircle(DL_Dxf& dxf, DL_WriterA& dw, const Eigen::Vector2d& c_m, double r_m,
-                 const std::string& layer) {
-  dxf.writeCircle(dw, DL_CircleData(kMm * c_m.x(), kMm * c_m.y(), 0.0, kMm * r_m), ByLayer(layer));
+Polyline Moved(Polyline p, const Eigen::Vector2d& by_mm) {
+  for (Eigen::Vector2d& v : p.points) {
+    v -= by_mm;
+  }
+  return p;
 }
 
-void WriteDrawing(DL_Dxf& dxf, DL_WriterA& dw, const Face* face, const std::vector<Cup>& cups) {
-  dxf.writeHeader(dw);
-  dw.dxfString(9, "$INSUNITS");
-  dw.dxfInt(70, 4);  // millimetres
-  dw.dxfString(9, "$MEASUREMENT");
-  dw.dxfInt(70, 1);  // metric
-  dw.sectionEnd();
-
-  dw.sectionTables();
-  dxf.writeVPort(dw);
-  dw.tableLinetypes(3);
-  dxf.writeLinetype(dw, DL_LinetypeData("BYBLOCK", "", 0, 0, 0.0));
-  dxf.writeLinetype(dw, DL_LinetypeData("BYLAYER", "", 0, 0, 0.0));
-  dxf.writeLinetype(dw, DL_LinetypeData("CONTINUOUS", "Continuous", 0, 0, 0.0));
-  dw.tableEnd();
-  constexpr int kLayerCount = static_cast<int>(std::size(kLayers));
-  dw.tableLayers(kLayerCount + 1);
-  dxf.writeLayer(dw, DL_LayerData("0", 0), DL_Attributes("", 7, -3, "CONTINUOUS", 1.0));
-  for (int i = 0; i < kLayerCount; ++i) {
-    dxf.writeLayer(dw, DL_LayerData(kLayers[i], 0),
-                   DL_Attributes("", kColours[i], -3, "CONTINUOUS", 1.0));
-  }
-  dw.tableEnd();
-  dw.tableStyle(1);
-  dxf.writeStyle(dw, DL_StyleData("standard", 0, 0.0, 1.0, 0.0, 0, 2.5, "txt", ""));
-  dw.tableEnd();
-  dxf.writeView(dw);
-  dxf.writeUcs(dw);
-  dw.tableAppid(1);
-  dxf.writeAppid(dw, "ACAD");
-  dw.tableEnd();
-  dxf.writeDimStyle(dw, 1, 1, 1, 1, 1);
-  dxf.writeBlockRecord(dw);
-  dw.tableEnd();
-  dw.sectionEnd();
-
-  dw.sectionBlocks();
-  for (const char* name : {"*Model_Space", "*Paper_Space", "*Paper_Space0"}) {
-    dxf.writeBlock(dw, DL_BlockData(name, 0, 0.0, 0.0, 0.0));
-    dxf.writeEndBlock(dw, name);
-  }
-  dw.sectionEnd();
-
-  dw.sectionEntities();
-  if (face != nullptr) {
-    WriteRing(dxf, dw, face->outer, "FACE");
-    for (const Ring& hole : face->holes) {
-      WriteRing(dxf, dw, hole, "HOLES");
-    }
-    for (const Ring& k : face->keep_outs) {
-      WriteRing(dxf, dw, k, "KEEP_OUT");
-    }
-    if (face->envelope.size() >= 3) {
-      WriteRing(dxf, dw, face->envelope, "ENVELOPE");
+// The largest ISO 3098 lettering height (mm) not above 1.5 % of `size_mm`, at least 1.8 mm.
+double TextHeight(double size_mm) {
+  static const double kHeights[] = {1.8, 2.5, 3.5, 5, 7, 10, 14, 20, 28, 40, 56, 80, 112, 160};
+  double h = kHeights[0];
+  for (const double k : kHeights) {
+    if (k <= 0.015 * size_mm) {
+      h = k;
     }
   }
-  for (std::size_t i = 0; i < cups.size(); ++i) {
-    const Cup& cup = cups[i];
-    const Lip& lip = cup.lip;
-    if (IsFullCircle(lip)) {
-      WriteCircle(dxf, dw, lip.pieces()[0].center, lip.pieces()[0].radius, "LIPS");
-      if (cup.rim > 0) {
-        WriteCircle(dxf, dw, lip.pieces()[0].center, lip.pieces()[0].radius + cup.rim, "FOOTPRINT");
-      }
-    } else {
-      WriteRing(dxf, dw, LipPolyline(lip), "LIPS");
-      if (cup.rim > 0) {
-        WriteRing(dxf, dw, FootprintPolyline(lip, cup.rim), "FOOTPRINT");
-      }
-    }
-    const Eigen::Vector2d c = kMm * lip.center();
-    const double arm = kMm * 0.25 * lip.Radius();
-    const DL_Attributes centres = ByLayer("CENTRES");
-    dxf.writeLine(dw, DL_LineData(c.x() - arm, c.y(), 0.0, c.x() + arm, c.y(), 0.0), centres);
-    dxf.writeLine(dw, DL_LineData(c.x(), c.y() - arm, 0.0, c.x(), c.y() + arm, 0.0), centres);
-    const std::string label = cup.name.empty() ? "cup " + std::to_string(i) : cup.name;
-    const double height = arm;
-    dxf.writeText(dw,
-                  DL_TextData(c.x() + 0.2 * arm, c.y() + 0.2 * arm, 0.0, 0.0, 0.0, 0.0, height, 1.0,
-                              0, 0, 0, label, "standard", 0.0),
-                  ByLayer("LABELS"));
-  }
-  dw.sectionEnd();
+  return h;
+}
 
-  dxf.writeObjects(dw);
-  dxf.writeObjectsEnd(dw);
-  dw.dxfEOF();
+// A mark: a circle of radius `r` with a cross through it, and its name beside it (mm).
+void Mark(dxf::Entities& e, const Eigen::Vector2d& at, double r, const std::string& name,
+          double height) {
+  e.Circle("MARKS", at, r);
+  e.Line("MARKS", at - Eigen::Vector2d(1.5 * r, 0), at + Eigen::Vector2d(1.5 * r, 0));
+  e.Line("MARKS", at - Eigen::Vector2d(0, 1.5 * r), at + Eigen::Vector2d(0, 1.5 * r));
+  e.Text("MARKS", at + Eigen::Vector2d(1.7 * r, 0.3 * r), height, name);
 }
 
 }  // namespace
 
-void WriteLayoutDxf(const std::filesystem::path& file, const Face* face,
-                    const std::vector<Cup>& cups) {
-  namespace fs = std::filesystem;
-  static std::atomic<unsigned> counter{0};
-  // dxflib writes to a file name: draw into a scratch file beside the target, read it back and
-  // hand the bytes to WriteFileAtomically, so that the target is either complete or untouched.
-  fs::path scratch = file;
-  scratch += ".dxflib" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  struct Remove {
-    fs::path path;
-    ~Remove() {
-      std::error_code ignored;
-      fs::remove(path, ignored);
-    }
-  } remove{scratch};
-  std::string bytes;
-  {
-    DL_Dxf dxf;
-    std::unique_ptr<DL_WriterA> dw(dxf.out(scratch.string().c_str(), DL_Codes::AC1015));
-    if (dw == nullptr || dw->openFailed()) {
-      throw std::runtime_error("cannot write '" + file.string() + "': " + std::strerror(errno));
-    }
-    WriteDrawing(dxf, *dw, face, cups);
-    dw->close();
+std::string LayoutDxfText(const LayoutDrawing& drawing) {
+  dxf::Document doc({{"0", 7},
+                     {"FACE", 7},
+                     {"HOLES", 8},
+                     {"KEEP_OUT", 6},
+                     {"ENVELOPE", 5},
+                     {"LIPS", 1},
+                     {"FOOTPRINT", 94},
+                     {"CENTRES", 8},
+                     {"LABELS", 7},
+                     {"MARKS", 30}});
+  dxf::Entities& model = doc.model();
+  const Face* face = drawing.face;
+  // The drawing's size, for the lettering: the face's box, or the cups' when there is none.
+  Eigen::AlignedBox2d box;
+  if (face != nullptr) {
+    box = BoundingBox(*face);
   }
-  {
-    std::ifstream in(scratch, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (!in) {
-      throw std::runtime_error("cannot write '" + file.string() + "': scratch file lost");
-    }
-    bytes = text.str();
+  for (const Cup& cup : drawing.cups) {
+    box.extend(cup.lip.BoundingBox());
   }
-  WriteFileAtomically(file, bytes);
+  const double height = TextHeight(box.isEmpty() ? 0.0 : kMm * box.sizes().maxCoeff());
+  if (face != nullptr) {
+    DrawLoop(model, "FACE", FromCurve(OuterCurve(*face)));
+    for (std::size_t i = 0; i < face->holes.size(); ++i) {
+      DrawLoop(model, "HOLES", FromCurve(HoleCurve(*face, i)));
+    }
+    for (const Ring& k : face->keep_outs) {
+      DrawLoop(model, "KEEP_OUT", FromCurve(Straight(k)));
+    }
+    if (face->envelope.size() >= 3) {
+      DrawLoop(model, "ENVELOPE", FromCurve(Straight(face->envelope)));
+    }
+  }
+  for (std::size_t i = 0; i < drawing.cups.size(); ++i) {
+    const Cup& cup = drawing.cups[i];
+    const Lip& lip = cup.lip;
+    const Eigen::Vector2d c = kMm * lip.center();
+    const std::string block = "CUP_" + std::to_string(i);
+    dxf::Entities& b = doc.Block(block);
+    double outer = kMm * (lip.Radius() + cup.rim);  // mm: the footprint's reach from c
+    if (IsFullCircle(lip)) {
+      const Eigen::Vector2d at = kMm * lip.pieces()[0].center - c;
+      const double r = kMm * lip.pieces()[0].radius;
+      b.Circle("LIPS", at, r);
+      if (cup.rim > 0) {
+        b.Circle("FOOTPRINT", at, r + kMm * cup.rim);
+      }
+      outer = at.norm() + r + kMm * cup.rim;
+    } else {
+      DrawLoop(b, "LIPS", Moved(LipPolyline(lip), c));
+      if (cup.rim > 0) {
+        DrawLoop(b, "FOOTPRINT", Moved(FootprintPolyline(lip, cup.rim), c));
+      }
+    }
+    const double arm = kMm * 0.25 * lip.Radius();
+    b.Line("CENTRES", {-arm, 0.0}, {arm, 0.0});
+    b.Line("CENTRES", {0.0, -arm}, {0.0, arm});
+    // The name beside the footprint, to its upper right; the data hidden below it.
+    const Eigen::Vector2d label(0.75 * outer + 0.3 * height, 0.75 * outer);
+    b.AttributeDefinition("LABELS", label, height, "NAME", true);
+    int row = 1;
+    for (const char* tag : {"TYPE", "PART_NO", "X_MM", "Y_MM"}) {
+      b.AttributeDefinition("LABELS", label - Eigen::Vector2d(0, 1.5 * height * row++), height, tag,
+                            false);
+    }
+    const CupTag tag = i < drawing.tags.size() ? drawing.tags[i] : CupTag{};
+    model.Insert("LIPS", block, c, 0.0,
+                 {{"NAME", cup.name.empty() ? "cup " + std::to_string(i) : cup.name},
+                  {"TYPE", tag.type.empty() ? cup.catalog_id : tag.type},
+                  {"PART_NO", tag.part_number},
+                  {"X_MM", text::Fixed(c.x(), 2)},
+                  {"Y_MM", text::Fixed(c.y(), 2)}});
+  }
+  const double mark = 0.6 * height;
+  Mark(model, Eigen::Vector2d::Zero(), mark, "DATUM", height);
+  if (drawing.com) {
+    Mark(model, kMm * *drawing.com, mark, "COM", height);
+  }
+  if (drawing.tcp) {
+    Mark(model, kMm * *drawing.tcp, mark, "TCP", height);
+  }
+  return doc.Write();
+}
+
+void WriteLayoutDxf(const std::filesystem::path& file, const LayoutDrawing& drawing) {
+  WriteFileAtomically(file, LayoutDxfText(drawing));
 }
 
 }  // namespace holdfast

@@ -218,7 +218,13 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
     WriteFileAtomically(out_dir / "layout.json",
                         LayoutJson(inst, run, design && design->best() ? design->best()->type : 0));
     written.push_back(out_dir / "layout.json");
-    WriteLayoutDxf(out_dir / "layout.dxf", inst.face ? &*inst.face : nullptr, run.cups);
+    LayoutDrawing drawing;
+    drawing.face = inst.face ? &*inst.face : nullptr;
+    drawing.cups = run.cups;
+    if (inst.has_part) {
+      drawing.com = inst.part.com.head<2>();
+    }
+    WriteLayoutDxf(out_dir / "layout.dxf", drawing);
     written.push_back(out_dir / "layout.dxf");
     const WorstCase w = FindWorst(results);
     const Gripper gripper(run.cups, inst.p_atm);

@@ -87,7 +87,9 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
   design.angle_step = inst.optimize->angle_step;
   design.user_cups = inst.cups;
   Face face = *inst.face;
-  face.envelope = inst.optimize->envelope;
+  if (!inst.optimize->envelope.empty()) {  // else the face's own (a layout drawing's ENVELOPE)
+    face.envelope = inst.optimize->envelope;
+  }
 
   PartRun part;
   part.design = DesignLayout(face, inst.optimize->types, inst.p_atm, inst.loads, inst.hold,

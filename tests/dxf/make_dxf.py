@@ -81,6 +81,41 @@ def spline():
     return out
 
 
+def ellipse(c, major, ratio, t0=0.0, t1=2 * math.pi):
+    return ["0", "ELLIPSE", "8", "0", "10", repr(float(c[0])), "20", repr(float(c[1])), "30", "0.0",
+            "11", repr(float(major[0])), "21", repr(float(major[1])), "31", "0.0",
+            "40", repr(float(ratio)), "41", repr(float(t0)), "42", repr(float(t1))]
+
+
+def nurbs(degree, knots, points, weights, flags=8):
+    out = ["0", "SPLINE", "8", "0", "70", str(flags), "71", str(degree), "72", str(len(knots)),
+           "73", str(len(points)), "74", "0"]
+    for k in knots:
+        out += ["40", repr(float(k))]
+    for w in weights:
+        out += ["41", repr(float(w))]
+    for x, y in points:
+        out += ["10", repr(float(x)), "20", repr(float(y)), "30", "0.0"]
+    return out
+
+
+def insert(name, p, sx=1.0, sy=1.0, angle=0.0):
+    return ["0", "INSERT", "8", "0", "2", name, "10", repr(float(p[0])), "20", repr(float(p[1])),
+            "30", "0.0", "41", repr(float(sx)), "42", repr(float(sy)), "43", "1.0",
+            "50", repr(float(angle))]
+
+
+def blocks(*defs):
+    out = ["0", "SECTION", "2", "BLOCKS"]
+    for name, base, items in defs:
+        out += ["0", "BLOCK", "8", "0", "2", name, "70", "0", "10", repr(float(base[0])),
+                "20", repr(float(base[1])), "30", "0.0", "3", name]
+        for it in items:
+            out += it
+        out += ["0", "ENDBLK", "8", "0"]
+    return out + ["0", "ENDSEC"]
+
+
 def write(name, groups):
     with open(name, "w", newline="\n") as f:
         f.write("\n".join(groups + ["0", "EOF"]) + "\n")
@@ -124,7 +159,47 @@ write("open_loop.dxf", header(4) + entities(
 # Nothing drawn but annotation.
 write("unsupported_only.dxf", header(4) + entities(text((0, 0), "PART 12"), point((5, 5))))
 
-# An outline plus a SPLINE (not supported: it must be converted to a polyline).
+# A 200 x 100 mm plate with corners rounded to 10 mm (bulge tan(22.5 deg) on each quarter arc)
+# and a round hole of radius 15 mm at (60, 50).
+q = math.tan(math.pi / 8)
+write("rounded_plate_round_hole.dxf", header(4) + entities(
+    lwpolyline([(10, 0), (190, 0), (200, 10), (200, 90), (190, 100), (10, 100), (0, 90), (0, 10)],
+               bulges=[0, q, 0, q, 0, q, 0, q]),
+    circle((60, 50), 15)))
+
+# An ELLIPSE outline (semi-axes 100 and 50 mm, the major axis towards (60, 80)) with a hole
+# made of two elliptical arcs (semi-axes 20 and 10 mm about (-30, 0), the major axis along x,
+# one half each).
+write("ellipse_plate.dxf", header(4) + entities(
+    ellipse((0, 0), (60, 80), 0.5),
+    ellipse((-30, 0), (20, 0), 0.5, 0.0, math.pi),
+    ellipse((-30, 0), (20, 0), 0.5, math.pi, 2 * math.pi)))
+
+# A rational quadratic SPLINE that is exactly a circle of radius 50 mm about (100, 100): nine
+# control points on the square around it, weights 1 and sqrt(2)/2, knots doubled at quarters.
+r, cx, cy, w = 50.0, 100.0, 100.0, math.sqrt(0.5)
+write("nurbs_circle.dxf", header(4) + entities(nurbs(
+    2, [0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1],
+    [(cx + r, cy), (cx + r, cy + r), (cx, cy + r), (cx - r, cy + r), (cx - r, cy),
+     (cx - r, cy - r), (cx, cy - r), (cx + r, cy - r), (cx + r, cy)],
+    [1, w, 1, w, 1, w, 1, w, 1])))
+
+# Blocks: PLATE (base point (5, 5)) is a 40 x 20 rectangle from the origin with block HOLE (a
+# circle of radius 4 about its origin) inserted at (10, 10); the model inserts PLATE at
+# (100, 50), scaled 2, turned 30 degrees. The part: an 80 x 40 mm plate with a hole of radius
+# 8 mm at (100, 50) + R(30 deg) (10, 10).
+write("inserted_plate.dxf", header(4) + blocks(
+    ("HOLE", (0, 0), [circle((0, 0), 4)]),
+    ("PLATE", (5, 5), [lwpolyline([(0, 0), (40, 0), (40, 20), (0, 20)]), insert("HOLE", (10, 10))]),
+) + entities(insert("PLATE", (100, 50), 2.0, 2.0, 30.0)))
+
+# The same, mirrored: x scale -2. The hole at (100, 50) + R(30 deg) (-10, 10).
+write("inserted_plate_mirrored.dxf", header(4) + blocks(
+    ("HOLE", (0, 0), [circle((0, 0), 4)]),
+    ("PLATE", (5, 5), [lwpolyline([(0, 0), (40, 0), (40, 20), (0, 20)]), insert("HOLE", (10, 10))]),
+) + entities(insert("PLATE", (100, 50), -2.0, 2.0, 30.0)))
+
+# An outline plus an open SPLINE inside it: a loop that does not close.
 write("spline.dxf", header(4) + entities(
     lwpolyline([(0, 0), (100, 0), (100, 100), (0, 100)]), spline()))
 
