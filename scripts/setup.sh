@@ -21,6 +21,7 @@ packages=(
   llvm-14                # llvm-symbolizer: source lines in sanitizer and fuzzer reports
   libfmt-dev             # {fmt}: every number written in text (src/text/number_text.h)
   python3-ezdxf          # tests: the independent DXF reader and audit (tests/tools/audit_dxf.py)
+  librecad               # tests: a CAD program opens and prints layout.dxf (tests/tools/librecad_print.py)
   clang-format-14        # the layout check in .ci/run (scripts/check_style.sh)
   clang-tidy-14          # the static checks in .ci/run (scripts/check_style.sh)
 )

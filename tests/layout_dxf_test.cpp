@@ -478,6 +478,28 @@ TEST_F(LayoutDxfTest, TheOptimizedLayoutOfABundledInstanceIsCleanAndReadsBack) {
   EXPECT_EQ(back.face.keep_outs.size(), 1u);
 }
 
+TEST_F(LayoutDxfTest, LibreCadOpensAndPrintsTheLayout) {
+  if (!fs::exists("/usr/bin/librecad")) {
+    GTEST_SKIP() << "librecad is not installed (scripts/setup.sh installs it)";
+  }
+  // A second CAD reader, LibreCAD (libdxfrw): its console printer opens layout.dxf and prints
+  // it to PDF. It hangs on a file it cannot read (the script's timeout then says so). What it
+  // drew: the face, two holes, the keep-out, four cups with footprint and centre cross and
+  // the marks, each at least one path operator: at least 4 + 4 x 4 + 2 x 3 of them.
+  const fs::path out = dir_ / "out";
+  const auto r = holdfast_test::RunHoldfast(
+      {"optimize", (holdfast_test::kSourceDir / "instances/plate_with_holes.json").string(),
+       "--out", out.string(), "--seed", "1"});
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  const auto printed =
+      holdfast_test::RunPythonReader(holdfast_test::kSourceDir / "tests/tools/librecad_print.py",
+                                     {(out / "layout.dxf").string(), dir_.string()});
+  ASSERT_TRUE(printed.has_value());
+  EXPECT_TRUE((*printed)["finished"].get<bool>()) << printed->dump();
+  EXPECT_GT((*printed)["pdf_bytes"].get<int>(), 0);
+  EXPECT_GE((*printed)["path_operators"].get<int>(), 4 + 4 * 4 + 2 * 3);
+}
+
 TEST_F(LayoutDxfTest, TheBundledDrawingsAreCleanInAnAudit) {
   SKIP_WITHOUT_EZDXF();
   // Every DXF under instances/ (the part library's faces, written by its generate.py): ezdxf

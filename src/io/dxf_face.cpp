@@ -27,6 +27,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDefaultScale = 0.001;         // m per drawing unit: millimetres
 constexpr std::size_t kMaxArcSteps = 100000;    // per arc
 constexpr std::size_t kMaxVertices = 10000000;  // per face: beyond it the face is unusable
+constexpr std::size_t kMaxInserts = 1000000;    // blocks placed, nesting and arrays included
 
 std::string At(const Vec& p) {
   std::string s(1, '(');  // appended, not "(" + ...: GCC 12 warns falsely (-Wrestrict) on that
@@ -228,7 +229,7 @@ Scan ScanGroups(const std::string& text, const std::string& source) {
     any = true;
     // Codes 10 to 59 are coordinates, sizes, bulges and angles: dxflib would read a value that
     // is not a number as 0 and pass NaN and infinity on.
-    if (section == "ENTITIES" && code >= 10 && code <= 59) {
+    if ((section == "ENTITIES" || section == "BLOCKS") && code >= 10 && code <= 59) {
       std::string_view number = *value;
       if (number.size() > 1 && number[0] == '+' && number[1] != '-') {
         number.remove_prefix(1);
@@ -691,11 +692,13 @@ class Collector : public DL_CreationAdapter {
       ++rejected["SPLINE by fit points only"];
       return;
     }
-    for (const Eigen::Vector3d& c : control_) {
-      if (!c.allFinite()) {
-        Finite({std::numeric_limits<double>::quiet_NaN()}, "SPLINE");
-        return;
-      }
+    const bool finite =
+        std::all_of(control_.begin(), control_.end(),
+                    [](const Eigen::Vector3d& c) { return c.allFinite(); }) &&
+        std::all_of(knots_.begin(), knots_.end(), [](double k) { return std::isfinite(k); });
+    if (!finite) {
+      Finite({std::numeric_limits<double>::quiet_NaN()}, "SPLINE");
+      return;
     }
     if (p < 1 || p > 10 || n < static_cast<std::size_t>(p) + 1 ||
         knots_.size() != n + static_cast<std::size_t>(p) + 1 ||
@@ -801,7 +804,7 @@ bool Place(const Placement& p, Chain* c) {
 // block inserted with unequal x and y scales.
 void Expand(const std::map<std::string, Space>& blocks, const Space& space,
             const Placement& placement, const std::string& layer, int depth,
-            const std::string& source, Space* out) {
+            const std::string& source, std::size_t* placed, Space* out) {
   const auto take = [&](const std::vector<Chain>& from, std::vector<Chain>* to) {
     for (Chain c : from) {
       if (!Place(placement, &c)) {
@@ -829,10 +832,15 @@ void Expand(const std::map<std::string, Space>& blocks, const Space& space,
       Fail(source,
            "has blocks inserted more than 16 deep (does block '" + ref.block + "' insert itself?)");
     }
+    // Arrays of arrays multiply: a budget on the blocks placed, whatever they hold.
+    if (++*placed > kMaxInserts) {
+      Fail(source, "places more than " + std::to_string(kMaxInserts) +
+                       " blocks (INSERTs and their arrays, nested)");
+    }
     Placement to_block;
     to_block.offset = -found->second.base;
     Expand(blocks, found->second, to_block.Then(ref.placement).Then(placement),
-           ref.layer == "0" && !layer.empty() ? layer : ref.layer, depth + 1, source, out);
+           ref.layer == "0" && !layer.empty() ? layer : ref.layer, depth + 1, source, placed, out);
   }
 }
 
@@ -1034,7 +1042,8 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   }
   // The model space with every INSERT expanded, less the ignored layers.
   Space drawn;
-  Expand(collector.blocks, collector.model, Placement{}, "", 0, source, &drawn);
+  std::size_t placed = 0;
+  Expand(collector.blocks, collector.model, Placement{}, "", 0, source, &placed, &drawn);
   const auto keep = [&](std::vector<Chain>* chains) {
     std::erase_if(*chains, [&](const Chain& c) {
       return std::any_of(options.ignored_layer_prefixes.begin(),

@@ -13,7 +13,6 @@ namespace holdfast {
 namespace {
 
 constexpr double kMm = 1000.0;  // mm per m
-constexpr double kPi = std::numbers::pi;
 
 // A closed polyline in mm: vertex i starts an edge with bulge[i] (0 straight, tan(sweep/4) arc).
 struct Polyline {
@@ -135,13 +134,18 @@ double TextHeight(double size_mm) {
   return h;
 }
 
-// A mark: a circle of radius `r` with a cross through it, and its name beside it (mm).
+// A mark: a circle of radius `r` with a cross through it, and its name beside it (mm) in the
+// quadrant (sx, sy) = (+-1, +-1), so that marks at one point keep their names apart.
 void Mark(dxf::Entities& e, const Eigen::Vector2d& at, double r, const std::string& name,
-          double height) {
+          double height, int sx, int sy) {
   e.Circle("MARKS", at, r);
   e.Line("MARKS", at - Eigen::Vector2d(1.5 * r, 0), at + Eigen::Vector2d(1.5 * r, 0));
   e.Line("MARKS", at - Eigen::Vector2d(0, 1.5 * r), at + Eigen::Vector2d(0, 1.5 * r));
-  e.Text("MARKS", at + Eigen::Vector2d(1.7 * r, 0.3 * r), height, name);
+  const double width = 0.8 * height * static_cast<double>(name.size());  // as Entities::Text
+  e.Text("MARKS",
+         at + Eigen::Vector2d(sx > 0 ? 1.7 * r : -1.7 * r - width,
+                              sy > 0 ? 0.3 * r : -0.3 * r - height),
+         height, name);
 }
 
 }  // namespace
@@ -221,12 +225,12 @@ std::string LayoutDxfText(const LayoutDrawing& drawing) {
                   {"Y_MM", text::Fixed(c.y(), 2)}});
   }
   const double mark = 0.6 * height;
-  Mark(model, Eigen::Vector2d::Zero(), mark, "DATUM", height);
+  Mark(model, Eigen::Vector2d::Zero(), mark, "DATUM", height, 1, 1);
   if (drawing.com) {
-    Mark(model, kMm * *drawing.com, mark, "COM", height);
+    Mark(model, kMm * *drawing.com, mark, "COM", height, 1, -1);
   }
   if (drawing.tcp) {
-    Mark(model, kMm * *drawing.tcp, mark, "TCP", height);
+    Mark(model, kMm * *drawing.tcp, mark, "TCP", height, -1, 1);
   }
   return doc.Write();
 }

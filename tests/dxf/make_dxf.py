@@ -99,10 +99,14 @@ def nurbs(degree, knots, points, weights, flags=8):
     return out
 
 
-def insert(name, p, sx=1.0, sy=1.0, angle=0.0):
-    return ["0", "INSERT", "8", "0", "2", name, "10", repr(float(p[0])), "20", repr(float(p[1])),
-            "30", "0.0", "41", repr(float(sx)), "42", repr(float(sy)), "43", "1.0",
-            "50", repr(float(angle))]
+def insert(name, p, sx=1.0, sy=1.0, angle=0.0, array=None):
+    out = ["0", "INSERT", "8", "0", "2", name, "10", repr(float(p[0])), "20", repr(float(p[1])),
+           "30", "0.0", "41", repr(float(sx)), "42", repr(float(sy)), "43", "1.0",
+           "50", repr(float(angle))]
+    if array:  # (columns, rows, column spacing, row spacing)
+        out += ["70", str(array[0]), "71", str(array[1]), "44", repr(float(array[2])),
+                "45", repr(float(array[3]))]
+    return out
 
 
 def blocks(*defs):
@@ -198,6 +202,21 @@ write("inserted_plate_mirrored.dxf", header(4) + blocks(
     ("HOLE", (0, 0), [circle((0, 0), 4)]),
     ("PLATE", (5, 5), [lwpolyline([(0, 0), (40, 0), (40, 20), (0, 20)]), insert("HOLE", (10, 10))]),
 ) + entities(insert("PLATE", (100, 50), -2.0, 2.0, 30.0)))
+
+# Arrays of arrays: 100 x 100 copies of a block of 100 x 100 copies of a small circle, 1e8
+# blocks placed, beyond the reader's budget of 1e6.
+write("insert_bomb.dxf", header(4) + blocks(
+    ("DOT", (0, 0), [circle((0, 0), 0.1)]),
+    ("ROW", (0, 0), [insert("DOT", (0, 0), array=(100, 100, 1, 1))]),
+) + entities(lwpolyline([(-1, -1), (20000, -1), (20000, 20000), (-1, 20000)]),
+             insert("ROW", (0, 0), array=(100, 100, 150, 150))))
+
+# A block that inserts itself, and an INSERT of a block that is not defined.
+write("insert_self.dxf", header(4) + blocks(
+    ("LOOP", (0, 0), [circle((0, 0), 1), insert("LOOP", (1, 1))]),
+) + entities(lwpolyline([(-10, -10), (10, -10), (10, 10), (-10, 10)]), insert("LOOP", (0, 0))))
+write("insert_undefined.dxf", header(4) + entities(
+    lwpolyline([(-10, -10), (10, -10), (10, 10), (-10, 10)]), insert("NOWHERE", (0, 0))))
 
 # An outline plus an open SPLINE inside it: a loop that does not close.
 write("spline.dxf", header(4) + entities(
