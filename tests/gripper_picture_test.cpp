@@ -23,12 +23,14 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 #include "canonical_problems.h"
 #include "holdfast/geometry/placement_region.h"
 #include "holdfast/model/cup.h"
+#include "svg_geometry.h"
 
 namespace holdfast {
 namespace {
@@ -110,6 +112,15 @@ Pixels ReadPng(const fs::path& file) {
   return out;
 }
 
+// The value of attribute `name` in the text of a tag, "" when absent.
+std::string SvgAttr(const std::string& tag, const std::string& name) {
+  const std::string key = " " + name + "=\"";
+  const std::size_t at = tag.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + key.size();
+  return tag.substr(from, tag.find('"', from) - from);
+}
+
 class GripperPictureTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -134,8 +145,16 @@ class GripperPictureTest : public ::testing::Test {
     WriteGripperPicture(png, gripper, result, vl, com, options);
     ASSERT_TRUE(fs::exists(svg));
     ASSERT_TRUE(fs::exists(png));
-    EXPECT_EQ(SvgNestingError(ReadAll(svg)), "") << svg;
-    EXPECT_EQ(PngSize(png), std::make_pair(long{options.width_px}, long{options.height_px}));
+    const std::string text = ReadAll(svg);
+    EXPECT_EQ(SvgNestingError(text), "") << svg;
+    // The canvas is the size asked for or, where the texts need it, larger; both formats alike.
+    const std::size_t root = text.find("<svg");
+    const std::string tag = text.substr(root, text.find('>', root) - root);
+    const long w = std::lround(std::strtod(SvgAttr(tag, "width").c_str(), nullptr));
+    const long h = std::lround(std::strtod(SvgAttr(tag, "height").c_str(), nullptr));
+    EXPECT_EQ(PngSize(png), std::make_pair(w, h));
+    EXPECT_GE(w, options.width_px);
+    EXPECT_GE(h, options.height_px);
   }
   fs::path dir_;
 };
@@ -214,15 +233,6 @@ struct SvgDrawing {
   std::vector<SvgPath> paths;
   std::string error;  // what could not be read; empty when all was
 };
-
-// The value of attribute `name` in the text of a tag, "" when absent.
-std::string Attribute(const std::string& tag, const std::string& name) {
-  const std::string key = " " + name + "=\"";
-  const std::size_t at = tag.find(key);
-  if (at == std::string::npos) return "";
-  const std::size_t from = at + key.size();
-  return tag.substr(from, tag.find('"', from) - from);
-}
 
 // Numbers separated by spaces and commas.
 std::vector<double> Numbers(const std::string& s) {
@@ -332,16 +342,16 @@ SvgDrawing ReadSvgPaths(const std::string& s) {
     if (is("/defs")) --defs;
     if (is("g") && !self_closing) {
       SvgMatrix t;
-      if (!ParseTransform(Attribute(tag, "transform"), &t)) out.error = "transform " + tag;
+      if (!ParseTransform(SvgAttr(tag, "transform"), &t)) out.error = "transform " + tag;
       groups.push_back(groups.back().Of(t));
     }
     if (is("/g") && groups.size() > 1) groups.pop_back();
     if (is("path") && defs == 0) {
       SvgMatrix t;
-      if (!ParseTransform(Attribute(tag, "transform"), &t)) out.error = "transform " + tag;
+      if (!ParseTransform(SvgAttr(tag, "transform"), &t)) out.error = "transform " + tag;
       SvgPath path;
-      path.style = Attribute(tag, "style");
-      if (!ParsePathData(Attribute(tag, "d"), groups.back().Of(t), &path))
+      path.style = SvgAttr(tag, "style");
+      if (!ParsePathData(SvgAttr(tag, "d"), groups.back().Of(t), &path))
         out.error = "path data " + tag.substr(0, 300);
       // The lone point cairo writes after each Z (the pen's place) is no subpath to draw.
       for (std::size_t k = path.subpaths.size(); k-- > 0;)
@@ -1020,6 +1030,138 @@ TEST_F(PictureGeometryTest, LowestPressureMarkIsAtTheArgminOfTheLinearPressure) 
         << "mark at (" << in_plot[0].transpose() << ") px, lowest p " << p_lowest << " N/m at ("
         << lowest.transpose() << ") m, i.e. (" << m(lowest).transpose() << ") px";
   }
+}
+
+// ---- the text, as an independent XML reader sees it ----------------------------------------
+
+// The circle round a given lip: the circle itself, or the rectangle's circumscribed circle, m.
+double FootprintRadius(const GivenLip& l) { return l.radius > 0 ? l.radius : 0.5 * l.size.norm(); }
+
+// Checked on the SVG read by tests/tools/svg_geometry.py (Python's xml.etree; glyph outlines
+// from the <symbol>s each <use> places, haloed labels from their path data), against the cups as
+// the test gives them, mapped by the axes as drawn (MapFromAxes): every glyph and every label
+// on the canvas; every label inside the plot box, clear of every cup's footprint circle and of
+// every other label.
+void ExpectTextClear(const fs::path& file, const std::vector<GivenLip>& lips, const PixelMap& m) {
+  std::string why;
+  const auto g = testing::ReadSvgGeometry(file, &why);
+  ASSERT_TRUE(g) << why;
+  ASSERT_FALSE(g->glyphs.empty());
+  ASSERT_GE(g->halo_labels.size(), 2 * lips.size()) << "a name and a centre per cup";
+  auto on_canvas = [&](const testing::SvgBox& b) {
+    return b.x0 >= 0 && b.y0 >= 0 && b.x1 <= g->width && b.y1 <= g->height;
+  };
+  for (const auto& b : g->glyphs)
+    EXPECT_TRUE(on_canvas(b)) << "glyph at [" << b.x0 << ", " << b.y0 << ", " << b.x1 << ", "
+                              << b.y1 << "] px on a " << g->width << " x " << g->height
+                              << " canvas";
+  for (std::size_t i = 0; i < g->halo_labels.size(); ++i) {
+    const testing::SvgBox& b = g->halo_labels[i];
+    const std::string where = "label [" + std::to_string(b.x0) + ", " + std::to_string(b.y0) +
+                              ", " + std::to_string(b.x1) + ", " + std::to_string(b.y1) + "] px";
+    EXPECT_TRUE(on_canvas(b)) << where;
+    EXPECT_TRUE(m.InBox({b.x0, b.y0}) && m.InBox({b.x1, b.y1})) << where << " leaves the plot";
+    for (const GivenLip& l : lips) {
+      const Vec2 c = m(l.centre);
+      EXPECT_FALSE(b.Touches(c.x(), c.y(), FootprintRadius(l) * m.k))
+          << where << " covers cup " << l.name << " (centre " << c.transpose() << " px, radius "
+          << FootprintRadius(l) * m.k << " px)";
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_FALSE(b.Overlaps(g->halo_labels[j])) << where << " covers another label";
+  }
+}
+
+TEST_F(PictureGeometryTest, TextStaysOnTheCanvasAndLabelsClearTheCups) {
+  if (!testing::HavePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  for (const Scenario& sc : scenarios_) {
+    SCOPED_TRACE(sc.stem);
+    SvgDrawing svg;
+    PixelMap m;
+    ASSERT_NO_FATAL_FAILURE(Draw(sc, &svg, &m));
+    ExpectTextClear(dir_ / (sc.stem + ".svg"), lips_, m);
+  }
+}
+
+TEST_F(PictureGeometryTest, DatumIsMarkedAtO) {
+  // Checked against O's pixel as the axes show it (the dashed axes through O, MapFromAxes):
+  // one path of two strokes from that pixel, one along +x and one along +y (up: pixel y falls).
+  for (const Scenario& sc : scenarios_) {
+    SCOPED_TRACE(sc.stem);
+    SvgDrawing svg;
+    PixelMap m;
+    ASSERT_NO_FATAL_FAILURE(Draw(sc, &svg, &m));
+    const Vec2 o = m(Vec2::Zero());
+    int datums = 0;
+    for (const SvgPath& p : svg.paths) {
+      if (p.subpaths.size() != 2 || p.subpaths[0].size() != 2 || p.subpaths[1].size() != 2)
+        continue;
+      const auto &a = p.subpaths[0], &b = p.subpaths[1];
+      if ((a[0] - o).norm() <= kTolPx && (b[0] - o).norm() <= kTolPx && a[1].x() > a[0].x() + 5 &&
+          std::abs(a[1].y() - a[0].y()) < kSvgRounding && b[1].y() < b[0].y() - 5 &&
+          std::abs(b[1].x() - b[0].x()) < kSvgRounding)
+        ++datums;
+    }
+    EXPECT_EQ(datums, 1) << "O at " << o.transpose() << " px";
+  }
+}
+
+TEST_F(GripperPictureTest, CrowdedCupsAndATinyCanvasKeepTheirTextClear) {
+  // Nine round cups of 40 mm on a 3 x 3 grid 52 mm apart (12 mm between lips), and a
+  // three-lip gripper on a canvas of 1 x 1 px, which grows to hold the title and the legend.
+  if (!testing::HavePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  std::vector<GivenLip> grid;
+  static const char* const kNames[] = {"a", "b", "c", "d", "e", "f", "g", "h", "i"};
+  for (int i = 0; i < 9; ++i)
+    grid.push_back({0.02, {0, 0}, {0.052 * (i % 3 - 1), 0.052 * (i / 3 - 1)}, 0.0, 1.0, kNames[i]});
+  const std::vector<GivenLip> three = ThreeLips();
+  GripperPictureOptions tiny;
+  tiny.width_px = 1;
+  tiny.height_px = 1;
+  for (const auto& [lips, options, stem] :
+       {std::tuple{grid, GripperPictureOptions{}, "grid"}, std::tuple{three, tiny, "tiny"}}) {
+    SCOPED_TRACE(stem);
+    const Gripper g = GripperOf(lips);
+    const CaseResult r = EvaluateCase(g, MixedLoad(3.0), HoldCriteria{});
+    WriteBoth(stem, g, r, 0.64, Eigen::Vector3d(0.01, -0.02, -0.05), options);
+    const std::string text = ReadAll(dir_ / (std::string(stem) + ".svg"));
+    const SvgDrawing svg = ReadSvgPaths(text);
+    ASSERT_EQ(svg.error, "");
+    std::string why;
+    const std::optional<PixelMap> m = MapFromAxes(svg, lips, &why);
+    ASSERT_TRUE(m) << why;
+    ExpectTextClear(dir_ / (std::string(stem) + ".svg"), lips, *m);
+  }
+}
+
+TEST(RotationPointText, FarKIsATranslationAndNearKHasSensibleDigits) {
+  // The paper's gripper: one square lip of 0.2 m, its size, so the coordinates carry whole
+  // millimetres (the last digit a power of ten between 1/1000 and 1/100 of 200 mm: 1 mm) and K
+  // is a translation beyond 1000 x 0.2 m = 200 m from the lips' centroid (the threshold the
+  // header states).
+  const PaperCase c;
+  const Eigen::AlignedBox2d box = c.gripper.cups()[0].lip.BoundingBox();
+  ASSERT_NEAR(box.sizes().maxCoeff(), 0.2, 1e-12);
+  const Eigen::Vector2d centroid = c.gripper.LipCentroid();
+  FrictionSolution fr;
+  fr.status = FrictionStatus::kSolved;
+  fr.f_min = 0.3;
+  // The title of the report that asked for this: K = (183875921.6, -29.2) mm.
+  fr.k = Eigen::Vector2d(183875.9216, -0.0292);
+  EXPECT_EQ(RotationPointText(c.gripper, fr), "K: pure translation");
+  fr.k = centroid + Eigen::Vector2d(200.0 + 1e-6, 0.0);
+  EXPECT_EQ(RotationPointText(c.gripper, fr), "K: pure translation");
+  fr.k = Eigen::Vector2d(0.12345, -0.0456);
+  EXPECT_EQ(RotationPointText(c.gripper, fr), "K = (123, -46) mm");
+  fr.translation = true;
+  EXPECT_EQ(RotationPointText(c.gripper, fr), "K: pure translation");
+  fr = FrictionSolution{};  // not solved: no K to write
+  EXPECT_EQ(RotationPointText(c.gripper, fr), "");
+  // A cup of 40 mm across: the last digit 0.1 mm.
+  const Gripper small(std::vector<Cup>{Cup(Lip::Circle(0.02, {0.01, 0.0}))}, 101325.0);
+  fr.status = FrictionStatus::kSolved;
+  fr.k = Eigen::Vector2d(0.01234, 0.0);
+  EXPECT_EQ(RotationPointText(small, fr), "K = (12.3, 0.0) mm");
 }
 
 TEST_F(GripperPictureTest, UnwritablePathThrowsRuntimeErrorNamingTheFile) {

@@ -18,6 +18,7 @@
 
 #include "canonical_problems.h"
 #include "holdfast/io/sweep_output.h"
+#include "svg_geometry.h"
 
 namespace holdfast {
 namespace {
@@ -128,6 +129,121 @@ TEST_F(PlotTest, MisuseThrowsInvalidArgument) {
   spec = SampleSpec();
   spec.width_px = 0;
   EXPECT_THROW(WritePlot(spec, dir_ / "a.png"), std::invalid_argument);
+}
+
+// A histogram as the batch draws it (a step outline of counts, 5 % bins) with two marked levels
+// outside the data, read back with an independent XML reader (tests/tools/svg_geometry.py).
+// Checked against the test's own data: the pixel map of each axis is fitted to the outline's
+// points (bin edges and counts given here); the y ticks must land on whole counts (without the
+// counts flag the 1-2-5 step for counts up to 3 is 0.5) and each carry a label of one glyph (a
+// single digit: no decimal point, no half); each level's dashed line is at the pixel of its
+// value; every glyph is on the canvas.
+TEST_F(PlotTest, CountsHaveWholeTicksAndLevelsAreMarked) {
+  if (!testing::HavePython()) GTEST_SKIP() << "no /usr/bin/python3";
+  const std::vector<double> edges{40, 45, 50, 55};
+  const std::vector<double> counts{1, 3, 2};
+  PlotSeries s{"parts", {edges.front()}, {0.0}};
+  for (std::size_t b = 0; b < counts.size(); ++b) {
+    s.x.insert(s.x.end(), {edges[b], edges[b + 1]});
+    s.y.insert(s.y.end(), {counts[b], counts[b]});
+  }
+  s.x.push_back(edges.back());
+  s.y.push_back(0.0);
+  PlotSpec spec;
+  spec.title = "histogram";
+  spec.x_label = "vacuum needed, % of p_atm";
+  spec.y_label = "parts";
+  spec.series = {s};
+  spec.y_counts = true;
+  spec.x_markers = {{60.0, "vacuum.level 60 %"}, {80.0, "vacuum.max 80 %"}};
+  const fs::path file = dir_ / "histogram.svg";
+  WritePlot(spec, file);
+  std::string why;
+  const auto g = testing::ReadSvgGeometry(file, &why);
+  ASSERT_TRUE(g) << why;
+
+  // The outline: the one subpath with the series' points, in order.
+  std::vector<std::array<double, 2>> outline;
+  for (const auto& p : g->paths)
+    for (const auto& sp : p.at("subpaths"))
+      if (sp.size() == s.x.size()) outline = sp.get<std::vector<std::array<double, 2>>>();
+  ASSERT_EQ(outline.size(), s.x.size());
+  // px = o + k v on each axis, from the first and the highest point (checked on all below).
+  const double kx = (outline.back()[0] - outline.front()[0]) / (s.x.back() - s.x.front());
+  const double ox = outline.front()[0] - kx * s.x.front();
+  const double ky = (outline[3][1] - outline[0][1]) / (s.y[3] - s.y[0]);
+  const double oy = outline[0][1];
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    EXPECT_NEAR(outline[i][0], ox + kx * s.x[i], 0.01) << i;
+    EXPECT_NEAR(outline[i][1], oy + ky * s.y[i], 0.01) << i;
+  }
+
+  // The frame: the largest closed four-corner subpath; the y ticks are the horizontal segments
+  // of the same path that end on its left side.
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0, area = 0;
+  const nlohmann::json* frame_path = nullptr;
+  for (const auto& p : g->paths) {
+    const auto& sps = p.at("subpaths");
+    for (std::size_t k = 0; k < sps.size(); ++k) {
+      if (!p.at("closed")[k].get<bool>() || sps[k].size() < 4) continue;
+      const auto pts = sps[k].get<std::vector<std::array<double, 2>>>();
+      double a0 = 1e300, b0 = 1e300, a1 = -1e300, b1 = -1e300;
+      for (const auto& q : pts) {
+        a0 = std::min(a0, q[0]);
+        b0 = std::min(b0, q[1]);
+        a1 = std::max(a1, q[0]);
+        b1 = std::max(b1, q[1]);
+      }
+      if ((a1 - a0) * (b1 - b0) > area) {
+        area = (a1 - a0) * (b1 - b0);
+        x0 = a0, y0 = b0, x1 = a1, y1 = b1;
+        frame_path = &p;
+      }
+    }
+  }
+  ASSERT_NE(frame_path, nullptr);
+  std::vector<double> tick_y;
+  for (const auto& sp : frame_path->at("subpaths")) {
+    const auto pts = sp.get<std::vector<std::array<double, 2>>>();
+    if (pts.size() == 2 && pts[0][1] == pts[1][1] && std::max(pts[0][0], pts[1][0]) == x0)
+      tick_y.push_back(pts[0][1]);
+  }
+  ASSERT_GE(tick_y.size(), 3u);
+  for (const double y : tick_y) {
+    // Ticks sit on pixel centres (floor + 1/2), so within half a pixel of their value's pixel,
+    // and cairo writes the outline's points to 1/256 px: 0.51 px in all, while a half count is
+    // 0.5 / |ky| counts, ~50 px here.
+    const double v = (y - oy) / ky;
+    EXPECT_NEAR(v, std::round(v), 0.51 / std::abs(ky)) << "tick at y = " << y << " px";
+  }
+  // One glyph per tick in the column right of the y axis' name: single-digit counts.
+  int label_glyphs = 0;
+  for (const auto& b : g->glyphs)
+    if (b.x1 <= x0 && b.x1 > x0 - 15 && b.y0 > y0 - 10 && b.y1 < y1 + 10) ++label_glyphs;
+  EXPECT_EQ(label_glyphs, static_cast<int>(tick_y.size()));
+
+  // The levels: dashed vertical lines across the frame, at their values' pixels.
+  for (const PlotMarker& m : spec.x_markers) {
+    int found = 0;
+    for (const auto& p : g->paths) {
+      if (!p.at("style").contains("stroke-dasharray")) continue;
+      for (const auto& sp : p.at("subpaths")) {
+        const auto pts = sp.get<std::vector<std::array<double, 2>>>();
+        if (pts.size() == 2 && pts[0][0] == pts[1][0] &&
+            std::abs(pts[0][0] - (ox + kx * m.x)) < 0.02 &&
+            std::abs(std::min(pts[0][1], pts[1][1]) - y0) < 1.0 &&
+            std::abs(std::max(pts[0][1], pts[1][1]) - y1) < 1.0)
+          ++found;
+      }
+    }
+    EXPECT_EQ(found, 1) << m.label << " at px " << ox + kx * m.x;
+  }
+  for (const auto& b : g->glyphs) {
+    EXPECT_GE(b.x0, 0.0);
+    EXPECT_GE(b.y0, 0.0);
+    EXPECT_LE(b.x1, g->width);
+    EXPECT_LE(b.y1, g->height);
+  }
 }
 
 TEST_F(PlotTest, DegenerateDataDoesNotCrash) {

@@ -48,6 +48,10 @@ double TextWidth(cairo_t* cr, const std::string& s);
 /// centred on y when v_centre is set, else y is the baseline.
 void DrawText(cairo_t* cr, const std::string& s, double x, double y, double h_align, bool v_centre);
 
+/// Turns metric hinting off on `cr`: text then measures the same on every surface (the SVG
+/// surface never hints metrics), so a layout measured on a scratch surface holds on the file's.
+void UnhintedMetrics(cairo_t* cr);
+
 enum class ImageFormat { kSvg, kPng };
 /// The format named by the extension of `file` (".svg" or ".png", any case). Throws
 /// std::invalid_argument("<what> file 'FILE' must end in .svg or .png ...") otherwise.

@@ -2,6 +2,7 @@
 
 #include <cairo.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -194,17 +195,30 @@ void DrawMarker(cairo_t* cr, Marker m, double x, double y, double r, double lw) 
   cairo_restore(cr);
 }
 
-// Text with a white halo, so that a label stays readable over the fence and the grid; moved
-// inside the plot box where it would stick out of it.
-void HaloText(cairo_t* cr, const View& v, const std::string& s, double x, double y, double h_align,
-              const Rgb& colour, double halo) {
-  const double w = TextWidth(cr, s);
-  cairo_matrix_t font;
-  cairo_get_font_matrix(cr, &font);
-  const double m = 0.5 * halo + 1.0;
-  const double left = std::clamp(x - h_align * w, v.x0 + m, std::max(v.x0 + m, v.x1 - m - w));
-  const double baseline =
-      std::clamp(y + 0.36 * font.yy, v.y0 + m + 0.75 * font.yy, std::max(v.y0, v.y1 - m));
+/// A rectangle in pixels.
+struct PxBox {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  [[nodiscard]] bool Overlaps(const PxBox& o) const {
+    return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1;
+  }
+  [[nodiscard]] PxBox Grown(double m) const { return {x0 - m, y0 - m, x1 + m, y1 + m}; }
+  // How far the circle (cx, cy, r) reaches into the box, px (0 when apart).
+  [[nodiscard]] double Depth(double cx, double cy, double r) const {
+    const double dx = cx - std::clamp(cx, x0, x1), dy = cy - std::clamp(cy, y0, y1);
+    return std::max(0.0, r - std::hypot(dx, dy));
+  }
+};
+
+/// A disc in pixels: a cup's footprint (lip and fence) or a drawn mark that text must not cover.
+struct PxDisc {
+  double x = 0, y = 0, r = 0;
+};
+
+// One line of text with a white halo, so that it stays readable over the fence and the grid,
+// its left end at `left` and its baseline at `baseline` (px).
+void HaloLine(cairo_t* cr, const std::string& s, double left, double baseline, const Rgb& colour,
+              double halo) {
+  cairo_new_path(cr);
   cairo_move_to(cr, left, baseline);
   cairo_text_path(cr, s.c_str());
   cairo_save(cr);
@@ -216,6 +230,125 @@ void HaloText(cairo_t* cr, const View& v, const std::string& s, double x, double
   SetColour(cr, colour);
   cairo_fill(cr);
 }
+
+/// A label of the plot: its lines (the first in `colour`, the rest in a softer ink) and the
+/// disc it belongs to, beside which it is placed.
+struct PlotLabel {
+  std::vector<std::string> lines;
+  Rgb colour;
+  PxDisc anchor;
+};
+
+/// Places the plot's labels one by one where they cover no footprint, no mark and no label
+/// placed before: around the anchor's disc in 16 directions, at growing distances, the first
+/// place clear of everything inside the plot box wins (a leader line joins it to the disc when
+/// it is not right beside it); when none is clear, the place that covers least.
+class LabelPlacer {
+ public:
+  LabelPlacer(cairo_t* cr, const View& v, double font, double halo)
+      : cr_(cr), font_(font), halo_(halo), bounds_{v.x0, v.y0, v.x1, v.y1} {}
+
+  void Avoid(const PxDisc& d) { discs_.push_back(d); }
+  void Avoid(const PxBox& b) { boxes_.push_back(b); }
+
+  // `beside_only`: a label that is no use at the end of a leader (the name of a point marked
+  // plainly enough) is left out rather than sent off.
+  void Place(const PlotLabel& label, bool beside_only = false) {
+    cairo_set_font_size(cr_, font_);
+    // The ink box of the lines, relative to the first baseline at x = 0.
+    const double line_step = 1.3 * font_;
+    PxBox ink{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+              -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (std::size_t i = 0; i < label.lines.size(); ++i) {
+      cairo_text_extents_t e;
+      cairo_text_extents(cr_, label.lines[i].c_str(), &e);
+      const double base = static_cast<double>(i) * line_step;
+      ink.x0 = std::min(ink.x0, e.x_bearing);
+      ink.x1 = std::max(ink.x1, e.x_bearing + e.width);
+      ink.y0 = std::min(ink.y0, base + e.y_bearing);
+      ink.y1 = std::max(ink.y1, base + e.y_bearing + e.height);
+    }
+    if (label.lines.empty() || !(ink.x1 > ink.x0)) {
+      return;
+    }
+    const double w = ink.x1 - ink.x0, h = ink.y1 - ink.y0;
+    const double clear = 0.5 * halo_ + 2.0;  // the halo and a gap, px
+    const PxDisc& a = label.anchor;
+    // 16 directions, starting below right of the anchor (the usual place of a drawing's
+    // callout), alternating either way round.
+    constexpr int kDirections = 16;
+    constexpr int kRings = 48;
+    const double step = 0.5 * font_;
+    double best_cost = std::numeric_limits<double>::infinity();
+    PxBox best{};
+    bool best_beside = true;
+    for (int ring = 0; ring < kRings && best_cost > 0.0; ++ring) {
+      for (int j = 0; j < kDirections && best_cost > 0.0; ++j) {
+        const int turn = (j + 1) / 2 * (j % 2 ? 1 : -1);
+        const double t = kPi / 4 + 2 * kPi * turn / kDirections;
+        const double ux = std::cos(t), uy = std::sin(t);
+        // The box's centre so that its nearest side is `d` from the disc's centre along u.
+        const double d = a.r + clear + ring * step;
+        const double reach = 0.5 * w * std::abs(ux) + 0.5 * h * std::abs(uy);
+        const double cx = a.x + (d + reach) * ux, cy = a.y + (d + reach) * uy;
+        const PxBox b{cx - 0.5 * w, cy - 0.5 * h, cx + 0.5 * w, cy + 0.5 * h};
+        const double cost = Cost(b.Grown(clear));
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = b;
+          best_beside = ring <= 1;
+        }
+      }
+    }
+    if (!std::isfinite(best_cost) || (beside_only && (!best_beside || best_cost > 0.0))) {
+      return;
+    }
+    if (!best_beside) {
+      // The leader: from the anchor's rim towards the label to the nearest point of its box.
+      const double nx = std::clamp(a.x, best.x0, best.x1), ny = std::clamp(a.y, best.y0, best.y1);
+      const double dx = nx - a.x, dy = ny - a.y, dn = std::hypot(dx, dy);
+      if (dn > a.r + 1.0) {
+        cairo_new_path(cr_);
+        cairo_move_to(cr_, a.x + a.r * dx / dn, a.y + a.r * dy / dn);
+        cairo_line_to(cr_, nx - clear * dx / dn, ny - clear * dy / dn);
+        SetColour(cr_, {0.3, 0.3, 0.3});
+        cairo_set_line_width(cr_, 0.9);
+        cairo_stroke(cr_);
+      }
+    }
+    for (std::size_t i = 0; i < label.lines.size(); ++i) {
+      HaloLine(cr_, label.lines[i], best.x0 - ink.x0,
+               best.y0 - ink.y0 + static_cast<double>(i) * line_step,
+               i == 0 ? label.colour : Rgb{0.3, 0.3, 0.3}, halo_);
+    }
+    boxes_.push_back(best);
+  }
+
+ private:
+  // 0 when the box is inside the plot and clear of everything; else how much it covers (px):
+  // leaving the plot box counts most, as text there would run over the ticks or off the canvas.
+  [[nodiscard]] double Cost(const PxBox& b) const {
+    double cost = 0.0;
+    cost += 100.0 * (std::max(0.0, bounds_.x0 - b.x0) + std::max(0.0, b.x1 - bounds_.x1) +
+                     std::max(0.0, bounds_.y0 - b.y0) + std::max(0.0, b.y1 - bounds_.y1));
+    for (const PxDisc& d : discs_) {
+      cost += b.Depth(d.x, d.y, d.r);
+    }
+    for (const PxBox& o : boxes_) {
+      if (b.Overlaps(o)) {
+        cost += std::min(b.x1, o.x1) - std::max(b.x0, o.x0) + std::min(b.y1, o.y1) -
+                std::max(b.y0, o.y0);
+      }
+    }
+    return cost;
+  }
+
+  cairo_t* cr_;
+  double font_, halo_;
+  PxBox bounds_;
+  std::vector<PxDisc> discs_;
+  std::vector<PxBox> boxes_;
+};
 
 /// A grid of ticks at `step` (m) over [lo, hi] (m), labelled in mm.
 Axis MmAxis(double lo, double hi, double step) {
@@ -429,12 +562,6 @@ void DrawFence(cairo_t* cr, const View& v, const Scene& s, const std::vector<Fen
   cairo_stroke(cr);
 }
 
-// Legend rows: a symbol drawer and its text.
-struct LegendRow {
-  std::function<void(cairo_t*, double x, double y, double w)> symbol;
-  std::string text;
-};
-
 void RingPath(cairo_t* cr, const View& v, const Ring& ring) {
   for (std::size_t i = 0; i < ring.size(); ++i) {
     i == 0 ? MoveTo(cr, v, ring[i]) : LineTo(cr, v, ring[i]);
@@ -505,266 +632,550 @@ void DrawCentre(cairo_t* cr, double x, double y, double r, double lw) {
   cairo_stroke(cr);
 }
 
-void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
-            const CaseResult& result, double vacuum_level,
-            const std::optional<Eigen::Vector3d>& com, const GripperPictureOptions& options) {
-  // Sizes follow the picture; 1000 x 760 is the design size.
-  const double sc = std::clamp(std::min(width / 1000.0, height / 760.0), 0.4, 4.0);
-  const double tick_font = 11.5 * sc, label_font = 13.0 * sc, title_font = 16.0 * sc;
-  const double sub_font = 12.5 * sc, legend_font = 11.5 * sc, mark_font = 11.5 * sc;
-  const double pad = 10.0 * sc, tick_len = 5.0 * sc, lw = 1.1 * sc;
-  const double marker_r = 6.0 * sc;
+// The datum: the gripper frame's origin O with short x and y arrows (px; pixel y points down).
+void DrawDatum(cairo_t* cr, double x, double y, double len, double sc, double lw) {
+  cairo_save(cr);
+  cairo_new_path(cr);
+  SetColour(cr, kInk);
+  cairo_set_line_width(cr, 1.2 * lw);
+  cairo_move_to(cr, x, y);
+  cairo_line_to(cr, x + len - 5 * sc, y);
+  cairo_move_to(cr, x, y);
+  cairo_line_to(cr, x, y - len + 5 * sc);
+  cairo_stroke(cr);
+  ArrowHead(cr, x + len, y, 1, 0, 7 * sc);
+  ArrowHead(cr, x, y - len, 0, -1, 7 * sc);
+  cairo_arc(cr, x, y, 2.6 * sc, 0, 2 * kPi);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
 
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+// Sizes follow the picture; 1000 x 760 is the design size.
+struct Sizes {
+  double sc = 1.0;
+  double tick_font = 11.5, label_font = 13.0, title_font = 16.0, sub_font = 12.5;
+  double legend_font = 11.5, mark_font = 11.5;
+  double pad = 10.0, tick_len = 5.0, lw = 1.1, marker_r = 6.0;
+};
 
-  const Scene s = MakeScene(gripper, result, options);
-  const auto& cups = gripper.cups();
+Sizes MakeSizes(double width, double height) {
+  Sizes z;
+  z.sc = std::clamp(std::min(width / 1000.0, height / 760.0), 0.4, 4.0);
+  for (double* f : {&z.tick_font, &z.label_font, &z.title_font, &z.sub_font, &z.legend_font,
+                    &z.mark_font, &z.pad, &z.tick_len, &z.lw, &z.marker_r}) {
+    *f *= z.sc;
+  }
+  return z;
+}
+
+// K further than this many gripper sizes from the lips is written and drawn as a pure
+// translation: the slip directions of any two lip points then differ by less than 1e-3 rad
+// (0.06 deg), which no drawing shows, and the place of K, from nearly parallel equations, has
+// no meaningful digits (the solver returns K at 1.8e8 mm for what is a translation).
+constexpr double kTranslationSizes = 1e3;
+
+// Decimals of a coordinate in mm: a last digit of 1/100 to 1/1000 of the gripper's size (a
+// power of ten), at most 3.
+int CoordDecimals(double size_m) {
+  return std::clamp(2 - static_cast<int>(std::floor(std::log10(size_m * 1e3))), 0, 3);
+}
+
+// The larger side of the lips' bounding box, m (exact: arcs add their extreme points).
+double GripperSize(const Gripper& gripper) {
+  Eigen::AlignedBox2d box;
+  for (const Cup& cup : gripper.cups()) {
+    box.extend(cup.lip.BoundingBox());
+  }
+  return box.isEmpty() ? 1e-9 : std::max(box.sizes().maxCoeff(), 1e-9);
+}
+
+// Whether K, when solved, is so far from the lips that the slip is a translation.
+bool KIsFar(const Gripper& gripper, const FrictionSolution& fr) {
+  return !fr.k.allFinite() ||
+         (fr.k - gripper.LipCentroid()).norm() > kTranslationSizes * GripperSize(gripper);
+}
+
+std::string MmPair(const Vec& p, int decimals) {
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "(" + std::string.
+  std::string out = "(";
+  out += text::Fixed(p.x() * 1e3, decimals);
+  out += ", ";
+  out += text::Fixed(p.y() * 1e3, decimals);
+  out += ") mm";
+  return out;
+}
+
+/// What the picture shows, decided before anything is placed: the scene, the world box to
+/// take in, the points of interest and the texts.
+struct Content {
+  Scene s;
+  Vec lo, hi;  // the world box the view must take in, m
+  Vec mid;     // the lips' box centre, m
+  bool origin_near = false;
+  Vec load_at = Vec::Zero();  // where the load is drawn: O when near, else the lips' centroid
+  bool has_k = false;         // K drawn (solved, finite, not a near translation)
+  bool has_g = false;
+  Vec g = Vec::Zero();
+  Vec ft = Vec::Zero();
+  double ft_norm = 0, arrow_len = 0, tz_r = 0;
+  bool has_ft = false, has_tz = false;
+  bool has_region = false, lifts_elsewhere = false, friction = false;
+  int decimals = 0;  // of the coordinates in mm
+  std::string title;
+  std::vector<std::string> sub;  // the subtitle's items, wrapped as the width allows
+  [[nodiscard]] bool Near(const Vec& p) const {
+    return (p - mid).cwiseAbs().maxCoeff() <= 1.25 * s.size;
+  }
+};
+
+Content MakeContent(const Gripper& gripper, const CaseResult& result, double vacuum_level,
+                    const std::optional<Eigen::Vector3d>& com,
+                    const GripperPictureOptions& options) {
+  Content c;
+  c.s = MakeScene(gripper, result, options);
+  const Scene& s = c.s;
   const FrictionSolution& fr = result.friction;
   const Wrench& w = result.wrench;
-
+  c.decimals = CoordDecimals(GripperSize(gripper));
   // What goes in the view: the lips with their fences, and the points of interest that lie
   // near them. A point far away (K of an almost pure translation, a tall part's G) would
   // shrink the gripper to a dot; it is shown by an arrow at the frame's edge instead.
-  Vec lo = s.lips_lo, hi = s.lips_hi;
+  c.lo = s.lips_lo;
+  c.hi = s.lips_hi;
   for (const auto& fence : s.fences) {
     for (const auto& f : fence) {
-      lo = lo.cwiseMin(f.tip);
-      hi = hi.cwiseMax(f.tip);
+      c.lo = c.lo.cwiseMin(f.tip);
+      c.hi = c.hi.cwiseMax(f.tip);
     }
   }
-  const Vec mid = 0.5 * (s.lips_lo + s.lips_hi);
-  auto near = [&](const Vec& p) { return (p - mid).cwiseAbs().maxCoeff() <= 1.25 * s.size; };
-  const Vec origin = Vec::Zero();
-  const bool origin_near = near(origin);
-  // The load is drawn at O when O is in view, else at the lips' centroid.
-  const Vec load_at = origin_near ? origin : gripper.LipCentroid();
-  std::vector<Vec> far_points;
+  c.mid = 0.5 * (s.lips_lo + s.lips_hi);
+  c.origin_near = c.Near(Vec::Zero());
+  c.load_at = c.origin_near ? Vec::Zero() : gripper.LipCentroid();
+  auto take = [&](const Vec& p) {
+    c.lo = c.lo.cwiseMin(p);
+    c.hi = c.hi.cwiseMax(p);
+  };
   auto include = [&](const Vec& p) {
-    if (near(p)) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+    if (c.Near(p)) {
+      take(p);
     }
   };
-  include(load_at);
+  include(c.load_at);
   if (options.face) {
     for (const auto& p : options.face->outer) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
+      take(p);
     }
   }
   if (options.region) {
-    for (const auto& c : options.region->components) {
-      for (const auto& p : c.outer) {
-        lo = lo.cwiseMin(p);
-        hi = hi.cwiseMax(p);
+    for (const auto& comp : options.region->components) {
+      for (const auto& p : comp.outer) {
+        take(p);
       }
     }
   }
-  const bool has_k = fr.has_k() && fr.k.allFinite();
-  if (has_k) {
+  c.has_k = fr.has_k() && fr.k.allFinite() && !KIsFar(gripper, fr);
+  if (c.has_k) {
     include(fr.k);
   }
-  const bool has_g = com.has_value() && com->allFinite();
-  const Vec g = has_g ? Vec(com->x(), com->y()) : Vec::Zero();
-  if (has_g) {
-    include(g);
+  c.has_g = com.has_value() && com->allFinite();
+  if (c.has_g) {
+    c.g = Vec(com->x(), com->y());
+    include(c.g);
   }
   // Room for the load arrow and the Tz arc around their anchor.
-  const Vec ft(w.force.x(), w.force.y());
-  const double ft_norm = ft.norm();
-  const double arrow_len = 0.32 * s.size;
-  const double tz_scale = std::max(ft_norm * s.size, std::abs(w.force.z()) * s.size);
-  const bool has_ft = ft_norm > 1e-12 * std::max(w.force.norm(), 1e-300);
-  const bool has_tz =
+  c.ft = Vec(w.force.x(), w.force.y());
+  c.ft_norm = c.ft.norm();
+  c.arrow_len = 0.32 * s.size;
+  const double tz_scale = std::max(c.ft_norm * s.size, std::abs(w.force.z()) * s.size);
+  c.has_ft = c.ft_norm > 1e-12 * std::max(w.force.norm(), 1e-300);
+  c.has_tz =
       std::abs(w.torque.z()) > 1e-12 * std::max(tz_scale, 1e-300) && std::abs(w.torque.z()) > 0.0;
-  if (has_ft) {
-    include(load_at + arrow_len * ft / ft_norm);
+  if (c.has_ft) {
+    include(c.load_at + c.arrow_len * c.ft / c.ft_norm);
   }
-  const double tz_r = 0.1 * s.size;
-  if (has_tz) {
-    include(load_at + Vec(tz_r, tz_r) * 1.3);
-    include(load_at - Vec(tz_r, tz_r) * 1.3);
+  c.tz_r = 0.1 * s.size;
+  if (c.has_tz) {
+    include(c.load_at + Vec(c.tz_r, c.tz_r) * 1.3);
+    include(c.load_at - Vec(c.tz_r, c.tz_r) * 1.3);
   }
-  const Vec span = (hi - lo).cwiseMax(Vec(1e-9, 1e-9));
-  lo -= 0.06 * span;
-  hi += 0.06 * span;
+  const Vec span = (c.hi - c.lo).cwiseMax(Vec(1e-9, 1e-9));
+  c.lo -= 0.06 * span;
+  c.hi += 0.06 * span;
+  c.has_region = options.region && !options.region->components.empty();
+  c.lifts_elsewhere = result.detachment.cup >= 0 &&
+                      (result.detachment.point - result.p_min.point).norm() > 1e-9 * s.size;
+  c.friction = options.show_friction && fr.status == FrictionStatus::kSolved && fr.f_min > 0.0 &&
+               s.scale > 0.0;
 
-  // Title and subtitle.
-  const std::string title = "Lip pressure, load case '" + result.name + "'";
-  std::string sub =
-      "vl = " + Level(vacuum_level) + "   vl_min = " + Level(result.detachment.vl_min);
+  c.title = "Lip pressure, load case '" + result.name + "'";
+  c.sub = {"vl = " + Level(vacuum_level), "vl_min = " + Level(result.detachment.vl_min)};
   if (fr.ok()) {
-    sub += "   f_min = " + text::Fixed(fr.f_min, 3);
+    c.sub.push_back("f_min = " + text::Fixed(fr.f_min, 3));
   } else {
-    sub += fr.status == FrictionStatus::kLipsUnloaded
-               ? std::string("   f_min undefined: the lip lifts")
-               : "   f_min not found (" + std::string(ToString(fr.status)) + ")";
+    c.sub.push_back(fr.status == FrictionStatus::kLipsUnloaded
+                        ? std::string("f_min undefined: the lip lifts")
+                        : "f_min not found (" + std::string(ToString(fr.status)) + ")");
   }
-  if (has_k) {
-    sub += "   K = (" + text::Fixed(fr.k.x() * 1e3, 1) + ", " + text::Fixed(fr.k.y() * 1e3, 1) +
-           ") mm";
-  } else if (fr.ok() && fr.translation) {
-    sub += "   K at infinity (translation)";
+  if (std::string k = RotationPointText(gripper, fr); !k.empty()) {
+    c.sub.push_back(std::move(k));
   }
-  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  double title_size = title_font;
-  cairo_set_font_size(cr, title_size);
-  if (const double tw = TextWidth(cr, title); tw > width - 2 * pad && tw > 0) {
-    title_size *= std::max(0.3, (width - 2 * pad) / tw);
-  }
-  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  double sub_size = sub_font;
-  cairo_set_font_size(cr, sub_size);
-  if (const double tw = TextWidth(cr, sub); tw > width - 2 * pad && tw > 0) {
-    sub_size *= std::max(0.3, (width - 2 * pad) / tw);
-  }
-  const double top = pad + title_size * 1.35 + sub_size * 1.5 + pad;
+  return c;
+}
 
-  // The right-hand panel: colour bar, fence scale and legend.
-  const double panel_w = 250.0 * sc;
-  const double bottom = pad + tick_len + tick_font * 1.4 + label_font * 1.6;
+// Legend rows: a symbol drawer and its lines of text.
+struct LegendRow {
+  std::function<void(cairo_t*, double x, double y, double w)> symbol;
+  std::vector<std::string> lines;
+};
+
+std::vector<LegendRow> MakeLegendRows(const Content& c, const CaseResult& result, const Sizes& z) {
+  const double sc = z.sc, lw = z.lw, marker_r = z.marker_r;
+  const FrictionSolution& fr = result.friction;
+  const Wrench& w = result.wrench;
+  std::vector<LegendRow> rows;
+  rows.push_back({[lw](cairo_t* cr, double x, double y, double ww) {
+                    cairo_move_to(cr, x, y);
+                    cairo_line_to(cr, x + ww, y);
+                    cairo_set_source_rgb(cr, 0, 0, 0);
+                    cairo_set_line_width(cr, 2.0 * lw);
+                    cairo_stroke(cr);
+                  },
+                  {"lip"}});
+  if (c.has_region) {
+    rows.push_back({[sc, lw](cairo_t* cr, double x, double y, double ww) {
+                      cairo_rectangle(cr, x, y - 5 * sc, ww, 10 * sc);
+                      SetColour(cr, kRegion, kRegionAlpha);
+                      cairo_fill_preserve(cr);
+                      SetColour(cr, kRegion, 0.85);
+                      cairo_set_line_width(cr, 0.6 * lw);
+                      cairo_stroke(cr);
+                    },
+                    {"allowed centres"}});
+    rows.push_back({[marker_r, lw](cairo_t* cr, double x, double y, double ww) {
+                      DrawCentre(cr, x + 0.5 * ww, y, 0.4 * marker_r, lw);
+                    },
+                    {"cup centre"}});
+  }
+  rows.push_back({[sc](cairo_t* cr, double x, double y, double ww) {
+                    cairo_pattern_t* gr = cairo_pattern_create_linear(x, 0, x + ww, 0);
+                    for (std::size_t i = 0; i < kViridis.size(); ++i) {
+                      cairo_pattern_add_color_stop_rgb(gr, i / 10.0, kViridis[i].r, kViridis[i].g,
+                                                       kViridis[i].b);
+                    }
+                    cairo_rectangle(cr, x, y - 5 * sc, ww, 10 * sc);
+                    cairo_set_source(cr, gr);
+                    cairo_fill(cr);
+                    cairo_pattern_destroy(gr);
+                  },
+                  {"p > 0, drawn outward"}});
+  if (c.s.any_negative) {
+    rows.push_back({[sc, lw](cairo_t* cr, double x, double y, double ww) {
+                      cairo_rectangle(cr, x, y - 5 * sc, ww, 10 * sc);
+                      SetColour(cr, kWarn, 0.55);
+                      cairo_fill_preserve(cr);
+                      SetColour(cr, kWarn);
+                      cairo_set_line_width(cr, lw);
+                      cairo_stroke(cr);
+                    },
+                    {"p < 0, inward: lip lifts"}});
+  }
+  auto marker_row = [&](Marker m, std::vector<std::string> lines, double r) {
+    rows.push_back({[m, r, lw](cairo_t* cr, double x, double y, double ww) {
+                      DrawMarker(cr, m, x + 0.5 * ww, y, r, lw);
+                    },
+                    std::move(lines)});
+  };
+  marker_row(Marker::kCentroid, {"cup centroid, name,", "centre (x, y) from O"}, marker_r);
+  rows.push_back({[sc, lw](cairo_t* cr, double x, double y, double ww) {
+                    DrawDatum(cr, x + 0.3 * ww, y + 0.3 * ww, 0.6 * ww, sc, lw);
+                  },
+                  {"datum O: gripper frame", "origin, its x and y"}});
+  if (result.p_min.cup >= 0) {
+    marker_row(Marker::kMinimum, {"lowest p: lifts first"}, 1.2 * marker_r);
+  }
+  if (c.lifts_elsewhere) {
+    marker_row(Marker::kLiftsFirst, {"lifts first as vl falls"}, marker_r);
+  }
+  // A point off the plot gets its coordinates here; the arrow at the frame shows the way.
+  auto with_place = [&](std::string first, const Vec& p) {
+    std::vector<std::string> lines{std::move(first)};
+    if (!c.Near(p)) {
+      lines.push_back(MmPair(p, c.decimals) + ", off the plot");
+    }
+    return lines;
+  };
+  if (c.has_k) {
+    marker_row(Marker::kK, with_place("K: rotation point at slip", fr.k), marker_r);
+  }
+  if (c.has_g) {
+    marker_row(Marker::kG, with_place("G: centre of mass on face", c.g), marker_r);
+  }
+  if (c.friction) {
+    rows.push_back({[sc, lw](cairo_t* cr, double x, double y, double ww) {
+                      SetColour(cr, {0.35, 0.35, 0.35});
+                      cairo_set_line_width(cr, 1.1 * lw);
+                      cairo_move_to(cr, x + 4 * sc, y);
+                      cairo_line_to(cr, x + ww - 6 * sc, y);
+                      cairo_stroke(cr);
+                      ArrowHead(cr, x + ww - 2 * sc, y, 1, 0, 7 * sc);
+                    },
+                    {"friction f p on the part", "at slip"}});
+  }
+  if (c.has_ft) {
+    rows.push_back({[sc, lw](cairo_t* cr, double x, double y, double ww) {
+                      SetColour(cr, kLoad);
+                      cairo_set_line_width(cr, 2.6 * lw);
+                      cairo_move_to(cr, x, y);
+                      cairo_line_to(cr, x + ww - 8 * sc, y);
+                      cairo_stroke(cr);
+                      ArrowHead(cr, x + ww, y, 1, 0, 11 * sc);
+                    },
+                    {"(Fx, Fy) = (" + text::Fixed(w.force.x(), 1) + ", " +
+                     text::Fixed(w.force.y(), 1) + ") N"}});
+  }
+  if (c.has_tz) {
+    const double tz = w.torque.z();
+    rows.push_back({[sc, lw, tz](cairo_t* cr, double x, double y, double ww) {
+                      const double r = 0.32 * ww;
+                      const double sense = tz > 0 ? 1.0 : -1.0;
+                      SetColour(cr, kLoad);
+                      cairo_set_line_width(cr, 1.8 * lw);
+                      // Pixel y points down: a counter-clockwise turn is a negative angle.
+                      const double a0 = -0.25 * kPi, a1 = a0 - sense * 1.5 * kPi;
+                      cairo_new_path(cr);
+                      if (sense > 0) {
+                        cairo_arc_negative(cr, x + 0.5 * ww, y, r, a0, a1);
+                      } else {
+                        cairo_arc(cr, x + 0.5 * ww, y, r, a0, a1);
+                      }
+                      cairo_stroke(cr);
+                      const double tx = x + 0.5 * ww + r * std::cos(a1);
+                      const double ty = y + r * std::sin(a1);
+                      ArrowHead(cr, tx, ty, sense * std::sin(a1), -sense * std::cos(a1), 9 * sc);
+                    },
+                    {"Tz = " + text::Fixed(tz, 2) + " N m (" + (tz > 0 ? "CCW" : "CW") + ")"}});
+  }
+  return rows;
+}
+
+/// Where everything goes: the title, the plot box with its view, the panel at its right; and
+/// the smallest canvas on which all of it fits.
+struct Plan {
+  Sizes z;
+  double title_size = 0, sub_size = 0;
+  std::vector<std::string> sub_lines;
+  double top = 0, bottom = 0, left = 0;
+  double panel_x = 0;  // left edge of the panel's contents, px
+  double panel_w = 0;  // the panel's contents' width, px
+  double legend_text_w = 0, legend_row_h = 0, legend_line_h = 0, legend_h = 0, sym_w = 0;
+  double bar_h = 0;  // the colour bar's height, px
+  View v;
+  Axis ax, ay;
+  double need_w = 0, need_h = 0;  // the smallest canvas that holds it all, px
+};
+
+// The colour bar's tick axis at the bar height `bar_h`.
+Axis PressureAxis(const Scene& s, double bar_h, double sc) {
+  Axis pa;
+  pa.lo = s.p_lo;
+  pa.hi = s.p_hi;
+  pa.step = NiceStep(s.p_hi - s.p_lo, std::clamp(static_cast<int>(bar_h / (38.0 * sc)), 2, 8));
+  for (double k = std::ceil(pa.lo / pa.step - 1e-9); k <= std::floor(pa.hi / pa.step + 1e-9);
+       k += 1.0) {
+    pa.ticks.push_back(k * pa.step);
+  }
+  return pa;
+}
+
+Plan MakePlan(cairo_t* cr, const Content& c, const std::vector<LegendRow>& rows, const Sizes& sizes,
+              double width, double height) {
+  Plan pl;
+  pl.z = sizes;
+  const Sizes& z = pl.z;
+  const double pad = z.pad, sc = z.sc;
+
+  // Title: shrunk to 70 % at most; the subtitle wrapped between its items.
+  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  pl.title_size = z.title_font;
+  cairo_set_font_size(cr, pl.title_size);
+  const double title_w = TextWidth(cr, c.title);
+  if (title_w > width - 2 * pad && title_w > 0) {
+    pl.title_size *= std::max(0.7, (width - 2 * pad) / title_w);
+  }
+  double need_w = std::min(title_w, title_w * pl.title_size / z.title_font) + 2 * pad;
+  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  pl.sub_size = z.sub_font;
+  cairo_set_font_size(cr, pl.sub_size);
+  for (const std::string& item : c.sub) {
+    need_w = std::max(need_w, TextWidth(cr, item) + 2 * pad);
+    if (!pl.sub_lines.empty() &&
+        TextWidth(cr, pl.sub_lines.back() + "   " + item) <= width - 2 * pad) {
+      pl.sub_lines.back() += "   " + item;
+    } else {
+      pl.sub_lines.push_back(item);
+    }
+  }
+  pl.top = pad + pl.title_size * 1.35 + pl.sub_size * (1.5 + 1.3 * (pl.sub_lines.size() - 1)) + pad;
+
+  // The panel: the colour bar with its ticks, the fence scale, the legend; as wide as its
+  // widest text.
+  cairo_set_font_size(cr, z.legend_font);
+  pl.sym_w = 26.0 * sc;
+  pl.legend_line_h = z.legend_font * 1.25;
+  pl.legend_row_h = z.legend_font * 1.9;
+  double rows_h = 0;
+  for (const auto& r : rows) {
+    for (const auto& line : r.lines) {
+      pl.legend_text_w = std::max(pl.legend_text_w, TextWidth(cr, line));
+    }
+    rows_h += pl.legend_row_h + pl.legend_line_h * static_cast<double>(r.lines.size() - 1);
+  }
+  pl.legend_h = rows_h + pad;
+  const double legend_w = pl.sym_w + 1.3 * pad + pl.legend_text_w + 0.5 * pad;
+  const double fence_w = TextWidth(cr, "fence: offset = s p");
+  cairo_set_font_size(cr, z.tick_font);
+  const Axis pa = PressureAxis(c.s, 300.0 * sc, sc);  // the most ticks, the widest labels
+  double bar_label_w = 0;
+  for (double t : pa.ticks) {
+    bar_label_w = std::max(bar_label_w, TextWidth(cr, FormatTick(t, pa)));
+  }
+  cairo_set_font_size(cr, z.label_font);
+  const double bar_w = 16.0 * sc + z.tick_len + 0.5 * pad + bar_label_w;
+  pl.panel_w = std::max({legend_w, fence_w, bar_w, TextWidth(cr, "p (N/m)"), 180.0 * sc});
+  const double panel_total = 2.5 * pad + pl.panel_w + pad;  // from the plot box to the edge
+  const double bar_min = 40.0 * sc;
+  const double fence_h = c.s.scale > 0.0 ? z.legend_font * 1.9 + 1.6 * pad : 0.0;
+  const double panel_fixed = z.label_font * 1.8 + 2.0 * pad + fence_h + pl.legend_h;
+
+  pl.bottom = pad + z.tick_len + z.tick_font * 1.4 + z.label_font * 1.6;
   // The left margin holds the y tick labels, whose width depends on the ticks: estimate with
   // the widest label of the data range, then lay out.
-  cairo_set_font_size(cr, tick_font);
-  const double y_tick_w = std::max(TextWidth(cr, text::Fixed(lo.y() * 1e3 - 100, 0)),
-                                   TextWidth(cr, text::Fixed(hi.y() * 1e3 + 100, 0))) +
+  cairo_set_font_size(cr, z.tick_font);
+  const double y_tick_w = std::max(TextWidth(cr, text::Fixed(c.lo.y() * 1e3 - 100, 0)),
+                                   TextWidth(cr, text::Fixed(c.hi.y() * 1e3 + 100, 0))) +
                           TextWidth(cr, "0");
-  const double left = pad + label_font * 1.6 + y_tick_w + tick_len + 0.5 * pad;
-  const double avail_w = std::max(1.0, width - left - panel_w - 2 * pad);
-  const double avail_h = std::max(1.0, height - top - bottom);
+  pl.left = pad + z.label_font * 1.6 + y_tick_w + z.tick_len + 0.5 * pad;
+  const double min_plot = 200.0 * sc;
+  pl.need_w = std::max(need_w, pl.left + min_plot + panel_total);
+  pl.need_h = std::max(pl.top + min_plot + pl.bottom, pl.top + panel_fixed + bar_min + pad);
+  const double avail_w = std::max(1.0, width - pl.left - panel_total);
+  const double avail_h = std::max(1.0, height - pl.top - pl.bottom);
+  pl.bar_h =
+      std::clamp(0.38 * avail_h, bar_min,
+                 std::max(bar_min, std::min(300.0 * sc, height - pad - pl.top - panel_fixed)));
 
-  // Equal axes: one px-per-metre, the range widened on the axis that has room to spare.
-  View v;
-  v.px_per_m = std::min(avail_w / (hi.x() - lo.x()), avail_h / (hi.y() - lo.y()));
+  // Equal axes: one px-per-metre, the range widened on the axis that has room to spare; a
+  // margin inside the plot box keeps room for the labels of the outermost cups.
+  View& v = pl.v;
+  const double margin = std::min(3.4 * z.mark_font, 0.2 * std::min(avail_w, avail_h));
+  v.px_per_m = std::min((avail_w - 2 * margin) / (c.hi.x() - c.lo.x()),
+                        (avail_h - 2 * margin) / (c.hi.y() - c.lo.y()));
   const double half_w = 0.5 * avail_w / v.px_per_m, half_h = 0.5 * avail_h / v.px_per_m;
-  const Vec c = 0.5 * (lo + hi);
-  v.x_lo = c.x() - half_w;
-  v.x_hi = c.x() + half_w;
-  v.y_lo = c.y() - half_h;
-  v.y_hi = c.y() + half_h;
-  v.x0 = left;
-  v.x1 = left + avail_w;
-  v.y0 = top;
-  v.y1 = top + avail_h;
+  const Vec mid = 0.5 * (c.lo + c.hi);
+  v.x_lo = mid.x() - half_w;
+  v.x_hi = mid.x() + half_w;
+  v.y_lo = mid.y() - half_h;
+  v.y_hi = mid.y() + half_h;
+  v.x0 = pl.left;
+  v.x1 = pl.left + avail_w;
+  v.y0 = pl.top;
+  v.y1 = pl.top + avail_h;
+  pl.panel_x = v.x1 + 2.5 * pad;
   const double step =
       NiceStep(std::max(v.x_hi - v.x_lo, v.y_hi - v.y_lo),
                std::clamp(static_cast<int>(std::max(avail_w, avail_h) / (85.0 * sc)), 2, 14));
-  const Axis ax = MmAxis(v.x_lo, v.x_hi, step), ay = MmAxis(v.y_lo, v.y_hi, step);
-  auto crisp = [](double z) { return std::floor(z) + 0.5; };
+  pl.ax = MmAxis(v.x_lo, v.x_hi, step);
+  pl.ay = MmAxis(v.y_lo, v.y_hi, step);
+  return pl;
+}
 
-  // Grid, and the gripper axes through O a little darker.
+double Crisp(double z) { return std::floor(z) + 0.5; }
+
+void DrawTitle(cairo_t* cr, const Plan& pl, const Content& c) {
+  const double pad = pl.z.pad;
+  SetColour(cr, kInk);
+  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+  cairo_set_font_size(cr, pl.title_size);
+  DrawText(cr, c.title, pad, pad + pl.title_size, 0.0, false);
+  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, pl.sub_size);
+  cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
+  for (std::size_t i = 0; i < pl.sub_lines.size(); ++i) {
+    DrawText(cr, pl.sub_lines[i], pad,
+             pad + pl.title_size * 1.35 + pl.sub_size * (1.1 + 1.3 * static_cast<double>(i)), 0.0,
+             false);
+  }
+}
+
+// The grid, and the gripper axes through O a little darker.
+void DrawGrid(cairo_t* cr, const Plan& pl) {
+  const View& v = pl.v;
   cairo_set_line_width(cr, 1.0);
   cairo_set_source_rgb(cr, 0.9, 0.9, 0.9);
-  for (double t : ax.ticks) {
-    const double x = crisp(v.Px(Vec(t * 1e-3, 0))[0]);
+  for (double t : pl.ax.ticks) {
+    const double x = Crisp(v.Px(Vec(t * 1e-3, 0))[0]);
     cairo_move_to(cr, x, v.y0);
     cairo_line_to(cr, x, v.y1);
   }
-  for (double t : ay.ticks) {
-    const double y = crisp(v.Px(Vec(0, t * 1e-3))[1]);
+  for (double t : pl.ay.ticks) {
+    const double y = Crisp(v.Px(Vec(0, t * 1e-3))[1]);
     cairo_move_to(cr, v.x0, y);
     cairo_line_to(cr, v.x1, y);
   }
   cairo_stroke(cr);
-  if (v.Inside(origin)) {
-    const auto o = v.Px(origin);
+  if (v.Inside(Vec::Zero())) {
+    const auto o = v.Px(Vec::Zero());
     cairo_set_source_rgb(cr, 0.7, 0.7, 0.7);
-    const double dash[] = {6.0 * sc, 3.0 * sc};
+    const double dash[] = {6.0 * pl.z.sc, 3.0 * pl.z.sc};
     cairo_set_dash(cr, dash, 2, 0);
-    cairo_move_to(cr, crisp(o[0]), v.y0);
-    cairo_line_to(cr, crisp(o[0]), v.y1);
-    cairo_move_to(cr, v.x0, crisp(o[1]));
-    cairo_line_to(cr, v.x1, crisp(o[1]));
+    cairo_move_to(cr, Crisp(o[0]), v.y0);
+    cairo_line_to(cr, Crisp(o[0]), v.y1);
+    cairo_move_to(cr, v.x0, Crisp(o[1]));
+    cairo_line_to(cr, v.x1, Crisp(o[1]));
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
   }
+}
 
-  cairo_save(cr);
-  if (options.face) {
-    DrawFace(cr, v, *options.face, lw);
-  }
-  cairo_rectangle(cr, v.x0, v.y0, v.x1 - v.x0, v.y1 - v.y0);
-  cairo_clip(cr);
-  const bool has_region = options.region && !options.region->components.empty();
-  if (has_region) {
-    DrawRegion(cr, v, *options.region, lw);
-  }
-
-  for (const auto& fence : s.fences) {
-    DrawFence(cr, v, s, fence, lw);
-  }
-
-  // Friction on the part at slip, f p t(P), every ~24 px of lip, a few px inside it.
-  const bool draw_friction = options.show_friction && fr.status == FrictionStatus::kSolved &&
-                             fr.f_min > 0.0 && s.scale > 0.0;
-  bool friction_drawn = false;  // some arrow was long enough to draw: it goes in the legend
-  if (draw_friction) {
-    SetColour(cr, {0.35, 0.35, 0.35});
-    cairo_set_line_width(cr, 1.1 * lw);
-    for (const auto& fence : s.fences) {
-      double run = 1e9;
-      for (std::size_t i = 0; i < fence.size(); ++i) {
-        const FencePoint& f = fence[i];
-        if (i > 0) {
-          run += (f.base - fence[i - 1].base).norm() * v.px_per_m;
-        }
-        if (run < 24.0 * sc || f.p <= 0.0) {
-          continue;
-        }
-        run = 0.0;
-        const Vec t = FrictionDirection(fr, f.base);
-        const double len_px = s.scale * fr.f_min * f.p * v.px_per_m;
-        if (len_px < 4.0 * sc || t.isZero()) {
-          continue;  // too short to read
-        }
-        friction_drawn = true;
-        const auto a = v.Px(f.base - 5.0 * sc / v.px_per_m * f.normal);
-        const double ex = a[0] + len_px * t.x(), ey = a[1] - len_px * t.y();
-        const double head = std::min(7.0 * sc, 0.6 * len_px);
-        cairo_move_to(cr, a[0], a[1]);
-        cairo_line_to(cr, ex - 0.7 * head * t.x(), ey + 0.7 * head * t.y());
-        cairo_stroke(cr);
-        ArrowHead(cr, ex, ey, t.x(), -t.y(), head);
+// Friction on the part at slip, f p t(P), every ~24 px of lip, a few px inside it.
+void DrawFriction(cairo_t* cr, const Plan& pl, const Content& c, const FrictionSolution& fr) {
+  const View& v = pl.v;
+  const double sc = pl.z.sc;
+  SetColour(cr, {0.35, 0.35, 0.35});
+  cairo_set_line_width(cr, 1.1 * pl.z.lw);
+  for (const auto& fence : c.s.fences) {
+    double run = 1e9;
+    for (std::size_t i = 0; i < fence.size(); ++i) {
+      const FencePoint& f = fence[i];
+      if (i > 0) {
+        run += (f.base - fence[i - 1].base).norm() * v.px_per_m;
       }
+      if (run < 24.0 * sc || f.p <= 0.0) {
+        continue;
+      }
+      run = 0.0;
+      const Vec t = FrictionDirection(fr, f.base);
+      const double len_px = c.s.scale * fr.f_min * f.p * v.px_per_m;
+      if (len_px < 4.0 * sc || t.isZero()) {
+        continue;  // too short to read
+      }
+      const auto a = v.Px(f.base - 5.0 * sc / v.px_per_m * f.normal);
+      const double ex = a[0] + len_px * t.x(), ey = a[1] - len_px * t.y();
+      const double head = std::min(7.0 * sc, 0.6 * len_px);
+      cairo_move_to(cr, a[0], a[1]);
+      cairo_line_to(cr, ex - 0.7 * head * t.x(), ey + 0.7 * head * t.y());
+      cairo_stroke(cr);
+      ArrowHead(cr, ex, ey, t.x(), -t.y(), head);
     }
   }
+}
 
-  // The largest pressure, at its fence tip.
-  cairo_set_font_size(cr, mark_font);
-  if (s.p_abs_max > 0.0 && s.p_max_point.p > 0.0) {
-    const auto q = v.Px(s.p_max_point.tip + 0.02 * s.size * s.p_max_point.normal);
-    const double h =
-        s.p_max_point.normal.x() > 0.3 ? 0.0 : (s.p_max_point.normal.x() < -0.3 ? 1.0 : 0.5);
-    HaloText(cr, v, "max " + text::Fixed(s.p_max_point.p, 0) + " N/m", q[0],
-             q[1] - s.p_max_point.normal.y() * 0.8 * mark_font, h, kInk, 3.0 * sc);
-  }
-
-  // Cup centroids and names.
-  // A name that would sit inside the Tz arc goes just outside it, up and to the right.
-  const double tz_r_px = tz_r * v.px_per_m;
-  // With the region, each cup's centre (the point the region constrains) as a dot, inside the
-  // cross-hair's ring where the two coincide.
-  const double centre_r = 0.4 * marker_r;
-  for (int i = 0; i < static_cast<int>(cups.size()); ++i) {
-    const Vec centroid = cups[i].lip.AreaCentroid();
-    const auto q = v.Px(centroid);
-    DrawMarker(cr, Marker::kCentroid, q[0], q[1], marker_r, lw);
-    if (has_region) {
-      const auto c = v.Px(cups[i].lip.center());
-      DrawCentre(cr, c[0], c[1], centre_r, lw);
-    }
-    const bool in_arc = (has_tz || has_ft) && (centroid - load_at).norm() < 1.3 * tz_r;
-    const auto la_px = v.Px(load_at);
-    const double lx = in_arc ? la_px[0] + 0.92 * tz_r_px : q[0] + 0.8 * marker_r;
-    const double ly = in_arc ? la_px[1] - 0.92 * tz_r_px : q[1] + 1.6 * marker_r;
-    HaloText(cr, v, CupLabel(cups[i], i), lx, ly, 0.0, kInk, 3.0 * sc);
-  }
-
-  // The tangential load at its anchor and the sense of Tz about it.
-  const auto la = v.Px(load_at);
-  if (has_tz) {
+// The tangential load at its anchor and the sense of Tz about it.
+void DrawLoad(cairo_t* cr, const Plan& pl, const Content& c, const Wrench& w) {
+  const View& v = pl.v;
+  const double sc = pl.z.sc, lw = pl.z.lw;
+  const auto la = v.Px(c.load_at);
+  if (c.has_tz) {
     const double sense = w.torque.z() > 0 ? 1.0 : -1.0;
     const double a0 = kPi * 0.25, a1 = a0 + sense * 1.6 * kPi;
     constexpr int kArcSteps = 48;
@@ -772,18 +1183,17 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     cairo_set_line_width(cr, 1.8 * lw);
     for (int j = 0; j <= kArcSteps; ++j) {
       const double a = a0 + (a1 - a0) * j / kArcSteps;
-      const Vec p = load_at + tz_r * Vec(std::cos(a), std::sin(a));
+      const Vec p = c.load_at + c.tz_r * Vec(std::cos(a), std::sin(a));
       j == 0 ? MoveTo(cr, v, p) : LineTo(cr, v, p);
     }
     cairo_stroke(cr);
-    const Vec tip = load_at + tz_r * Vec(std::cos(a1), std::sin(a1));
+    const Vec tip = c.load_at + c.tz_r * Vec(std::cos(a1), std::sin(a1));
     const Vec dir = sense * Vec(-std::sin(a1), std::cos(a1));
     const auto tq = v.Px(tip);
     ArrowHead(cr, tq[0], tq[1], dir.x(), -dir.y(), 11.0 * sc);
   }
-  if (has_ft) {
-    const Vec end = load_at + arrow_len * ft / ft_norm;
-    const auto e = v.Px(end);
+  if (c.has_ft) {
+    const auto e = v.Px(c.load_at + c.arrow_len * c.ft / c.ft_norm);
     const double head = 14.0 * sc;
     const double len_px = std::hypot(e[0] - la[0], e[1] - la[1]);
     SetColour(cr, kLoad);
@@ -793,44 +1203,120 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     cairo_line_to(cr, la[0] + f * (e[0] - la[0]), la[1] + f * (e[1] - la[1]));
     cairo_stroke(cr);
     ArrowHead(cr, e[0], e[1], e[0] - la[0], e[1] - la[1], head);
-    HaloText(cr, v, "Ft = " + text::Fixed(ft_norm, 1) + " N",
-             e[0] + 0.6 * (e[0] - la[0]) / std::max(len_px, 1.0) * head,
-             e[1] + 0.9 * (e[1] - la[1]) / std::max(len_px, 1.0) * head,
-             (e[0] >= la[0]) ? 0.0 : 1.0, kLoad, 3.0 * sc);
   }
-  if (origin_near) {
-    cairo_arc(cr, la[0], la[1], 2.2 * sc, 0, 2 * kPi);
-    SetColour(cr, kLoad);
-    cairo_fill(cr);
-    HaloText(cr, v, "O", la[0] - 0.8 * marker_r, la[1] + 1.4 * marker_r, 1.0, kLoad, 3.0 * sc);
-  }
+}
 
-  // Points of interest on top.
+// The cups' marks: each centroid's cross-hair and, with the region, each centre (the point the
+// region constrains) as a dot, inside the cross-hair's ring where the two coincide.
+void DrawCupMarks(cairo_t* cr, const Plan& pl, const Content& c, const Gripper& gripper) {
+  for (const Cup& cup : gripper.cups()) {
+    const auto q = pl.v.Px(cup.lip.AreaCentroid());
+    DrawMarker(cr, Marker::kCentroid, q[0], q[1], pl.z.marker_r, pl.z.lw);
+    if (c.has_region) {
+      const auto p = pl.v.Px(cup.lip.center());
+      DrawCentre(cr, p[0], p[1], 0.4 * pl.z.marker_r, pl.z.lw);
+    }
+  }
+}
+
+// The points of interest: the lowest pressure, where the lip lifts first, K and G.
+void DrawPointMarks(cairo_t* cr, const Plan& pl, const Content& c, const CaseResult& result,
+                    std::vector<PxDisc>* marks) {
+  const double r = pl.z.marker_r, lw = pl.z.lw;
+  auto mark = [&](Marker m, const Vec& p, double size) {
+    const auto q = pl.v.Px(p);
+    DrawMarker(cr, m, q[0], q[1], size, lw);
+    marks->push_back({q[0], q[1], 1.2 * size});
+  };
+  if (result.p_min.cup >= 0) {
+    mark(Marker::kMinimum, result.p_min.point, 1.2 * r);
+  }
+  if (c.lifts_elsewhere) {
+    mark(Marker::kLiftsFirst, result.detachment.point, r);
+  }
+  if (c.has_k && c.Near(result.friction.k)) {
+    mark(Marker::kK, result.friction.k, r);
+  }
+  if (c.has_g && c.Near(c.g)) {
+    mark(Marker::kG, c.g, r);
+  }
+}
+
+// Every label of the plot, placed clear of the footprints, the marks and each other: the cups'
+// names and centres first, then the pressures, K, G, O and the load; points off the plot get
+// an arrow at the frame's edge with their label.
+void DrawLabels(cairo_t* cr, const Plan& pl, const Content& c, const Gripper& gripper,
+                const CaseResult& result, const std::vector<PxDisc>& marks) {
+  const View& v = pl.v;
+  const Sizes& z = pl.z;
+  const auto& cups = gripper.cups();
+  LabelPlacer placer(cr, v, z.mark_font, 3.0 * z.sc);
+  // The footprints: each cup's lip with its fence, about the area centroid.
+  std::vector<PxDisc> footprints;
+  for (std::size_t i = 0; i < cups.size(); ++i) {
+    const Vec centroid = cups[i].lip.AreaCentroid();
+    double r = cups[i].lip.Radius();
+    for (const auto& f : c.s.fences[i]) {
+      r = std::max(r, (f.tip - centroid).norm());
+    }
+    const auto q = v.Px(centroid);
+    footprints.push_back({q[0], q[1], r * v.px_per_m + 1.5 * z.lw});
+    placer.Avoid(footprints.back());
+  }
+  for (const PxDisc& m : marks) {
+    placer.Avoid(m);
+  }
+  const auto la = v.Px(c.load_at);
+  if (c.has_tz) {
+    placer.Avoid(PxDisc{la[0], la[1], c.tz_r * v.px_per_m + 6.0 * z.sc});
+  }
+  Vec ft_end_px = Vec(la[0], la[1]);
+  if (c.has_ft) {
+    const auto e = v.Px(c.load_at + c.arrow_len * c.ft / c.ft_norm);
+    ft_end_px = Vec(e[0], e[1]);
+    for (int k = 0; k <= 8; ++k) {  // the arrow as a row of discs along it
+      const Vec p = Vec(la[0], la[1]) + (ft_end_px - Vec(la[0], la[1])) * (k / 8.0);
+      placer.Avoid(PxDisc{p.x(), p.y(), 7.0 * z.sc});
+    }
+  }
+  if (c.origin_near) {
+    const double len = 22.0 * z.sc;
+    placer.Avoid(
+        PxBox{la[0] - 3 * z.sc, la[1] - len - 4 * z.sc, la[0] + len + 4 * z.sc, la[1] + 3 * z.sc});
+  }
+  for (std::size_t i = 0; i < cups.size(); ++i) {
+    placer.Place(
+        {{CupLabel(cups[i], static_cast<int>(i)), MmPair(cups[i].lip.center(), c.decimals)},
+         kInk,
+         footprints[i]});
+  }
+  const Scene& s = c.s;
+  const double mr = z.marker_r;
+  if (s.p_abs_max > 0.0 && s.p_max_point.p > 0.0) {
+    const auto q = v.Px(s.p_max_point.tip);
+    placer.Place({{"max " + text::Fixed(s.p_max_point.p, 0) + " N/m"}, kInk, {q[0], q[1], 2.0}});
+  }
   if (result.p_min.cup >= 0) {
     const auto q = v.Px(result.p_min.point);
-    DrawMarker(cr, Marker::kMinimum, q[0], q[1], 1.2 * marker_r, lw);
+    placer.Place({{"min " + text::Fixed(result.p_min.value, 0) + " N/m"},
+                  result.p_min.value < 0 ? kWarn : kInk,
+                  {q[0], q[1], 1.2 * mr}});
   }
-  const bool lifts_elsewhere =
-      result.detachment.cup >= 0 &&
-      (result.detachment.point - result.p_min.point).norm() > 1e-9 * s.size;
-  if (lifts_elsewhere) {
-    const auto q = v.Px(result.detachment.point);
-    DrawMarker(cr, Marker::kLiftsFirst, q[0], q[1], marker_r, lw);
-  }
-  if (has_k && near(fr.k)) {
+  const FrictionSolution& fr = result.friction;
+  if (c.has_k && c.Near(fr.k)) {
     const auto q = v.Px(fr.k);
-    DrawMarker(cr, Marker::kK, q[0], q[1], marker_r, lw);
-    HaloText(cr, v, "K", q[0] + 1.4 * marker_r, q[1] - 1.2 * marker_r, 0.0, kKColour, 3.0 * sc);
+    placer.Place({{"K"}, kKColour, {q[0], q[1], 1.2 * mr}});
   }
-  if (has_g && near(g)) {
-    const auto q = v.Px(g);
-    DrawMarker(cr, Marker::kG, q[0], q[1], marker_r, lw);
-    HaloText(cr, v, "G", q[0] + 1.4 * marker_r, q[1] - 1.2 * marker_r, 0.0, kInk, 3.0 * sc);
+  if (c.has_g && c.Near(c.g)) {
+    const auto q = v.Px(c.g);
+    placer.Place({{"G"}, kInk, {q[0], q[1], 1.2 * mr}});
   }
-  if (result.p_min.cup >= 0) {
-    const auto q = v.Px(result.p_min.point);
-    HaloText(cr, v, "min " + text::Fixed(result.p_min.value, 0) + " N/m", q[0] + 1.5 * marker_r,
-             q[1] + 1.6 * marker_r, 0.0, result.p_min.value < 0 ? kWarn : kInk, 3.0 * sc);
+  if (c.origin_near) {
+    placer.Place({{"O"}, kInk, {la[0], la[1], 3.0 * z.sc}}, true);
+  }
+  if (c.has_ft) {
+    placer.Place(
+        {{"Ft = " + text::Fixed(c.ft_norm, 1) + " N"}, kLoad, {ft_end_px.x(), ft_end_px.y(), 4.0}});
   }
 
   // Far points: an arrow at the frame's edge towards them.
@@ -842,68 +1328,70 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     const Vec edge = cv + 0.94 * std::min(t, 1.0) * d;
     const auto e = v.Px(edge);
     SetColour(cr, colour);
-    ArrowHead(cr, e[0], e[1], d.x(), -d.y(), 14.0 * sc);
-    HaloText(cr, v, label, e[0] - d.x() / d.norm() * 22.0 * sc, e[1] + d.y() / d.norm() * 22.0 * sc,
-             d.x() > 0 ? 1.0 : 0.0, colour, 3.0 * sc);
+    ArrowHead(cr, e[0], e[1], d.x(), -d.y(), 14.0 * z.sc);
+    placer.Place({{label}, colour, {e[0], e[1], 8.0 * z.sc}});
   };
-  cairo_set_font_size(cr, mark_font);
-  if (has_k && !near(fr.k)) {
+  if (c.has_k && !c.Near(fr.k)) {
     far_arrow(fr.k, "K", kKColour);
   }
-  if (has_g && !near(g)) {
-    far_arrow(g, "G", kInk);
+  if (c.has_g && !c.Near(c.g)) {
+    far_arrow(c.g, "G", kInk);
   }
-  cairo_restore(cr);
+  if (!c.origin_near) {
+    far_arrow(Vec::Zero(), "O", kInk);
+  }
+}
 
-  // Frame, ticks, labels.
+// The frame, the ticks and their labels, the axis names.
+void DrawAxes(cairo_t* cr, const Plan& pl) {
+  const View& v = pl.v;
+  const Sizes& z = pl.z;
   SetColour(cr, kInk);
   cairo_set_line_width(cr, 1.0);
-  cairo_rectangle(cr, crisp(v.x0), crisp(v.y0), std::round(v.x1 - v.x0), std::round(v.y1 - v.y0));
-  for (double t : ax.ticks) {
-    const double x = crisp(v.Px(Vec(t * 1e-3, 0))[0]);
-    cairo_move_to(cr, x, crisp(v.y1));
-    cairo_line_to(cr, x, crisp(v.y1) + tick_len);
+  cairo_rectangle(cr, Crisp(v.x0), Crisp(v.y0), std::round(v.x1 - v.x0), std::round(v.y1 - v.y0));
+  for (double t : pl.ax.ticks) {
+    const double x = Crisp(v.Px(Vec(t * 1e-3, 0))[0]);
+    cairo_move_to(cr, x, Crisp(v.y1));
+    cairo_line_to(cr, x, Crisp(v.y1) + z.tick_len);
   }
-  for (double t : ay.ticks) {
-    const double y = crisp(v.Px(Vec(0, t * 1e-3))[1]);
-    cairo_move_to(cr, crisp(v.x0), y);
-    cairo_line_to(cr, crisp(v.x0) - tick_len, y);
+  for (double t : pl.ay.ticks) {
+    const double y = Crisp(v.Px(Vec(0, t * 1e-3))[1]);
+    cairo_move_to(cr, Crisp(v.x0), y);
+    cairo_line_to(cr, Crisp(v.x0) - z.tick_len, y);
   }
   cairo_stroke(cr);
-  cairo_set_font_size(cr, tick_font);
-  for (double t : ax.ticks) {
-    DrawText(cr, FormatTick(t, ax), v.Px(Vec(t * 1e-3, 0))[0],
-             v.y1 + tick_len + 0.4 * pad + tick_font, 0.5, false);
+  cairo_set_font_size(cr, z.tick_font);
+  for (double t : pl.ax.ticks) {
+    DrawText(cr, FormatTick(t, pl.ax), v.Px(Vec(t * 1e-3, 0))[0],
+             v.y1 + z.tick_len + 0.4 * z.pad + z.tick_font, 0.5, false);
   }
-  for (double t : ay.ticks) {
-    DrawText(cr, FormatTick(t, ay), v.x0 - tick_len - 0.5 * pad, v.Px(Vec(0, t * 1e-3))[1], 1.0,
-             true);
+  for (double t : pl.ay.ticks) {
+    DrawText(cr, FormatTick(t, pl.ay), v.x0 - z.tick_len - 0.5 * z.pad, v.Px(Vec(0, t * 1e-3))[1],
+             1.0, true);
   }
-  cairo_set_font_size(cr, label_font);
+  cairo_set_font_size(cr, z.label_font);
   DrawText(cr, "x (mm)", 0.5 * (v.x0 + v.x1),
-           v.y1 + tick_len + 0.4 * pad + tick_font * 1.4 + label_font * 1.1, 0.5, false);
+           v.y1 + z.tick_len + 0.4 * z.pad + z.tick_font * 1.4 + z.label_font * 1.1, 0.5, false);
   cairo_save(cr);
-  cairo_translate(cr, pad + label_font * 0.9, 0.5 * (v.y0 + v.y1));
+  cairo_translate(cr, z.pad + z.label_font * 0.9, 0.5 * (v.y0 + v.y1));
   cairo_rotate(cr, -kPi / 2);
   DrawText(cr, "y (mm)", 0.0, 0.0, 0.5, false);
   cairo_restore(cr);
+}
 
-  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
-  cairo_set_font_size(cr, title_size);
-  DrawText(cr, title, pad, pad + title_size, 0.0, false);
-  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, sub_size);
-  cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
-  DrawText(cr, sub, pad, pad + title_size * 1.35 + sub_size * 1.1, 0.0, false);
-
-  // Colour bar: p in N/m, viridis above zero, the warning colour below.
-  const double px0 = v.x1 + 2.5 * pad;
-  double y = v.y0;
+// The panel right of the plot: the colour bar (p in N/m, viridis above zero, the warning
+// colour below), the fence scale and the legend. Returns the panel's bottom, px.
+double DrawPanel(cairo_t* cr, const Plan& pl, const Content& c,
+                 const std::vector<LegendRow>& rows) {
+  const Sizes& z = pl.z;
+  const Scene& s = c.s;
+  const double pad = z.pad, sc = z.sc, px0 = pl.panel_x;
+  double y = pl.v.y0;
   SetColour(cr, kInk);
-  cairo_set_font_size(cr, label_font);
-  DrawText(cr, "p (N/m)", px0, y + label_font, 0.0, false);
-  y += label_font * 1.8;
-  const double bar_w = 16.0 * sc, bar_h = std::clamp(0.38 * (v.y1 - v.y0), 40.0 * sc, 300.0 * sc);
+  cairo_set_font_size(cr, z.label_font);
+  DrawText(cr, "p (N/m)", px0, y + z.label_font, 0.0, false);
+  y += z.label_font * 1.8;
+  const double bar_w = 16.0 * sc, bar_h = pl.bar_h;
   const double bar_top = y, bar_bot = y + bar_h;
   auto bar_y = [&](double p) { return bar_bot - (p - s.p_lo) / (s.p_hi - s.p_lo) * bar_h; };
   const double c0 = std::max(s.c_lo, 0.0);
@@ -922,37 +1410,38 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
   }
   SetColour(cr, kInk);
   cairo_set_line_width(cr, 1.0);
-  cairo_rectangle(cr, crisp(px0), crisp(bar_top), std::round(bar_w), std::round(bar_h));
+  cairo_rectangle(cr, Crisp(px0), Crisp(bar_top), std::round(bar_w), std::round(bar_h));
   cairo_stroke(cr);
-  {
-    Axis pa;
-    pa.lo = s.p_lo;
-    pa.hi = s.p_hi;
-    pa.step = NiceStep(s.p_hi - s.p_lo, std::clamp(static_cast<int>(bar_h / (38.0 * sc)), 2, 8));
-    for (double k = std::ceil(pa.lo / pa.step - 1e-9); k <= std::floor(pa.hi / pa.step + 1e-9);
-         k += 1.0) {
-      pa.ticks.push_back(k * pa.step);
-    }
-    cairo_set_font_size(cr, tick_font);
-    for (double t : pa.ticks) {
-      const double ty = crisp(bar_y(t));
-      cairo_move_to(cr, px0 + bar_w, ty);
-      cairo_line_to(cr, px0 + bar_w + tick_len, ty);
-      cairo_stroke(cr);
-      DrawText(cr, FormatTick(t, pa), px0 + bar_w + tick_len + 0.5 * pad, ty, 0.0, true);
-    }
+  const Axis pa = PressureAxis(s, bar_h, sc);
+  cairo_set_font_size(cr, z.tick_font);
+  for (double t : pa.ticks) {
+    const double ty = Crisp(bar_y(t));
+    cairo_move_to(cr, px0 + bar_w, ty);
+    cairo_line_to(cr, px0 + bar_w + z.tick_len, ty);
+    cairo_stroke(cr);
+    DrawText(cr, FormatTick(t, pa), px0 + bar_w + z.tick_len + 0.5 * pad, ty, 0.0, true);
   }
   y = bar_bot + 2.0 * pad;
 
-  // Fence scale: a bar of a round pressure.
+  // Fence scale: a bar of a round pressure, as long as fits beside its text.
   if (s.scale > 0.0) {
-    const double p_ref = NiceStep(s.p_abs_max, 2);
-    const double len = p_ref * s.scale * v.px_per_m;
-    cairo_set_font_size(cr, legend_font);
-    DrawText(cr, "fence: offset = s p", px0, y + legend_font, 0.0, false);
-    y += legend_font * 1.9;
+    cairo_set_font_size(cr, z.legend_font);
+    DrawText(cr, "fence: offset = s p", px0, y + z.legend_font, 0.0, false);
+    y += z.legend_font * 1.9;
+    double p_ref = NiceStep(s.p_abs_max, 2);
+    auto text_of = [&](double p) {
+      return text::Fixed(p, 0) + " N/m = " + text::Significant(p * s.scale * 1e3, 3) + " mm";
+    };
+    for (int k = 0; k < 12; ++k) {  // 1-2-5 steps down until bar and text fit the panel
+      const double len = p_ref * s.scale * pl.v.px_per_m;
+      if (len + 0.6 * pad + TextWidth(cr, text_of(p_ref)) <= pl.panel_w) {
+        break;
+      }
+      p_ref = NiceStep(0.6 * p_ref, 1);
+    }
+    const double len = p_ref * s.scale * pl.v.px_per_m;
     SetColour(cr, kInk);
-    cairo_set_line_width(cr, 1.6 * lw);
+    cairo_set_line_width(cr, 1.6 * z.lw);
     cairo_move_to(cr, px0, y);
     cairo_line_to(cr, px0 + len, y);
     cairo_move_to(cr, px0, y - 4 * sc);
@@ -960,161 +1449,85 @@ void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
     cairo_move_to(cr, px0 + len, y - 4 * sc);
     cairo_line_to(cr, px0 + len, y + 4 * sc);
     cairo_stroke(cr);
-    DrawText(
-        cr, text::Fixed(p_ref, 0) + " N/m = " + text::Significant(p_ref * s.scale * 1e3, 3) + " mm",
-        px0 + len + 0.6 * pad, y, 0.0, true);
+    DrawText(cr, text_of(p_ref), px0 + len + 0.6 * pad, y, 0.0, true);
     y += 1.6 * pad;
   }
 
-  // Legend.
-  std::vector<LegendRow> rows;
-  const double sym_w = 26.0 * sc;
-  rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
-                    cairo_move_to(c, x, yy);
-                    cairo_line_to(c, x + ww, yy);
-                    cairo_set_source_rgb(c, 0, 0, 0);
-                    cairo_set_line_width(c, 2.0 * lw);
-                    cairo_stroke(c);
-                  },
-                  "lip"});
-  if (has_region) {
-    rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
-                      cairo_rectangle(c, x, yy - 5 * sc, ww, 10 * sc);
-                      SetColour(c, kRegion, kRegionAlpha);
-                      cairo_fill_preserve(c);
-                      SetColour(c, kRegion, 0.85);
-                      cairo_set_line_width(c, 0.6 * lw);
-                      cairo_stroke(c);
-                    },
-                    "allowed centres"});
-    rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
-                      DrawCentre(c, x + 0.5 * ww, yy, centre_r, lw);
-                    },
-                    "cup centre"});
-  }
-  rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
-                    cairo_pattern_t* gr = cairo_pattern_create_linear(x, 0, x + ww, 0);
-                    for (std::size_t i = 0; i < kViridis.size(); ++i) {
-                      cairo_pattern_add_color_stop_rgb(gr, i / 10.0, kViridis[i].r, kViridis[i].g,
-                                                       kViridis[i].b);
-                    }
-                    cairo_rectangle(c, x, yy - 5 * sc, ww, 10 * sc);
-                    cairo_set_source(c, gr);
-                    cairo_fill(c);
-                    cairo_pattern_destroy(gr);
-                  },
-                  "p > 0, drawn outward"});
-  if (s.any_negative) {
-    rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
-                      cairo_rectangle(c, x, yy - 5 * sc, ww, 10 * sc);
-                      SetColour(c, kWarn, 0.55);
-                      cairo_fill_preserve(c);
-                      SetColour(c, kWarn);
-                      cairo_set_line_width(c, lw);
-                      cairo_stroke(c);
-                    },
-                    "p < 0, inward: lip lifts"});
-  }
-  auto marker_row = [&](Marker m, std::string text, double r) {
-    rows.push_back({[&, m, r](cairo_t* c, double x, double yy, double ww) {
-                      DrawMarker(c, m, x + 0.5 * ww, yy, r, lw);
-                    },
-                    std::move(text)});
-  };
-  marker_row(Marker::kCentroid, "cup centroid, name", marker_r);
-  if (result.p_min.cup >= 0) {
-    marker_row(Marker::kMinimum, "lowest p: lifts first", 1.2 * marker_r);
-  }
-  if (lifts_elsewhere) {
-    marker_row(Marker::kLiftsFirst, "lifts first as vl falls", marker_r);
-  }
-  // A point off the plot gets its coordinates here; the arrow at the frame shows the way.
-  auto off_plot = [&](const Vec& p) {
-    return near(p) ? std::string()
-                   : " (" + text::Fixed(p.x() * 1e3, 0) + ", " + text::Fixed(p.y() * 1e3, 0) +
-                         ") mm, off the plot";
-  };
-  if (has_k) {
-    marker_row(Marker::kK, "K: rotation point at slip" + off_plot(fr.k), marker_r);
-  }
-  if (has_g) {
-    marker_row(Marker::kG, "G: centre of mass on face" + off_plot(g), marker_r);
-  }
-  if (friction_drawn) {
-    rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
-                      SetColour(c, {0.35, 0.35, 0.35});
-                      cairo_set_line_width(c, 1.1 * lw);
-                      cairo_move_to(c, x + 4 * sc, yy);
-                      cairo_line_to(c, x + ww - 6 * sc, yy);
-                      cairo_stroke(c);
-                      ArrowHead(c, x + ww - 2 * sc, yy, 1, 0, 7 * sc);
-                    },
-                    "friction f p on the part at slip"});
-  }
-  if (has_ft) {
-    rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
-                      SetColour(c, kLoad);
-                      cairo_set_line_width(c, 2.6 * lw);
-                      cairo_move_to(c, x, yy);
-                      cairo_line_to(c, x + ww - 8 * sc, yy);
-                      cairo_stroke(c);
-                      ArrowHead(c, x + ww, yy, 1, 0, 11 * sc);
-                    },
-                    "(Fx, Fy) = (" + text::Fixed(w.force.x(), 1) + ", " +
-                        text::Fixed(w.force.y(), 1) + ") N"});
-  }
-  if (has_tz) {
-    rows.push_back({[&](cairo_t* c, double x, double yy, double ww) {
-                      const double r = 0.32 * ww;
-                      const double sense = w.torque.z() > 0 ? 1.0 : -1.0;
-                      SetColour(c, kLoad);
-                      cairo_set_line_width(c, 1.8 * lw);
-                      // Pixel y points down: a counter-clockwise turn is a negative angle.
-                      const double a0 = -0.25 * kPi, a1 = a0 - sense * 1.5 * kPi;
-                      cairo_new_path(c);
-                      if (sense > 0) {
-                        cairo_arc_negative(c, x + 0.5 * ww, yy, r, a0, a1);
-                      } else {
-                        cairo_arc(c, x + 0.5 * ww, yy, r, a0, a1);
-                      }
-                      cairo_stroke(c);
-                      const double tx = x + 0.5 * ww + r * std::cos(a1);
-                      const double ty = yy + r * std::sin(a1);
-                      ArrowHead(c, tx, ty, sense * std::sin(a1), -sense * std::cos(a1), 9 * sc);
-                    },
-                    "Tz = " + text::Fixed(w.torque.z(), 2) + " N m (" +
-                        (w.torque.z() > 0 ? "CCW" : "CW") + ")"});
-  }
-  cairo_set_font_size(cr, legend_font);
-  const double row_h = legend_font * 1.9;
-  double text_w = 0;
-  for (const auto& r : rows) {
-    text_w = std::max(text_w, TextWidth(cr, r.text));
-  }
-  // The text shrinks (to 70 % at most) rather than run past the picture's edge.
-  const double text_room = width - pad - (px0 + sym_w + 0.8 * pad) - 0.5 * pad;
-  if (text_w > text_room && text_w > 0) {
-    const double shrink = std::max(0.7, text_room / text_w);
-    cairo_set_font_size(cr, legend_font * shrink);
-    text_w *= shrink;
-  }
-  const double frame_h = row_h * rows.size() + pad;
-  const double frame_w = std::min(width - px0 - 0.5 * pad, sym_w + 1.3 * pad + text_w + pad);
-  cairo_rectangle(cr, crisp(px0 - 0.5 * pad), crisp(y), std::round(frame_w), std::round(frame_h));
+  // Legend, in a frame.
+  cairo_set_font_size(cr, z.legend_font);
+  const double frame_w = pl.sym_w + 1.3 * pad + pl.legend_text_w + pad;
+  cairo_rectangle(cr, Crisp(px0 - 0.5 * pad), Crisp(y), std::round(frame_w),
+                  std::round(pl.legend_h));
   cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
   cairo_set_line_width(cr, 1.0);
   cairo_stroke(cr);
   y += 0.5 * pad;
   for (const auto& r : rows) {
-    const double ry = y + 0.5 * row_h;
-    r.symbol(cr, px0, ry, sym_w);
+    const double ry = y + 0.5 * pl.legend_row_h;
+    r.symbol(cr, px0, ry, pl.sym_w);
     SetColour(cr, kInk);
-    DrawText(cr, r.text, px0 + sym_w + 0.8 * pad, ry, 0.0, true);
-    y += row_h;
+    for (std::size_t i = 0; i < r.lines.size(); ++i) {
+      DrawText(cr, r.lines[i], px0 + pl.sym_w + 0.8 * pad,
+               ry + pl.legend_line_h * static_cast<double>(i), 0.0, true);
+    }
+    y += pl.legend_row_h + pl.legend_line_h * static_cast<double>(r.lines.size() - 1);
   }
+  return y + 0.5 * pad;
+}
+
+void Render(cairo_t* cr, double width, double height, const Gripper& gripper,
+            const CaseResult& result, const GripperPictureOptions& options, const Content& c,
+            const std::vector<LegendRow>& rows, const Sizes& sizes) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  const Plan pl = MakePlan(cr, c, rows, sizes, width, height);
+  const View& v = pl.v;
+  DrawTitle(cr, pl, c);
+  DrawGrid(cr, pl);
+
+  // The drawing, clipped to the plot box: face, region, fences, friction, load, marks, labels.
+  cairo_save(cr);
+  if (options.face) {
+    DrawFace(cr, v, *options.face, pl.z.lw);
+  }
+  cairo_rectangle(cr, v.x0, v.y0, v.x1 - v.x0, v.y1 - v.y0);
+  cairo_clip(cr);
+  if (c.has_region) {
+    DrawRegion(cr, v, *options.region, pl.z.lw);
+  }
+  for (const auto& fence : c.s.fences) {
+    DrawFence(cr, v, c.s, fence, pl.z.lw);
+  }
+  if (c.friction) {
+    DrawFriction(cr, pl, c, result.friction);
+  }
+  DrawLoad(cr, pl, c, result.wrench);
+  if (c.origin_near) {
+    const auto o = v.Px(Vec::Zero());
+    DrawDatum(cr, o[0], o[1], 22.0 * pl.z.sc, pl.z.sc, pl.z.lw);
+  }
+  DrawCupMarks(cr, pl, c, gripper);
+  std::vector<PxDisc> marks;
+  DrawPointMarks(cr, pl, c, result, &marks);
+  DrawLabels(cr, pl, c, gripper, result, marks);
+  cairo_restore(cr);
+
+  DrawAxes(cr, pl);
+  DrawPanel(cr, pl, c, rows);
 }
 
 }  // namespace
+
+std::string RotationPointText(const Gripper& gripper, const FrictionSolution& friction) {
+  if (friction.has_k() && !KIsFar(gripper, friction)) {
+    return "K = " + MmPair(friction.k, CoordDecimals(GripperSize(gripper)));
+  }
+  if (friction.ok() && (friction.translation || friction.has_k())) {
+    return "K: pure translation";
+  }
+  return "";
+}
 
 bool GripperPictureOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& m) {
@@ -1151,9 +1564,27 @@ void WriteGripperPicture(const std::filesystem::path& file, const Gripper& gripp
   if (std::string why; !options.IsValid(&why)) {
     throw std::invalid_argument("gripper picture options: " + why);
   }
-  detail::WriteCairoImage(file, format, options.width_px, options.height_px, "gripper picture",
+  const Content content = MakeContent(gripper, result, vacuum_level, com, options);
+  const Sizes sizes = MakeSizes(options.width_px, options.height_px);
+  const std::vector<LegendRow> rows = MakeLegendRows(content, result, sizes);
+  // The canvas grows (never shrinks) to what the title, the plot and the panel need at the
+  // fonts of the size asked for; measured on a scratch surface with the metrics the drawing
+  // uses (detail::WriteCairoImage turns metric hinting off for both formats).
+  double width = options.width_px, height = options.height_px;
+  {
+    detail::SurfacePtr scratch(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1));
+    detail::CairoPtr cr(cairo_create(scratch.get()));
+    detail::UnhintedMetrics(cr.get());
+    cairo_select_font_face(cr.get(), "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    const Plan plan = MakePlan(cr.get(), content, rows, sizes, width, height);
+    width = std::max(width, std::ceil(plan.need_w));
+    height = std::max(height, std::ceil(plan.need_h));
+  }
+  const int w_px = static_cast<int>(std::min<double>(width, detail::kMaxSidePx));
+  const int h_px = static_cast<int>(std::min<double>(height, detail::kMaxSidePx));
+  detail::WriteCairoImage(file, format, w_px, h_px, "gripper picture",
                           [&](cairo_t* cr, double w, double h) {
-                            Render(cr, w, h, gripper, result, vacuum_level, com, options);
+                            Render(cr, w, h, gripper, result, options, content, rows, sizes);
                           });
 }
 

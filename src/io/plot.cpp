@@ -44,7 +44,9 @@ using detail::TextWidth;
 // little headroom and is rounded out to whole ticks, so it ends on a labelled value and no
 // curve runs along the frame; a tight axis (x) spans the data exactly, as the sweep range is
 // the study's own.
-Axis MakeAxis(double lo, double hi, bool any, int target, bool tight) {
+// `min_step` (0: none) bounds the tick step from below: 1 keeps the ticks of counts on whole
+// numbers (a 1-2-5 step of at least 1 is a whole number).
+Axis MakeAxis(double lo, double hi, bool any, int target, bool tight, double min_step = 0.0) {
   Axis axis;
   if (!any) {
     lo = 0.0;
@@ -73,7 +75,7 @@ Axis MakeAxis(double lo, double hi, bool any, int target, bool tight) {
     axis.ticks = {lo, 0.0, hi};
     return axis;
   }
-  const double step = NiceStep(span, target);
+  const double step = std::max(NiceStep(span, target), min_step);
   const double first = tight ? std::ceil(lo / step - 1e-9) : std::floor(lo / step);
   const double last = tight ? std::floor(hi / step + 1e-9) : std::ceil(hi / step);
   axis.lo = tight ? lo : first * step;
@@ -180,6 +182,49 @@ std::vector<std::array<double, 2>> CurvePixels(const PlotSpec& spec, const Axis&
   return pts;
 }
 
+// The markers' colours: the palette's red, purple and brown, apart from the first series' blue.
+const Rgb& MarkerColour(std::size_t i) { return kPalette[3 + i % 3]; }
+
+// Where a marker's line goes (px) and its label's box: at the top of the plot, beside the line
+// (right of it, or left where it would leave the plot), a row lower where it would cover an
+// earlier label. Markers outside the x axis are left out.
+struct MarkerPlace {
+  std::size_t index;  // in spec.x_markers
+  double x;           // px
+  Box label;          // px
+};
+
+std::vector<MarkerPlace> PlaceMarkers(cairo_t* cr, const PlotSpec& spec, const Axis& ax,
+                                      const Box& box, double font, double pad) {
+  std::vector<MarkerPlace> out;
+  cairo_set_font_size(cr, font);
+  const double row_h = 1.5 * font;
+  for (std::size_t i = 0; i < spec.x_markers.size(); ++i) {
+    const PlotMarker& m = spec.x_markers[i];
+    const double f = Fraction(ax, m.x);
+    if (!std::isfinite(f) || f < -1e-9 || f > 1.0 + 1e-9) {
+      continue;
+    }
+    const double x = box.x0 + f * box.width();
+    const double w = TextWidth(cr, m.label);
+    const double left = x + 0.5 * pad + w <= box.x1 - 0.25 * pad
+                            ? x + 0.5 * pad
+                            : std::max(box.x0, x - 0.5 * pad - w);
+    for (int row = 0;; ++row) {
+      const double top = box.y0 + 0.5 * pad + row * row_h;
+      const Box b{left - 0.25 * pad, top, left + w + 0.25 * pad, top + 1.25 * font};
+      const bool clear = std::none_of(out.begin(), out.end(), [&](const MarkerPlace& o) {
+        return b.x0 < o.label.x1 && o.label.x0 < b.x1 && b.y0 < o.label.y1 && o.label.y0 < b.y1;
+      });
+      if (clear || top + 2 * row_h > box.y1) {
+        out.push_back({i, x, b});
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 // Draws the whole figure on `cr` at width x height device units (pixels, also in the SVG).
 void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
   // Font sizes follow the picture so a large PNG is not all whitespace and a small one still
@@ -216,6 +261,14 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
       y_lo = std::min(y_lo, s.y[j]);
       y_hi = std::max(y_hi, s.y[j]);
       any_y = true;
+    }
+  }
+
+  for (const PlotMarker& m : spec.x_markers) {
+    if (std::isfinite(m.x)) {
+      x_lo = std::min(x_lo, m.x);
+      x_hi = std::max(x_hi, m.x);
+      any_x = true;
     }
   }
 
@@ -261,7 +314,8 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
     Layout l;
     const double plot_h = std::max(1.0, height - top - base_bottom - extra_bottom);
     // About one y tick per 50 px and one x tick per 70 px of plot (x labels are wider).
-    l.ay = MakeAxis(y_lo, y_hi, any_y, std::clamp(static_cast<int>(plot_h / 50.0), 2, 10), false);
+    l.ay = MakeAxis(y_lo, y_hi, any_y, std::clamp(static_cast<int>(plot_h / 50.0), 2, 10), false,
+                    spec.y_counts ? 1.0 : 0.0);
     cairo_set_font_size(cr, tick_font);
     double y_tick_w = 0.0;
     for (double t : l.ay.ticks) {
@@ -288,7 +342,17 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
     frame_h = 0.5 * pad + row_h * static_cast<double>(n_entries) + 0.5 * pad;
     const Box& b = lay.box;
     if (frame_w + 2 * inset <= b.width() && frame_h + 2 * inset <= b.height()) {
-      const auto pts = CurvePixels(spec, lay.ax, lay.ay, b);
+      auto pts = CurvePixels(spec, lay.ax, lay.ay, b);
+      // The markers' lines and labels are kept clear too.
+      for (const MarkerPlace& m : PlaceMarkers(cr, spec, lay.ax, b, legend_font, pad)) {
+        for (double y = b.y0; y <= b.y1; y += 3.0) {
+          pts.push_back({m.x, y});
+        }
+        for (double x = m.label.x0; x <= m.label.x1; x += 3.0) {
+          pts.push_back({x, m.label.y0});
+          pts.push_back({x, m.label.y1});
+        }
+      }
       const double m = 3.0 * scale;  // clearance, so a curve does not graze the frame
       const std::array<std::array<double, 2>, 4> corners{
           {{b.x1 - inset - frame_w, b.y0 + inset},
@@ -351,6 +415,20 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
     cairo_line_to(cr, box.x1, crisp(py(t)));
   }
   cairo_stroke(cr);
+
+  // The markers' lines, dashed, under the curves.
+  const std::vector<MarkerPlace> markers = PlaceMarkers(cr, spec, ax, box, legend_font, pad);
+  for (const MarkerPlace& m : markers) {
+    const Rgb& c = MarkerColour(m.index);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_set_line_width(cr, 1.6 * scale);
+    const double dash[] = {7.0 * scale, 4.0 * scale};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_move_to(cr, m.x, box.y0);
+    cairo_line_to(cr, m.x, box.y1);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
 
   // Curves, clipped to the plot (grown by a marker's radius, so a point on the x range's end
   // shows whole) so that nothing is drawn over the tick labels.
@@ -438,6 +516,18 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
     cairo_set_font_size(cr, title_size);
     DrawText(cr, spec.title, 0.5 * width, pad + title_size * 1.05, 0.5, false);
     cairo_select_font_face(cr, "sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  }
+
+  // The markers' labels, on a white ground.
+  cairo_set_font_size(cr, legend_font);
+  for (const MarkerPlace& m : markers) {
+    const Box& b = m.label;
+    cairo_rectangle(cr, b.x0, b.y0, b.width(), b.height());
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+    cairo_fill(cr);
+    const Rgb& c = MarkerColour(m.index);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    DrawText(cr, spec.x_markers[m.index].label, b.x0 + 0.25 * pad, 0.5 * (b.y0 + b.y1), 0.0, true);
   }
 
   // Legend.
@@ -533,6 +623,13 @@ void DrawText(cairo_t* cr, const std::string& s, double x, double y, double h_al
   cairo_show_text(cr, s.c_str());
 }
 
+void UnhintedMetrics(cairo_t* cr) {
+  cairo_font_options_t* opts = cairo_font_options_create();
+  cairo_font_options_set_hint_metrics(opts, CAIRO_HINT_METRICS_OFF);
+  cairo_set_font_options(cr, opts);
+  cairo_font_options_destroy(opts);
+}
+
 ImageFormat ImageFormatOf(const fs::path& file, std::string_view what) {
   const std::string ext = Lowercase(file.extension().string());
   if (ext == ".svg") {
@@ -562,6 +659,7 @@ void WriteCairoImage(const fs::path& file, ImageFormat format, int width_px, int
     cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
     {
       CairoPtr cr(cairo_create(surface.get()));
+      UnhintedMetrics(cr.get());
       render(cr.get(), w, h);
       if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
         fail(cairo_status_to_string(cairo_status(cr.get())));
@@ -579,6 +677,7 @@ void WriteCairoImage(const fs::path& file, ImageFormat format, int width_px, int
     }
     {
       CairoPtr cr(cairo_create(surface.get()));
+      UnhintedMetrics(cr.get());
       render(cr.get(), w, h);
       if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
         fail(cairo_status_to_string(cairo_status(cr.get())));

@@ -84,6 +84,7 @@ std::string RecordJson(const BatchRow& r, const std::string& fingerprint) {
   j["vl_required"] = OptionalNumber(r.vl_required);
   j["vl_upper"] = OptionalNumber(r.vl_upper);
   j["vacuum_level"] = OptionalNumber(r.vacuum_level);
+  j["vacuum_max"] = OptionalNumber(r.vacuum_max);
   j["f_min"] = OptionalNumber(r.f_min);
   j["mass"] = OptionalNumber(r.mass);
   j["governs"] = r.governs;
@@ -121,6 +122,8 @@ std::optional<BatchRow> ReadRecord(const fs::path& file, const std::string& fing
     r.vl_required = NumberOrNull(j, "vl_required");
     r.vl_upper = NumberOrNull(j, "vl_upper");
     r.vacuum_level = NumberOrNull(j, "vacuum_level");
+    // Records written before vacuum_max was kept have none: read as not given.
+    r.vacuum_max = j.contains("vacuum_max") ? NumberOrNull(j, "vacuum_max") : std::nullopt;
     r.f_min = NumberOrNull(j, "f_min");
     r.mass = NumberOrNull(j, "mass");
     r.governs = j.at("governs").get<std::string>();
@@ -388,6 +391,7 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
       row.mass = inst.part.mass;
     }
     row.vacuum_level = inst.hold.vacuum_level;
+    row.vacuum_max = inst.vacuum_max;
     inst.source = inst_file.string();  // layout.json is the instance as run, with the cups
     PartRunOptions opt = o.part;
     opt.optimize.threads = 1;
@@ -539,12 +543,24 @@ std::string SummaryMd(const BatchResult& r, const BatchOptions& o, bool histogra
   return os.str();
 }
 
-// The histogram of the vacuum needed as a step outline, drawn with the line plots.
+// The histogram of the vacuum needed as a step outline, drawn with the line plots: whole-number
+// count ticks, and a labelled line at each operating level and each vacuum.max of the parts
+// counted (one line when they share it, as parts on one defaults file do).
 void WriteHistogram(const BatchResult& r, const fs::path& out, std::vector<fs::path>* written) {
   std::vector<double> vl;
+  std::vector<double> levels, maxima;  // %, distinct
+  auto add = [](std::vector<double>* v, const std::optional<double>& x) {
+    if (x && std::isfinite(*x) && std::none_of(v->begin(), v->end(), [&](double y) {
+          return std::abs(y - 100.0 * *x) < 1e-9;
+        })) {
+      v->push_back(100.0 * *x);
+    }
+  };
   for (const auto& row : r.rows) {
     if (row.vl_required && std::isfinite(*row.vl_required)) {
       vl.push_back(100.0 * *row.vl_required);
+      add(&levels, row.vacuum_level);
+      add(&maxima, row.vacuum_max);
     }
   }
   if (vl.empty()) {
@@ -566,10 +582,23 @@ void WriteHistogram(const BatchResult& r, const fs::path& out, std::vector<fs::p
   }
   s.x.push_back(hi);
   s.y.push_back(0.0);
-  PlotSpec spec{"Vacuum needed, " + std::to_string(vl.size()) + " parts with a layout (5 % bins)",
-                "vacuum needed, % of p_atm",
-                "parts",
-                {s}};
+  PlotSpec spec;
+  spec.title = "Vacuum needed, " + std::to_string(vl.size()) + " parts with a layout (5 % bins)";
+  spec.x_label = "vacuum needed, % of p_atm";
+  spec.y_label = "parts";
+  spec.series = {s};
+  spec.y_counts = true;
+  std::sort(levels.begin(), levels.end());
+  std::sort(maxima.begin(), maxima.end());
+  auto percent = [](double v) {  // whole percents without decimals
+    return text::Percent(v / 100.0, std::abs(v - std::round(v)) < 1e-9 ? 0 : 1);
+  };
+  for (const double v : levels) {
+    spec.x_markers.push_back({v, "vacuum.level " + percent(v)});
+  }
+  for (const double v : maxima) {
+    spec.x_markers.push_back({v, "vacuum.max " + percent(v)});
+  }
   for (const char* ext : {".svg", ".png"}) {
     const fs::path file = out / (std::string("vacuum_needed") + ext);
     WritePlot(spec, file);

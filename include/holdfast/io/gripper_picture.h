@@ -8,9 +8,13 @@
 /// outward unit normal of the lip and one scale s (m per N/m) for all cups, filled with a colour
 /// map of p (colour bar in N/m). Negative pressure (the lip lifts) goes inward, in a warning
 /// colour. Optionally under the lips: the part's face and the allowed region of the cups' centres.
-/// Marked: each cup's area centroid and name, the lowest-pressure point, the rotation
-/// point K when it exists, the centre of mass G projected on the face, the tangential load
-/// (Fx, Fy) as an arrow at O and the sense of Tz; the title gives the case, vl, vl_min, f_min.
+/// Marked: each cup's area centroid with its name and the coordinates of its centre from the
+/// datum O (the gripper frame's origin, drawn with its x and y), the lowest-pressure point, the
+/// rotation point K when it exists, the centre of mass G projected on the face, the tangential
+/// load (Fx, Fy) as an arrow at O and the sense of Tz; the title gives the case, vl, vl_min,
+/// f_min and K. Every label is placed clear of the cups' footprints, the marks and the other
+/// labels (with a leader line when it has to go further off), and the canvas grows beyond
+/// width_px x height_px when the title, the plot and the legend would not fit on it.
 
 #include <Eigen/Core>
 #include <filesystem>
@@ -29,8 +33,10 @@
 namespace holdfast {
 
 struct GripperPictureOptions {
-  int width_px = 1000;  ///< picture width, px (1 to 32767)
-  int height_px = 760;  ///< picture height, px (1 to 32767)
+  /// Picture width and height, px (1 to 32767); the fonts' size follows them. The canvas grows
+  /// to what the texts need at that size, never shrinks.
+  int width_px = 1000;
+  int height_px = 760;
   /// The largest |p| over all lips is drawn as a fence this fraction of the gripper size (the
   /// larger side of the lips' bounding box) away from its lip, but never further than
   /// `fence_cup_fraction` of the smallest cup's radius, so that the fences of small cups far
@@ -54,6 +60,13 @@ struct GripperPictureOptions {
   /// Says which field is wrong and why.
   bool IsValid(std::string* why) const;
 };
+
+/// The rotation point K as the picture's title writes it: "K = (x, y) mm" with a last digit of
+/// 1/100 to 1/1000 of the gripper's size (the larger side of the lips' bounding box),
+/// "K: pure translation" when the slip is a translation or K lies more than 1000 gripper sizes
+/// from the lips' centroid (the slip directions over the lips then differ by under 1e-3 rad,
+/// and K's digits mean nothing), "" when there is no slip solution.
+std::string RotationPointText(const Gripper& gripper, const FrictionSolution& friction);
 
 /// Writes the picture of `result` (one load case evaluated on `gripper` at operating vacuum
 /// level `vacuum_level`, fraction of p_atm) to `file`: SVG for ".svg", PNG for ".png" (any

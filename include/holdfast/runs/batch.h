@@ -72,6 +72,7 @@ struct BatchRow {
   /// The most vacuum that holds every case, when bounded (cups of different stiffness).
   std::optional<double> vl_upper;
   std::optional<double> vacuum_level;  ///< the operating vacuum.level, fraction
+  std::optional<double> vacuum_max;    ///< vacuum.max, the generator's best level, fraction
   std::optional<double> f_min;         ///< friction needed, worst case (with a layout)
   std::optional<double> mass;          ///< kg, when the instance was read
   std::string governs;                 ///< "detach" or "slip" in the case needing most vacuum
