@@ -237,6 +237,7 @@ TEST_F(PlotTest, CountsHaveWholeTicksAndLevelsAreMarked) {
       }
     }
     EXPECT_EQ(found, 1) << m.label << " at px " << ox + kx * m.x;
+    EXPECT_LT(ox + kx * m.x, x1) << m.label << ": inside the frame";
   }
   for (const auto& b : g->glyphs) {
     EXPECT_GE(b.x0, 0.0);

@@ -264,10 +264,18 @@ void Render(cairo_t* cr, const PlotSpec& spec, double width, double height) {
     }
   }
 
+  // The x axis takes in the markers, with a little room beyond one at its end, so that its line
+  // is not hidden under the frame.
+  const double data_span = any_x ? x_hi - x_lo : 0.0;
   for (const PlotMarker& m : spec.x_markers) {
     if (std::isfinite(m.x)) {
-      x_lo = std::min(x_lo, m.x);
-      x_hi = std::max(x_hi, m.x);
+      const double room = any_x && data_span > 0.0 ? 0.03 * data_span : 0.0;
+      if (!any_x || m.x - room < x_lo) {
+        x_lo = m.x - room;
+      }
+      if (!any_x || m.x + room > x_hi) {
+        x_hi = m.x + room;
+      }
       any_x = true;
     }
   }
