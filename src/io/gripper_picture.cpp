@@ -321,7 +321,7 @@ class LabelPlacer {
                best.y0 - ink.y0 + static_cast<double>(i) * line_step,
                i == 0 ? label.colour : Rgb{0.3, 0.3, 0.3}, halo_);
     }
-    boxes_.push_back(best);
+    boxes_.push_back(best.Grown(kLabelGap));  // labels keep a little more apart than from discs
   }
 
  private:
@@ -343,6 +343,7 @@ class LabelPlacer {
     return cost;
   }
 
+  static constexpr double kLabelGap = 3.0;  // px
   cairo_t* cr_;
   double font_, halo_;
   PxBox bounds_;
