@@ -5,15 +5,13 @@
 // /usr/bin/python3 is missing.
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "python_reader.h"
 
 namespace holdfast::testing {
 
@@ -43,20 +41,13 @@ inline bool HavePython() { return ::access("/usr/bin/python3", X_OK) == 0; }
 /// Runs the reader on `svg`; nullopt (and `why`) when it fails.
 inline std::optional<SvgGeometry> ReadSvgGeometry(const std::filesystem::path& svg,
                                                   std::string* why) {
-  const std::filesystem::path out = svg.string() + ".json";
-  const std::string cmd = "/usr/bin/python3 '" HOLDFAST_SOURCE_DIR
-                          "/tests/tools/svg_geometry.py' '" +
-                          svg.string() + "' > '" + out.string() + "'";
-  if (std::system(cmd.c_str()) != 0) {
+  const auto doc = holdfast_test::RunPythonReader(
+      std::filesystem::path(HOLDFAST_SOURCE_DIR) / "tests/tools/svg_geometry.py", {svg.string()});
+  if (!doc) {
     *why = "svg_geometry.py failed on " + svg.string();
     return std::nullopt;
   }
-  std::ifstream in(out);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded()) {
-    *why = "svg_geometry.py printed no JSON for " + svg.string();
-    return std::nullopt;
-  }
+  const nlohmann::json& j = *doc;
   SvgGeometry g;
   g.width = j.at("width").get<double>();
   g.height = j.at("height").get<double>();
