@@ -117,6 +117,10 @@ int Main(int argc, char** argv) {
   analyze->add_flag("--per-cup", analyze_per_cup,
                     "Print each cup's vacuum force, line load and lowest pressure for every case");
   int threads = 1;
+  bool strict = false;
+  const char* const kStrictHelp =
+      "Every warning (an implausible size, a default taken, ...) is an error: exit 2";
+  analyze->add_flag("--strict", strict, kStrictHelp);
   analyze
       ->add_option("--threads", threads,
                    "Threads over the load cases (results do not depend on it)")
@@ -127,6 +131,7 @@ int Main(int argc, char** argv) {
       "sweep", "vl_min, f_min, p0, corner pressures and K against the sweep parameter");
   sweep->add_option("FILE", sweep_file, "Instance file (JSON)")->required();
   sweep->add_option("--out", sweep_out, "Output folder for sweep.csv and the plots")->required();
+  sweep->add_flag("--strict", strict, kStrictHelp);
   sweep
       ->add_option("--threads", threads,
                    "Threads over the load cases (results do not depend on it)")
@@ -145,6 +150,7 @@ int Main(int argc, char** argv) {
   optimize->add_option("FILE", oa.file, "Instance file (JSON) with part.face and optimize.cup")
       ->required();
   optimize->add_option("--out", oa.out, "Output folder")->required();
+  optimize->add_flag("--strict", oa.options.strict, kStrictHelp);
   oa.options.optimize.starts = 16;
   EnumWords(optimize->add_option("--objective", oa.options.objective,
                                  "detach, slip or hold (default: optimize.objective)"),
@@ -177,6 +183,9 @@ int Main(int argc, char** argv) {
       ->required();
   batch->add_option("--defaults", ba.options.defaults,
                     "Defaults file: an instance without a face (instances/defaults/)");
+  batch->add_flag("--strict", ba.options.part.strict,
+                  "Every warning is an error: a part with one is a bad-input row (the others "
+                  "still run), a defaults file with one stops the batch (exit 2)");
   batch->add_option("--threads", ba.options.threads, "Parts solved at once")
       ->check(CLI::Range(1, 1024));
   batch->add_option(
@@ -233,16 +242,18 @@ int Main(int argc, char** argv) {
       o.json = analyze_json;
       o.per_cup = analyze_per_cup;
       o.picture = analyze_picture;
+      o.strict = strict;
       return ToExitCode(holdfast::RunAnalyze(analyze_file, o, std::cout, std::cerr));
     }
     if (*sweep) {
       holdfast::SweepOptions o;
       o.out_dir = sweep_out;
       o.threads = threads;
+      o.strict = strict;
       return ToExitCode(holdfast::RunSweep(sweep_file, o, std::cout, std::cerr));
     }
     if (*catalog) {
-      return ToExitCode(holdfast::RunCatalog(catalog_file, catalog_json, std::cout));
+      return ToExitCode(holdfast::RunCatalog(catalog_file, catalog_json, std::cout, std::cerr));
     }
     if (*optimize) {
       MapCups(oa.cups, &oa.options);

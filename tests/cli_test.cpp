@@ -97,7 +97,7 @@ TEST_F(CliTest, BadInputCorpusGivesOneLineNamingFileAndField) {
     EXPECT_EQ(r.exit_code, m.exit_code) << r.err;
     ExpectOneLine(r.err);
     if (m.exit_code == 0) {
-      // A remark, not a failure (unknown fields): the result is still printed.
+      // A remark, not a failure (an implausible size): the result is still printed.
       EXPECT_EQ(r.err.rfind("holdfast: warning: ", 0), 0u) << r.err;
       EXPECT_NE(r.out, "");
     } else {
@@ -486,3 +486,134 @@ TEST_F(CliTest, AMillionVerticesInTwentyThousandHolesAreReadInSeconds) {
 }
 
 }  // namespace
+
+namespace {
+
+// A folder of this test's own, removed at the end.
+struct ScratchDir {
+  explicit ScratchDir(const std::string& name)
+      : path(std::filesystem::temp_directory_path() /
+             ("holdfast_cli_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  std::string Write(const std::string& name, const std::string& text) const {
+    std::ofstream(path / name) << text;
+    return (path / name).string();
+  }
+  std::filesystem::path path;
+};
+
+// A 500 x 300 mm plate of 1.15 kg with four 50 mm cups and a 5 m/s^2 lift, every length in mm;
+// `units` is spliced in at the top (empty: none, so the lengths are read as metres).
+std::string PlateMm(const std::string& units) {
+  return "{" + units + R"("part": {"mass": 1.15, "com": [250, 150, -1], "friction": 0.5,
+      "face": {"outer": [[0, 0], [500, 0], [500, 300], [0, 300]]}},
+    "cups": [{"shape": "circle", "diameter": 50, "center": [100, 75]},
+             {"shape": "circle", "diameter": 50, "center": [400, 75]},
+             {"shape": "circle", "diameter": 50, "center": [400, 225]},
+             {"shape": "circle", "diameter": 50, "center": [100, 225]}],
+    "vacuum": {"level": 0.64},
+    "loads": [{"name": "lift", "pose": {"axis": "x", "angle_deg": 0}, "acceleration": [0, 0, 5]}],
+    "optimize": {"cup": {"shape": "circle", "diameter": 50}, "count": 4, "objective": "detach"}})";
+}
+
+}  // namespace
+
+TEST_F(CliTest, APlateInMmWithoutUnitsWarnsAndFailsWithStrict) {
+  const ScratchDir dir("plate_units");
+  const std::string file = dir.Write("plate.json", PlateMm(""));
+  // Read as metres it is 500 m across with cups of 50 m: it "holds" (exit 0) but each size says
+  // which unit would make it a plate.
+  const RunResult r = RunHoldfast({"analyze", file});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out, "");
+  const std::string face_warning =
+      "holdfast: warning: " + file +
+      ": field 'part.face': 500 m across: implausible for a gripped part's face (more than 20 m); "
+      "units.length is not given, so lengths are metres: did you mean \"units\": {\"length\": "
+      "\"mm\"}?\n";
+  EXPECT_EQ(r.err.rfind(face_warning, 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(": field 'cups[0] (and 3 more cups)': 50 m across: implausible for a "
+                       "suction cup (more than 1 m)"),
+            std::string::npos)
+      << r.err;
+  // --strict: the first warning is the one-line error, exit 2, nothing on stdout or written.
+  const std::filesystem::path out = dir.path / "out";
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"analyze", file, "--strict"},
+           {"analyze", file, "--json", "--strict"},
+           {"sweep", file, "--out", out.string(), "--strict"},
+           {"optimize", file, "--out", out.string(), "--strict"}}) {
+    SCOPED_TRACE(args[0]);
+    const RunResult s = RunHoldfast(args);
+    EXPECT_EQ(s.exit_code, 2) << s.err;
+    EXPECT_EQ(s.out, "");
+    ExpectOneLine(s.err);
+    EXPECT_EQ(s.err, "holdfast: error: --strict: " + file +
+                         ": field 'part.face': 500 m across: implausible for a gripped part's "
+                         "face (more than 20 m); units.length is not given, so lengths are "
+                         "metres: did you mean \"units\": {\"length\": \"mm\"}? (and 2 more "
+                         "warnings: run without --strict to see them)\n");
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  // With its units it is a plate, and --strict has nothing to say.
+  const std::string mm = dir.Write("plate_mm.json", PlateMm(R"("units": {"length": "mm"}, )"));
+  const RunResult ok = RunHoldfast({"analyze", mm, "--strict"});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(ok.err, "");
+}
+
+TEST_F(CliTest, AMisspeltLoadFieldIsAnErrorNotADroppedLoad) {
+  const ScratchDir dir("misspelt");
+  std::string text = PlateMm(R"("units": {"length": "mm"}, )");
+  const std::string right = R"("acceleration": [0, 0, 5])";
+  text.replace(text.find(right), right.size(), R"("acceleraton": [0, 0, 5])");
+  const std::string file = dir.Write("plate.json", text);
+  const RunResult r = RunHoldfast({"analyze", file});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "holdfast: error: " + file +
+                       ": field 'loads[0].acceleraton': unknown field (did you mean "
+                       "'acceleration'?)\n");
+}
+
+TEST_F(CliTest, StrictBatchMakesAPartWithAWarningABadInputRow) {
+  const ScratchDir dir("strict_batch");
+  std::filesystem::create_directories(dir.path / "parts");
+  // A 100 x 100 mm plate with one 40 mm cup: lightly loaded, it holds; and the same without
+  // units, a plate of 100 m that only warns.
+  const std::string part = R"("part": {"mass": 0.1, "com": [50, 50, -1], "friction": 0.5,
+      "face": {"outer": [[0, 0], [100, 0], [100, 100], [0, 100]]}},
+    "vacuum": {"level": 0.6},
+    "loads": [{"name": "lift", "pose": {"axis": "x", "angle_deg": 0}}],
+    "optimize": {"cup": {"shape": "circle", "diameter": 40}, "count": 1, "objective": "detach"}})";
+  dir.Write("parts/good.json", R"({"units": {"length": "mm"}, )" + part);
+  dir.Write("parts/metres.json", "{" + part);
+  const std::filesystem::path out = dir.path / "out";
+  const RunResult r = RunHoldfast({"batch", (dir.path / "parts").string(), "--out", out.string(),
+                                   "--strict", "--starts", "1", "--progress", "none"});
+  // The bad part is a bad-input row, the good one still runs: exit 2 (docs: the worst applies).
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_NE(r.err.find("holdfast: error: --strict: metres.json: field 'part.face': 100 m across"),
+            std::string::npos)
+      << r.err;
+  std::ifstream csv(out / "summary.csv");
+  std::stringstream rows;
+  rows << csv.rdbuf();
+  EXPECT_NE(rows.str().find("good,holds,1,"), std::string::npos) << rows.str();
+  EXPECT_NE(rows.str().find("metres,bad_input,0,"), std::string::npos) << rows.str();
+  // Without --strict the same part runs, its warning in its record.
+  const RunResult lax =
+      RunHoldfast({"batch", (dir.path / "parts").string(), "--out", (dir.path / "lax").string(),
+                   "--starts", "1", "--progress", "none"});
+  EXPECT_NE(lax.exit_code, 2) << lax.err;
+  std::ifstream record(dir.path / "lax" / "metres" / "record.json");
+  const nlohmann::json rec = nlohmann::json::parse(record);
+  ASSERT_EQ(rec["warnings"].size(), 2u) << rec.dump();  // the face, then optimize.cup
+  EXPECT_NE(rec["warnings"][0].get<std::string>().find("100 m across"), std::string::npos);
+}

@@ -243,20 +243,179 @@ TEST(InstanceTest, SweepDownwardsAndFractionalStep) {
   EXPECT_EQ(inst.loads[4].name, "b@0");
 }
 
-TEST(InstanceTest, UnknownFieldsWarn) {
+TEST(InstanceTest, UnknownFieldsAreErrorsNamingTheClosestField) {
+  // A misspelt key would drop its value (a load's acceleration, a cup's size): an error at its
+  // path, with the valid key one edit away (a letter dropped, added, changed or two swapped;
+  // case ignored), or the valid keys when none is that close.
+  ExpectInputError(Minimal(R"("colour": "red")"), "colour",
+                   "unknown field (valid here: name, description, units, environment, part");
+  ExpectInputError(Minimal(R"("optimize": {"anything": [1, 2]})"), "optimize.anything",
+                   "unknown field (valid here: cup, count");
+  ExpectInputError(
+      R"({"part": {"mass": 1, "com": [0, 0, 0]},
+          "loads": [{"name": "up", "pose": {"axis": "x", "angle_deg": 0}, "acceleraton": [0, 0, 5]}]})",
+      "loads[0].acceleraton", "unknown field (did you mean 'acceleration'?)");
+  ExpectInputError(
+      R"({"part": {"mass": 1, "com": [0, 0, 0]},
+          "loads": [{"name": "up", "pose": {"axis": "x", "angle_deg": 0, "omgea": [0, 0, 1]}}]})",
+      "loads[0].pose.omgea", "did you mean 'omega'?");  // two letters swapped: one edit
+  ExpectInputError(R"({"cups": [{"shape": "circle", "Diameter": 0.05}], "vacuum": {"level": 0.5}})",
+                   "cups[0].Diameter", "did you mean 'diameter'?");
+  ExpectInputError(
+      R"({"cups": [{"catalog": "flat-50", "centre": [0, 0]}], "vacuum": {"level": 0.5}})",
+      "cups[0].centre", "did you mean 'center'?");
+  ExpectInputError(Minimal(R"("environment": {"gravity": 9.81})"), "environment.gravity",
+                   "unknown field (valid here: p_atm, g;");
+  ExpectInputError(R"({"part": {"mass": 1, "com": [0, 0, 0], "frictoin": 0.5}})", "part.frictoin",
+                   "did you mean 'friction'?");
+  ExpectInputError(R"({"part": {"density": 2500, "thicknes": 0.006}})", "part.thicknes",
+                   "did you mean 'thickness'?");
+  ExpectInputError(R"({"vacuum": {"levl": 0.5}})", "vacuum.levl", "did you mean 'level'?");
+  ExpectInputError(R"({"units": {"lenght": "mm"}})", "units.lenght", "did you mean 'length'?");
+  ExpectInputError(
+      Minimal(R"("optimize": {"cup": {"shape": "circle", "diameter": 0.05, "sise": 1}})"),
+      "optimize.cup.sise", "unknown field (valid here: shape, center");
+}
+
+TEST(InstanceTest, RemarksAreAllowedInEveryObject) {
+  // "note", "description" and "comment" are for people: read nowhere, rejected nowhere.
   const Instance inst = ParseInstance(
-      R"({"colour": "red", "cups": [{"shape": "circle", "diameter": 0.05, "side": 1}],
-          "vacuum": {"level": 0.9, "max": 0.8}, "part": {"face": {"outer": [[0, 0], [1, 0], [0, 1]],
-          "texture": 1}}, "optimize": {"anything": [1, 2]}})",
+      R"({"note": "n", "description": "d", "units": {"length": "mm", "comment": "c"},
+          "environment": {"g": 9.81, "note": "n"},
+          "part": {"mass": 10, "com": [0, 0, -100], "description": "steel",
+                   "face": {"outer": [[-300, -200], [300, -200], [300, 200], [-300, 200]],
+                            "note": "top"}},
+          "cups": [{"shape": "square", "side": 200, "comment": "c"},
+                   {"catalog": "flat-50", "center": [200, 0], "note": "n"}],
+          "vacuum": {"level": 0.64, "note": "n"}, "safety": {"detach": 1.5, "note": "n"},
+          "loads": [{"name": "w", "wrench": [0, 0, -10, 0, 0, 0], "comment": "weight"},
+                    {"name": "p", "pose": {"axis": "x", "angle_deg": 10, "note": "n"}}],
+          "optimize": {"cup": {"shape": "circle", "diameter": 50, "note": "n"}, "note": "n"}})",
+      "r.json");
+  EXPECT_TRUE(inst.warnings.empty()) << inst.warnings.front();
+  EXPECT_EQ(inst.cups.size(), 2u);
+  EXPECT_EQ(inst.loads.size(), 2u);
+}
+
+TEST(InstanceTest, VacuumAboveMaxWarns) {
+  const Instance inst = ParseInstance(
+      R"({"cups": [{"shape": "circle", "diameter": 0.05}], "vacuum": {"level": 0.9, "max": 0.8}})",
       "w.json");
-  const std::vector<std::string> expected = {
-      "w.json: unknown field 'colour' ignored",
-      "w.json: unknown field 'part.face.texture' ignored",
-      "w.json: unknown field 'cups[0].side' ignored",
-      "w.json: vacuum.level 0.9 is above vacuum.max 0.8",
-      "w.json: unknown field 'optimize.anything' ignored",
-  };
+  const std::vector<std::string> expected = {"w.json: vacuum.level 0.9 is above vacuum.max 0.8"};
   EXPECT_EQ(inst.warnings, expected);
+}
+
+TEST(InstanceTest, MissingVacuumWarnsWithTheDefault) {
+  // Without cups the vacuum block may be left out (an optimize instance), but the level the
+  // layout is judged at, 64 % (HoldOptions' default), must not be taken silently.
+  const Instance none = ParseInstance(R"({"part": {"mass": 1, "com": [0, 0, 0]}})", "v.json");
+  ASSERT_EQ(none.warnings.size(), 1u);
+  EXPECT_EQ(none.warnings[0],
+            "v.json: field 'vacuum': not given, so vacuum.level is 64.0 % of p_atm (the default) "
+            "and nothing bounds it: give \"vacuum\": {\"level\": ..., \"max\": ...}");
+  EXPECT_DOUBLE_EQ(none.hold.vacuum_level, 0.64);
+  const Instance no_level = ParseInstance(R"({"vacuum": {"max": 0.9}})", "v.json");
+  ASSERT_EQ(no_level.warnings.size(), 1u);
+  EXPECT_NE(no_level.warnings[0].find("field 'vacuum.level': not given, so it is 64.0 %"),
+            std::string::npos)
+      << no_level.warnings[0];
+}
+
+// A plate of 500 x 300 with a 50 across cup, both in `unit` of the file ("" for none).
+std::string Plate(const std::string& units, double scale = 1.0) {
+  const std::string u = units.empty() ? "" : R"("units": {"length": ")" + units + R"("}, )";
+  auto n = [scale](double v) { return std::to_string(v * scale); };
+  return "{" + u + R"("part": {"mass": 1.15, "com": [)" + n(250) + ", " + n(150) + R"(, 0],
+          "face": {"outer": [[0, 0], [)" +
+         n(500) + R"(, 0], [)" + n(500) + ", " + n(300) + R"(], [0, )" + n(300) + R"(]]}},
+          "cups": [{"shape": "circle", "diameter": )" +
+         n(50) + R"(, "center": [)" + n(250) + ", " + n(150) + R"(]}], "vacuum": {"level": 0.64}})";
+}
+
+TEST(InstanceTest, ImplausibleSizesNameTheUnitMistake) {
+  // A 500 x 300 mm plate with a 50 mm cup, written without units: read in metres, its face is
+  // 500 m across (over the 20 m of kPlausibleFaceMax) and its cup 50 m (over 1 m).
+  const Instance metres = ParseInstance(Plate(""), "p.json");
+  const std::vector<std::string> expected = {
+      "p.json: field 'part.face': 500 m across: implausible for a gripped part's face (more than "
+      "20 m); units.length is not given, so lengths are metres: did you mean \"units\": "
+      "{\"length\": \"mm\"}?",
+      "p.json: field 'cups[0]': 50 m across: implausible for a suction cup (more than 1 m); "
+      "units.length is not given, so lengths are metres: did you mean \"units\": {\"length\": "
+      "\"mm\"}?"};
+  EXPECT_EQ(metres.warnings, expected);
+  // The same with units.length "m" given: the advice names it.
+  const Instance m = ParseInstance(Plate("m"), "p.json");
+  ASSERT_EQ(m.warnings.size(), 2u);
+  EXPECT_NE(m.warnings[0].find("500 m across: implausible for a gripped part's face (more than "
+                               "20 m); units.length is \"m\": did you mean \"mm\"?"),
+            std::string::npos)
+      << m.warnings[0];
+  // Given in mm, it is a plate of 0.5 m and a cup of 50 mm: nothing to say.
+  EXPECT_TRUE(ParseInstance(Plate("mm"), "p.json").warnings.empty());
+  // A plate in metres (0.5 x 0.3) read as mm: 0.5 mm across, under kPlausibleFaceMin (1 mm),
+  // and a cup of 0.05 mm, under kPlausibleCupMin (0.5 mm); in metres both are plausible.
+  const Instance tiny = ParseInstance(Plate("mm", 0.001), "p.json");
+  ASSERT_EQ(tiny.warnings.size(), 2u);
+  EXPECT_NE(tiny.warnings[0].find("field 'part.face': 0.5 mm across: implausible for a gripped "
+                                  "part's face (less than 1 mm); units.length is \"mm\": did you "
+                                  "mean \"m\"?"),
+            std::string::npos)
+      << tiny.warnings[0];
+  EXPECT_NE(tiny.warnings[1].find("field 'cups[0]': 0.05 mm across"), std::string::npos)
+      << tiny.warnings[1];
+  // 20 m is the limit itself, not beyond it (its cup, 2 m, is beyond 1 m).
+  const Instance limit = ParseInstance(Plate("m", 0.04), "p.json");
+  ASSERT_EQ(limit.warnings.size(), 1u);
+  EXPECT_NE(limit.warnings[0].find("field 'cups[0]': 2 m across"), std::string::npos)
+      << limit.warnings[0];
+}
+
+TEST(InstanceTest, ImplausibleMassWarns) {
+  // Over kPlausibleMassMax (10 t), given or derived: 2 mm steel (15.7 kg/m^2) over a face of
+  // 500 x 300 read as metres is 15.7 * 150000 = 2355000 kg.
+  const Instance given = ParseInstance(
+      R"({"units": {"length": "mm"}, "part": {"mass": 20000, "com": [0, 0, 0]}})", "m.json");
+  ASSERT_GE(given.warnings.size(), 1u);
+  EXPECT_NE(given.warnings[0].find("field 'part.mass': 2e+04 kg: implausible"), std::string::npos)
+      << given.warnings[0];
+  const Instance derived = ParseInstance(
+      R"({"part": {"areal_density": 15.7, "thickness": 0.002,
+                   "face": {"outer": [[0, 0], [500, 0], [500, 300], [0, 300]]}},
+          "vacuum": {"level": 0.6}})",
+      "m.json");
+  ASSERT_EQ(derived.warnings.size(), 2u);  // the face, then the mass
+  EXPECT_NE(derived.warnings[1].find("field 'part.areal_density': gives a mass of 2.355e+06 kg "
+                                     "(15.7 kg/m^2 over 1.5e+05 m^2 of face)"),
+            std::string::npos)
+      << derived.warnings[1];
+}
+
+TEST(InstanceTest, CatalogueWarningsAndErrorsReachTheInstance) {
+  TempDir dir;
+  // A catalogue cup with a misspelt key: an error naming the catalogue, the cup and the key.
+  dir.Write("typo.json", R"({"cups": [{"id": "a", "shape": "circle", "diametre": 50}],
+                             "units": {"length": "mm"}})");
+  const auto inst_typo = dir.Write("i.json", R"({"catalog": "typo.json"})");
+  try {
+    LoadInstance(inst_typo);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), (dir.path() / "typo.json").string());
+    EXPECT_EQ(e.field(), "cups[0].diametre");
+    EXPECT_EQ(e.problem(), "unknown field (did you mean 'diameter'?)");
+  }
+  // A catalogue cup of 50 m (in a catalogue without units): its warning is the instance's.
+  dir.Write("big.json", R"({"cups": [{"id": "a", "shape": "circle", "diameter": 50}]})");
+  const Instance inst = LoadInstance(dir.Write("j.json", R"({"catalog": "big.json",
+      "vacuum": {"level": 0.6}})"));
+  ASSERT_EQ(inst.warnings.size(), 1u);
+  EXPECT_EQ(inst.warnings[0].rfind((dir.path() / "big.json").string() +
+                                       ": field 'cups[0]': 50 m across: implausible for a suction "
+                                       "cup (more than 1 m); units.length is not given",
+                                   0),
+            0u)
+      << inst.warnings[0];
 }
 
 TEST(InstanceTest, FaceDxfResolvesAgainstBaseDir) {

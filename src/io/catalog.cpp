@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/field_reader.h"
@@ -87,7 +88,7 @@ Catalog ReadCatalog(FieldReader& reader, const Json& root) {
     reader.Fail("",
                 std::string("expected a JSON object at the top level, got ") + root.type_name());
   }
-  reader.WarnUnknown(root, "", {"name", "note", "units", "cups"});
+  reader.RejectUnknown(root, "", {"name", "note", "units", "cups"});
   Catalog cat;
   cat.source = reader.source();
   if (const Json* v = Find(root, "name")) {
@@ -139,6 +140,12 @@ Catalog ReadCatalog(FieldReader& reader, const Json& root) {
     e.cup.rim = Rim(reader, obj, path, e.cup.lip);
     cat.entries.push_back(std::move(e));
   }
+  std::vector<Cup> cups_read;  // as read, without the id that marks a catalogue cup
+  for (const CatalogEntry& e : cat.entries) {
+    cups_read.push_back(e.cup);
+    cups_read.back().catalog_id.clear();
+  }
+  detail::WarnImplausibleCups(reader, cups_read, "cups");
   return cat;
 }
 
@@ -146,11 +153,12 @@ Catalog ReadCatalog(FieldReader& reader, const Json& root) {
 
 Catalog ParseCatalog(const std::string& text, const std::string& source) {
   const Json root = detail::ParseJson(text, source);
-  // The warnings about unknown fields of a catalogue are not reported (Catalog has no list).
   std::vector<std::string> warnings;
   FieldReader reader(source, {}, &warnings);
   try {
-    return ReadCatalog(reader, root);
+    Catalog catalog = ReadCatalog(reader, root);
+    catalog.warnings = std::move(warnings);
+    return catalog;
   } catch (const Json::exception& e) {
     reader.FailUnexpected(e);
   }

@@ -660,6 +660,12 @@ DxfFace ParseDxfFace(const std::string& text, const std::string& source,
   } else {
     out.scale = kDefaultScale;
     out.scale_from = "default (mm)";
+    if (scan.insunits) {  // 0 (unitless) or a code that names no length unit
+      out.warnings.push_back(source + ": $INSUNITS = " + std::to_string(*scan.insunits) +
+                             (*scan.insunits == 0 ? " (unitless)" : " names no length unit") +
+                             ": the drawing is read in mm (0.001 m per unit); give the scale "
+                             "(m per unit) if it is drawn in another unit");
+    }
   }
   if (!(out.scale > 0.0) || !std::isfinite(out.scale)) {
     throw std::invalid_argument("ParseDxfFace: scale must be positive and finite");

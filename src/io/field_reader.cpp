@@ -41,7 +41,69 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
   std::string what;
 };
 
+// The edit distance of a and b, ignoring ASCII case, a swap of neighbours counting one
+// (optimal string alignment): "acceleraton" is 1 from "acceleration", "lenght" 1 from "length".
+std::size_t EditDistance(std::string_view a, std::string_view b) {
+  auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
+  const std::size_t n = a.size(), m = b.size();
+  // d[i][j]: distance of a's first i characters to b's first j, rows i-2, i-1, i kept.
+  std::vector<std::size_t> before(m + 1), prev(m + 1), cur(m + 1);
+  for (std::size_t j = 0; j <= m; ++j) {
+    prev[j] = j;
+  }
+  for (std::size_t i = 1; i <= n; ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= m; ++j) {
+      const bool same = lower(a[i - 1]) == lower(b[j - 1]);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1])) {
+        cur[j] = std::min(cur[j], before[j - 2] + 1);
+      }
+    }
+    before.swap(prev);
+    prev.swap(cur);
+  }
+  return prev[m];
+}
+
+// Where nlohmann stopped at `idx` of `text`, the common mistakes that JSON does not allow: a
+// comment (// ..., /* ... */, # ...) or a comma before a closing bracket. Empty for others.
+std::string SyntaxHint(const std::string& text, std::size_t idx) {
+  if (idx >= text.size()) {
+    return {};
+  }
+  const std::string_view at = std::string_view(text).substr(idx);
+  if (at.rfind("//", 0) == 0 || at.rfind("/*", 0) == 0 || at.front() == '#') {
+    return " (JSON allows no comments: remove it, or keep the remark in a \"note\" field)";
+  }
+  if (at.front() == '}' || at.front() == ']') {
+    const std::size_t before = text.find_last_not_of(" \t\r\n", idx == 0 ? 0 : idx - 1);
+    if (idx > 0 && before != std::string::npos && text[before] == ',') {
+      return std::string(" (JSON allows no trailing comma before '") + at.front() + "')";
+    }
+  }
+  return {};
+}
+
 }  // namespace
+
+bool IsRemarkKey(std::string_view key) {
+  return std::find(kRemarkKeys.begin(), kRemarkKeys.end(), key) != kRemarkKeys.end();
+}
+
+std::string ClosestName(std::string_view key, std::initializer_list<std::string_view> known) {
+  std::string best;
+  std::size_t best_distance = std::min<std::size_t>(3, std::max<std::size_t>(1, key.size() / 3));
+  for (const std::string_view name : known) {
+    const std::size_t d = EditDistance(key, name);
+    if (d <= best_distance && (best.empty() || d < best_distance)) {
+      best = std::string(name);
+      best_distance = d;
+    }
+  }
+  return best;
+}
 
 std::string Field(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
@@ -86,7 +148,7 @@ Json ParseJson(const std::string& text, const std::string& source) {
     const std::size_t column = nl == std::string::npos ? idx + 1 : idx - nl;
     throw InputError(source, "",
                      "malformed JSON at line " + std::to_string(line) + ", column " +
-                         std::to_string(column) + ": " + reason);
+                         std::to_string(column) + ": " + reason + SyntaxHint(text, idx));
   }
 }
 
@@ -103,13 +165,64 @@ void FieldReader::Warn(const std::string& message) {
   warnings_->push_back(source_ + ": " + message);
 }
 
-void FieldReader::WarnUnknown(const Json& obj, const std::string& path,
-                              std::initializer_list<std::string_view> known) {
+void FieldReader::RejectUnknown(const Json& obj, const std::string& path,
+                                std::initializer_list<std::string_view> known) {
   for (const auto& [key, value] : obj.items()) {
-    if (std::find(known.begin(), known.end(), key) == known.end()) {
-      Warn("unknown field '" + Printable(Field(path, key)) + "' ignored");
+    if (IsRemarkKey(key) || std::find(known.begin(), known.end(), key) != known.end()) {
+      continue;
     }
+    const std::string closest = ClosestName(key, known);
+    std::string problem = "unknown field";
+    if (!closest.empty()) {
+      problem += " (did you mean '" + closest + "'?)";
+    } else {
+      std::string valid;
+      for (const std::string_view name : known) {
+        valid += (valid.empty() ? "" : ", ") + std::string(name);
+      }
+      problem += " (valid here: " + valid + "; remarks go in \"note\")";
+    }
+    Fail(Printable(Field(path, key)), problem);
   }
+}
+
+std::string FieldReader::UnitsHint(double size, double lo, double hi) const {
+  struct Candidate {
+    const char* name;
+    double metres;
+  };
+  // mm first: drawings and catalogues are in mm; then m, then cm.
+  for (const Candidate c : {Candidate{"mm", 0.001}, Candidate{"m", 1.0}, Candidate{"cm", 0.01}}) {
+    const double as = size / unit_ * c.metres;
+    if (c.name == unit_name_ || !(as >= lo && as <= hi)) {
+      continue;
+    }
+    if (!units_given_) {
+      return "units.length is not given, so lengths are metres: did you mean \"units\": "
+             "{\"length\": \"" +
+             std::string(c.name) + "\"}?";
+    }
+    return "units.length is \"" + unit_name_ + "\": did you mean \"" + c.name + "\"?";
+  }
+  return {};
+}
+
+bool FieldReader::WarnImplausibleSize(const std::string& path, const std::string& what, double size,
+                                      double lo, double hi, const std::string& hint) {
+  if (size >= lo && size <= hi) {
+    return false;
+  }
+  const bool big = size > hi;
+  std::string message = "field '" + path + "': " + text::Significant(size / unit_, 4) +
+                        LengthUnitSuffix() + " across: implausible for " + what + " (" +
+                        (big ? "more than " : "less than ") +
+                        text::Significant((big ? hi : lo) / unit_, 4) + LengthUnitSuffix() + ")";
+  const std::string advice = hint.empty() ? UnitsHint(size, lo, hi) : hint;
+  if (!advice.empty()) {
+    message += "; " + advice;
+  }
+  Warn(message);
+  return true;
 }
 
 void FieldReader::FailUnexpected(const Json::exception& e) const {
@@ -238,8 +351,9 @@ Eigen::Vector3d FieldReader::Vector3(const Json& v, const std::string& path, std
 
 void FieldReader::ReadUnits(const Json& v) {
   const Json& units = Object(v, "units");
-  WarnUnknown(units, "units", {"length"});
+  RejectUnknown(units, "units", {"length"});
   if (const Json* l = Find(units, "length")) {
+    units_given_ = true;
     const std::string name = String(*l, "units.length");
     if (name == "m") {
       unit_ = 1.0;

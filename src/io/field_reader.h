@@ -3,8 +3,11 @@
 // sections (instance*.cpp), the cup catalogue (catalog.cpp) and the batch defaults file
 // (runs/batch_defaults.cpp) read their fields through it. Its typed getters check the JSON type
 // and the range before they convert, and name the field's JSON path in the InputError they
-// throw; it warns about unknown fields and converts lengths from the file's units to metres.
+// throw; it rejects unknown fields (naming the closest valid one), warns about sizes no gripped
+// part or cup has (naming the unit mistake that would explain them) and converts lengths from
+// the file's units to metres.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -39,6 +42,27 @@ constexpr double kMinStiffness = 1e-6;     // relative; smaller makes the normal
 constexpr double kMaxSweepSteps = 100000;  // per sweep
 constexpr std::size_t kMaxLoadCases = 1000000;  // over the whole file, sweeps expanded
 constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
+
+// Sizes no vacuum gripper meets: within the hard bounds above, but a factor 1000 off what the
+// largest and smallest gripped parts and suction cups are, which is what a length unit read
+// wrong does (a 500 x 300 mm plate read in metres). Beyond them the parser warns, naming the unit
+// that would make the size plausible. Panels of 6 x 3 m and micro cups of 1 mm exist; a part
+// face over 20 m or under 1 mm across, a cup over 1 m or under 0.5 mm, a part over 10 t does not
+// hang on suction cups.
+constexpr double kPlausibleFaceMax = 20.0;     // m across (the larger side of its bounding box)
+constexpr double kPlausibleFaceMin = 1e-3;     // m across
+constexpr double kPlausibleCupMax = 1.0;       // m across (lip or footprint)
+constexpr double kPlausibleCupMin = 0.5e-3;    // m across (lip)
+constexpr double kPlausibleMassMax = 10000.0;  // kg
+
+// Keys allowed in every object of an input file and ignored: remarks for people.
+constexpr std::array<std::string_view, 3> kRemarkKeys = {"note", "description", "comment"};
+bool IsRemarkKey(std::string_view key);
+
+// The name in `known` closest to `key` (edit distance with transpositions, ignoring case) when
+// it is close enough to be a misspelling of it (at most a third of its letters off, and at most
+// 3); empty otherwise.
+std::string ClosestName(std::string_view key, std::initializer_list<std::string_view> known);
 
 // "path.key", or "key" at the top level.
 std::string Field(const std::string& path, std::string_view key);
@@ -76,10 +100,23 @@ class FieldReader {
 
   [[noreturn]] void Fail(const std::string& field, const std::string& problem) const;
   void Warn(const std::string& message);
-  // Warns about every key of `obj` not in `known`: a typo must not pass silently, but a newer
-  // file with more fields still reads.
-  void WarnUnknown(const Json& obj, const std::string& path,
-                   std::initializer_list<std::string_view> known);
+  // InputError at the first key of `obj` neither in `known` nor a remark (kRemarkKeys): "unknown
+  // field (did you mean 'acceleration'?)", or the valid fields when none is close. A misspelt
+  // key must not drop its value silently.
+  void RejectUnknown(const Json& obj, const std::string& path,
+                     std::initializer_list<std::string_view> known);
+
+  // Warns when `size` (m) is outside [lo, hi] m: "field 'PATH': 500 m across: implausible for WHAT
+  // (more than 20 m); units.length is not given, so lengths are metres: did you mean ...?",
+  // naming the length unit that would make it plausible. `what` names the thing ("a gripped
+  // part's face"); `hint` replaces the units.length advice when not empty (a DXF's scale).
+  // Returns whether it warned.
+  bool WarnImplausibleSize(const std::string& path, const std::string& what, double size, double lo,
+                           double hi, const std::string& hint = {});
+  // The advice for a length `size` (m) that would be plausible in [lo, hi] m in another
+  // units.length, e.g. "units.length is not given, so lengths are metres: did you mean
+  // \"units\": {\"length\": \"mm\"} (500 mm)?"; empty when no unit would do.
+  std::string UnitsHint(double size, double lo, double hi) const;
 
   // The field being read, for the last resort: a JSON type error that escaped the checks.
   void SetCurrent(const std::string& path) { current_ = path; }
@@ -119,6 +156,8 @@ class FieldReader {
   void ReadUnits(const Json& v);
   // Metres per unit of the document's lengths (1 until ReadUnits reads another).
   double length_unit() const { return unit_; }
+  // Whether the document gave units.length (else its lengths are metres).
+  bool units_given() const { return units_given_; }
   // " m" or " mm": the unit of the file's lengths, for bounds quoted in file units.
   std::string LengthUnitSuffix() const { return " " + unit_name_; }
 
@@ -140,6 +179,7 @@ class FieldReader {
   std::vector<std::string>* warnings_;
   double unit_ = 1.0;  // metres per file length unit
   std::string unit_name_ = "m";
+  bool units_given_ = false;
   std::string current_;  // the field being read, for the last-resort error
 };
 

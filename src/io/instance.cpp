@@ -49,7 +49,7 @@ class InstanceReader {
       reader_.Fail("",
                    std::string("expected a JSON object at the top level, got ") + root.type_name());
     }
-    reader_.WarnUnknown(
+    reader_.RejectUnknown(
         root, "",
         {"name", "description", "units", "environment", "part", "catalog", "cups", "vacuum",
          "loads", "safety", "optimize", "search"});  // "search": written by optimize, ignored
@@ -101,7 +101,7 @@ class InstanceReader {
 
   void ReadEnvironment(const Json& v) {
     const Json& env = reader_.Object(v, "environment");
-    reader_.WarnUnknown(env, "environment", {"p_atm", "g"});
+    reader_.RejectUnknown(env, "environment", {"p_atm", "g"});
     if (const Json* p = Find(env, "p_atm")) {
       spec_.p_atm = reader_.Positive(*p, "environment.p_atm", kMaxPressure, " Pa");
     }
@@ -115,10 +115,14 @@ class InstanceReader {
       if (!spec_.cups.empty()) {
         reader_.Fail("vacuum", "is required when there are cups: {\"level\": ...}");
       }
+      reader_.Warn("field 'vacuum': not given, so vacuum.level is " +
+                   text::Percent(spec_.hold.vacuum_level) +
+                   " of p_atm (the default) and nothing bounds it: give \"vacuum\": "
+                   "{\"level\": ..., \"max\": ...}");
       return;
     }
     const Json& vac = reader_.Object(*v, "vacuum");
-    reader_.WarnUnknown(vac, "vacuum", {"level", "max"});
+    reader_.RejectUnknown(vac, "vacuum", {"level", "max"});
     const Json* level = Find(vac, "level");
     if (!level && !spec_.cups.empty()) {
       reader_.Fail("vacuum.level",
@@ -126,6 +130,9 @@ class InstanceReader {
     }
     if (level) {
       spec_.hold.vacuum_level = reader_.InRange(*level, "vacuum.level", 0.0, 1.0);
+    } else {
+      reader_.Warn("field 'vacuum.level': not given, so it is " +
+                   text::Percent(spec_.hold.vacuum_level) + " of p_atm (the default)");
     }
     if (const Json* m = Find(vac, "max")) {
       spec_.vacuum_max = reader_.InRange(*m, "vacuum.max", 0.0, 1.0);
@@ -138,7 +145,7 @@ class InstanceReader {
 
   void ReadSafety(const Json& v) {
     const Json& s = reader_.Object(v, "safety");
-    reader_.WarnUnknown(s, "safety", {"detach", "slip"});
+    reader_.RejectUnknown(s, "safety", {"detach", "slip"});
     if (const Json* d = Find(s, "detach")) {
       spec_.hold.safety_detach = reader_.AtLeast(*d, "safety.detach", 1.0, kMaxFactor);
     }
@@ -157,6 +164,9 @@ class InstanceReader {
     }
     own_catalog_ = LoadCatalog(file);
     catalog_ = &own_catalog_;
+    for (const std::string& w : own_catalog_.warnings) {  // "CATALOGUE: message"
+      spec_.warnings.push_back(w);
+    }
   }
 
   DesignSpec spec_;  // before reader_, which writes its warnings

@@ -55,7 +55,7 @@ Cup CatalogCup(FieldReader& reader, const Json& obj, const Json& id_json, const 
     reader.Fail(path,
                 "give either 'catalog' (a catalogue cup) or 'shape' (its geometry), not both");
   }
-  reader.WarnUnknown(obj, path, {"catalog", "center", "angle_deg", "name", "vacuum_level"});
+  reader.RejectUnknown(obj, path, {"catalog", "center", "angle_deg", "name", "vacuum_level"});
   const Catalog& catalog = own_catalog ? *own_catalog : BuiltinCatalog();
   const CatalogEntry* entry = catalog.Find(id);
   if (!entry) {
@@ -156,25 +156,25 @@ Cup ReadCup(FieldReader& reader, const Json& v, const std::string& path, const C
   }
   switch (shape) {
     case LipShape::kCircle:
-      reader.WarnUnknown(obj, path,
-                         {"shape", "center", "angle_deg", "stiffness", "name", "diameter", "radius",
-                          "vacuum_level"});
+      reader.RejectUnknown(obj, path,
+                           {"shape", "center", "angle_deg", "stiffness", "name", "diameter",
+                            "radius", "vacuum_level"});
       break;
     case LipShape::kSquare:
-      reader.WarnUnknown(
+      reader.RejectUnknown(
           obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "side", "vacuum_level"});
       break;
     case LipShape::kRectangle:
-      reader.WarnUnknown(
+      reader.RejectUnknown(
           obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "size", "vacuum_level"});
       break;
     case LipShape::kRoundedRectangle:
-      reader.WarnUnknown(obj, path,
-                         {"shape", "center", "angle_deg", "stiffness", "name", "size",
-                          "corner_radius", "vacuum_level"});
+      reader.RejectUnknown(obj, path,
+                           {"shape", "center", "angle_deg", "stiffness", "name", "size",
+                            "corner_radius", "vacuum_level"});
       break;
     case LipShape::kPolygon:
-      reader.WarnUnknown(
+      reader.RejectUnknown(
           obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "lip", "vacuum_level"});
       break;
   }
@@ -220,6 +220,35 @@ void ReadCups(FieldReader& reader, const Json& v, const Catalog* catalog, std::v
       levels->push_back({cups->size() - 1, *level});
     }
   }
+  WarnImplausibleCups(reader, *cups, "cups");
+}
+
+void WarnImplausibleCups(FieldReader& reader, const std::vector<Cup>& cups, const std::string& path,
+                         bool listed) {
+  std::size_t first = cups.size(), count = 0;
+  double size = 0.0;
+  for (std::size_t i = 0; i < cups.size(); ++i) {
+    const Cup& cup = cups[i];
+    if (!cup.catalog_id.empty()) {
+      continue;  // placed by id: its catalogue's own units
+    }
+    const double lip = cup.lip.BoundingBox().sizes().maxCoeff();
+    const double outer = lip + 2.0 * cup.rim;
+    if (outer > kPlausibleCupMax || lip < kPlausibleCupMin) {
+      if (count++ == 0) {
+        first = i;
+        size = outer > kPlausibleCupMax ? outer : lip;
+      }
+    }
+  }
+  if (count == 0) {
+    return;
+  }
+  std::string where = listed ? Item(path, first) : path;
+  if (count > 1) {
+    where += " (and " + std::to_string(count - 1) + " more cup" + (count > 2 ? "s" : "") + ")";
+  }
+  reader.WarnImplausibleSize(where, "a suction cup", size, kPlausibleCupMin, kPlausibleCupMax);
 }
 
 void ApplyCupVacuumLevels(FieldReader& reader, const std::vector<CupLevel>& levels,

@@ -1,6 +1,7 @@
 // part.face of an instance: a polygon with holes and keep-outs, or a DXF drawing (ReadDxfFace)
 // with keep-outs; validated (ValidateFace) and kept in metres.
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -10,12 +11,37 @@
 #include "holdfast/io/input_error.h"
 #include "io/field_reader.h"
 #include "io/instance_sections.h"
+#include "text/number_text.h"
 
 namespace holdfast::detail {
 namespace {
 
-// The face of part.face.dxf (outline and holes, in metres); its errors name the field.
-Face DxfFacePart(FieldReader& reader, const Json& obj, const Json& dxf, const std::string& path) {
+// The advice for a DXF face `size` m across, read at `scale` m per drawing unit (from
+// `scale_from`), that no gripped part has: the drawing unit that would make it plausible.
+std::string ScaleHint(double size, double scale, const std::string& scale_from,
+                      const std::string& path) {
+  struct Candidate {
+    const char* name;
+    double metres;
+  };
+  for (const Candidate c : {Candidate{"mm", 0.001}, Candidate{"m", 1.0}, Candidate{"cm", 0.01},
+                            Candidate{"inch", 0.0254}}) {
+    const double as = size / scale * c.metres;
+    if (std::abs(c.metres - scale) > 1e-9 * scale && as >= kPlausibleFaceMin &&
+        as <= kPlausibleFaceMax) {
+      return "the drawing is read at " + text::Significant(scale, 6) + " m per unit (" +
+             scale_from + "): if it is drawn in " + c.name + ", give \"" + Field(path, "scale") +
+             "\": " + text::Significant(c.metres, 6);
+    }
+  }
+  return "the drawing is read at " + text::Significant(scale, 6) + " m per unit (" + scale_from +
+         ")";
+}
+
+// The face of part.face.dxf (outline and holes, in metres); its errors name the field. Its
+// scale (m per drawing unit) and where it came from in `scale` and `scale_from`.
+Face DxfFacePart(FieldReader& reader, const Json& obj, const Json& dxf, const std::string& path,
+                 double* scale, std::string* scale_from) {
   const std::string dxf_path = Field(path, "dxf");
   const std::string file = reader.String(dxf, dxf_path);
   if (file.empty()) {
@@ -57,6 +83,8 @@ Face DxfFacePart(FieldReader& reader, const Json& obj, const Json& dxf, const st
   }
   try {
     DxfFace read = ReadDxfFace(p, options);
+    *scale = read.scale;
+    *scale_from = read.scale_from;
     for (const std::string& w : read.warnings) {
       std::string warning = "field '" + dxf_path + "': ";
       warning += w;
@@ -74,7 +102,7 @@ Face DxfFacePart(FieldReader& reader, const Json& obj, const Json& dxf, const st
 // per drawing unit) with keep-outs in file units; validated (ValidateFace) and kept, in metres.
 Face ReadFace(FieldReader& reader, const Json& v, const std::string& path) {
   const Json& obj = reader.Object(v, path);
-  reader.WarnUnknown(
+  reader.RejectUnknown(
       obj, path, {"outer", "holes", "keep_out", "dxf", "scale", "ignore_layers", "subtract_holes"});
   const Json* outer = Find(obj, "outer");
   const Json* dxf = Find(obj, "dxf");
@@ -85,6 +113,8 @@ Face ReadFace(FieldReader& reader, const Json& v, const std::string& path) {
     reader.Fail(path, "needs 'outer' (a polygon [[x, y], ...]) or 'dxf' (a file)");
   }
   Face face;
+  double dxf_scale = 0.0;  // m per drawing unit, for a DXF face
+  std::string dxf_scale_from;
   face.source = reader.source() + ": " + path;
   if (outer) {
     face.outer = reader.Polygon(*outer, Field(path, "outer"));
@@ -101,7 +131,7 @@ Face ReadFace(FieldReader& reader, const Json& v, const std::string& path) {
       }
     }
   } else {
-    face = DxfFacePart(reader, obj, *dxf, path);
+    face = DxfFacePart(reader, obj, *dxf, path, &dxf_scale, &dxf_scale_from);
   }
   if (const Json* keep = Find(obj, "keep_out")) {
     const std::string keep_path = Field(path, "keep_out");
@@ -121,6 +151,14 @@ Face ReadFace(FieldReader& reader, const Json& v, const std::string& path) {
   if (!check.ok()) {
     reader.Fail(Field(path, check.field), check.problem);
   }
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector2d& q : face.outer) {
+    box.extend(q);
+  }
+  const double across = box.sizes().maxCoeff();
+  reader.WarnImplausibleSize(
+      path, "a gripped part's face", across, kPlausibleFaceMin, kPlausibleFaceMax,
+      dxf ? ScaleHint(across, dxf_scale, dxf_scale_from, path) : std::string());
   return face;
 }
 

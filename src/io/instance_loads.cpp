@@ -65,7 +65,7 @@ class LoadsReader {
     if (kinds.empty()) {
       std::string others;
       for (const auto& [key, value] : obj.items()) {
-        if (key != "name" && !IsMotionKey(key)) {
+        if (key != "name" && !IsMotionKey(key) && !IsRemarkKey(key)) {
           others += (others.empty() ? "" : ", ") + ("'" + Printable(key) + "'");
         }
       }
@@ -79,7 +79,7 @@ class LoadsReader {
       }
       reader_->Fail(path, "has " + list + ": give exactly one of " + kOneOf);
     }
-    reader_->WarnUnknown(
+    reader_->RejectUnknown(
         obj, path,
         {"name", "wrench", "pose", "sweep", "trajectory", "acceleration", "acceleration_frame",
          "omega", "alpha", "angular_frame", "rotation_center"});
@@ -132,7 +132,7 @@ class LoadsReader {
     }
     const Json& spec = reader_->Object(body, kind_path);
     if (kind == "pose") {
-      reader_->WarnUnknown(
+      reader_->RejectUnknown(
           spec, kind_path,
           {"axis", "angle_deg", "rpy_deg", "matrix", "acceleration", "acceleration_frame", "omega",
            "alpha", "angular_frame", "rotation_center"});
@@ -329,7 +329,7 @@ class LoadsReader {
   // in a pose (its orientation optional).
   void ParseSweep(const Json& obj, const std::string& path, const Json& spec,
                   const std::string& kind_path, const std::string& name) {
-    reader_->WarnUnknown(
+    reader_->RejectUnknown(
         spec, kind_path,
         {"parameter", "from", "to", "step", "from_deg", "to_deg", "step_deg", "axis", "angle_deg",
          "rpy_deg", "matrix", "acceleration", "acceleration_frame", "omega", "alpha",
@@ -403,7 +403,7 @@ class LoadsReader {
       reader_->TypeError(v, path,
                          "a list of waypoints, {\"waypoints\": [...]} or {\"straight\": {...}}");
     }
-    reader_->WarnUnknown(v, path, {"waypoints", "straight"});
+    reader_->RejectUnknown(v, path, {"waypoints", "straight"});
     const Json* waypoints = Find(v, "waypoints");
     const Json* straight = Find(v, "straight");
     if (waypoints && straight) {
@@ -431,7 +431,7 @@ class LoadsReader {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string wp_path = Item(path, i);
       const Json& w = reader_->Object(list[i], wp_path);
-      reader_->WarnUnknown(
+      reader_->RejectUnknown(
           w, wp_path,
           {"name", "axis", "angle_deg", "rpy_deg", "matrix", "velocity", "acceleration",
            "acceleration_frame", "omega", "alpha", "angular_frame", "rotation_center"});
@@ -462,7 +462,7 @@ class LoadsReader {
   // (m/s^2), "samples" (2 to 100000, default 11), and an orientation (default the identity).
   void ParseStraight(const Json& v, const std::string& path, const std::string& name) {
     const Json& s = reader_->Object(v, path);
-    reader_->WarnUnknown(
+    reader_->RejectUnknown(
         s, path,
         {"from", "to", "v_max", "a_max", "samples", "axis", "angle_deg", "rpy_deg", "matrix"});
     StraightMove move;

@@ -52,8 +52,8 @@ std::pair<int, int> CountRange(FieldReader& reader, const Json& v, const std::st
 
 DesignSpec::OptimizeSpec ReadOptimize(FieldReader& reader, const Json& v, const Catalog* catalog) {
   const Json& o = reader.Object(v, "optimize");
-  reader.WarnUnknown(o, "optimize",
-                     {"cup", "count", "objective", "margin", "gap", "envelope", "angle_step_deg"});
+  reader.RejectUnknown(
+      o, "optimize", {"cup", "count", "objective", "margin", "gap", "envelope", "angle_step_deg"});
   DesignSpec::OptimizeSpec spec;
   if (const Json* c = Find(o, "cup")) {
     auto one = [&](const Json& j, const std::string& path) {
@@ -76,6 +76,7 @@ DesignSpec::OptimizeSpec ReadOptimize(FieldReader& reader, const Json& v, const 
     } else {
       one(*c, "optimize.cup");
     }
+    WarnImplausibleCups(reader, spec.types, "optimize.cup", c->is_array());
     spec.cup = spec.types.front();
   }
   if (const Json* n = Find(o, "count")) {

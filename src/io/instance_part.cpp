@@ -80,6 +80,13 @@ void ReadMaterial(FieldReader& reader, const Json& part, DesignSpec* spec, PartG
   spec->part.mass = mass;
   spec->part.com = {c.x(), c.y(), -0.5 * t};
   given->mass = given->com = true;
+  if (mass > kPlausibleMassMax) {
+    reader.Warn("field '" + which + "': gives a mass of " + text::Significant(mass, 4) + " kg (" +
+                text::Significant(areal_density, 4) + " kg/m^2 over " +
+                text::Significant(Area(*spec->face), 4) +
+                " m^2 of face): implausible for a part held by suction cups (more than " +
+                Compact(kPlausibleMassMax) + " kg); check part.face's size and units.length");
+  }
 }
 
 }  // namespace
@@ -87,13 +94,18 @@ void ReadMaterial(FieldReader& reader, const Json& part, DesignSpec* spec, PartG
 PartGiven ReadPart(FieldReader& reader, const Json& v, DesignSpec* spec) {
   PartGiven given;
   const Json& part = reader.Object(v, "part");
-  reader.WarnUnknown(
+  reader.RejectUnknown(
       part, "part",
       {"mass", "com", "inertia", "friction", "face", "areal_density", "density", "thickness"});
   const Json* mass = Find(part, "mass");
   const Json* com = Find(part, "com");
   if (mass) {
     spec->part.mass = reader.Positive(*mass, "part.mass", kMaxMass, " kg");
+    if (spec->part.mass > kPlausibleMassMax) {
+      reader.Warn("field 'part.mass': " + text::Significant(spec->part.mass, 4) +
+                  " kg: implausible for a part held by suction cups (more than " +
+                  Compact(kPlausibleMassMax) + " kg; masses are in kg)");
+    }
   }
   if (com) {
     spec->part.com = reader.Point3(*com, "part.com");

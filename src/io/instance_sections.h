@@ -46,6 +46,14 @@ Cup ReadCup(FieldReader& reader, const Json& v, const std::string& path, const C
 void ReadCups(FieldReader& reader, const Json& v, const Catalog* catalog, std::vector<Cup>* cups,
               std::vector<CupLevel>* levels);
 
+// One warning (FieldReader::WarnImplausibleSize) when a cup of `cups`, read at `path`[i] (at
+// `path` when not `listed`), is
+// over kPlausibleCupMax across (lip or footprint) or under kPlausibleCupMin (lip), naming the
+// first and counting the others. Catalogue cups placed by id are not checked: their catalogue
+// has its own units and was checked when it was read.
+void WarnImplausibleCups(FieldReader& reader, const std::vector<Cup>& cups, const std::string& path,
+                         bool listed = true);
+
 // The cups' own vacuum levels as Cup::vacuum_ratio, relative to vacuum.level.
 void ApplyCupVacuumLevels(FieldReader& reader, const std::vector<CupLevel>& levels,
                           double vacuum_level, std::vector<Cup>* cups);

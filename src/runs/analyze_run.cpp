@@ -37,7 +37,27 @@ ExitStatus ReportVerdict(const CaseVerdict& v, std::ostream& out, std::ostream& 
 }
 
 void PrintWarnings(const Instance& inst, std::ostream& err) {
-  for (const auto& w : inst.warnings) {
+  ReportWarnings(inst.warnings, false, err);
+}
+
+void RejectWarnings(const std::vector<std::string>& warnings) {
+  if (warnings.empty()) {
+    return;
+  }
+  std::string problem = warnings.front();
+  if (warnings.size() > 1) {
+    const std::size_t more = warnings.size() - 1;
+    problem += " (and " + std::to_string(more) + " more warning" + (more > 1 ? "s" : "") +
+               ": run without --strict to see them)";
+  }
+  throw InputError("--strict", "", problem);
+}
+
+void ReportWarnings(const std::vector<std::string>& warnings, bool strict, std::ostream& err) {
+  if (strict) {
+    RejectWarnings(warnings);
+  }
+  for (const auto& w : warnings) {
     err << "holdfast: warning: " << w << "\n";
   }
 }
@@ -156,7 +176,7 @@ std::pair<Instance, Analysis> LoadAndAnalyze(const std::filesystem::path& file,
     throw std::invalid_argument(std::string(what) + ": " + why);
   }
   Instance inst = LoadAnalyzable(file);
-  PrintWarnings(inst, err);
+  ReportWarnings(inst.warnings, options.strict, err);
   Analysis a = Analyze(inst, options.threads);
   return {std::move(inst), std::move(a)};
 }

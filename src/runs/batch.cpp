@@ -19,6 +19,7 @@
 
 #include "holdfast/geometry/face.h"
 #include "holdfast/io/input_error.h"
+#include "holdfast/runs/analyze_run.h"
 #include "io/atomic_file.h"
 #include "io/csv.h"
 #include "io/input_file.h"
@@ -384,6 +385,9 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
     for (auto& w : inst.warnings) {
       row.warnings.push_back(OneLine(w));
     }
+    if (o.part.strict) {
+      RejectWarnings(row.warnings);
+    }
     if (inst.has_part) {
       row.mass = inst.part.mass;
     }
@@ -626,9 +630,7 @@ BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
   if (!o.defaults.empty()) {
     defaults = ReadDefaults(o.defaults);
     const Instance checked = ParseDefaults(*defaults);
-    for (const auto& w : checked.warnings) {
-      progress << "holdfast: warning: " << w << "\n";
-    }
+    ReportWarnings(checked.warnings, o.part.strict, progress);
   }
   BatchResult result;
   const std::vector<Part> parts = FindParts(o, &result.skipped);
@@ -657,7 +659,8 @@ BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
       ".." + std::to_string(o.part.count_max) + "|" +
       std::to_string(o.part.optimize.global_evaluations) + "|" +
       std::to_string(static_cast<int>(o.part.optimize.solver)) + "|" +
-      std::to_string(o.part.optimize.starts) + "|" + std::to_string(o.part.optimize.seed);
+      std::to_string(o.part.optimize.starts) + "|" + std::to_string(o.part.optimize.seed) +
+      (o.part.strict ? "|strict" : "");
   result.rows.resize(parts.size());
   const Defaults* d = defaults ? &*defaults : nullptr;
   std::vector<Prepared> prepared(parts.size());

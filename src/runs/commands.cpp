@@ -29,7 +29,7 @@ ExitStatus PartExit(PartStatus s) {
 ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options,
                        const std::filesystem::path& out_dir, std::ostream& out, std::ostream& err) {
   const Instance inst = LoadInstance(file);
-  PrintWarnings(inst, err);
+  ReportWarnings(inst.warnings, options.strict, err);
   PartRun part;
   try {
     options.no_room_is_bad_input = true;
@@ -124,9 +124,11 @@ bool ParseFolderScale(std::string_view text, FolderScale* scale, std::string* wh
   }
 }
 
-ExitStatus RunCatalog(const std::filesystem::path& file, bool json, std::ostream& out) {
+ExitStatus RunCatalog(const std::filesystem::path& file, bool json, std::ostream& out,
+                      std::ostream& err) {
   const Catalog loaded = file.empty() ? Catalog{} : LoadCatalog(file);
   const Catalog& catalog = file.empty() ? BuiltinCatalog() : loaded;
+  ReportWarnings(catalog.warnings, false, err);
   out << (json ? CatalogJson(catalog) + "\n" : CatalogTable(catalog));
   return ExitStatus::kHolds;
 }

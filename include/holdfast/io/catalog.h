@@ -23,6 +23,8 @@ struct Catalog {
   std::string source;                 ///< the file it was read from ("<built-in>" when embedded)
   std::string name;                   ///< the catalogue's "name"
   std::vector<CatalogEntry> entries;  ///< in file order
+  /// The file's warnings ("FILE: message", e.g. a cup of implausible size), for the user.
+  std::vector<std::string> warnings;
   /// The entry with this id, or nullptr.
   [[nodiscard]] const CatalogEntry* Find(const std::string& id) const;
 };

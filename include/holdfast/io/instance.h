@@ -32,7 +32,11 @@ bool ParseCupCount(std::string_view text, int* lo, int* hi, std::string* why);
 /// pose axis "x". vacuum.level is required when there are cups; pose, sweep and trajectory loads
 /// require part.mass and part.com. Numbers beyond any physical gripper (lengths over 1e6 m, masses
 /// over 1e9 kg, sweeps of more than 100000 steps, ...) are rejected rather than left to overflow.
-/// Unknown fields are not errors: each adds "FILE: unknown field 'path' ignored" to `warnings`.
+/// An unknown field is an error naming it and the closest valid field ("unknown field (did you
+/// mean 'acceleration'?)"); "note", "description" and "comment" are allowed in every object and
+/// ignored. Sizes no gripped part or cup has (a face over 20 m or under 1 mm across, a cup over
+/// 1 m or under 0.5 mm, a part over 10 t) and a missing `vacuum` (without cups) are warnings in
+/// `warnings`, naming the likely unit mistake or the default taken.
 /// `part` gives either `mass` and `com`, or the material: `areal_density` (kg/m^2) or `density`
 /// (kg/m^3), with `thickness` (file length units); giving both kinds is an error naming the
 /// field, and so is the material without `thickness`. The inertia is never derived: give

@@ -60,6 +60,7 @@ struct AnalyzeOptions {
   bool json = false;              ///< print exactly one JSON document (the reason goes to `err`)
   bool per_cup = false;           ///< the table also gives each cup's forces for every case
   std::filesystem::path picture;  ///< also draw the worst case here; empty: no picture
+  bool strict = false;            ///< every warning of the instance is bad input (--strict)
   bool IsValid(std::string* why) const;
 };
 
@@ -71,6 +72,7 @@ ExitStatus RunAnalyze(const std::filesystem::path& file, const AnalyzeOptions& o
 struct SweepOptions {
   std::filesystem::path out_dir;  ///< sweep.csv, the plots and the gripper picture
   int threads = 1;
+  bool strict = false;  ///< every warning of the instance is bad input (--strict)
   bool IsValid(std::string* why) const;
 };
 
@@ -80,5 +82,12 @@ ExitStatus RunSweep(const std::filesystem::path& file, const SweepOptions& optio
 
 /// The instance's warnings on `err`, one line each.
 void PrintWarnings(const Instance& inst, std::ostream& err);
+
+/// --strict: when `warnings` ("FILE: message") is not empty, InputError with the first, read as
+/// the error ("--strict: FILE: message (and 2 more warnings)"); nothing when it is empty.
+void RejectWarnings(const std::vector<std::string>& warnings);
+
+/// The warnings on `err` ("holdfast: warning: ..."), or with `strict` RejectWarnings.
+void ReportWarnings(const std::vector<std::string>& warnings, bool strict, std::ostream& err);
 
 }  // namespace holdfast

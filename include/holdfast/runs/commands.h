@@ -36,7 +36,8 @@ ExitStatus RunBatchCommand(const BatchOptions& options, std::ostream& out, std::
 bool ParseFolderScale(std::string_view text, FolderScale* scale, std::string* why);
 
 /// `holdfast catalog [--file FILE]`: the cup catalogue (the built-in one when `file` is empty)
-/// as a table or one JSON document.
-ExitStatus RunCatalog(const std::filesystem::path& file, bool json, std::ostream& out);
+/// as a table or one JSON document; the catalogue's warnings on `err`.
+ExitStatus RunCatalog(const std::filesystem::path& file, bool json, std::ostream& out,
+                      std::ostream& err);
 
 }  // namespace holdfast

@@ -34,6 +34,9 @@ struct PartRunOptions {
   /// optimize.cup, nothing written), as `holdfast optimize` treats it; false: a kNoLayout
   /// result with the reason (batch: the part's row says why).
   bool no_room_is_bad_input = false;
+  /// Every warning of the instance (and of the files it names) is bad input (--strict):
+  /// `holdfast optimize` exits 2 with it, a batch part becomes a bad-input row.
+  bool strict = false;
   bool IsValid(std::string* why) const;
 };
 
