@@ -593,7 +593,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected a string"},
         BadCase{"duplicate", Loads(R"({"name": "ok", "wrench": [0, 0, 0, 0, 0, 0]})"),
                 "loads[1].name", "already defined by loads[0]"},
-        BadCase{"pose no part", Loads(R"({"pose": {"axis": "x", "angle_deg": 0}})", R"("x": 0)"),
+        BadCase{"pose no part", Loads(R"({"pose": {"axis": "x", "angle_deg": 0}})", R"("note": 0)"),
                 "loads[1].pose", "missing: part.mass and part.com"},
         BadCase{"sweep no mass",
                 Loads(R"({"sweep": {"from_deg": 0, "to_deg": 1, "step_deg": 1}})",
@@ -862,7 +862,7 @@ TEST(InstanceTest, MotionLoadErrorsNameTheField) {
                    "loads[1].trajectory[1].name", "waypoint 'a' is already named by");
   ExpectInputError(Loads(R"({"trajectory": [{"axis": "y"}]})"), "loads[1].trajectory[0].angle_deg",
                    "is required with 'axis'");
-  ExpectInputError(Loads(R"({"trajectory": [{}]})", R"("x": 0)"), "loads[1].trajectory",
+  ExpectInputError(Loads(R"({"trajectory": [{}]})", R"("note": 0)"), "loads[1].trajectory",
                    "a trajectory load needs part.mass and part.com");
   const std::string straight = R"({"trajectory": {"straight": {"from": [0, 0, 0], "to": [1, 0, 0],
                                    "v_max": 1, "a_max": 1, )";
@@ -893,7 +893,8 @@ TEST(InstanceTest, FaceIsValidatedAndKept) {
       R"({"units": {"length": "mm"}, "part": {"face": {
             "outer": [[-300, 200], [300, 200], [300, -200], [-300, -200], [-300, 200]],
             "holes": [[[0, 0], [50, 0], [50, 50], [0, 50]]],
-            "keep_out": [[[250, -250], [350, -250], [350, -150], [250, -150]]]}}})",
+            "keep_out": [[[250, -250], [350, -250], [350, -150], [250, -150]]]}},
+          "vacuum": {"level": 0.6}})",
       "face.json");
   ASSERT_TRUE(inst.face.has_value());
   const Face& f = *inst.face;

@@ -385,8 +385,10 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
     for (auto& w : inst.warnings) {
       row.warnings.push_back(OneLine(w));
     }
+    // The merge's notes (which defaults the part replaced: what merging is for) stay notes;
+    // the parser's warnings about the part's input are its errors.
     if (o.part.strict) {
-      RejectWarnings(row.warnings);
+      RejectWarnings(inst.warnings);
     }
     if (inst.has_part) {
       row.mass = inst.part.mass;

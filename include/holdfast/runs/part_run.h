@@ -35,7 +35,8 @@ struct PartRunOptions {
   /// result with the reason (batch: the part's row says why).
   bool no_room_is_bad_input = false;
   /// Every warning of the instance (and of the files it names) is bad input (--strict):
-  /// `holdfast optimize` exits 2 with it, a batch part becomes a bad-input row.
+  /// `holdfast optimize` exits 2 with it, a batch part becomes a bad-input row (the batch's
+  /// notes of the defaults a part replaces are not warnings about its input).
   bool strict = false;
   bool IsValid(std::string* why) const;
 };
