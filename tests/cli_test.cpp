@@ -607,6 +607,23 @@ TEST_F(CliTest, StrictBatchMakesAPartWithAWarningABadInputRow) {
   rows << csv.rdbuf();
   EXPECT_NE(rows.str().find("good,holds,1,"), std::string::npos) << rows.str();
   EXPECT_NE(rows.str().find("metres,bad_input,0,"), std::string::npos) << rows.str();
+  // A defaults file with a warning (a cup of 40 m: no units) stops a strict batch before any
+  // part runs: the batch's own input is bad, one line, nothing written.
+  const std::string defaults =
+      dir.Write("defaults.json", R"({"part": {"mass": 1, "com": [0, 0, 0], "friction": 0.5},
+        "vacuum": {"level": 0.6}, "loads": [{"name": "lift", "pose": {"axis": "x", "angle_deg": 0}}],
+        "optimize": {"cup": {"shape": "circle", "diameter": 40}, "objective": "detach"}})");
+  const std::filesystem::path out_d = dir.path / "out_defaults";
+  const RunResult d = RunHoldfast({"batch", (dir.path / "parts").string(), "--out", out_d.string(),
+                                   "--defaults", defaults, "--strict", "--progress", "none"});
+  EXPECT_EQ(d.exit_code, 2) << d.err;
+  ExpectOneLine(d.err);
+  EXPECT_EQ(d.err.rfind("holdfast: error: --strict: " + defaults +
+                            ": field 'optimize.cup': 40 m across: implausible for a suction cup",
+                        0),
+            0u)
+      << d.err;
+  EXPECT_FALSE(std::filesystem::exists(out_d / "summary.csv"));
   // Without --strict the same part runs, its warning in its record.
   const RunResult lax =
       RunHoldfast({"batch", (dir.path / "parts").string(), "--out", (dir.path / "lax").string(),
@@ -616,4 +633,20 @@ TEST_F(CliTest, StrictBatchMakesAPartWithAWarningABadInputRow) {
   const nlohmann::json rec = nlohmann::json::parse(record);
   ASSERT_EQ(rec["warnings"].size(), 2u) << rec.dump();  // the face, then optimize.cup
   EXPECT_NE(rec["warnings"][0].get<std::string>().find("100 m across"), std::string::npos);
+}
+
+TEST_F(CliTest, CatalogueWarningsReachStderr) {
+  const ScratchDir dir("catalogue");
+  // 44 mm cups in a catalogue that forgot "units": 44 m, over kPlausibleCupMax (1 m).
+  const std::string file =
+      dir.Write("cups.json",
+                R"({"cups": [{"id": "a", "shape": "circle", "diameter": 44, "outer_diameter": 50},
+                               {"id": "b", "shape": "circle", "diameter": 30}]})");
+  const RunResult r = RunHoldfast({"catalog", "--file", file});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out, "");
+  EXPECT_EQ(r.err, "holdfast: warning: " + file +
+                       ": field 'cups[0] (and 1 more cup)': 50 m across: implausible for a suction "
+                       "cup (more than 1 m); units.length is not given, so lengths are metres: "
+                       "did you mean \"units\": {\"length\": \"mm\"}?\n");
 }

@@ -418,6 +418,47 @@ TEST(InstanceTest, CatalogueWarningsAndErrorsReachTheInstance) {
       << inst.warnings[0];
 }
 
+// A DXF of a W x H rectangle (closed LWPOLYLINE) with $INSUNITS = `insunits` in its header.
+std::string RectangleDxf(int insunits, int w, int h) {
+  const std::string W = std::to_string(w), H = std::to_string(h);
+  return "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n" + std::to_string(insunits) +
+         "\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n90\n4\n70\n1\n10\n0\n20\n0\n10\n" +
+         W + "\n20\n0\n10\n" + W + "\n20\n" + H + "\n10\n0\n20\n" + H + "\n0\nENDSEC\n0\nEOF\n";
+}
+
+TEST(InstanceTest, DxfUnitsThatNameNoUnitAndImplausibleDrawingsWarn) {
+  TempDir dir;
+  // $INSUNITS 0 (unitless) and 3 (no length unit in the DXF reference): read as mm, said so.
+  for (const int code : {0, 3}) {
+    SCOPED_TRACE(code);
+    dir.Write("plate.dxf", RectangleDxf(code, 500, 300));
+    const Instance inst = LoadInstance(dir.Write(
+        "i.json", R"({"part": {"face": {"dxf": "plate.dxf"}}, "vacuum": {"level": 0.6}})"));
+    EXPECT_NEAR(Area(*inst.face), 0.5 * 0.3, 1e-15);  // 500 x 300 mm
+    ASSERT_EQ(inst.warnings.size(), 1u);
+    EXPECT_NE(
+        inst.warnings[0].find("field 'part.face.dxf': " + (dir.path() / "plate.dxf").string() +
+                              ": $INSUNITS = " + std::to_string(code)),
+        std::string::npos)
+        << inst.warnings[0];
+    EXPECT_NE(inst.warnings[0].find(": the drawing is read in mm (0.001 m per unit)"),
+              std::string::npos)
+        << inst.warnings[0];
+  }
+  // $INSUNITS 6 (m) on a drawing of 500 x 300: 500 m across, and the advice is the DXF's scale,
+  // not units.length (which the drawing does not use).
+  dir.Write("plate.dxf", RectangleDxf(6, 500, 300));
+  const Instance m = LoadInstance(
+      dir.Write("i.json", R"({"part": {"face": {"dxf": "plate.dxf"}}, "vacuum": {"level": 0.6}})"));
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("field 'part.face': 500 m across: implausible for a gripped part's "
+                               "face (more than 20 m); the drawing is read at 1 m per unit "
+                               "($INSUNITS = 6 (m)): if it is drawn in mm, give "
+                               "\"part.face.scale\": 0.001"),
+            std::string::npos)
+      << m.warnings[0];
+}
+
 TEST(InstanceTest, FaceDxfResolvesAgainstBaseDir) {
   TempDir dir;
   // A 10 x 10 square as a closed LWPOLYLINE.
