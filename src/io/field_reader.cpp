@@ -88,6 +88,21 @@ std::string SyntaxHint(const std::string& text, std::size_t idx) {
 
 }  // namespace
 
+std::optional<UnitGuess> PlausibleUnit(double number, double current, double lo, double hi,
+                                       bool inch) {
+  constexpr std::array<UnitGuess, 4> kUnits = {
+      {{"mm", 0.001}, {"m", 1.0}, {"cm", 0.01}, {"inch", 0.0254}}};
+  for (const UnitGuess& u : kUnits) {
+    if ((u.name == "inch" && !inch) || std::abs(u.metres - current) <= 1e-9 * current) {
+      continue;
+    }
+    if (number * u.metres >= lo && number * u.metres <= hi) {
+      return u;
+    }
+  }
+  return std::nullopt;
+}
+
 bool IsRemarkKey(std::string_view key) {
   return std::find(kRemarkKeys.begin(), kRemarkKeys.end(), key) != kRemarkKeys.end();
 }
@@ -187,24 +202,17 @@ void FieldReader::RejectUnknown(const Json& obj, const std::string& path,
 }
 
 std::string FieldReader::UnitsHint(double size, double lo, double hi) const {
-  struct Candidate {
-    const char* name;
-    double metres;
-  };
-  // mm first: drawings and catalogues are in mm; then m, then cm.
-  for (const Candidate c : {Candidate{"mm", 0.001}, Candidate{"m", 1.0}, Candidate{"cm", 0.01}}) {
-    const double as = size / unit_ * c.metres;
-    if (c.name == unit_name_ || !(as >= lo && as <= hi)) {
-      continue;
-    }
-    if (!units_given_) {
-      return "units.length is not given, so lengths are metres: did you mean \"units\": "
-             "{\"length\": \"" +
-             std::string(c.name) + "\"}?";
-    }
-    return "units.length is \"" + unit_name_ + "\": did you mean \"" + c.name + "\"?";
+  const std::optional<UnitGuess> u = PlausibleUnit(size / unit_, unit_, lo, hi);
+  if (!u) {
+    return {};
   }
-  return {};
+  const std::string name(u->name);
+  if (!units_given_) {
+    return "units.length is not given, so lengths are metres: did you mean \"units\": "
+           "{\"length\": \"" +
+           name + "\"}?";
+  }
+  return "units.length is \"" + unit_name_ + "\": did you mean \"" + name + "\"?";
 }
 
 bool FieldReader::WarnImplausibleSize(const std::string& path, const std::string& what, double size,

@@ -14,6 +14,7 @@
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,6 +59,17 @@ constexpr double kPlausibleMassMax = 10000.0;  // kg
 // Keys allowed in every object of an input file and ignored: remarks for people.
 constexpr std::array<std::string_view, 3> kRemarkKeys = {"note", "description", "comment"};
 bool IsRemarkKey(std::string_view key);
+
+// A length unit a file may have been written in, for the advice on implausible sizes.
+struct UnitGuess {
+  std::string_view name;  // "mm"
+  double metres = 0.0;    // metres per unit
+};
+// The first of mm, m, cm (and inch, with `inch`) other than `current` (m per unit) in which a
+// length written as `number` would be in [lo, hi] m; none when no unit would do. mm comes first:
+// drawings and catalogues are in mm.
+std::optional<UnitGuess> PlausibleUnit(double number, double current, double lo, double hi,
+                                       bool inch = false);
 
 // The name in `known` closest to `key` (edit distance with transpositions, ignoring case) when
 // it is close enough to be a misspelling of it (at most a third of its letters off, and at most

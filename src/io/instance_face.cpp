@@ -1,7 +1,6 @@
 // part.face of an instance: a polygon with holes and keep-outs, or a DXF drawing (ReadDxfFace)
 // with keep-outs; validated (ValidateFace) and kept in metres.
 
-#include <cmath>
 #include <filesystem>
 #include <string>
 #include <system_error>
@@ -20,22 +19,14 @@ namespace {
 // `scale_from`), that no gripped part has: the drawing unit that would make it plausible.
 std::string ScaleHint(double size, double scale, const std::string& scale_from,
                       const std::string& path) {
-  struct Candidate {
-    const char* name;
-    double metres;
-  };
-  for (const Candidate c : {Candidate{"mm", 0.001}, Candidate{"m", 1.0}, Candidate{"cm", 0.01},
-                            Candidate{"inch", 0.0254}}) {
-    const double as = size / scale * c.metres;
-    if (std::abs(c.metres - scale) > 1e-9 * scale && as >= kPlausibleFaceMin &&
-        as <= kPlausibleFaceMax) {
-      return "the drawing is read at " + text::Significant(scale, 6) + " m per unit (" +
-             scale_from + "): if it is drawn in " + c.name + ", give \"" + Field(path, "scale") +
-             "\": " + text::Significant(c.metres, 6);
-    }
+  std::string hint =
+      "the drawing is read at " + text::Significant(scale, 6) + " m per unit (" + scale_from + ")";
+  if (const auto u = PlausibleUnit(size / scale, scale, kPlausibleFaceMin, kPlausibleFaceMax,
+                                   /*inch=*/true)) {
+    hint += ": if it is drawn in " + std::string(u->name) + ", give \"" + Field(path, "scale") +
+            "\": " + text::Significant(u->metres, 6);
   }
-  return "the drawing is read at " + text::Significant(scale, 6) + " m per unit (" + scale_from +
-         ")";
+  return hint;
 }
 
 // The face of part.face.dxf (outline and holes, in metres); its errors name the field. Its
