@@ -19,6 +19,7 @@
 
 #include "holdfast/geometry/face.h"
 #include "holdfast/io/input_error.h"
+#include "holdfast/runs/analyze_run.h"
 #include "io/atomic_file.h"
 #include "io/csv.h"
 #include "io/input_file.h"
@@ -387,6 +388,11 @@ BatchRow RunPart(const Part& part, const Prepared& prepared, const BatchOptions&
     for (auto& w : inst.warnings) {
       row.warnings.push_back(OneLine(w));
     }
+    // The merge's notes (which defaults the part replaced: what merging is for) stay notes;
+    // the parser's warnings about the part's input are its errors.
+    if (o.part.strict) {
+      RejectWarnings(inst.warnings);
+    }
     if (inst.has_part) {
       row.mass = inst.part.mass;
     }
@@ -655,9 +661,7 @@ BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
   if (!o.defaults.empty()) {
     defaults = ReadDefaults(o.defaults);
     const Instance checked = ParseDefaults(*defaults);
-    for (const auto& w : checked.warnings) {
-      progress << "holdfast: warning: " << w << "\n";
-    }
+    ReportWarnings(checked.warnings, o.part.strict, progress);
   }
   BatchResult result;
   const std::vector<Part> parts = FindParts(o, &result.skipped);
@@ -686,7 +690,8 @@ BatchResult RunBatch(const BatchOptions& o, std::ostream& progress) {
       ".." + std::to_string(o.part.count_max) + "|" +
       std::to_string(o.part.optimize.global_evaluations) + "|" +
       std::to_string(static_cast<int>(o.part.optimize.solver)) + "|" +
-      std::to_string(o.part.optimize.starts) + "|" + std::to_string(o.part.optimize.seed);
+      std::to_string(o.part.optimize.starts) + "|" + std::to_string(o.part.optimize.seed) +
+      (o.part.strict ? "|strict" : "");
   result.rows.resize(parts.size());
   const Defaults* d = defaults ? &*defaults : nullptr;
   std::vector<Prepared> prepared(parts.size());
