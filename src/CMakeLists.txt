@@ -40,6 +40,7 @@ holdfast_layer(geometry
   geometry/lip_moments.cpp
   geometry/face.cpp
   geometry/face_cgal.cpp
+  geometry/footprint_outline.cpp
   geometry/placement_region.cpp
   geometry/region_query.cpp)
 target_link_libraries(holdfast_geometry PUBLIC holdfast_text Eigen3::Eigen PRIVATE CGAL::CGAL OpenMP::OpenMP_CXX)
@@ -91,6 +92,7 @@ holdfast_layer(io
   io/instance_optimize.cpp
   io/dxf_face.cpp
   io/layout_dxf.cpp
+  io/layout_step.cpp
   io/catalog.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp
   io/result_json.cpp
@@ -107,6 +109,15 @@ find_library(DXFLIB_LIBRARY dxflib REQUIRED)
 target_include_directories(holdfast_io SYSTEM PRIVATE ${DXFLIB_INCLUDE_DIR})
 target_link_libraries(holdfast_io PUBLIC holdfast_optimize
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO ${DXFLIB_LIBRARY})
+# Open CASCADE (Debian libocct-*-dev, a CMake config): layout.step, in io/layout_step.cpp only.
+# The toolkits it calls; they bring the rest (TKXCAF needs TKV3d, hence Visualization).
+find_package(OpenCASCADE CONFIG REQUIRED COMPONENTS FoundationClasses ModelingData
+             ModelingAlgorithms Visualization ApplicationFramework DataExchange)
+target_link_libraries(holdfast_io PRIVATE TKernel TKMath TKBRep TKG3d TKGeomBase TKTopAlgo TKPrim
+                      TKBO TKLCAF TKCAF TKXCAF TKXSBase TKSTEP TKXDESTEP)
+# Its headers (the targets carry none) for that one file, as system headers.
+set_property(SOURCE io/layout_step.cpp APPEND PROPERTY COMPILE_OPTIONS
+             -isystem ${OpenCASCADE_INCLUDE_DIR})
 
 holdfast_layer(runs
   runs/analyze_run.cpp

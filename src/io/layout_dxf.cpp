@@ -16,6 +16,7 @@
 #include <string>
 #include <system_error>
 
+#include "holdfast/geometry/footprint_outline.h"
 #include "io/atomic_file.h"
 
 namespace holdfast {
@@ -40,70 +41,11 @@ bool IsFullCircle(const Lip& lip) {
   return lip.pieces().size() == 1 && lip.pieces()[0].kind == LipPiece::Kind::kArc;
 }
 
-Polyline LipPolyline(const Lip& lip) {
+Polyline ToPolyline(const CurvedRing& ring) {
   Polyline p;
-  for (const LipPiece& piece : lip.pieces()) {
-    p.Add(piece.start, piece.kind == LipPiece::Kind::kArc ? std::tan(piece.sweep / 4.0) : 0.0);
+  for (std::size_t i = 0; i < ring.points.size(); ++i) {
+    p.Add(ring.points[i], ring.bulges[i]);
   }
-  return p;
-}
-
-// Unit tangent of a piece at its start (t = 0) or end (t = 1), along the lip's direction.
-Eigen::Vector2d Tangent(const LipPiece& piece, bool at_end) {
-  if (piece.kind == LipPiece::Kind::kSegment) {
-    return (piece.end - piece.start).normalized();
-  }
-  const double theta = piece.theta0 + (at_end ? piece.sweep : 0.0);
-  const double s = piece.sweep > 0 ? 1.0 : -1.0;
-  return s * Eigen::Vector2d(-std::sin(theta), std::cos(theta));
-}
-
-// Outward normal (the lip is counter-clockwise: outside is on the right).
-Eigen::Vector2d Outward(const Eigen::Vector2d& tangent) { return {tangent.y(), -tangent.x()}; }
-
-// The lip grown by `rim` (m): the Minkowski sum's boundary for a convex lip, see the header for
-// concave corners.
-Polyline FootprintPolyline(const Lip& lip, double rim) {
-  const auto& pieces = lip.pieces();
-  const std::size_t n = pieces.size();
-  struct Offset {
-    Eigen::Vector2d start, end;
-    double bulge;
-  };
-  std::vector<Offset> off(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const LipPiece& piece = pieces[i];
-    const Eigen::Vector2d a = piece.start + rim * Outward(Tangent(piece, false));
-    const Eigen::Vector2d b = piece.end + rim * Outward(Tangent(piece, true));
-    // An arc grown outward keeps its centre and sweep: the bulge is unchanged.
-    off[i] = {a, b, piece.kind == LipPiece::Kind::kArc ? std::tan(piece.sweep / 4.0) : 0.0};
-  }
-  Polyline p;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t j = (i + 1) % n;
-    const Eigen::Vector2d t0 = Tangent(pieces[i], true), t1 = Tangent(pieces[j], false);
-    const double turn = std::atan2(t0.x() * t1.y() - t0.y() * t1.x(), t0.dot(t1));
-    Eigen::Vector2d end = off[i].end;
-    Eigen::Vector2d next_start = off[j].start;
-    if (turn < -1e-12 && pieces[i].kind == LipPiece::Kind::kSegment &&
-        pieces[j].kind == LipPiece::Kind::kSegment) {
-      // Concave corner between two segments: the offset lines meet at the vertex shifted by
-      // rim / cos(turn/2) along the bisector of the outward normals.
-      const Eigen::Vector2d bis = (Outward(t0) + Outward(t1)).normalized();
-      end = next_start = pieces[i].end + rim / std::cos(turn / 2.0) * bis;
-    }
-    p.Add(off[i].start, off[i].bulge);
-    if (turn > 1e-12) {
-      p.Add(end, std::tan(turn / 4.0));  // convex corner: an arc of radius rim about the vertex
-    } else if ((end - next_start).norm() > 1e-15) {
-      p.Add(end, 0.0);
-    }
-    if (turn < -1e-12) {
-      off[j].start = next_start;
-    }
-  }
-  // The first vertex may have moved at a concave corner closing the chain.
-  p.points[0] = kMm * off[0].start;
   return p;
 }
 
@@ -199,9 +141,9 @@ void WriteDrawing(DL_Dxf& dxf, DL_WriterA& dw, const Face* face, const std::vect
         WriteCircle(dxf, dw, lip.pieces()[0].center, lip.pieces()[0].radius + cup.rim, "FOOTPRINT");
       }
     } else {
-      WriteRing(dxf, dw, LipPolyline(lip), "LIPS");
+      WriteRing(dxf, dw, ToPolyline(LipOutline(lip)), "LIPS");
       if (cup.rim > 0) {
-        WriteRing(dxf, dw, FootprintPolyline(lip, cup.rim), "FOOTPRINT");
+        WriteRing(dxf, dw, ToPolyline(FootprintOutline(lip, cup.rim)), "FOOTPRINT");
       }
     }
     const Eigen::Vector2d c = kMm * lip.center();

@@ -1,5 +1,6 @@
 #include "holdfast/io/layout_output.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,7 @@
 
 #include "holdfast/io/gripper_picture.h"
 #include "holdfast/io/layout_dxf.h"
+#include "holdfast/io/layout_step.h"
 #include "holdfast/io/verdict.h"
 #include "io/atomic_file.h"
 #include "io/input_file.h"
@@ -73,6 +75,24 @@ std::string SearchReport(const LayoutRun& run) {
     os << "\n";
   }
   return os.str();
+}
+
+// The height of a cup's body in layout.step, m. A placeholder until the catalogue gives
+// heights: half the footprint's outer size (2 (Lip::Radius() + rim), the outer diameter of a
+// round cup), at least 10 mm.
+double CupHeight(const Cup& cup) { return std::max(0.010, cup.lip.Radius() + cup.rim); }
+
+// layout.step: the part as thick as its material (1 mm when the instance gives none).
+void WriteStep(const fs::path& file, const Instance& inst, const std::vector<Cup>& cups) {
+  std::vector<double> heights;
+  for (const Cup& c : cups) {
+    heights.push_back(CupHeight(c));
+  }
+  LayoutStepOptions options;
+  if (inst.material) {
+    options.part_thickness = inst.material->thickness;
+  }
+  WriteLayoutStep(file, inst.face ? &*inst.face : nullptr, cups, heights, options);
 }
 
 std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
@@ -220,6 +240,8 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
     written.push_back(out_dir / "layout.json");
     WriteLayoutDxf(out_dir / "layout.dxf", inst.face ? &*inst.face : nullptr, run.cups);
     written.push_back(out_dir / "layout.dxf");
+    WriteStep(out_dir / "layout.step", inst, run.cups);
+    written.push_back(out_dir / "layout.step");
     const WorstCase w = FindWorst(results);
     const Gripper gripper(run.cups, inst.p_atm);
     std::optional<Eigen::Vector3d> com;
