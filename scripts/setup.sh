@@ -15,6 +15,10 @@ packages=(
   libbenchmark-dev       # Google Benchmark
   libdxflib-dev          # DXF reading and writing
   libcairo2-dev          # plots and pictures (PNG/SVG)
+  libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
+  libocct-ocaf-dev libocct-data-exchange-dev  # Open CASCADE: layout.step (solids, XCAF, STEP writer)
+  libtbb-dev             # oneTBB's libtbb.so, which Open CASCADE's CMake targets link
+  python3-gmsh           # gmsh's Python API: the tests read layout.step back (tests/tools/read_step.py)
   clang-14               # the fuzz targets (scripts/run_fuzz.sh): libFuzzer is clang's
   libclang-rt-14-dev     # clang's runtimes: libFuzzer, ASan and UBSan for the fuzz targets
   libomp-14-dev          # clang's OpenMP runtime, for the model sources in the fuzz build

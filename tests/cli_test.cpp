@@ -340,7 +340,8 @@ TEST_F(CliTest, OptimizeWritesALayoutThatAnalyzeReads) {
   const RunResult r = RunHoldfast({"optimize", SourcePath("instances/plate_with_holes.json"),
                                    "--out", out.string(), "--threads", "2", "--starts", "2"});
   EXPECT_EQ(r.exit_code, 0) << r.err << r.out;
-  for (const char* f : {"layout.json", "layout.dxf", "layout.svg", "layout.png", "report.md"})
+  for (const char* f :
+       {"layout.json", "layout.dxf", "layout.step", "layout.svg", "layout.png", "report.md"})
     EXPECT_TRUE(std::filesystem::is_regular_file(out / f)) << f;
   const RunResult again = RunHoldfast({"analyze", (out / "layout.json").string(), "--json"});
   EXPECT_EQ(again.exit_code, 0) << again.err;

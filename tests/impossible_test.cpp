@@ -259,7 +259,7 @@ TEST_F(ImpossibleTest, ALayoutThatNoVacuumHoldsIsWrittenAndSaysWhy) {
   const auto at = r.out.find("it needs ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_GE(std::stod(r.out.substr(at + 9)), 100.0 * bound * (1 - 1e-3)) << r.out;
-  for (const char* f : {"layout.json", "layout.dxf", "layout.svg", "report.md"})
+  for (const char* f : {"layout.json", "layout.dxf", "layout.step", "layout.svg", "report.md"})
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f;
   ExpectHas(ReadAll(out / "report.md"), "**Does not hold**: no vacuum holds load case 'lift'");
 }

@@ -5,7 +5,6 @@
 #include "holdfast/io/layout_step.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
 #include <stdexcept>
@@ -28,8 +28,8 @@ namespace holdfast {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 using holdfast_test::kSourceDir;
+using nlohmann::json;
 constexpr double kPi = std::numbers::pi;
 constexpr double kMm = 1000.0;
 
@@ -59,9 +59,9 @@ std::string GmshMissing() {
   return status == 0 ? std::string() : (out.empty() ? "/usr/bin/python3 failed" : out);
 }
 
-#define SKIP_WITHOUT_GMSH()                                                              \
-  if (const std::string why = GmshMissing(); !why.empty()) {                             \
-    GTEST_SKIP() << "gmsh (python3-gmsh) is needed to read STEP back: " << why;          \
+#define SKIP_WITHOUT_GMSH()                                                     \
+  if (const std::string why = GmshMissing(); !why.empty()) {                    \
+    GTEST_SKIP() << "gmsh (python3-gmsh) is needed to read STEP back: " << why; \
   }
 
 // One volume as gmsh reads it: name, box (mm) and volume (mm^3).
@@ -92,10 +92,10 @@ StepRead ReadStep(const fs::path& file) {
   const json doc = json::parse(out);
   for (const json& v : doc["volumes"]) {
     const auto& b = v["box"];
-    Volume vol{LastName(v["name"].get<std::string>()),
-               Eigen::AlignedBox3d(Eigen::Vector3d(b[0], b[1], b[2]),
-                                   Eigen::Vector3d(b[3], b[4], b[5])),
-               v["volume"].get<double>()};
+    Volume vol{
+        LastName(v["name"].get<std::string>()),
+        Eigen::AlignedBox3d(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5])),
+        v["volume"].get<double>()};
     EXPECT_EQ(r.volumes.count(vol.name), 0U) << "two volumes named '" << vol.name << "'";
     r.volumes[vol.name] = vol;
     ++r.count;
@@ -163,8 +163,9 @@ struct Layout {
 class LayoutStepTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("holdfast_step_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("holdfast_step_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -277,8 +278,8 @@ TEST_F(LayoutStepTest, PolygonLipWithConcaveCornerAndNoFace) {
   SKIP_WITHOUT_GMSH();
   // An L-shaped polygon lip (30 x 30 mm less a 15 x 15 mm corner) with rim 2 mm, no face: no
   // part, and the plate from the footprint's box.
-  const std::vector<Eigen::Vector2d> l_shape{{0, 0}, {0.03, 0}, {0.03, 0.015}, {0.015, 0.015},
-                                             {0.015, 0.03}, {0, 0.03}};
+  const std::vector<Eigen::Vector2d> l_shape{{0, 0},         {0.03, 0},     {0.03, 0.015},
+                                             {0.015, 0.015}, {0.015, 0.03}, {0, 0.03}};
   Cup cup(Lip::Polygon(l_shape, {0.0, 0.0}, 0.0), 1.0, "ell");
   cup.rim = 0.002;
   const fs::path file = dir_ / "ell.step";

@@ -85,6 +85,7 @@ double CupHeight(const Cup& cup) { return std::max(0.010, cup.lip.Radius() + cup
 // layout.step: the part as thick as its material (1 mm when the instance gives none).
 void WriteStep(const fs::path& file, const Instance& inst, const std::vector<Cup>& cups) {
   std::vector<double> heights;
+  heights.reserve(cups.size());
   for (const Cup& c : cups) {
     heights.push_back(CupHeight(c));
   }

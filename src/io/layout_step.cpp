@@ -33,12 +33,11 @@
 #include <XCAFDoc_DocumentTool.hxx>
 #include <XCAFDoc_ShapeTool.hxx>
 #include <XSControl_WorkSession.hxx>
+#include <algorithm>
+#include <cmath>
 #include <gp_Ax2.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
-
-#include <algorithm>
-#include <cmath>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -81,8 +80,8 @@ TopoDS_Wire Wire(const CurvedRing& ring, double z_m, const std::string& what) {
   while (edges.size() > 1 && (edges.back().first - edges.front().first).norm() <= kShortestEdge) {
     edges.pop_back();
   }
-  const bool has_arc = std::any_of(edges.begin(), edges.end(),
-                                   [](const auto& e) { return e.second != 0.0; });
+  const bool has_arc =
+      std::any_of(edges.begin(), edges.end(), [](const auto& e) { return e.second != 0.0; });
   if (edges.size() < (has_arc ? 2U : 3U)) {
     throw BuildError(what + ": fewer edges than a closed outline needs");
   }
@@ -141,8 +140,8 @@ TopoDS_Shape PartSolid(const Face& face, double thickness) {
   TopTools_ListOfShape arguments, tools;
   arguments.Append(slab);
   for (std::size_t i = 0; i < face.holes.size(); ++i) {
-    tools.Append(Extrude(HoleCurve(face, i), -2.0 * thickness, thickness,
-                         "part hole " + std::to_string(i)));
+    tools.Append(
+        Extrude(HoleCurve(face, i), -2.0 * thickness, thickness, "part hole " + std::to_string(i)));
   }
   BRepAlgoAPI_Cut cut;
   cut.SetArguments(arguments);
@@ -180,10 +179,9 @@ CurvedRing PlateOutline(const Face* face, const std::vector<Cup>& cups, double m
     box.extend(lip.min() - grow);
     box.extend(lip.max() + grow);
   }
-  return Straight({box.corner(Eigen::AlignedBox2d::BottomLeft),
-                   box.corner(Eigen::AlignedBox2d::BottomRight),
-                   box.corner(Eigen::AlignedBox2d::TopRight),
-                   box.corner(Eigen::AlignedBox2d::TopLeft)});
+  return Straight(
+      {box.corner(Eigen::AlignedBox2d::BottomLeft), box.corner(Eigen::AlignedBox2d::BottomRight),
+       box.corner(Eigen::AlignedBox2d::TopRight), box.corner(Eigen::AlignedBox2d::TopLeft)});
 }
 
 void Name(const TDF_Label& label, const std::string& name) {

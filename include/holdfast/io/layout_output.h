@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// The outputs of `holdfast optimize` (docs/outputs.md): layout.json, layout.dxf, layout.svg and
-/// report.md.
+/// The outputs of `holdfast optimize` (docs/outputs.md): layout.json, layout.dxf, layout.step,
+/// layout.svg and report.md.
 
 #include <filesystem>
 #include <vector>
@@ -19,6 +19,7 @@ namespace holdfast {
 ///   `holdfast analyze layout.json` re-evaluates it;
 /// - `layout.dxf`: face, holes, keep-outs, lips, footprints, centre marks and labels in mm for CAD
 ///   (layout_dxf.h);
+/// - `layout.step`: the part, the cups and the gripper plate as named solids in mm (layout_step.h);
 /// - `layout.svg` and `layout.png`: the face, the allowed region of the cups' centres, and the
 ///   gripper with the lip pressure of the case that needs the most vacuum;
 /// - `report.md`: the cups and their positions, each load case (vl_min, f_min, vacuum needed,
