@@ -209,22 +209,26 @@ void ExpectKnownLayout(const StepRead& r, const Layout& l, double t) {
   EXPECT_NEAR(cup2.volume, kPi * 100.0 * 12.0, kVolumeTol * cup2.volume);
 }
 
+// The gripper plate: its box (m) and volume (mm^3, closed form).
+void ExpectPlate(const StepRead& r, const Eigen::Vector3d& lo_m, const Eigen::Vector3d& hi_m,
+                 double volume) {
+  ASSERT_EQ(r.volumes.count("gripper plate"), 1U);
+  const Volume& plate = r.volumes.at("gripper plate");
+  ExpectBox(plate, lo_m, hi_m);
+  EXPECT_NEAR(plate.volume, volume, kVolumeTol * volume);
+}
+
 TEST_F(LayoutStepTest, PartCupsAndPlateWithoutEnvelope) {
   SKIP_WITHOUT_GMSH();
   const Layout l;
-  const fs::path file = dir_ / "layout.step";
   LayoutStepOptions options;
   options.part_thickness = 0.002;
-  WriteLayoutStep(file, &l.face, l.cups, l.heights, options);
-  const StepRead r = ReadStep(file);
+  WriteLayoutStep(dir_ / "layout.step", &l.face, l.cups, l.heights, options);
+  const StepRead r = ReadStep(dir_ / "layout.step");
   ExpectKnownLayout(r, l, 0.002);
-  ASSERT_EQ(r.volumes.count("gripper plate"), 1U);
   // No envelope: the footprints' box (x 20..113 mm, y 10..85 mm) grown by the 10 mm margin,
   // from the tallest cup (20 mm) up by the 10 mm plate.
-  const Volume& plate = r.volumes.at("gripper plate");
-  ExpectBox(plate, {0.01, 0.0, 0.02}, {0.123, 0.095, 0.03});
-  const double plate_volume = 113.0 * 95.0 * 10.0;
-  EXPECT_NEAR(plate.volume, plate_volume, kVolumeTol * plate_volume);
+  ExpectPlate(r, {0.01, 0.0, 0.02}, {0.123, 0.095, 0.03}, 113.0 * 95.0 * 10.0);
 }
 
 TEST_F(LayoutStepTest, PlateIsTheEnvelopeWhenGiven) {
@@ -233,17 +237,12 @@ TEST_F(LayoutStepTest, PlateIsTheEnvelopeWhenGiven) {
   // An L-shaped envelope: 190 x 90 mm less a 50 x 40 mm corner, area 17100 - 2000 mm^2.
   l.face.envelope = {{0.005, 0.005}, {0.195, 0.005}, {0.195, 0.055},
                      {0.145, 0.055}, {0.145, 0.095}, {0.005, 0.095}};
-  const fs::path file = dir_ / "layout.step";
   LayoutStepOptions options;
   options.plate_thickness = 0.005;  // and the part's default thickness, 1 mm
-  WriteLayoutStep(file, &l.face, l.cups, l.heights, options);
-  const StepRead r = ReadStep(file);
+  WriteLayoutStep(dir_ / "layout.step", &l.face, l.cups, l.heights, options);
+  const StepRead r = ReadStep(dir_ / "layout.step");
   ExpectKnownLayout(r, l, 0.001);
-  ASSERT_EQ(r.volumes.count("gripper plate"), 1U);
-  const Volume& plate = r.volumes.at("gripper plate");
-  ExpectBox(plate, {0.005, 0.005, 0.02}, {0.195, 0.095, 0.025});
-  const double plate_volume = (190.0 * 90.0 - 50.0 * 40.0) * 5.0;
-  EXPECT_NEAR(plate.volume, plate_volume, kVolumeTol * plate_volume);
+  ExpectPlate(r, {0.005, 0.005, 0.02}, {0.195, 0.095, 0.025}, (190.0 * 90.0 - 50.0 * 40.0) * 5.0);
 }
 
 TEST_F(LayoutStepTest, OutlineArcsAreTrueArcs) {
@@ -287,7 +286,6 @@ TEST_F(LayoutStepTest, PolygonLipWithConcaveCornerAndNoFace) {
   const StepRead r = ReadStep(file);
   EXPECT_EQ(r.count, 2U);  // the cup and the plate
   ASSERT_EQ(r.volumes.count("ell"), 1U);
-  ASSERT_EQ(r.volumes.count("gripper plate"), 1U);
   const Volume& ell = r.volumes.at("ell");
   ExpectBox(ell, {-0.002, -0.002, 0.0}, {0.032, 0.032, 0.01});
   // The L grown by rho = 2 mm: the polygon (675 mm^2), a band of width rho along its 120 mm
@@ -296,7 +294,7 @@ TEST_F(LayoutStepTest, PolygonLipWithConcaveCornerAndNoFace) {
   // 675 + 240 - 4 + 5 pi = 911 + 5 pi mm^2.
   const double area = 675.0 + 120.0 * 2.0 - 4.0 + 5.0 * kPi;
   EXPECT_NEAR(ell.volume, area * 10.0, kVolumeTol * area * 10.0);
-  ExpectBox(r.volumes.at("gripper plate"), {-0.012, -0.012, 0.01}, {0.042, 0.042, 0.02});
+  ExpectPlate(r, {-0.012, -0.012, 0.01}, {0.042, 0.042, 0.02}, 54.0 * 54.0 * 10.0);
 }
 
 TEST_F(LayoutStepTest, MisuseAndUnwritableFile) {
