@@ -320,12 +320,13 @@ TEST_F(LayoutStepTest, MisuseAndUnwritableFile) {
   EXPECT_FALSE(fs::exists(missing));
 }
 
-TEST_F(LayoutStepTest, OptimizeWritesLayoutStepThatReadsBack) {
-  SKIP_WITHOUT_GMSH();
+// `holdfast optimize INSTANCE --out OUT` writes layout.step, and it reads back: the part as the
+// face's box over [-thickness, 0] (m), each cup of layout.json a volume of its name centred on
+// its centre.
+void ExpectOptimizeWritesStep(const fs::path& instance, const fs::path& out, double thickness) {
   using holdfast_test::RunHoldfast;
-  const fs::path out = dir_ / "plate";
-  const auto r = RunHoldfast({"optimize", (kSourceDir / "instances/plate_with_holes.json").string(),
-                              "--out", out.string(), "--starts", "2"});
+  const auto r =
+      RunHoldfast({"optimize", instance.string(), "--out", out.string(), "--starts", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::is_regular_file(out / "layout.step"));
   EXPECT_NE(r.out.find("layout.step"), std::string::npos) << r.out;
@@ -338,7 +339,7 @@ TEST_F(LayoutStepTest, OptimizeWritesLayoutStepThatReadsBack) {
   EXPECT_EQ(step.count, layout["cups"].size() + 2);
   ASSERT_EQ(step.volumes.count("part"), 1U);
   ASSERT_EQ(step.volumes.count("gripper plate"), 1U);
-  // The part: the face's box; plate_with_holes gives mass and com, no thickness: 1 mm.
+  // The part: the face's box.
   double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
   for (const json& p : layout["part"]["face"]["outer"]) {
     x0 = std::min(x0, unit * p[0].get<double>());
@@ -346,7 +347,7 @@ TEST_F(LayoutStepTest, OptimizeWritesLayoutStepThatReadsBack) {
     x1 = std::max(x1, unit * p[0].get<double>());
     y1 = std::max(y1, unit * p[1].get<double>());
   }
-  ExpectBox(step.volumes.at("part"), {x0, y0, -0.001}, {x1, y1, 0.0});
+  ExpectBox(step.volumes.at("part"), {x0, y0, -thickness}, {x1, y1, 0.0});
   for (const json& cup : layout["cups"]) {
     const std::string name = cup["name"];
     ASSERT_EQ(step.volumes.count(name), 1U) << name;
@@ -357,6 +358,23 @@ TEST_F(LayoutStepTest, OptimizeWritesLayoutStepThatReadsBack) {
     EXPECT_NEAR(v.box.min().z(), 0.0, kBoxTol) << name;
     EXPECT_GE(v.box.max().z(), 10.0 - kBoxTol) << name;  // the placeholder height, >= 10 mm
   }
+}
+
+TEST_F(LayoutStepTest, OptimizeWritesLayoutStepThatReadsBack) {
+  SKIP_WITHOUT_GMSH();
+  // plate_with_holes gives mass and com, no thickness: the part is 1 mm thick.
+  ExpectOptimizeWritesStep(kSourceDir / "instances/plate_with_holes.json", dir_ / "plate", 0.001);
+}
+
+TEST_F(LayoutStepTest, PartThicknessAloneSetsTheSlab) {
+  SKIP_WITHOUT_GMSH();
+  // The same plate with part.thickness = 3 (mm, the file's unit) beside its mass and com.
+  std::ifstream in(kSourceDir / "instances/plate_with_holes.json");
+  json plate = json::parse(in);
+  plate["part"]["thickness"] = 3;
+  const fs::path instance = dir_ / "plate_3mm.json";
+  std::ofstream(instance) << plate.dump(2);
+  ExpectOptimizeWritesStep(instance, dir_ / "plate_3mm", 0.003);
 }
 
 }  // namespace

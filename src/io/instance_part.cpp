@@ -46,8 +46,8 @@ void ReadMaterial(FieldReader& reader, const Json& part, DesignSpec* spec, PartG
   const Json* density = Find(part, "density");
   const Json* thickness = Find(part, "thickness");
   if (!areal && !density) {
-    if (thickness) {
-      reader.Warn("field 'part.thickness' is used only with areal_density or density");
+    if (thickness) {  // alone: the part's slab in layout.step, no mass from it
+      spec->part_thickness = reader.Size(*thickness, "part.thickness");
     }
     return;
   }
@@ -65,6 +65,7 @@ void ReadMaterial(FieldReader& reader, const Json& part, DesignSpec* spec, PartG
                 "is required with " + which.substr(5) + " (the com is at -thickness/2)");
   }
   const double t = reader.Size(*thickness, "part.thickness");
+  spec->part_thickness = t;
   const double areal_density = areal ? reader.Positive(*areal, which, kMaxMass, " kg/m^2")
                                      : reader.Positive(*density, which, kMaxMass, " kg/m^3") * t;
   spec->material = DesignSpec::Material{areal_density, t};

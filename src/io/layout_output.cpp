@@ -82,7 +82,7 @@ std::string SearchReport(const LayoutRun& run) {
 // round cup), at least 10 mm.
 double CupHeight(const Cup& cup) { return std::max(0.010, cup.lip.Radius() + cup.rim); }
 
-// layout.step: the part as thick as its material (1 mm when the instance gives none).
+// layout.step: the part as thick as part.thickness (1 mm when the instance gives none).
 void WriteStep(const fs::path& file, const Instance& inst, const std::vector<Cup>& cups) {
   std::vector<double> heights;
   heights.reserve(cups.size());
@@ -90,8 +90,8 @@ void WriteStep(const fs::path& file, const Instance& inst, const std::vector<Cup
     heights.push_back(CupHeight(c));
   }
   LayoutStepOptions options;
-  if (inst.material) {
-    options.part_thickness = inst.material->thickness;
+  if (inst.part_thickness) {
+    options.part_thickness = *inst.part_thickness;
   }
   WriteLayoutStep(file, inst.face ? &*inst.face : nullptr, cups, heights, options);
 }

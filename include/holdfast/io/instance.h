@@ -35,7 +35,8 @@ bool ParseCupCount(std::string_view text, int* lo, int* hi, std::string* why);
 /// Unknown fields are not errors: each adds "FILE: unknown field 'path' ignored" to `warnings`.
 /// `part` gives either `mass` and `com`, or the material: `areal_density` (kg/m^2) or `density`
 /// (kg/m^3), with `thickness` (file length units); giving both kinds is an error naming the
-/// field, and so is the material without `thickness`. The inertia is never derived: give
+/// field, and so is the material without `thickness`; `thickness` alone is kept as
+/// `part_thickness` (layout.step's part). The inertia is never derived: give
 /// `part.inertia` for loads that need it.
 /// `part.face.dxf` may come with `ignore_layers`, a list of layer-name prefixes whose entities
 /// are not read (DxfFaceOptions::ignored_layer_prefixes; e.g. "zone_" for the quality zones of

@@ -35,6 +35,9 @@ struct DesignSpec {
     double thickness = 0.0;      ///< m
   };
   std::optional<Material> material;
+  /// part.thickness, m, when the file gives it (with the material or alone, beside mass and
+  /// com): the part's slab in layout.step. Unset: not given.
+  std::optional<double> part_thickness;
   std::vector<Cup> cups;             ///< placed in the gripper frame
   HoldCriteria hold;                 ///< vacuum.level, part.friction, safety factors
   std::optional<double> vacuum_max;  ///< vacuum.max, the generator's best level
