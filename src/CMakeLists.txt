@@ -91,6 +91,7 @@ holdfast_layer(io
   io/instance_loads.cpp
   io/instance_optimize.cpp
   io/dxf_face.cpp
+  io/dxf_writer.cpp
   io/layout_dxf.cpp
   io/layout_step.cpp
   io/catalog.cpp

@@ -8,20 +8,19 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "python_reader.h"
 #include "run_holdfast.h"
 
 namespace holdfast {
@@ -35,33 +34,9 @@ constexpr double kMm = 1000.0;
 
 const fs::path kReader = kSourceDir / "tests" / "tools" / "read_step.py";
 
-// Runs a command, returning its stdout and exit status.
-std::string Run(const std::string& command, int* status) {
-  std::string out;
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) {
-    *status = -1;
-    return out;
-  }
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe.get())) > 0) {
-    out.append(buffer.data(), n);
-  }
-  *status = pclose(pipe.release());
-  return out;
-}
-
-// Why gmsh cannot read STEP here ("" when it can).
-std::string GmshMissing() {
-  int status = 0;
-  const std::string out = Run("/usr/bin/python3 '" + kReader.string() + "' --check 2>&1", &status);
-  return status == 0 ? std::string() : (out.empty() ? "/usr/bin/python3 failed" : out);
-}
-
-#define SKIP_WITHOUT_GMSH()                                                     \
-  if (const std::string why = GmshMissing(); !why.empty()) {                    \
-    GTEST_SKIP() << "gmsh (python3-gmsh) is needed to read STEP back: " << why; \
+#define SKIP_WITHOUT_GMSH()                                                               \
+  if (const std::string why = holdfast_test::MissingPythonModule("gmsh"); !why.empty()) { \
+    GTEST_SKIP() << "gmsh is needed to read STEP back: " << why;                          \
   }
 
 // One volume as gmsh reads it: name, box (mm) and volume (mm^3).
@@ -77,19 +52,20 @@ struct StepRead {
   std::size_t count = 0;                  // volumes read
 };
 
-// gmsh names an imported volume by its label path ("holdfast layout/part"): the last element.
+// gmsh names an imported volume by its label path ("Shapes/holdfast layout/part/part"): the
+// last element is the product.
 std::string LastName(const std::string& path) {
   const auto slash = path.rfind('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
 StepRead ReadStep(const fs::path& file) {
-  int status = 0;
-  const std::string out =
-      Run("/usr/bin/python3 '" + kReader.string() + "' '" + file.string() + "'", &status);
-  EXPECT_EQ(status, 0) << out;
   StepRead r;
-  const json doc = json::parse(out);
+  const std::optional<json> read = holdfast_test::RunPythonReader(kReader, {file.string()});
+  if (!read) {
+    return r;
+  }
+  const json& doc = *read;
   for (const json& v : doc["volumes"]) {
     const auto& b = v["box"];
     Volume vol{

@@ -7,7 +7,6 @@ with the STEP labels (Geometry.OCCImportLabels); for every volume it prints its 
 text reading of the names it lists the STEP file's PRODUCT entities ('name' as first argument).
 
 Usage: read_step.py FILE.step  -> one JSON document on stdout
-       read_step.py --check    -> exit 0 when gmsh can be imported, 1 otherwise (why on stdout)
 """
 import json
 import re
@@ -21,13 +20,7 @@ def products(text):
 
 
 def main():
-    try:
-        import gmsh
-    except ImportError as e:
-        print("gmsh cannot be imported: %s" % e)
-        return 1
-    if sys.argv[1] == "--check":
-        return 0
+    import gmsh
     path = sys.argv[1]
     gmsh.initialize([], readConfigFiles=False)
     gmsh.option.setNumber("General.Terminal", 0)
