@@ -92,9 +92,12 @@ holdfast_layer(io
   io/dxf_face.cpp
   io/layout_dxf.cpp
   io/catalog.cpp
+  io/cup_hardware.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp
   io/result_json.cpp
   io/report_table.cpp
+  io/report_words.cpp
+  io/layout_report.cpp
   io/plot.cpp
   io/gripper_picture.cpp
   io/sweep_output.cpp

@@ -122,7 +122,8 @@ Catalog ReadCatalog(FieldReader& reader, const Json& root) {
     }
     // The geometry is an instance cup's, without placement or a circuit of its own.
     Json geometry = obj;
-    for (const char* key : {"id", "family", "description", "outer_diameter", "outer_size"}) {
+    for (const char* key : {"id", "family", "description", "vendor", "part_number", "height",
+                            "outer_diameter", "outer_size"}) {
       geometry.erase(key);
     }
     for (const char* key : {"center", "angle_deg", "vacuum_level", "catalog"}) {
@@ -132,11 +133,27 @@ Catalog ReadCatalog(FieldReader& reader, const Json& root) {
       }
     }
     std::optional<double> level;  // none: "vacuum_level" failed above
-    CatalogEntry e{id, std::move(family), std::move(description),
-                   ReadCup(reader, geometry, path, nullptr, &level)};
+    CatalogEntry e{id,
+                   std::move(family),
+                   std::move(description),
+                   ReadCup(reader, geometry, path, nullptr, &level),
+                   {}};
     e.cup.name = id;
     e.cup.catalog_id = id;
     e.cup.rim = Rim(reader, obj, path, e.cup.lip);
+    CupHardware& hardware = e.hardware;  // after the geometry: its errors come first
+    if (const Json* v = Find(obj, "vendor")) {
+      hardware.vendor = reader.String(*v, Field(path, "vendor"));
+    }
+    hardware.part_number = reader.String(
+        reader.Require(obj, path, "part_number", " (what to order)"), Field(path, "part_number"));
+    if (hardware.part_number.empty()) {
+      reader.Fail(Field(path, "part_number"), "must not be empty");
+    }
+    hardware.height = reader.Size(reader.Require(obj, path, "height",
+                                                 " (the cup's height above the part, " +
+                                                     reader.LengthUnitSuffix().substr(1) + ")"),
+                                  Field(path, "height"));
     cat.entries.push_back(std::move(e));
   }
   return cat;
@@ -182,15 +199,19 @@ std::string CatalogTable(const Catalog& catalog) {
   std::ostringstream os;
   os << (catalog.name.empty() ? "cup catalogue" : catalog.name) << " (" << catalog.source << ")\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s %-20s %14s %14s %9s %9s %12s\n", "id", "family",
-                "lip (mm)", "outer (mm)", "area cm2", "stiffness", "F_V@60% (N)");
+  std::snprintf(line, sizeof line, "%-14s %-20s %14s %14s %11s %9s %9s %12s  %-10s %s\n", "id",
+                "family", "lip (mm)", "outer (mm)", "height (mm)", "area cm2", "stiffness",
+                "F_V@60% (N)", "vendor", "part number");
   os << line;
   for (const auto& e : catalog.entries) {
     const double area = e.cup.lip.Area();
-    std::snprintf(line, sizeof line, "%-14s %-20s %14s %14s %9.2f %9.2f %12.1f\n", e.id.c_str(),
-                  e.family.c_str(), SizeText(e.cup.lip.BoundingBox().sizes()).c_str(),
-                  SizeText(OuterSize(e.cup)).c_str(), area * 1e4, e.cup.stiffness,
-                  kTableVacuumLevel * kTableAtmosphere * area);
+    std::snprintf(line, sizeof line, "%-14s %-20s %14s %14s %11s %9.2f %9.2f %12.1f  %-10s %s\n",
+                  e.id.c_str(), e.family.c_str(), SizeText(e.cup.lip.BoundingBox().sizes()).c_str(),
+                  SizeText(OuterSize(e.cup)).c_str(),
+                  SizeText(Eigen::Vector2d::Constant(e.hardware.height)).c_str(), area * 1e4,
+                  e.cup.stiffness, kTableVacuumLevel * kTableAtmosphere * area,
+                  e.hardware.vendor.empty() ? "-" : e.hardware.vendor.c_str(),
+                  e.hardware.part_number.c_str());
     os << line;
   }
   os << "Use one in an instance as {\"catalog\": \"ID\", \"center\": [x, y], \"angle_deg\": a}.\n";
@@ -213,7 +234,10 @@ std::string CatalogJson(const Catalog& catalog) {
                     {"outer_size", {outer.x(), outer.y()}},
                     {"area", e.cup.lip.Area()},
                     {"stiffness", e.cup.stiffness},
-                    {"rim", e.cup.rim}});
+                    {"rim", e.cup.rim},
+                    {"vendor", e.hardware.vendor},
+                    {"part_number", e.hardware.part_number},
+                    {"height", e.hardware.height}});
   }
   return doc.dump(1);
 }

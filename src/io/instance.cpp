@@ -49,10 +49,10 @@ class InstanceReader {
       reader_.Fail("",
                    std::string("expected a JSON object at the top level, got ") + root.type_name());
     }
-    reader_.WarnUnknown(
-        root, "",
-        {"name", "description", "units", "environment", "part", "catalog", "cups", "vacuum",
-         "loads", "safety", "optimize", "search"});  // "search": written by optimize, ignored
+    reader_.WarnUnknown(root, "",
+                        {"name", "description", "units", "environment", "part", "catalog", "cups",
+                         "vacuum", "loads", "safety", "optimize", "search",
+                         "tcp"});  // "search": written by optimize, ignored
     spec_.source = reader_.source();
     spec_.name = std::filesystem::path(reader_.source()).stem().string();
     if (const Json* v = Find(root, "name")) {
@@ -71,6 +71,9 @@ class InstanceReader {
     if (const Json* v = Find(root, "environment")) {
       ReadEnvironment(*v);
     }
+    if (const Json* v = Find(root, "tcp")) {  // the tool centre point, gripper frame
+      spec_.tcp = reader_.Point3(*v, "tcp");
+    }
     if (const Json* v = Find(root, "part")) {
       given_ = detail::ReadPart(reader_, *v, &spec_);
     }
@@ -78,7 +81,7 @@ class InstanceReader {
       ReadCatalogField(*v);
     }
     if (const Json* v = Find(root, "cups")) {
-      detail::ReadCups(reader_, *v, catalog_, &spec_.cups, &cup_levels_);
+      detail::ReadCups(reader_, *v, catalog_, &spec_.cups, &spec_.cup_hardware, &cup_levels_);
     }
     ReadVacuum(Find(root, "vacuum"));
     detail::ApplyCupVacuumLevels(reader_, cup_levels_, spec_.hold.vacuum_level, &spec_.cups);

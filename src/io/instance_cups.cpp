@@ -158,24 +158,27 @@ Cup ReadCup(FieldReader& reader, const Json& v, const std::string& path, const C
     case LipShape::kCircle:
       reader.WarnUnknown(obj, path,
                          {"shape", "center", "angle_deg", "stiffness", "name", "diameter", "radius",
-                          "vacuum_level"});
+                          "vacuum_level", "vendor", "part_number", "height"});
       break;
     case LipShape::kSquare:
-      reader.WarnUnknown(
-          obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "side", "vacuum_level"});
+      reader.WarnUnknown(obj, path,
+                         {"shape", "center", "angle_deg", "stiffness", "name", "side",
+                          "vacuum_level", "vendor", "part_number", "height"});
       break;
     case LipShape::kRectangle:
-      reader.WarnUnknown(
-          obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "size", "vacuum_level"});
+      reader.WarnUnknown(obj, path,
+                         {"shape", "center", "angle_deg", "stiffness", "name", "size",
+                          "vacuum_level", "vendor", "part_number", "height"});
       break;
     case LipShape::kRoundedRectangle:
       reader.WarnUnknown(obj, path,
                          {"shape", "center", "angle_deg", "stiffness", "name", "size",
-                          "corner_radius", "vacuum_level"});
+                          "corner_radius", "vacuum_level", "vendor", "part_number", "height"});
       break;
     case LipShape::kPolygon:
-      reader.WarnUnknown(
-          obj, path, {"shape", "center", "angle_deg", "stiffness", "name", "lip", "vacuum_level"});
+      reader.WarnUnknown(obj, path,
+                         {"shape", "center", "angle_deg", "stiffness", "name", "lip",
+                          "vacuum_level", "vendor", "part_number", "height"});
       break;
   }
 
@@ -209,13 +212,32 @@ Cup ReadCup(FieldReader& reader, const Json& v, const std::string& path, const C
   }
 }
 
+CupHardware ReadCupHardware(FieldReader& reader, const Json& v, const std::string& path,
+                            const Catalog* catalog) {
+  if (const Json* id = Find(v, "catalog")) {  // ReadCup checked that the entry exists
+    return (catalog ? *catalog : BuiltinCatalog()).Find(id->get<std::string>())->hardware;
+  }
+  CupHardware hardware;
+  if (const Json* s = Find(v, "vendor")) {
+    hardware.vendor = reader.String(*s, Field(path, "vendor"));
+  }
+  if (const Json* s = Find(v, "part_number")) {
+    hardware.part_number = reader.String(*s, Field(path, "part_number"));
+  }
+  if (const Json* h = Find(v, "height")) {
+    hardware.height = reader.Size(*h, Field(path, "height"));
+  }
+  return hardware;
+}
+
 void ReadCups(FieldReader& reader, const Json& v, const Catalog* catalog, std::vector<Cup>* cups,
-              std::vector<CupLevel>* levels) {
+              std::vector<CupHardware>* hardware, std::vector<CupLevel>* levels) {
   const Json& list = reader.Array(v, "cups");
   cups->reserve(list.size());
   for (std::size_t i = 0; i < list.size(); ++i) {
     std::optional<double> level;
     cups->push_back(ReadCup(reader, list[i], Item("cups", i), catalog, &level));
+    hardware->push_back(ReadCupHardware(reader, list[i], Item("cups", i), catalog));
     if (level) {
       levels->push_back({cups->size() - 1, *level});
     }

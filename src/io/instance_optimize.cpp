@@ -62,6 +62,7 @@ DesignSpec::OptimizeSpec ReadOptimize(FieldReader& reader, const Json& v, const 
       }
       std::optional<double> level;  // none: an object with its own level failed above
       spec.types.push_back(ReadCup(reader, j, path, catalog, &level));
+      spec.type_hardware.push_back(ReadCupHardware(reader, j, path, catalog));
     };
     if (c->is_array()) {
       if (c->empty()) {

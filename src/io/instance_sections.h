@@ -42,9 +42,16 @@ struct CupLevel {
 Cup ReadCup(FieldReader& reader, const Json& v, const std::string& path, const Catalog* catalog,
             std::optional<double>* vacuum_level);
 
-// "cups": appended to `cups`, their own vacuum levels to `levels`.
+// The hardware of the cup ReadCup read at `path`: a catalogue cup's from its entry of `catalog`
+// (null: the built-in one), else the cup's own optional "vendor", "part_number" and "height"
+// (file length units, > 0).
+CupHardware ReadCupHardware(FieldReader& reader, const Json& v, const std::string& path,
+                            const Catalog* catalog);
+
+// "cups": appended to `cups` with their hardware to `hardware`, their own vacuum levels to
+// `levels`.
 void ReadCups(FieldReader& reader, const Json& v, const Catalog* catalog, std::vector<Cup>* cups,
-              std::vector<CupLevel>* levels);
+              std::vector<CupHardware>* hardware, std::vector<CupLevel>* levels);
 
 // The cups' own vacuum levels as Cup::vacuum_ratio, relative to vacuum.level.
 void ApplyCupVacuumLevels(FieldReader& reader, const std::vector<CupLevel>& levels,

@@ -1,29 +1,21 @@
 #include "holdfast/io/layout_output.h"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <sstream>
 
 #include "holdfast/io/gripper_picture.h"
 #include "holdfast/io/layout_dxf.h"
-#include "holdfast/io/verdict.h"
 #include "io/atomic_file.h"
 #include "io/input_file.h"
-#include "text/number_text.h"
+#include "io/layout_report.h"
 
 namespace holdfast {
 namespace {
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
-
-// "+" before a number that has no sign ("+0.0", "-12.5").
-std::string Signed(std::string number) { return number[0] == '-' ? number : "+" + number; }
-
-std::string Percent(double vl) { return std::isfinite(vl) ? text::Percent(vl, 2) : "never"; }
 
 // How the layout was searched (LayoutRun::stats): written into layout.json, ignored on input.
 Json SearchJson(const LayoutRun& run) {
@@ -48,33 +40,6 @@ Json SearchJson(const LayoutRun& run) {
           {"seconds", st.seconds}};
 }
 
-// The search section of report.md.
-std::string SearchReport(const LayoutRun& run) {
-  const SearchStats& st = run.stats;
-  std::ostringstream os;
-  os << "## Search\n\n"
-     << "- method: " << run.search << "\n"
-     << "- packings of the whole region: " << st.packings << " (" << st.packing << ")\n"
-     << "- starts: " << st.starts << ", of which " << st.feasible
-     << " ended with a layout passing the exact check; " << st.local_optima
-     << " distinct local optima\n"
-     << "- local solves: " << st.solves << ", of which " << st.regrowths
-     << " after a cup's piece was grown again (piece hopping)\n";
-  if (!st.best_start.empty()) {
-    os << "- chosen: from " << st.best_start << "; decided by " << st.decided_by << "\n";
-  }
-  os << "- time: " << text::Fixed(st.seconds, 2) << " s\n\n";
-  if (!st.convergence.empty()) {
-    os << "| starts | best objective |\n| --- | --- |\n";
-    for (const auto& [starts, best] : st.convergence) {
-      os << "| " << starts << " | "
-         << (std::isfinite(best) ? text::Significant(best, 6) : std::string("-")) << " |\n";
-    }
-    os << "\n";
-  }
-  return os.str();
-}
-
 std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
   Json doc = Json::parse(ReadInputFile(inst.source));
   const Json& given = doc["optimize"]["cup"];
@@ -95,111 +60,6 @@ std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
   doc["cups"] = cups;
   doc["search"] = SearchJson(run);
   return doc.dump(2) + "\n";
-}
-
-std::string Report(const Instance& inst, const LayoutRun& run,
-                   const std::vector<CaseResult>& results, const LayoutDesign* design) {
-  std::ostringstream os;
-  const WorstCase w = FindWorst(results);
-  os << "# Cup layout: " << inst.name << "\n\n";
-  if (!run.ok()) {
-    os << "**No layout**: " << run.message << ".\n\n";
-  } else if (const std::string why = DoesNotHoldReason(results, inst.hold, inst.vacuum_max);
-             !why.empty()) {
-    os << "**Does not hold**: " << why << ".\n\n";
-  } else {
-    os << "**Holds** in every load case.\n\n";
-  }
-  if (run.ok()) {
-    os << "Objective `" << ToString(run.objective)
-       << "`: " << text::Significant(run.value.objective, 6) << " (" << run.message << ").\n\n";
-  }
-  os << "- worst vl_min " << Percent(w.vl_min) << " (" << w.vl_min_case << ")"
-     << (w.vl_min < 0.0 ? std::string(": every case ") + kPressedOn : std::string()) << "\n";
-  if (w.f_min) {
-    os << "- worst f_min " << text::Fixed(*w.f_min, 4) << " (" << w.f_min_case << ")\n";
-  }
-  os << "- vacuum needed " << Percent(w.vl_required) << " (" << w.governs << ", "
-     << w.vl_required_case << ")";
-  if (std::isfinite(w.vl_upper)) {
-    os << "; most vacuum that holds " << Percent(w.vl_upper) << " (" << w.governs_upper << ", "
-       << w.vl_upper_case << ")";
-  }
-  os << "; operating level " << Percent(inst.hold.vacuum_level);
-  if (!w.common_level()) {
-    os << "; " << NoCommonLevelReason(results, inst.hold) << "\n";
-  } else {
-    os << ", margin " << text::Fixed(100 * (inst.hold.vacuum_level - w.vl_required), 2)
-       << " points";
-    if (std::isfinite(w.vl_upper)) {
-      os << " over the need and " << text::Fixed(100 * (w.vl_upper - inst.hold.vacuum_level), 2)
-         << " points under the most vacuum";
-    }
-    os << "\n";
-  }
-  if (!run.search.empty()) {
-    os << "- search: " << run.search << "\n";
-  }
-  os << "- exact check (CGAL): "
-     << (run.check.feasible
-             ? "every footprint on the face with the margin, every pair apart by the gap"
-             : "FAILS")
-     << "; smallest clearance " << text::Fixed(1000 * run.check.worst_clearance, 3) << " mm\n\n";
-  if (design && design->tried.size() > 1) {
-    os << "## Cup types and counts tried\n\n"
-       << design->message << ".\n\n"
-       << "| cups | type | layout | objective | vacuum needed | holds |\n"
-       << "| --- | --- | --- | --- | --- | --- |\n";
-    for (std::size_t i = 0; i < design->tried.size(); ++i) {
-      const LayoutCandidate& c = design->tried[i];
-      os << "| " << c.count << " | " << c.cup
-         << (static_cast<int>(i) == design->chosen ? " (chosen)" : "") << " | "
-         << (c.run.ok() ? "found" : "none") << " | "
-         << (c.run.ok() ? text::Significant(c.run.value.objective, 6) : std::string("-")) << " | "
-         << (c.run.ok() ? Percent(c.vl_required) : std::string("-")) << " | "
-         << (c.holds ? "yes" : "no") << " |\n";
-    }
-    os << "\n";
-  }
-  os << "## Cups\n\n| cup | x (m) | y (m) | turned (deg) | catalogue |\n"
-     << "| --- | --- | --- | --- | --- |\n";
-  for (std::size_t i = 0; i < run.cups.size(); ++i) {
-    const Cup& c = run.cups[i];
-    const double angle = i < run.angles.size() ? run.angles[i] * 180.0 / std::numbers::pi : 0.0;
-    os << "| " << c.name << " | " << text::Fixed(c.lip.center().x(), 5) << " | "
-       << text::Fixed(c.lip.center().y(), 5) << " | " << Signed(text::Fixed(angle, 1)) << " | "
-       << (c.catalog_id.empty() ? "-" : c.catalog_id) << " |\n";
-  }
-  os << "\n## The optimised layout beside hand layouts\n\n"
-     << "| layout | feasible | worst vl_min | worst f_min | vacuum needed |\n"
-     << "| --- | --- | --- | --- | --- |\n";
-  auto row = [&](const std::string& name, bool feasible, const LayoutValue& v) {
-    os << "| " << name << " | " << (feasible ? "yes" : "no") << " | "
-       << (feasible ? Percent(v.vl_min) : "-") << " | "
-       << (feasible && std::isfinite(v.f_min) ? text::Fixed(v.f_min, 4) : "-") << " | "
-       << (feasible ? Percent(v.vl_required) : "-") << " |\n";
-  };
-  row("optimised", run.ok(), run.value);
-  for (const auto& h : run.hands) {
-    row(h.name, h.feasible, h.value);
-  }
-  for (const auto& h : run.hands) {
-    if (h.feasible && h.value.objective > 0) {
-      os << "\nAgainst " << h.name << ": the objective is "
-         << text::Fixed(100.0 * (h.value.objective - run.value.objective) / h.value.objective, 1)
-         << " % lower.\n";
-    }
-  }
-  os << "\n" << SearchReport(run);
-  os << "## Load cases\n\n| case | vl_min | f_min | vacuum needed | holds |\n"
-     << "| --- | --- | --- | --- | --- |\n";
-  for (const auto& r : results) {
-    os << "| " << r.name << " | " << Percent(r.detachment.vl_min)
-       << (r.detachment.vl_min < 0.0 ? std::string(": ") + kPressedOn : std::string()) << " | "
-       << (r.friction.ok() ? text::Fixed(r.friction.f_min, 4) : "-") << " | "
-       << Percent(r.needed.required) << " | " << (r.holds() ? "yes" : "NO") << " |\n";
-  }
-  return os.str();
 }
 
 }  // namespace
@@ -243,7 +103,7 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
       }
     }
   }
-  WriteFileAtomically(out_dir / "report.md", Report(inst, run, results, design));
+  WriteFileAtomically(out_dir / "report.md", detail::LayoutReport(inst, run, results, design));
   written.push_back(out_dir / "report.md");
   return written;
 }

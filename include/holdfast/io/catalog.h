@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "holdfast/model/cup.h"
+#include "holdfast/optimize/design_spec.h"
 
 namespace holdfast {
 
@@ -17,6 +18,8 @@ struct CatalogEntry {
   std::string family;       ///< "flat round", "oval (slot)", "bellows, 1.5 folds", ...
   std::string description;  ///< one line for people
   Cup cup;                  ///< lip = the effective (vacuum) contour; rim = footprint beyond it
+  /// "vendor" (optional), "part_number" and "height" (required, file length units, > 0).
+  CupHardware hardware;
 };
 
 struct Catalog {
@@ -32,15 +35,17 @@ struct Catalog {
 const Catalog& BuiltinCatalog();
 
 /// Reads a catalogue file: {"name", "units": {"length"}, "cups": [{"id", "family",
-/// "description", "outer_diameter" | "outer_size", shape and geometry as an instance cup,
-/// "stiffness"}]}. Throws InputError (file, field, problem) as LoadInstance does; an id given
-/// twice or an outer size smaller than the lip is an error.
+/// "description", "vendor", "part_number", "height", "outer_diameter" | "outer_size", shape and
+/// geometry as an instance cup, "stiffness"}]}. `part_number` and `height` (the cup's height
+/// above the part, file length units, > 0) are required: a catalogue lists cups one can order
+/// and mount; `vendor` is optional. Throws InputError (file, field, problem) as LoadInstance
+/// does; an id given twice or an outer size smaller than the lip is an error.
 Catalog LoadCatalog(const std::filesystem::path& path);
 /// The same from text; `source` names it in errors.
 Catalog ParseCatalog(const std::string& text, const std::string& source);
 
-/// A table for people: id, family, effective and outer size (mm), area (cm^2), stiffness, and
-/// the vacuum force at 60 % of 101325 Pa (N).
+/// A table for people: id, family, effective and outer size (mm), height (mm), area (cm^2),
+/// stiffness, the vacuum force at 60 % of 101325 Pa (N), vendor and part number.
 std::string CatalogTable(const Catalog& catalog);
 /// The same as one JSON document.
 std::string CatalogJson(const Catalog& catalog);

@@ -16,6 +16,16 @@
 
 namespace holdfast {
 
+/// What to order for a cup and how tall it stands: hardware data carried beside the cups (the
+/// io layer reads it from the catalogue entry or the instance cup; the model never uses it).
+struct CupHardware {
+  std::string vendor;       ///< "" when not given
+  std::string part_number;  ///< "" when not given
+  /// Cup height above the part's face (face to the cup's mounting face, fitting included), m;
+  /// 0 when not given (io/cup_hardware.h then estimates it).
+  double height = 0.0;
+};
+
 /// Everything `analyze`, `sweep` and `optimize` need, in SI units (lengths converted from the
 /// file's `units.length`, angles in radians).
 struct DesignSpec {
@@ -35,7 +45,10 @@ struct DesignSpec {
     double thickness = 0.0;      ///< m
   };
   std::optional<Material> material;
-  std::vector<Cup> cups;             ///< placed in the gripper frame
+  std::vector<Cup> cups;                  ///< placed in the gripper frame
+  std::vector<CupHardware> cup_hardware;  ///< per cup of `cups`, in the same order
+  /// "tcp": the tool centre point in the gripper frame, m (default the frame's origin O).
+  Eigen::Vector3d tcp = Eigen::Vector3d::Zero();
   HoldCriteria hold;                 ///< vacuum.level, part.friction, safety factors
   std::optional<double> vacuum_max;  ///< vacuum.max, the generator's best level
   std::vector<LoadCase> loads;       ///< every load case, sweeps expanded, in file order
@@ -49,6 +62,7 @@ struct DesignSpec {
     std::optional<Cup> cup;  ///< optimize.cup: an instance cup (catalogue or geometry)
     /// optimize.cup as an array: the cup types to choose from (one type: {cup}).
     std::vector<Cup> types;
+    std::vector<CupHardware> type_hardware;  ///< per type of `types`, in the same order
     int count = 4;  ///< optimize.count, cups to place (the range's low end)
     /// optimize.count as "MIN..MAX" or [MIN, MAX]: the most cups tried (count when fixed).
     int count_max = 4;

@@ -1,0 +1,404 @@
+// report.md (io/layout_report.h): the verdict, the datum, the part, the vacuum as pressures, the
+// cups with their positions, forces and part numbers, the bill of materials, then how the layout
+// was found and every load case.
+
+#include "io/layout_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <tuple>
+
+#include "holdfast/io/cup_hardware.h"
+#include "holdfast/io/verdict.h"
+#include "io/report_words.h"
+#include "text/number_text.h"
+
+namespace holdfast::detail {
+namespace {
+
+// "+" before a number that has no sign ("+0.0", "-12.5").
+std::string Signed(std::string number) { return number[0] == '-' ? number : "+" + number; }
+
+std::string Percent(double vl) { return std::isfinite(vl) ? text::Percent(vl, 2) : "never"; }
+
+// A level in words: "never" when infinite, none when negative (no vacuum needed), else in %.
+std::string Level(double vl) { return vl < 0.0 ? std::string("none: ") + kPressedOn : Percent(vl); }
+
+// Lengths in the report: mm with 0.1 mm, the precision a gripper is built to.
+std::string Mm(double metres) { return text::Fixed(1000.0 * metres, 1); }
+// "(x, y)" or "(x, y, z)" in mm. Appended piece by piece: GCC 12 raises a false -Wrestrict on
+// a chain of + (bug 105329).
+template <int N>
+std::string Mm(const Eigen::Matrix<double, N, 1>& p) {
+  std::string s = "(";
+  for (int i = 0; i < N; ++i) {
+    s += i ? ", " : "";
+    s += Mm(p[i]);
+  }
+  s += ")";
+  return s;
+}
+
+std::string Degrees(double radians) {
+  return Signed(text::Fixed(radians * 180.0 / std::numbers::pi, 1));
+}
+
+// The cup's reference point (its lip's centre, the cross of layout.dxf's CENTRES layer) in the
+// face plane z = 0, m.
+Eigen::Vector3d Position(const Cup& cup) { return {cup.lip.center().x(), cup.lip.center().y(), 0}; }
+
+const CaseResult* Find(const std::vector<CaseResult>& results, const std::string& name) {
+  for (const auto& r : results) {
+    if (r.name == name) {
+      return &r;
+    }
+  }
+  return nullptr;
+}
+
+void Verdict(const Instance& inst, const LayoutRun& run, const std::vector<CaseResult>& results,
+             std::ostringstream& os) {
+  os << "# Cup layout: " << inst.name << "\n\n";
+  if (!run.ok()) {
+    os << "**No layout**: " << run.message << ".\n\n";
+  } else if (const std::string why = DoesNotHoldReason(results, inst.hold, inst.vacuum_max);
+             !why.empty()) {
+    os << "**Does not hold**: " << why << ".\n\n";
+  } else {
+    os << "**Holds** in every load case.\n\n";
+  }
+  if (run.ok()) {
+    os << "Objective `" << ToString(run.objective)
+       << "`: " << text::Significant(run.value.objective, 6) << " (" << run.message << ").\n\n";
+  }
+}
+
+void Summary(const Instance& inst, const LayoutRun& run, const std::vector<CaseResult>& results,
+             const WorstCase& w, std::ostringstream& os) {
+  os << "- worst vl_min " << Level(w.vl_min) << " (" << w.vl_min_case << ")"
+     << (w.vl_min < 0.0 ? ": in every case" : "") << "\n";
+  if (w.f_min) {
+    os << "- worst f_min " << text::Fixed(*w.f_min, 4) << " (" << w.f_min_case << ")\n";
+  }
+  os << "- vacuum needed " << Level(w.vl_required) << " (" << w.governs << ", "
+     << w.vl_required_case << ")";
+  if (std::isfinite(w.vl_upper)) {
+    os << "; most vacuum that holds " << Percent(w.vl_upper) << " (" << w.governs_upper << ", "
+       << w.vl_upper_case << ")";
+  }
+  os << "; operating level " << Percent(inst.hold.vacuum_level);
+  if (!w.common_level()) {
+    os << "; " << NoCommonLevelReason(results, inst.hold) << "\n";
+  } else {
+    os << ", margin " << text::Fixed(100 * (inst.hold.vacuum_level - w.vl_required), 2)
+       << " points";
+    if (std::isfinite(w.vl_upper)) {
+      os << " over the need and " << text::Fixed(100 * (w.vl_upper - inst.hold.vacuum_level), 2)
+         << " points under the most vacuum";
+    }
+    os << "\n";
+  }
+  if (!run.search.empty()) {
+    os << "- search: " << run.search << "\n";
+  }
+  os << "- exact check (CGAL): "
+     << (run.check.feasible
+             ? "every footprint on the face with the margin, every pair apart by the gap"
+             : "FAILS")
+     << "; smallest clearance " << text::Fixed(1000 * run.check.worst_clearance, 3) << " mm\n\n";
+}
+
+void Datum(const Instance& inst, std::ostringstream& os) {
+  os << "## Datum, part and safety\n\n"
+     << "- datum: the gripper frame's origin O, which is the drawing origin (0, 0) of layout.dxf; "
+        "X and Y in the gripped face, Z normal to it from the part into the gripper (the part "
+        "lies at z <= 0). Every position below is in mm from it unless it says otherwise.\n"
+     << "- tool centre point (TCP): " << Mm(inst.tcp) << " mm"
+     << (inst.tcp.isZero() ? " (the datum: no `tcp` given)" : " (`tcp`)") << "\n";
+  if (inst.has_part) {
+    os << "- part: mass " << text::Significant(inst.part.mass, 6) << " kg (weight "
+       << text::Fixed(inst.part.mass * inst.g, 1) << " N at g = " << text::Shortest(inst.g)
+       << " m/s^2), centre of mass G " << Mm(inst.part.com) << " mm\n";
+  } else {
+    os << "- part: no mass or centre of mass given (the loads are wrenches)\n";
+  }
+  os << "- safety factors: S_detach " << text::Shortest(inst.hold.safety_detach) << ", S_slip "
+     << text::Shortest(inst.hold.safety_slip) << "; friction mu "
+     << (inst.hold.friction ? text::Shortest(*inst.hold.friction)
+                            : std::string("not given (slip is not checked)"))
+     << "\n\n";
+}
+
+// One row of the vacuum table: the level in % of p_atm and as the pressure inside the cups.
+void VacuumRow(const std::string& what, double vl, double p_atm, std::ostringstream& os) {
+  os << "| " << what << " | ";
+  if (!std::isfinite(vl)) {
+    os << "never | - | - | - | - |\n";
+    return;
+  }
+  if (vl < 0.0) {
+    os << "none: " << kPressedOn << " | - | - | - | - |\n";
+    return;
+  }
+  const double gauge = GaugePressure(vl, p_atm), absolute = AbsolutePressure(vl, p_atm);
+  os << text::Fixed(100.0 * vl, 2) << " | " << text::Fixed(gauge / 1000.0, 2) << " | "
+     << text::Fixed(gauge / 100.0, 1) << " | " << text::Fixed(absolute / 1000.0, 2) << " | "
+     << text::Fixed(absolute / 100.0, 1) << (vl > 1.0 ? " (below a perfect vacuum)" : "") << " |\n";
+}
+
+void Vacuum(const Instance& inst, const WorstCase& w, std::ostringstream& os) {
+  os << "## Vacuum\n\n"
+     << "Levels in % of atmospheric pressure p_atm = " << text::Shortest(inst.p_atm)
+     << " Pa; the pressure inside the cups is p_atm (1 - level) absolute, -level p_atm gauge "
+        "(1 kPa = 10 mbar).\n\n"
+     << "| level | % of p_atm | gauge kPa | gauge mbar | absolute kPa | absolute mbar |\n"
+     << "| --- | --- | --- | --- | --- | --- |\n";
+  VacuumRow("atmosphere (no vacuum)", 0.0, inst.p_atm, os);
+  VacuumRow("operating level (vacuum.level)", inst.hold.vacuum_level, inst.p_atm, os);
+  if (inst.vacuum_max) {
+    VacuumRow("generator's best (vacuum.max)", *inst.vacuum_max, inst.p_atm, os);
+  }
+  if (w.common_level()) {
+    VacuumRow("needed, with the safety factors (" + w.governs + ", " + w.vl_required_case + ")",
+              w.vl_required, inst.p_atm, os);
+  } else {
+    os << "| needed, with the safety factors | no single level holds every case | - | - | - | - "
+          "|\n";
+  }
+  VacuumRow("vl_min, no safety factor (" + w.vl_min_case + ")", w.vl_min, inst.p_atm, os);
+  if (std::isfinite(w.vl_upper)) {
+    VacuumRow("most vacuum that holds (" + w.governs_upper + ", " + w.vl_upper_case + ")",
+              w.vl_upper, inst.p_atm, os);
+  }
+  os << "\n";
+}
+
+void Cups(const Instance& inst, const LayoutRun& run, std::ostringstream& os) {
+  const Eigen::Vector3d g = inst.has_part ? inst.part.com : Eigen::Vector3d::Zero();
+  os << "## Cups\n\n"
+     << "Each cup's position is its reference point (the centre of its lip, the cross on "
+        "layout.dxf's CENTRES layer) in the face, z = 0: from the datum, from the part's centre "
+        "of mass G"
+     << (inst.has_part ? "" : " (not given: taken at the datum)")
+     << " and from the TCP, in mm. `turned` is the cup's turn about its centre from the cup "
+        "type's own angle; the height is the cup's height above the part.\n\n"
+     << "| cup | type | part number | x, y (mm) | from G: x, y, z (mm) | from TCP: x, y, z (mm) "
+        "| turned (deg) | height (mm) |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (std::size_t i = 0; i < run.cups.size(); ++i) {
+    const Cup& c = run.cups[i];
+    const CupHardware hw = CupHardwareOf(inst, c);
+    const Eigen::Vector3d p = Position(c);
+    os << "| " << c.name << " | " << CupTypeName(c) << " | "
+       << (hw.part_number.empty() ? "-" : hw.part_number) << " | " << Mm(c.lip.center()) << " | "
+       << Mm(Eigen::Vector3d(p - g)) << " | " << Mm(Eigen::Vector3d(p - inst.tcp)) << " | "
+       << Degrees(i < run.angles.size() ? run.angles[i] : 0.0) << " | " << Mm(CupHeight(inst, c))
+       << (hw.height > 0.0 ? "" : " (estimated)") << " |\n";
+  }
+  os << "\n";
+}
+
+// The normal force on each cup in one case (docs/model.md, the normal system): the vacuum pulls
+// the part with F_V,i, the lip pushes it back with k_i \int p dl, and the difference is the
+// cup's hold on the part (and what its mount carries); over the cups the holds balance -Fz.
+void Forces(const Instance& inst, const LayoutRun& run, const CaseResult* r,
+            std::ostringstream& os) {
+  if (!r || r->cups.size() != run.cups.size()) {
+    return;
+  }
+  double pull = 0.0, lip = 0.0;
+  for (const CupResult& u : r->cups) {
+    pull += u.vacuum_force;
+    lip += u.line_load;
+  }
+  const double hold = pull - lip;
+  os << "## Forces on the cups in case " << r->name << "\n\n"
+     << "The case that needs the most vacuum, at the operating level "
+     << Percent(inst.hold.vacuum_level)
+     << ". Per cup: the vacuum's pull on the part F_V = vl p_atm A, the lip's reaction k \\int p "
+        "dl that pushes the part back, and their difference, the cup's hold: the normal force "
+        "with which the cup holds the part towards the gripper and which its mount carries. "
+        "Over all cups the holds balance the load's normal component: sum = -Fz = "
+     << text::Fixed(-r->wrench.force.z(), 1) << " N.\n\n"
+     << "| cup | vacuum pull F_V (N) | lip reaction (N) | hold (N) | share of the hold | lowest "
+        "lip pressure (N/m) |\n"
+     << "| --- | --- | --- | --- | --- | --- |\n";
+  for (std::size_t i = 0; i < r->cups.size(); ++i) {
+    const CupResult& u = r->cups[i];
+    const double h = u.vacuum_force - u.line_load;
+    os << "| " << run.cups[i].name << " | " << text::Fixed(u.vacuum_force, 1) << " | "
+       << text::Fixed(u.line_load, 1) << " | " << text::Fixed(h, 1) << " | "
+       << (hold > 0.0 ? text::Fixed(100.0 * h / hold, 1) + " %" : std::string("-")) << " | "
+       << text::Fixed(u.p_min.value, 1)
+       << (static_cast<int>(i) == r->detachment.cup ? " (lifts first)" : "") << " |\n";
+  }
+  os << "| total | " << text::Fixed(pull, 1) << " | " << text::Fixed(lip, 1) << " | "
+     << text::Fixed(hold, 1) << " | " << (hold > 0.0 ? "100.0 %" : "-") << " | |\n\n";
+  if (!(hold > 0.0)) {
+    os << "The load does not pull the part off the cups in this case (Fz >= 0): the holds only "
+          "balance its moments, and no share of a total is given.\n\n";
+  }
+}
+
+void Bom(const Instance& inst, const LayoutRun& run, std::ostringstream& os) {
+  struct Line {
+    std::string type, vendor, part_number, height;
+    int count = 0;
+  };
+  std::vector<Line> lines;
+  for (const Cup& c : run.cups) {
+    const CupHardware hw = CupHardwareOf(inst, c);
+    Line line{CupTypeName(c), hw.vendor.empty() ? "-" : hw.vendor,
+              hw.part_number.empty() ? "-" : hw.part_number,
+              Mm(CupHeight(inst, c)) + (hw.height > 0.0 ? "" : " (estimated)")};
+    auto same = [&](const Line& l) {
+      return std::tie(l.type, l.vendor, l.part_number, l.height) ==
+             std::tie(line.type, line.vendor, line.part_number, line.height);
+    };
+    auto at = std::find_if(lines.begin(), lines.end(), same);
+    if (at == lines.end()) {
+      lines.push_back(line);
+      at = lines.end() - 1;
+    }
+    ++at->count;
+  }
+  os << "## Bill of materials\n\n| cup type | vendor | part number | height (mm) | count |\n"
+     << "| --- | --- | --- | --- | --- |\n";
+  for (const Line& l : lines) {
+    os << "| " << l.type << " | " << l.vendor << " | " << l.part_number << " | " << l.height
+       << " | " << l.count << " |\n";
+  }
+  os << "\n";
+}
+
+void Tried(const LayoutDesign* design, std::ostringstream& os) {
+  if (!design || design->tried.size() <= 1) {
+    return;
+  }
+  os << "## Cup types and counts tried\n\n"
+     << design->message << ".\n\n"
+     << "| cups | type | layout | objective | vacuum needed | holds |\n"
+     << "| --- | --- | --- | --- | --- | --- |\n";
+  for (std::size_t i = 0; i < design->tried.size(); ++i) {
+    const LayoutCandidate& c = design->tried[i];
+    os << "| " << c.count << " | " << c.cup
+       << (static_cast<int>(i) == design->chosen ? " (chosen)" : "") << " | "
+       << (c.run.ok() ? "found" : "none") << " | "
+       << (c.run.ok() ? text::Significant(c.run.value.objective, 6) : std::string("-")) << " | "
+       << (c.run.ok() ? Level(c.vl_required) : std::string("-")) << " | "
+       << (c.holds ? "yes" : "no") << " |\n";
+  }
+  os << "\n";
+}
+
+void Hands(const LayoutRun& run, std::ostringstream& os) {
+  os << "## The optimised layout beside hand layouts\n\n"
+     << "| layout | feasible | worst vl_min | worst f_min | vacuum needed |\n"
+     << "| --- | --- | --- | --- | --- |\n";
+  auto row = [&](const std::string& name, bool feasible, const LayoutValue& v) {
+    os << "| " << name << " | " << (feasible ? "yes" : "no") << " | "
+       << (feasible ? Level(v.vl_min) : "-") << " | "
+       << (feasible && std::isfinite(v.f_min) ? text::Fixed(v.f_min, 4) : "-") << " | "
+       << (feasible ? Level(v.vl_required) : "-") << " |\n";
+  };
+  row("optimised", run.ok(), run.value);
+  for (const auto& h : run.hands) {
+    row(h.name, h.feasible, h.value);
+  }
+  for (const auto& h : run.hands) {
+    if (h.feasible && h.value.objective > 0) {
+      os << "\nAgainst " << h.name << ": the objective is "
+         << text::Fixed(100.0 * (h.value.objective - run.value.objective) / h.value.objective, 1)
+         << " % lower.\n";
+    }
+  }
+  os << "\n";
+}
+
+void Search(const LayoutRun& run, std::ostringstream& os) {
+  const SearchStats& st = run.stats;
+  os << "## Search\n\n"
+     << "- method: " << run.search << "\n"
+     << "- packings of the whole region: " << st.packings << " (" << st.packing << ")\n"
+     << "- starts: " << st.starts << ", of which " << st.feasible
+     << " ended with a layout passing the exact check; " << st.local_optima
+     << " distinct local optima\n"
+     << "- local solves: " << st.solves << ", of which " << st.regrowths
+     << " after a cup's piece was grown again (piece hopping)\n";
+  if (!st.best_start.empty()) {
+    os << "- chosen: from " << st.best_start << "; decided by " << st.decided_by << "\n";
+  }
+  os << "- time: " << text::Fixed(st.seconds, 2) << " s\n\n";
+  if (!st.convergence.empty()) {
+    os << "| starts | best objective |\n| --- | --- |\n";
+    for (const auto& [starts, best] : st.convergence) {
+      os << "| " << starts << " | "
+         << (std::isfinite(best) ? text::Significant(best, 6) : std::string("-")) << " |\n";
+    }
+    os << "\n";
+  }
+}
+
+// How the part would start to slip: about K (mm), a translation, or no tangential load.
+std::string Slip(const FrictionSolution& f, const std::vector<Cup>& cups) {
+  if (f.status == FrictionStatus::kNoTangentialLoad) {
+    return "no tangential load";
+  }
+  if (PureTranslation(f, cups)) {
+    return kPureTranslation;
+  }
+  if (f.has_k()) {
+    return "about K " + Mm(f.k) + " mm";
+  }
+  return "-";
+}
+
+void LoadCases(const LayoutRun& run, const std::vector<CaseResult>& results,
+               std::ostringstream& os) {
+  os << "## Load cases\n\n"
+     << "At the operating level; Fz is the load's normal component (negative: it pulls the part "
+        "off), the largest hold the most any one cup carries.\n\n"
+     << "| case | Fz (N) | vl_min | f_min | slip | vacuum needed | largest hold (N) | holds |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& r : results) {
+    std::string largest = "-";
+    double most = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < r.cups.size() && i < run.cups.size(); ++i) {
+      const double h = r.cups[i].vacuum_force - r.cups[i].line_load;
+      if (h > most) {
+        most = h;
+        largest = text::Fixed(h, 1) + " (" + run.cups[i].name + ")";
+      }
+    }
+    os << "| " << r.name << " | " << text::Fixed(r.wrench.force.z(), 1) << " | "
+       << Level(r.detachment.vl_min) << " | "
+       << (r.friction.ok() ? text::Fixed(r.friction.f_min, 4) : "-") << " | "
+       << Slip(r.friction, run.cups) << " | " << Level(r.needed.required) << " | " << largest
+       << " | " << (r.holds() ? "yes" : "NO") << " |\n";
+  }
+}
+
+}  // namespace
+
+std::string LayoutReport(const Instance& inst, const LayoutRun& run,
+                         const std::vector<CaseResult>& results, const LayoutDesign* design) {
+  std::ostringstream os;
+  const WorstCase w = FindWorst(results);
+  Verdict(inst, run, results, os);
+  Summary(inst, run, results, w, os);
+  Datum(inst, os);
+  Vacuum(inst, w, os);
+  Tried(design, os);
+  Cups(inst, run, os);
+  Forces(inst, run, Find(results, w.vl_required_case), os);
+  Bom(inst, run, os);
+  Hands(run, os);
+  Search(run, os);
+  LoadCases(run, results, os);
+  return os.str();
+}
+
+}  // namespace holdfast::detail

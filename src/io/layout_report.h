@@ -1,0 +1,25 @@
+#pragma once
+// report.md of `holdfast optimize` (internal; written by WriteLayoutOutputs, layout_output.h):
+// a report a gripper can be built from (docs/outputs.md section 7).
+
+#include <string>
+#include <vector>
+
+#include "holdfast/io/instance.h"
+#include "holdfast/model/evaluate.h"
+#include "holdfast/optimize/layout_design.h"
+#include "holdfast/optimize/layout_run.h"
+
+namespace holdfast::detail {
+
+/// The Markdown text of report.md: the verdict and the summary; the datum (the gripper frame's
+/// origin, the drawing origin of layout.dxf), the part's mass and centre of mass, the tool
+/// centre point and the safety factors; the vacuum levels in % of p_atm, kPa and mbar, gauge
+/// and absolute; each cup's type, part number, height and position (mm, 0.1 mm) from the datum,
+/// the centre of mass and the tool centre point; the force on each cup in the case that needs
+/// the most vacuum; the bill of materials; the cup types tried, the hand layouts, the search and
+/// the load cases. `design` as in WriteLayoutOutputs (null: one type and count).
+std::string LayoutReport(const Instance& instance, const LayoutRun& run,
+                         const std::vector<CaseResult>& results, const LayoutDesign* design);
+
+}  // namespace holdfast::detail
