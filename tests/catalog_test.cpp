@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include <numbers>
 #include <set>
 
+#include "holdfast/io/cup_hardware.h"
 #include "holdfast/io/instance.h"
 #include "holdfast/model/gripper.h"
 
@@ -19,6 +22,17 @@ namespace holdfast {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+
+// ParseInstance fails with an InputError on `field`.
+void ExpectErrorHere(const std::string& text, const std::string& field) {
+  SCOPED_TRACE(text);
+  try {
+    ParseInstance(text, "test.json");
+    ADD_FAILURE() << "no InputError; expected field '" << field << "'";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), field) << e.what();
+  }
+}
 const std::filesystem::path kCatalogFile =
     std::filesystem::path(HOLDFAST_SOURCE_DIR) / "instances/catalog/cups.json";
 
@@ -62,6 +76,34 @@ TEST(CatalogTest, BuiltinEqualsTheFileAndEveryEntryItsNumbers) {
       EXPECT_NEAR(e.cup.rim, std::min(rim_w, rim_h), 1e-15);
     }
     EXPECT_GE(e.cup.rim, 0.0);
+    // The hardware fields, the height in the file's mm.
+    EXPECT_EQ(e.hardware.vendor, j["vendor"]);
+    EXPECT_EQ(e.hardware.part_number, j["part_number"]);
+    EXPECT_NEAR(e.hardware.height, 1e-3 * j["height"].get<double>(), 1e-15);
+  }
+}
+
+TEST(CatalogTest, BundledHardwareSaysItIsGenericAndFollowsTheStatedHeightRule) {
+  // The note's rule, restated here from the outer sizes in the file: flat round 0.5 D + 10 mm,
+  // oval 0.5 x the outer width (shorter side) + 10 mm, bellows 1.0 D + 10 mm, to 0.5 mm.
+  const nlohmann::json doc = ReadJson(kCatalogFile);
+  for (const auto& j : doc["cups"]) {
+    const std::string id = j["id"];
+    SCOPED_TRACE(id);
+    EXPECT_EQ(j["vendor"], "generic");
+    std::string upper = id;
+    for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    EXPECT_EQ(j["part_number"], "GEN-" + upper);
+    double rule = 0.0;
+    if (id.rfind("flat-", 0) == 0) {
+      rule = 0.5 * j["outer_diameter"].get<double>() + 10.0;
+    } else if (id.rfind("oval-", 0) == 0) {
+      rule = 0.5 * j["outer_size"][1].get<double>() + 10.0;
+    } else {
+      ASSERT_EQ(id.rfind("bellows-", 0), 0u);
+      rule = 1.0 * j["outer_diameter"].get<double>() + 10.0;
+    }
+    EXPECT_DOUBLE_EQ(j["height"].get<double>(), std::round(2.0 * rule) / 2.0);
   }
 }
 
@@ -95,6 +137,58 @@ TEST(CatalogTest, InstanceCupFromTheCatalogIsPlacedAndTurned) {
   const Eigen::Vector2d box = slot.lip.BoundingBox().sizes();
   EXPECT_NEAR(box.x(), 0.0155, 1e-12);
   EXPECT_NEAR(box.y(), 0.0555, 1e-12);
+}
+
+TEST(CatalogTest, EveryCupHasItsHardwareAndTheTcpIsRead) {
+  // A catalogue cup takes its entry's hardware (cups.json read with nlohmann); a geometry cup its
+  // own optional fields (mm -> m); an optimised copy of a type, moved and turned, the type's.
+  const Instance inst = ParseInstance(R"({"units": {"length": "mm"}, "tcp": [10, -20, 150],
+      "cups": [{"catalog": "bellows-30", "center": [100, -20]},
+               {"shape": "rectangle", "size": [60, 30], "center": [0, 50], "angle_deg": 30,
+                "part_number": "ACME-R60", "vendor": "acme", "height": 42},
+               {"shape": "circle", "diameter": 30, "center": [-80, 0]}],
+      "vacuum": {"level": 0.6},
+      "loads": [{"wrench": [0, 0, -10, 0, 0, 0]}],
+      "optimize": {"cup": [{"catalog": "flat-50"},
+                           {"shape": "square", "side": 40, "part_number": "SQ-40"}]}})",
+                                      "hw.json");
+  EXPECT_NEAR((inst.tcp - Eigen::Vector3d(0.010, -0.020, 0.150)).norm(), 0.0, 1e-15);
+  const nlohmann::json doc = ReadJson(kCatalogFile);
+  auto entry = [&](const std::string& id) {
+    for (const auto& j : doc["cups"])
+      if (j["id"] == id) return j;
+    return nlohmann::json();
+  };
+  ASSERT_EQ(inst.cup_hardware.size(), 3u);
+  EXPECT_EQ(inst.cup_hardware[0].part_number, entry("bellows-30")["part_number"]);
+  EXPECT_NEAR(CupHeight(inst, inst.cups[0]), 1e-3 * entry("bellows-30")["height"].get<double>(),
+              1e-15);
+  const CupHardware rect = CupHardwareOf(inst, inst.cups[1]);
+  EXPECT_EQ(rect.part_number, "ACME-R60");
+  EXPECT_EQ(rect.vendor, "acme");
+  EXPECT_NEAR(rect.height, 0.042, 1e-15);
+  // No height given: the flat-cup rule, 0.5 x 30 mm + 10 mm = 25 mm (no rim).
+  EXPECT_EQ(CupHardwareOf(inst, inst.cups[2]).part_number, "");
+  EXPECT_NEAR(CupHeight(inst, inst.cups[2]), 0.025, 1e-15);
+  EXPECT_EQ(CupTypeName(inst.cups[1]), "rectangle 60 x 30 mm");  // turned 30 deg, same words
+  EXPECT_EQ(CupTypeName(inst.cups[2]), "circle 30 mm");
+  // Copies of the optimize.cup types, moved and turned as the optimiser places them.
+  ASSERT_TRUE(inst.optimize);
+  const Eigen::Matrix2d q = Eigen::Rotation2Dd(0.7).toRotationMatrix();
+  for (std::size_t t = 0; t < inst.optimize->types.size(); ++t) {
+    Cup copy = inst.optimize->types[t];
+    copy.lip = copy.lip.Transformed(q, Eigen::Vector2d(0.3, -0.1));
+    copy.name = "copy-1";
+    EXPECT_EQ(CupHardwareOf(inst, copy).part_number,
+              t == 0 ? entry("flat-50")["part_number"] : nlohmann::json("SQ-40"));
+  }
+  // A geometry cup that is no copy of any has no record.
+  const Cup other(Lip::Circle(0.011, Eigen::Vector2d::Zero()));
+  EXPECT_EQ(CupHardwareOf(inst, other).part_number, "");
+  ExpectErrorHere(R"({"tcp": [0, 0], "cups": []})", "tcp");
+  ExpectErrorHere(R"({"cups": [{"shape": "circle", "diameter": 0.05, "height": 0}],
+                      "vacuum": {"level": 0.6}})",
+                  "cups[0].height");
 }
 
 TEST(CatalogTest, PerCupVacuumLevelIsARatioToTheOperatingLevel) {
@@ -164,7 +258,8 @@ class CatalogFile : public ::testing::Test {
 
 TEST_F(CatalogFile, InstanceMayNameItsOwnCatalogue) {
   Write("mine.json", R"({"name": "mine", "cups": [{"id": "big", "shape": "square", "side": 0.3,
-                          "outer_size": [0.32, 0.32], "stiffness": 2}]})");
+                          "outer_size": [0.32, 0.32], "stiffness": 2,
+                          "part_number": "BIG-1", "height": 0.08}]})");
   const Instance inst = ParseInstance(
       WithCup(R"({"catalog": "big", "center": [1, 0]})", R"(, "catalog": "mine.json")"),
       "test.json", dir_);
@@ -187,9 +282,23 @@ TEST_F(CatalogFile, BadCatalogueFilesNameTheFileAndField) {
       {R"({"cups": [{"shape": "circle", "diameter": 0.05}]})", "cups[0].id", "is required"},
       {R"({"cups": [{"id": "", "shape": "circle", "diameter": 0.05}]})", "cups[0].id",
        "must not be empty"},
-      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05},
+      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "part_number": "A",
+                     "height": 0.03},
                     {"id": "a", "shape": "circle", "diameter": 0.06}]})",
        "cups[1].id", "listed twice"},
+      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "height": 0.03}]})",
+       "cups[0].part_number", "is required"},
+      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "part_number": "",
+                     "height": 0.03}]})",
+       "cups[0].part_number", "must not be empty"},
+      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "part_number": "A"}]})",
+       "cups[0].height", "is required"},
+      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "part_number": "A",
+                     "height": -1}]})",
+       "cups[0].height", "positive"},
+      {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "part_number": "A",
+                     "height": 0.03, "vendor": 7}]})",
+       "cups[0].vendor", "expected a string"},
       {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "outer_diameter": 0.04}]})",
        "cups[0].outer_diameter", "smaller than the lip"},
       {R"({"cups": [{"id": "a", "shape": "circle", "diameter": 0.05, "center": [0, 0]}]})",

@@ -234,7 +234,7 @@ TEST_F(ImpossibleTest, CupsThatFitByAreaButNotByPlaceAreNoLayout) {
 TEST_F(ImpossibleTest, ALoadThatPressesThePartOnHoldsWithoutVacuumAndSaysSo) {
   // Fz = +500 N presses the part onto the square cup: the detachment root is
   // vl_min = -500 / (p_atm L^2) = -12.8 % (closed form, one cup under a pure normal load). The
-  // JSON keeps that raw root; the table reads it as "holds without vacuum".
+  // JSON keeps that raw root; the table reads it as "holds without vacuum", never as -12.8.
   const fs::path file = Write("push", OneSquare({0, 0, 500, 0, 0, 0}, 0.5));
   const RunResult json = RunHoldfast({"analyze", file.string(), "--json"});
   ASSERT_EQ(json.exit_code, 0) << json.err;
@@ -244,7 +244,10 @@ TEST_F(ImpossibleTest, ALoadThatPressesThePartOnHoldsWithoutVacuumAndSaysSo) {
   const RunResult table = RunHoldfast({"analyze", file.string()});
   EXPECT_EQ(table.exit_code, 0) << table.err;
   ExpectHas(table.out, "holds without vacuum (the load presses the part on)");
-  ExpectHas(table.out, "worst vl_min " + Pct(raw).substr(0, Pct(raw).size() - 2));
+  // The table gives the words, not the raw negative root (that stays in the JSON).
+  ExpectHas(table.out, "worst vl_min none at ");
+  EXPECT_EQ(table.out.find(Pct(raw).substr(0, Pct(raw).size() - 2)), std::string::npos)
+      << table.out;
 }
 
 TEST_F(ImpossibleTest, ALayoutThatNoVacuumHoldsIsWrittenAndSaysWhy) {

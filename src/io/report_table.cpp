@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "holdfast/io/verdict.h"
+#include "io/report_words.h"
 #include "text/number_text.h"
 
 namespace holdfast {
@@ -16,6 +17,9 @@ std::string Percent(double vl) {
   }
   return text::Fixed(100.0 * vl, 2);
 }
+
+// A level of the table's columns: "none" when negative (no vacuum needed: the note says why).
+std::string Level(double vl) { return vl < 0.0 ? "none" : Percent(vl); }
 
 // Rounds to the printed tenth so that a rounding residue such as -1e-13 prints as 0.0, not -0.0.
 double Tenth(double v) {
@@ -53,11 +57,10 @@ void CupsOfCase(const Instance& inst, const CaseResult* r, std::ostringstream& o
 // to the operating and best levels on both sides.
 void Needed(const Instance& inst, const std::vector<CaseResult>& results, const WorstCase& w,
             std::ostringstream& os) {
-  os << "vacuum needed " << Percent(w.vl_required) << " % ";
   if (w.vl_required < 0.0) {
-    os << "(none: " << kPressedOn << "; ";
+    os << "vacuum needed none (" << kPressedOn << "; ";
   } else {
-    os << "(";
+    os << "vacuum needed " << Percent(w.vl_required) << " % (";
   }
   os << w.governs << ", case " << w.vl_required_case << ", safety detach "
      << inst.hold.safety_detach;
@@ -129,9 +132,10 @@ void Rules(const Instance& inst, const SizingComparison& s, std::ostringstream& 
                   r.rule_holds ? "holds" : "too weak", model.c_str());
     os << line;
   }
-  os << "  the model: " << Percent(s.vl_model_nominal) << " % with no safety factor (case "
-     << s.nominal_case << "), " << Percent(s.vl_model_required)
-     << " % with the safety factors (case " << s.required_case << ")\n";
+  auto need = [](double vl) { return vl < 0.0 ? std::string("none") : Percent(vl) + " %"; };
+  os << "  the model: " << need(s.vl_model_nominal) << " with no safety factor (case "
+     << s.nominal_case << "), " << need(s.vl_model_required) << " with the safety factors (case "
+     << s.required_case << ")\n";
 }
 
 }  // namespace
@@ -156,12 +160,12 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   for (const auto& r : results) {
     const std::string f = r.friction.ok() ? text::Fixed(r.friction.f_min, 4) : "-";
     std::string xk = "-", yk = "-", note;
-    if (r.friction.has_k()) {
+    if (detail::PureTranslation(r.friction, inst.cups)) {
+      xk = yk = "inf";
+      note = detail::kPureTranslation;
+    } else if (r.friction.has_k()) {
       xk = text::Fixed(r.friction.k.x(), 4);
       yk = text::Fixed(r.friction.k.y(), 4);
-    } else if (r.friction.status == FrictionStatus::kSolved) {
-      xk = yk = "inf";
-      note = "translation";
     } else if (r.friction.status == FrictionStatus::kNoTangentialLoad) {
       note = "no tangential load";
     }
@@ -189,15 +193,16 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
     const std::string upto = std::isinf(r.needed.upper) ? "-" : Percent(r.needed.upper);
     std::snprintf(
         line, sizeof line, "%-16s %9s %9s %9s %10.1f %11.1f %11.1f %10.1f %8s %10s %10s %5s  %s\n",
-        r.name.c_str(), Percent(r.detachment.vl_min).c_str(), Percent(r.needed.required).c_str(),
+        r.name.c_str(), Level(r.detachment.vl_min).c_str(), Level(r.needed.required).c_str(),
         upto.c_str(), Tenth(r.field.p0), Tenth(r.field.a), Tenth(r.field.b), Tenth(r.p_min.value),
         f.c_str(), xk.c_str(), yk.c_str(), r.holds() ? "yes" : "NO", note.c_str());
     os << line;
   }
   const WorstCase w = FindWorst(results);
-  os << "worst vl_min " << Percent(w.vl_min) << " % at " << w.vl_min_case;
   if (w.vl_min < 0.0) {
-    os << ": every case " << kPressedOn;
+    os << "worst vl_min none at " << w.vl_min_case << ": every case " << kPressedOn;
+  } else {
+    os << "worst vl_min " << Percent(w.vl_min) << " % at " << w.vl_min_case;
   }
   if (w.f_min) {
     os << "; worst f_min " << text::Fixed(*w.f_min, 4) << " at " << w.f_min_case;
