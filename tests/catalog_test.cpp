@@ -22,17 +22,6 @@ namespace holdfast {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// ParseInstance fails with an InputError on `field`.
-void ExpectErrorHere(const std::string& text, const std::string& field) {
-  SCOPED_TRACE(text);
-  try {
-    ParseInstance(text, "test.json");
-    ADD_FAILURE() << "no InputError; expected field '" << field << "'";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.field(), field) << e.what();
-  }
-}
 const std::filesystem::path kCatalogFile =
     std::filesystem::path(HOLDFAST_SOURCE_DIR) / "instances/catalog/cups.json";
 
@@ -185,10 +174,6 @@ TEST(CatalogTest, EveryCupHasItsHardwareAndTheTcpIsRead) {
   // A geometry cup that is no copy of any has no record.
   const Cup other(Lip::Circle(0.011, Eigen::Vector2d::Zero()));
   EXPECT_EQ(CupHardwareOf(inst, other).part_number, "");
-  ExpectErrorHere(R"({"tcp": [0, 0], "cups": []})", "tcp");
-  ExpectErrorHere(R"({"cups": [{"shape": "circle", "diameter": 0.05, "height": 0}],
-                      "vacuum": {"level": 0.6}})",
-                  "cups[0].height");
 }
 
 TEST(CatalogTest, PerCupVacuumLevelIsARatioToTheOperatingLevel) {
@@ -224,6 +209,14 @@ std::string WithCup(const std::string& cup, const std::string& extra = {}) {
   return R"({"cups": [)" + cup + R"(], "vacuum": {"level": 0.6},
             "loads": [{"wrench": [0, 0, -10, 0, 0, 0]}])" +
          extra + "}";
+}
+
+TEST(CatalogTest, BadTcpAndCupHeightNameTheField) {
+  ExpectError(R"({"tcp": [0, 0], "cups": []})", "tcp", "[x, y, z]");
+  ExpectError(WithCup(R"({"shape": "circle", "diameter": 0.05, "height": 0})"), "cups[0].height",
+              "positive");
+  ExpectError(WithCup(R"({"shape": "circle", "diameter": 0.05, "part_number": 5})"),
+              "cups[0].part_number", "expected a string");
 }
 
 TEST(CatalogTest, BadCatalogueCupsNameTheField) {
