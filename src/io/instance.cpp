@@ -49,10 +49,10 @@ class InstanceReader {
       reader_.Fail("",
                    std::string("expected a JSON object at the top level, got ") + root.type_name());
     }
-    reader_.WarnUnknown(root, "",
-                        {"name", "description", "units", "environment", "part", "catalog", "cups",
-                         "vacuum", "loads", "safety", "optimize", "search",
-                         "tcp"});  // "search": written by optimize, ignored
+    reader_.WarnUnknown(
+        root, "",
+        {"name", "description", "units", "environment", "tcp", "part", "catalog", "cups", "vacuum",
+         "loads", "safety", "optimize", "search"});  // "search": written by optimize, ignored
     spec_.source = reader_.source();
     spec_.name = std::filesystem::path(reader_.source()).stem().string();
     if (const Json* v = Find(root, "name")) {

@@ -78,8 +78,11 @@ void Verdict(const Instance& inst, const LayoutRun& run, const std::vector<CaseR
 
 void Summary(const Instance& inst, const LayoutRun& run, const std::vector<CaseResult>& results,
              const WorstCase& w, std::ostringstream& os) {
-  os << "- worst vl_min " << Level(w.vl_min) << " (" << w.vl_min_case << ")"
-     << (w.vl_min < 0.0 ? ": in every case" : "") << "\n";
+  if (w.vl_min < 0.0) {
+    os << "- worst vl_min none (" << w.vl_min_case << "): every case " << kPressedOn << "\n";
+  } else {
+    os << "- worst vl_min " << Percent(w.vl_min) << " (" << w.vl_min_case << ")\n";
+  }
   if (w.f_min) {
     os << "- worst f_min " << text::Fixed(*w.f_min, 4) << " (" << w.f_min_case << ")\n";
   }
@@ -117,7 +120,7 @@ void Datum(const Instance& inst, std::ostringstream& os) {
         "X and Y in the gripped face, Z normal to it from the part into the gripper (the part "
         "lies at z <= 0). Every position below is in mm from it unless it says otherwise.\n"
      << "- tool centre point (TCP): " << Mm(inst.tcp) << " mm"
-     << (inst.tcp.isZero() ? " (the datum: no `tcp` given)" : " (`tcp`)") << "\n";
+     << (inst.tcp.isZero() ? " (the datum; `tcp` moves it)" : " (`tcp`)") << "\n";
   if (inst.has_part) {
     os << "- part: mass " << text::Significant(inst.part.mass, 6) << " kg (weight "
        << text::Fixed(inst.part.mass * inst.g, 1) << " N at g = " << text::Shortest(inst.g)
