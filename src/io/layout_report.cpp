@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <sstream>
 #include <tuple>
@@ -224,7 +223,8 @@ void Forces(const Instance& inst, const LayoutRun& run, const CaseResult* r,
      << ". Per cup: the vacuum's pull on the part F_V = vl p_atm A, the lip's reaction k \\int p "
         "dl that pushes the part back, and their difference, the cup's hold: the normal force "
         "with which the cup holds the part towards the gripper and which its mount carries. "
-        "Over all cups the holds balance the load's normal component: sum = -Fz = "
+        "A negative hold pushes the part away (the mount is pressed). Over all cups the holds "
+        "balance the load's normal component: sum = -Fz = "
      << text::Fixed(-r->wrench.force.z(), 1) << " N.\n\n"
      << "| cup | vacuum pull F_V (N) | lip reaction (N) | hold (N) | share of the hold | lowest "
         "lip pressure (N/m) |\n"
@@ -363,16 +363,17 @@ void LoadCases(const LayoutRun& run, const std::vector<CaseResult>& results,
                std::ostringstream& os) {
   os << "## Load cases\n\n"
      << "At the operating level; Fz is the load's normal component (negative: it pulls the part "
-        "off), the largest hold the most any one cup carries.\n\n"
+        "off), the largest hold the one of largest size on any cup (negative: that cup pushes "
+        "the part away and its mount is pressed).\n\n"
      << "| case | Fz (N) | vl_min | f_min | slip | vacuum needed | largest hold (N) | holds |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& r : results) {
     std::string largest = "-";
-    double most = -std::numeric_limits<double>::infinity();
+    double most = -1.0;
     for (std::size_t i = 0; i < r.cups.size() && i < run.cups.size(); ++i) {
       const double h = r.cups[i].vacuum_force - r.cups[i].line_load;
-      if (h > most) {
-        most = h;
+      if (std::abs(h) > most) {
+        most = std::abs(h);
         largest = text::Fixed(h, 1) + " (" + run.cups[i].name + ")";
       }
     }
