@@ -95,9 +95,12 @@ holdfast_layer(io
   io/layout_dxf.cpp
   io/layout_step.cpp
   io/catalog.cpp
+  io/cup_hardware.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp
   io/result_json.cpp
   io/report_table.cpp
+  io/report_words.cpp
+  io/layout_report.cpp
   io/plot.cpp
   io/gripper_picture.cpp
   io/sweep_output.cpp

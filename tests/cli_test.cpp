@@ -641,8 +641,10 @@ TEST_F(CliTest, CatalogueWarningsReachStderr) {
   // 44 mm cups in a catalogue that forgot "units": 44 m, over kPlausibleCupMax (1 m).
   const std::string file =
       dir.Write("cups.json",
-                R"({"cups": [{"id": "a", "shape": "circle", "diameter": 44, "outer_diameter": 50},
-                               {"id": "b", "shape": "circle", "diameter": 30}]})");
+                R"({"cups": [{"id": "a", "shape": "circle", "diameter": 44, "outer_diameter": 50,
+                                "part_number": "A-1", "height": 0.03},
+                               {"id": "b", "shape": "circle", "diameter": 30,
+                                "part_number": "B-1", "height": 0.03}]})");
   const RunResult r = RunHoldfast({"catalog", "--file", file});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out, "");

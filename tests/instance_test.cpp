@@ -248,7 +248,7 @@ TEST(InstanceTest, UnknownFieldsAreErrorsNamingTheClosestField) {
   // path, with the valid key one edit away (a letter dropped, added, changed or two swapped;
   // case ignored), or the valid keys when none is that close.
   ExpectInputError(Minimal(R"("colour": "red")"), "colour",
-                   "unknown field (valid here: name, description, units, environment, part");
+                   "unknown field (valid here: name, description, units, environment, tcp, part");
   ExpectInputError(Minimal(R"("optimize": {"anything": [1, 2]})"), "optimize.anything",
                    "unknown field (valid here: cup, count");
   ExpectInputError(
@@ -394,7 +394,8 @@ TEST(InstanceTest, ImplausibleMassWarns) {
 TEST(InstanceTest, CatalogueWarningsAndErrorsReachTheInstance) {
   TempDir dir;
   // A catalogue cup with a misspelt key: an error naming the catalogue, the cup and the key.
-  dir.Write("typo.json", R"({"cups": [{"id": "a", "shape": "circle", "diametre": 50}],
+  dir.Write("typo.json", R"({"cups": [{"id": "a", "shape": "circle", "diametre": 50,
+                                        "part_number": "A-1", "height": 30}],
                              "units": {"length": "mm"}})");
   const auto inst_typo = dir.Write("i.json", R"({"catalog": "typo.json"})");
   try {
@@ -406,7 +407,8 @@ TEST(InstanceTest, CatalogueWarningsAndErrorsReachTheInstance) {
     EXPECT_EQ(e.problem(), "unknown field (did you mean 'diameter'?)");
   }
   // A catalogue cup of 50 m (in a catalogue without units): its warning is the instance's.
-  dir.Write("big.json", R"({"cups": [{"id": "a", "shape": "circle", "diameter": 50}]})");
+  dir.Write("big.json", R"({"cups": [{"id": "a", "shape": "circle", "diameter": 50,
+                                       "part_number": "A-1", "height": 0.03}]})");
   const Instance inst = LoadInstance(dir.Write("j.json", R"({"catalog": "big.json",
       "vacuum": {"level": 0.6}})"));
   ASSERT_EQ(inst.warnings.size(), 1u);

@@ -16,6 +16,16 @@
 
 namespace holdfast {
 
+/// What to order for a cup and how tall it stands: hardware data carried beside the cups (the
+/// io layer reads it from the catalogue entry or the instance cup; the model never uses it).
+struct CupHardware {
+  std::string vendor;       ///< "" when not given
+  std::string part_number;  ///< "" when not given
+  /// Cup height above the part's face (face to the cup's mounting face, fitting included), m;
+  /// 0 when not given (io/cup_hardware.h then estimates it).
+  double height = 0.0;
+};
+
 /// Everything `analyze`, `sweep` and `optimize` need, in SI units (lengths converted from the
 /// file's `units.length`, angles in radians).
 struct DesignSpec {
@@ -38,7 +48,10 @@ struct DesignSpec {
   /// part.thickness, m, when the file gives it (with the material or alone, beside mass and
   /// com): the part's slab in layout.step. Unset: not given.
   std::optional<double> part_thickness;
-  std::vector<Cup> cups;             ///< placed in the gripper frame
+  std::vector<Cup> cups;                  ///< placed in the gripper frame
+  std::vector<CupHardware> cup_hardware;  ///< per cup of `cups`, in the same order
+  /// "tcp": the tool centre point in the gripper frame, m (default the frame's origin O).
+  Eigen::Vector3d tcp = Eigen::Vector3d::Zero();
   HoldCriteria hold;                 ///< vacuum.level, part.friction, safety factors
   std::optional<double> vacuum_max;  ///< vacuum.max, the generator's best level
   std::vector<LoadCase> loads;       ///< every load case, sweeps expanded, in file order
@@ -52,6 +65,7 @@ struct DesignSpec {
     std::optional<Cup> cup;  ///< optimize.cup: an instance cup (catalogue or geometry)
     /// optimize.cup as an array: the cup types to choose from (one type: {cup}).
     std::vector<Cup> types;
+    std::vector<CupHardware> type_hardware;  ///< per type of `types`, in the same order
     int count = 4;  ///< optimize.count, cups to place (the range's low end)
     /// optimize.count as "MIN..MAX" or [MIN, MAX]: the most cups tried (count when fixed).
     int count_max = 4;
