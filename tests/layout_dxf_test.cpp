@@ -470,7 +470,27 @@ TEST_F(LayoutDxfTest, TheOptimizedLayoutOfABundledInstanceIsCleanAndReadsBack) {
   ASSERT_FALSE(a.is_null());
   EXPECT_TRUE(a["errors"].empty()) << a["errors"].dump();
   EXPECT_TRUE(a["fixes"].empty()) << a["fixes"].dump();
-  EXPECT_FALSE(a["inserts"].empty());
+  // Each cup's block names its catalogue type and that entry's part number (cups.json, read
+  // here with nlohmann), and its position from the datum is layout.json's centre.
+  std::ifstream catalogue(holdfast_test::kSourceDir / "instances/catalog/cups.json");
+  std::map<std::string, std::string> part_numbers;
+  const json catalogue_doc = json::parse(catalogue);
+  for (const json& e : catalogue_doc["cups"]) {
+    part_numbers[e["id"].get<std::string>()] = e["part_number"].get<std::string>();
+  }
+  std::ifstream layout_file(out / "layout.json");
+  const json layout = json::parse(layout_file);
+  ASSERT_EQ(a["inserts"].size(), layout["cups"].size());
+  for (std::size_t i = 0; i < layout["cups"].size(); ++i) {
+    const json& cup = layout["cups"][i];
+    const json& at = a["inserts"][i]["attribs"];
+    ASSERT_TRUE(cup.contains("catalog"));
+    EXPECT_EQ(at["TYPE"]["text"], cup["catalog"]);
+    EXPECT_EQ(at["PART_NO"]["text"], part_numbers.at(cup["catalog"].get<std::string>()));
+    EXPECT_EQ(at["NAME"]["text"], cup["name"]);
+    // layout.json is in the instance's mm.
+    EXPECT_LT((At(a["inserts"][i]["insert"]) - At(cup["center"])).norm(), 1e-9);
+  }
   const DxfFace back = ReadDxfFace(out / "layout.dxf");
   EXPECT_TRUE(back.warnings.empty()) << back.warnings.front();
   EXPECT_TRUE(back.layout_layers);
