@@ -377,9 +377,13 @@ bool FitArcs(const Curve& curve, double t0, double t1, double tol, int depth,
     const double a1 = std::atan2(b.y() - c.y(), b.x() - c.x());
     double sweep = a1 - a0;
     if (cross > 0) {
-      while (sweep <= 0) sweep += 2 * kPi;
+      while (sweep <= 0) {
+        sweep += 2 * kPi;
+      }
     } else {
-      while (sweep >= 0) sweep -= 2 * kPi;
+      while (sweep >= 0) {
+        sweep -= 2 * kPi;
+      }
     }
     prim.bulge = std::tan(sweep / 4.0);
     fits = fits && std::abs(sweep) <= kPi;  // no more than a half turn per piece
@@ -394,26 +398,26 @@ bool FitArcs(const Curve& curve, double t0, double t1, double tol, int depth,
 
 // A point of a NURBS curve by de Boor's algorithm in homogeneous coordinates: degree p, knots
 // U (non-decreasing, n + p + 1 of them), control points P with weights w (n of them).
-Vec DeBoor(int p, const std::vector<double>& U, const std::vector<Eigen::Vector3d>& Pw, double t) {
-  const int n = static_cast<int>(Pw.size());
-  int k = p;  // the span: U[k] <= t < U[k + 1], within [U[p], U[n]]
-  while (k < n - 1 && t >= U[static_cast<std::size_t>(k + 1)]) {
+Vec DeBoor(std::size_t p, const std::vector<double>& U, const std::vector<Eigen::Vector3d>& Pw,
+           double t) {
+  const std::size_t n = Pw.size();
+  std::size_t k = p;  // the span: U[k] <= t < U[k + 1], within [U[p], U[n]]
+  while (k + 1 < n && t >= U[k + 1]) {
     ++k;
   }
-  std::vector<Eigen::Vector3d> d(static_cast<std::size_t>(p + 1));
-  for (int j = 0; j <= p; ++j) {
-    d[static_cast<std::size_t>(j)] = Pw[static_cast<std::size_t>(j + k - p)];
+  std::vector<Eigen::Vector3d> d(p + 1);
+  for (std::size_t j = 0; j <= p; ++j) {
+    d[j] = Pw[j + k - p];
   }
-  for (int r = 1; r <= p; ++r) {
-    for (int j = p; j >= r; --j) {
-      const double lo = U[static_cast<std::size_t>(j + k - p)];
-      const double hi = U[static_cast<std::size_t>(j + 1 + k - r)];
+  for (std::size_t r = 1; r <= p; ++r) {
+    for (std::size_t j = p; j >= r; --j) {
+      const double lo = U[j + k - p];
+      const double hi = U[j + 1 + k - r];
       const double alpha = hi > lo ? (t - lo) / (hi - lo) : 0.0;
-      d[static_cast<std::size_t>(j)] = (1.0 - alpha) * d[static_cast<std::size_t>(j - 1)] +
-                                       alpha * d[static_cast<std::size_t>(j)];
+      d[j] = (1.0 - alpha) * d[j - 1] + alpha * d[j];
     }
   }
-  const Eigen::Vector3d& h = d[static_cast<std::size_t>(p)];
+  const Eigen::Vector3d& h = d[p];
   return {h.x() / h.z(), h.y() / h.z()};
 }
 
@@ -686,7 +690,7 @@ class Collector : public DL_CreationAdapter {
       return;
     }
     spline_ = false;
-    const int p = spline_degree_;
+    const int p = spline_degree_;  // checked to be 1 to 10 below
     const std::size_t n = control_.size();
     if (n == 0 && fit_points_ > 0) {
       ++rejected["SPLINE by fit points only"];
@@ -715,7 +719,9 @@ class Collector : public DL_CreationAdapter {
     Chain ch;
     ch.kind = "SPLINE";
     ch.layer = spline_layer_;
-    const auto curve = [&](double t) { return DeBoor(p, knots_, control_, t); };
+    const auto curve = [&](double t) {
+      return DeBoor(static_cast<std::size_t>(p), knots_, control_, t);
+    };
     // Span by span: the curve is a rational polynomial on each.
     for (std::size_t k = static_cast<std::size_t>(p); k < n; ++k) {
       if (knots_[k + 1] > knots_[k] &&
