@@ -338,19 +338,19 @@ void ExpectOptimizeWritesStep(const fs::path& instance, const fs::path& out, dou
 
 TEST_F(LayoutStepTest, OptimizeWritesLayoutStepThatReadsBack) {
   SKIP_WITHOUT_GMSH();
-  // plate_with_holes gives mass and com, no thickness: the part is 1 mm thick.
-  ExpectOptimizeWritesStep(kSourceDir / "instances/plate_with_holes.json", dir_ / "plate", 0.001);
+  // plate_with_holes gives part.thickness = 3 (mm, the file's unit) beside its mass and com.
+  ExpectOptimizeWritesStep(kSourceDir / "instances/plate_with_holes.json", dir_ / "plate", 0.003);
 }
 
-TEST_F(LayoutStepTest, PartThicknessAloneSetsTheSlab) {
+TEST_F(LayoutStepTest, WithoutAThicknessThePartIsOneMillimetre) {
   SKIP_WITHOUT_GMSH();
-  // The same plate with part.thickness = 3 (mm, the file's unit) beside its mass and com.
+  // The same plate without part.thickness: the slab is LayoutStepOptions' 1 mm.
   std::ifstream in(kSourceDir / "instances/plate_with_holes.json");
   json plate = json::parse(in);
-  plate["part"]["thickness"] = 3;
-  const fs::path instance = dir_ / "plate_3mm.json";
+  plate["part"].erase("thickness");
+  const fs::path instance = dir_ / "plate_no_thickness.json";
   std::ofstream(instance) << plate.dump(2);
-  ExpectOptimizeWritesStep(instance, dir_ / "plate_3mm", 0.003);
+  ExpectOptimizeWritesStep(instance, dir_ / "plate_1mm", 0.001);
 }
 
 }  // namespace
