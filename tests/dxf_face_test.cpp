@@ -225,7 +225,7 @@ TEST(DxfFaceTest, EachBadDrawingGivesOneLine) {
   ExpectError("unsupported_only.dxf", "has no supported entities: found 1 POINT, 1 TEXT");
   ExpectError("spline.dxf", "loop of 1 entity starting at (0, 0) is not closed: gap 30 mm");
   ExpectError("no_entities.dxf", "has no entities");
-  ExpectError("insert_bomb.dxf", "places more than 1000000 blocks");
+  ExpectError("insert_bomb.dxf", "places more than 100000 blocks");
   ExpectError("insert_self.dxf", "has blocks inserted more than 16 deep (does block 'LOOP'");
   ExpectError("insert_undefined.dxf", "has an INSERT of block 'NOWHERE', which is not defined");
   ExpectError("garbage.dxf", "is not a DXF file");

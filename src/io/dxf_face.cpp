@@ -24,10 +24,11 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 constexpr double kPi = std::numbers::pi;
-constexpr double kDefaultScale = 0.001;         // m per drawing unit: millimetres
-constexpr std::size_t kMaxArcSteps = 100000;    // per arc
-constexpr std::size_t kMaxVertices = 10000000;  // per face: beyond it the face is unusable
-constexpr std::size_t kMaxInserts = 1000000;    // blocks placed, nesting and arrays included
+constexpr double kDefaultScale = 0.001;              // m per drawing unit: millimetres
+constexpr std::size_t kMaxArcSteps = 100000;         // per arc
+constexpr std::size_t kMaxVertices = 10000000;       // per face: beyond it the face is unusable
+constexpr std::size_t kMaxInserts = 100000;          // blocks placed, nesting and arrays included
+constexpr std::size_t kMaxInsertedCurves = 1000000;  // curves, once the blocks are expanded
 
 std::string At(const Vec& p) {
   std::string s(1, '(');  // appended, not "(" + ...: GCC 12 warns falsely (-Wrestrict) on that
@@ -822,8 +823,9 @@ void Expand(const std::map<std::string, Space>& blocks, const Space& space,
         c.layer = layer;
       }
       to->push_back(std::move(c));
-      if (to->size() > kMaxVertices) {
-        Fail(source, "inserts more than " + std::to_string(kMaxVertices) + " curves");
+      if (to->size() > kMaxInsertedCurves) {
+        Fail(source, "draws more than " + std::to_string(kMaxInsertedCurves) +
+                         " curves with its blocks expanded");
       }
     }
   };

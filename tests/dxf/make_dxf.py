@@ -204,7 +204,7 @@ write("inserted_plate_mirrored.dxf", header(4) + blocks(
 ) + entities(insert("PLATE", (100, 50), -2.0, 2.0, 30.0)))
 
 # Arrays of arrays: 100 x 100 copies of a block of 100 x 100 copies of a small circle, 1e8
-# blocks placed, beyond the reader's budget of 1e6.
+# blocks placed, beyond the reader's budget of 1e5.
 write("insert_bomb.dxf", header(4) + blocks(
     ("DOT", (0, 0), [circle((0, 0), 0.1)]),
     ("ROW", (0, 0), [insert("DOT", (0, 0), array=(100, 100, 1, 1))]),
