@@ -398,6 +398,7 @@ TEST_F(BatchTest, InstanceContradictingTheDefaultsWins) {
   plate["part"]["friction"] = 0.3;    // the defaults say 0.5
   plate["optimize"].erase("margin");  // from the defaults: 0.005 m, i.e. 5 in this mm file
   plate.erase("loads");               // from the defaults
+  plate["part"].erase("thickness");   // mass and com only: the defaults' material is unused
   Write(tmp_ / "parts" / "plate.json", plate.dump(2));
   const fs::path out = tmp_ / "out";
   const RunResult r = RunHoldfast({"batch", (tmp_ / "parts").string(), "--out", out.string(),
