@@ -32,7 +32,9 @@ cp tests/dxf/*.dxf "$seeds/fuzz_dxf/"
 if [ -d ../shared/parts/or-datasets ]; then
   # Five small drawings of each data set: real CAD output, without slowing every iteration.
   for d in ../shared/parts/or-datasets/*/; do
-    find "$d" -name '*.dxf' -size -32k | sort | head -n 5 |
+    # awk reads to the end (head would leave sort writing into a closed pipe: SIGPIPE, which
+    # pipefail turns into the script's failure).
+    find "$d" -name '*.dxf' -size -32k | sort | awk 'NR <= 5' |
       while read -r f; do cp "$f" "$seeds/fuzz_dxf/$(basename "$d")_$(basename "$f")"; done
   done
 fi
