@@ -114,11 +114,12 @@ target_include_directories(holdfast_io SYSTEM PRIVATE ${DXFLIB_INCLUDE_DIR})
 target_link_libraries(holdfast_io PUBLIC holdfast_optimize
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO ${DXFLIB_LIBRARY})
 # Open CASCADE (Debian libocct-*-dev, a CMake config): layout.step, in io/layout_step.cpp only.
-# The toolkits it calls; they bring the rest (TKXCAF needs TKV3d, hence Visualization).
+# The toolkits it calls; they bring the rest (the DataExchange config names the Visualization
+# and ApplicationFramework targets, so those must be found too).
 find_package(OpenCASCADE CONFIG REQUIRED COMPONENTS FoundationClasses ModelingData
              ModelingAlgorithms Visualization ApplicationFramework DataExchange)
 target_link_libraries(holdfast_io PRIVATE TKernel TKMath TKBRep TKG3d TKGeomBase TKTopAlgo TKPrim
-                      TKBO TKLCAF TKCAF TKXCAF TKXSBase TKSTEP TKXDESTEP)
+                      TKXSBase TKSTEP)
 # Its headers (the targets carry none) for that one file, as system headers.
 set_property(SOURCE io/layout_step.cpp APPEND PROPERTY COMPILE_OPTIONS
              -isystem ${OpenCASCADE_INCLUDE_DIR})

@@ -3,39 +3,52 @@
 #include "holdfast/io/layout_step.h"
 
 #include <APIHeaderSection_MakeHeader.hxx>
-#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRep_Builder.hxx>
 #include <GC_MakeArcOfCircle.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
-#include <STEPCAFControl_Writer.hxx>
+#include <STEPControl_Writer.hxx>
 #include <Standard_Failure.hxx>
+#include <StepBasic_Product.hxx>
+#include <StepBasic_ProductDefinition.hxx>
+#include <StepBasic_ProductDefinitionFormation.hxx>
+#include <StepBasic_ProductDefinitionRelationship.hxx>
 #include <StepData_Protocol.hxx>
 #include <StepData_StepModel.hxx>
 #include <StepData_StepWriter.hxx>
-#include <TCollection_ExtendedString.hxx>
+#include <StepRepr_ProductDefinitionShape.hxx>
+#include <StepRepr_PropertyDefinition.hxx>
+#include <StepShape_ContextDependentShapeRepresentation.hxx>
+#include <StepShape_ShapeDefinitionRepresentation.hxx>
 #include <TCollection_HAsciiString.hxx>
-#include <TDF_Label.hxx>
-#include <TDataStd_Name.hxx>
-#include <TDocStd_Document.hxx>
-#include <TopTools_ListOfShape.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
 #include <TopoDS_Vertex.hxx>
-#include <XCAFApp_Application.hxx>
-#include <XCAFDoc_DocumentTool.hxx>
-#include <XCAFDoc_ShapeTool.hxx>
+#include <TopoDS_Wire.hxx>
+#include <TransferBRep.hxx>
+#include <TransferBRep_ShapeMapper.hxx>
+#include <Transfer_FinderProcess.hxx>
+#include <XSControl_TransferWriter.hxx>
 #include <XSControl_WorkSession.hxx>
 #include <algorithm>
 #include <cmath>
 #include <gp_Ax2.hxx>
+#include <gp_Pln.hxx>
 #include <gp_Pnt.hxx>
 #include <gp_Vec.hxx>
 #include <mutex>
@@ -116,41 +129,93 @@ TopoDS_Wire Wire(const CurvedRing& ring, double z_m, const std::string& what) {
   return wire.Wire();
 }
 
-// The region inside a curved ring extruded from z0 to z1 (m).
-TopoDS_Shape Extrude(const CurvedRing& ring, double z0_m, double z1_m, const std::string& what) {
-  const BRepBuilderAPI_MakeFace face(Wire(ring, z0_m, what), /*OnlyPlane=*/Standard_True);
+// Signed area of a curved ring (m^2, positive counter-clockwise): the chords' shoelace sum plus
+// each arc's circular segment, r^2 (theta - sin theta) / 2 with theta = 4 atan(b) and
+// r = |q - p| / (2 sin(theta / 2)), signed like its bulge.
+double SignedArea(const CurvedRing& ring) {
+  const std::size_t n = ring.points.size();
+  double area = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = ring.points[i];
+    const Eigen::Vector2d& q = ring.points[(i + 1) % n];
+    area += 0.5 * (p.x() * q.y() - q.x() * p.y());
+    const double bulge = ring.bulges[i];
+    if (bulge != 0.0) {
+      const double theta = 4.0 * std::atan(bulge);
+      const double r = 0.5 * (q - p).norm() / std::sin(0.5 * theta);
+      area += 0.5 * r * r * (theta - std::sin(theta));
+    }
+  }
+  return area;
+}
+
+// The plane face at height z (m) inside `outer` and outside each of `holes`, its normal +z: the
+// outer wire counter-clockwise, the hole wires clockwise, whatever the rings' own orientation.
+// The holes of a validated face lie inside its outline and apart, so no Boolean cut is needed.
+TopoDS_Face PlaneFace(const CurvedRing& outer, const std::vector<CurvedRing>& holes, double z_m,
+                      const std::string& what) {
+  auto oriented = [&](const CurvedRing& ring, bool counter_clockwise, const std::string& name) {
+    const TopoDS_Wire wire = Wire(ring, z_m, name);
+    return (SignedArea(ring) > 0.0) == counter_clockwise ? wire : TopoDS::Wire(wire.Reversed());
+  };
+  BRepBuilderAPI_MakeFace face(gp_Pln(gp_Pnt(0.0, 0.0, kMm * z_m), gp_Dir(0.0, 0.0, 1.0)),
+                               oriented(outer, true, what), /*Inside=*/Standard_True);
+  for (std::size_t i = 0; i < holes.size(); ++i) {
+    face.Add(oriented(holes[i], false, what + " hole " + std::to_string(i)));
+  }
   if (!face.IsDone()) {
     throw BuildError(what + ": its outline does not bound a plane face");
   }
-  BRepPrimAPI_MakePrism prism(face.Face(), gp_Vec(0.0, 0.0, kMm * (z1_m - z0_m)));
+  return face.Face();
+}
+
+// The solid with its faces in the order the STEP writer handles fastest: fewest edges first.
+// OCCT 7.6's TopoDSToStep_MakeStepEdge builds a BRepAdaptor_Surface of the current face for
+// every edge it has not yet translated, which bounds the face's parameters over all its edges:
+// a cap of n edges translated first costs n^2 (10 s for a 1600-edge leather hide). Translated
+// through the four-edged side faces first, every edge of the caps is already known.
+TopoDS_Shape FewestEdgesFirst(const TopoDS_Shape& solid) {
+  std::vector<std::pair<int, TopoDS_Shape>> faces;
+  for (TopExp_Explorer it(solid, TopAbs_FACE); it.More(); it.Next()) {
+    TopTools_IndexedMapOfShape edges;
+    TopExp::MapShapes(it.Current(), TopAbs_EDGE, edges);
+    faces.emplace_back(edges.Extent(), it.Current());
+  }
+  std::stable_sort(faces.begin(), faces.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  BRep_Builder builder;
+  TopoDS_Shell shell;
+  builder.MakeShell(shell);
+  for (const auto& [count, face] : faces) {
+    builder.Add(shell, face);
+  }
+  shell.Closed(Standard_True);
+  TopoDS_Solid reordered;
+  builder.MakeSolid(reordered);
+  builder.Add(reordered, shell);
+  return reordered;
+}
+
+// The region inside `outer` and outside `holes` extruded from z0 to z1 (m).
+TopoDS_Shape Extrude(const CurvedRing& outer, const std::vector<CurvedRing>& holes, double z0_m,
+                     double z1_m, const std::string& what) {
+  BRepPrimAPI_MakePrism prism(PlaneFace(outer, holes, z0_m, what),
+                              gp_Vec(0.0, 0.0, kMm * (z1_m - z0_m)));
   prism.Build();
   if (!prism.IsDone()) {
     throw BuildError(what + ": cannot be extruded");
   }
-  return prism.Shape();
+  return FewestEdgesFirst(prism.Shape());
 }
 
-// The part: the outline's slab minus a taller prism of each hole (taller so that no face of a
-// tool lies in a face of the slab).
+// The part: a slab of the outline with its holes, from -thickness to 0.
 TopoDS_Shape PartSolid(const Face& face, double thickness) {
-  const TopoDS_Shape slab = Extrude(OuterCurve(face), -thickness, 0.0, "part outline");
-  if (face.holes.empty()) {
-    return slab;
-  }
-  TopTools_ListOfShape arguments, tools;
-  arguments.Append(slab);
+  std::vector<CurvedRing> holes;
+  holes.reserve(face.holes.size());
   for (std::size_t i = 0; i < face.holes.size(); ++i) {
-    tools.Append(
-        Extrude(HoleCurve(face, i), -2.0 * thickness, thickness, "part hole " + std::to_string(i)));
+    holes.push_back(HoleCurve(face, i));
   }
-  BRepAlgoAPI_Cut cut;
-  cut.SetArguments(arguments);
-  cut.SetTools(tools);
-  cut.Build();
-  if (!cut.IsDone() || cut.HasErrors()) {
-    throw BuildError("part: the holes cannot be cut out of the outline");
-  }
-  return cut.Shape();
+  return Extrude(OuterCurve(face), holes, -thickness, 0.0, "part");
 }
 
 TopoDS_Shape CupSolid(const Cup& cup, double height, const std::string& name) {
@@ -164,7 +229,7 @@ TopoDS_Shape CupSolid(const Cup& cup, double height, const std::string& name) {
     }
     return cylinder.Shape();
   }
-  return Extrude(FootprintOutline(cup.lip, cup.rim), 0.0, height, name);
+  return Extrude(FootprintOutline(cup.lip, cup.rim), {}, 0.0, height, name);
 }
 
 // The plate's outline: the envelope, else the footprints' box grown by the margin.
@@ -184,42 +249,85 @@ CurvedRing PlateOutline(const Face* face, const std::vector<Cup>& cups, double m
        box.corner(Eigen::AlignedBox2d::TopRight), box.corner(Eigen::AlignedBox2d::TopLeft)});
 }
 
-void Name(const TDF_Label& label, const std::string& name) {
-  TDataStd_Name::Set(label, TCollection_ExtendedString(name.c_str(), /*isMultiByte=*/true));
+// A product's id and name (STEP strings are ISO 8859-1 text here: the names are ASCII).
+void Name(const Handle(StepBasic_Product) & product, const std::string& name) {
+  const Handle(TCollection_HAsciiString) text = new TCollection_HAsciiString(name.c_str());
+  product->SetId(text);
+  product->SetName(text);
 }
 
-// The solids as one XCAF assembly written as STEP text.
+// The entity of type T the translation made of `shape`, or null.
+template <class T>
+Handle(T) Translated(const Handle(Transfer_FinderProcess) & finder, const TopoDS_Shape& shape) {
+  Handle(T) entity;
+  finder->FindTypedTransient(TransferBRep::ShapeMapper(finder, shape), STANDARD_TYPE(T), entity);
+  return entity;
+}
+
+// The product a shape definition representation describes, or null.
+Handle(StepBasic_Product) ProductOf(const Handle(StepShape_ShapeDefinitionRepresentation) & sdr) {
+  if (sdr.IsNull()) {
+    return {};
+  }
+  const Handle(StepRepr_PropertyDefinition) property = sdr->Definition().PropertyDefinition();
+  if (property.IsNull()) {
+    return {};
+  }
+  const Handle(StepBasic_ProductDefinition) definition = property->Definition().ProductDefinition();
+  if (definition.IsNull() || definition->Formation().IsNull()) {
+    return {};
+  }
+  return definition->Formation()->OfProduct();
+}
+
+// The solids as one STEP assembly (a compound written with write.step.assembly), each solid a
+// product of its own name, returned as STEP text. Not through XCAF's STEPCAFControl_Writer: it
+// builds the model's entity graph with its checks twice, and OCCT 7.6's edge-curve check
+// collects the whole edge loop of a face for every edge of it (n^2 on a leather hide's
+// 1600-edge caps); the names are set on the products the way STEPCAFControl_Writer::WriteNames
+// does, through the translation's finder process, which needs no graph.
 std::string StepText(const std::vector<std::pair<std::string, TopoDS_Shape>>& solids,
                      const std::string& file_name) {
-  const Handle(XCAFApp_Application) app = XCAFApp_Application::GetApplication();
-  Handle(TDocStd_Document) doc;
-  app->NewDocument("MDTV-XCAF", doc);
-  struct Close {
-    Handle(XCAFApp_Application) app;
-    Handle(TDocStd_Document) doc;
-    ~Close() { app->Close(doc); }
-  } close{app, doc};
-  const Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(doc->Main());
-  const TDF_Label assembly = shapes->NewShape();
-  Name(assembly, "holdfast layout");
+  BRep_Builder builder;
+  TopoDS_Compound assembly;
+  builder.MakeCompound(assembly);
   for (const auto& [name, solid] : solids) {
-    const TDF_Label product = shapes->AddShape(solid, /*makeAssembly=*/Standard_False);
-    Name(product, name);
-    Name(shapes->AddComponent(assembly, product, TopLoc_Location()), name);
+    builder.Add(assembly, solid);
   }
-  shapes->UpdateAssemblies();
-
-  STEPCAFControl_Writer writer;
+  STEPControl_Writer writer;
   Interface_Static::SetCVal("write.step.schema", "AP214IS");
   Interface_Static::SetCVal("write.step.unit", "MM");
-  writer.SetNameMode(Standard_True);
-  if (!writer.Transfer(doc, STEPControl_AsIs)) {
+  Interface_Static::SetIVal("write.step.assembly", 1);
+  if (writer.Transfer(assembly, STEPControl_AsIs, /*compgraph=*/Standard_False) !=
+      IFSelect_RetDone) {
     throw BuildError("the assembly cannot be translated to STEP");
   }
+  const Handle(Transfer_FinderProcess) finder = writer.WS()->TransferWriter()->FinderProcess();
+  auto name = [&](const TopoDS_Shape& shape, const std::string& text) {
+    const Handle(StepBasic_Product) product =
+        ProductOf(Translated<StepShape_ShapeDefinitionRepresentation>(finder, shape));
+    if (product.IsNull()) {
+      throw BuildError("no STEP product for '" + text + "' after the translation");
+    }
+    Name(product, text);
+    // The occurrence of the product in the assembly carries the name too.
+    const auto usage = Translated<StepShape_ContextDependentShapeRepresentation>(finder, shape);
+    if (!usage.IsNull() && !usage->RepresentedProductRelation().IsNull()) {
+      const Handle(StepBasic_ProductDefinitionRelationship) occurrence =
+          usage->RepresentedProductRelation()->Definition().ProductDefinitionRelationship();
+      if (!occurrence.IsNull()) {
+        occurrence->SetName(new TCollection_HAsciiString(text.c_str()));
+      }
+    }
+  };
+  name(assembly, "holdfast layout");
+  for (const auto& [text, solid] : solids) {
+    name(solid, text);
+  }
   // What STEPControl_Writer::Write does, into a string instead of a file of its own naming.
-  const Handle(StepData_StepModel) model = writer.ChangeWriter().Model();
+  const Handle(StepData_StepModel) model = writer.Model();
   const Handle(StepData_Protocol) protocol =
-      Handle(StepData_Protocol)::DownCast(writer.ChangeWriter().WS()->Protocol());
+      Handle(StepData_Protocol)::DownCast(writer.WS()->Protocol());
   if (model.IsNull() || protocol.IsNull()) {
     throw BuildError("no STEP model after the translation");
   }
@@ -235,8 +343,8 @@ std::string StepText(const std::vector<std::pair<std::string, TopoDS_Shape>>& so
   return text.str();
 }
 
-// OCCT's STEP translation keeps its settings in process-wide statics (Interface_Static) and
-// its XCAF application is a singleton: one layout at a time (batch writes parts in parallel).
+// OCCT's STEP translation keeps its settings in process-wide statics (Interface_Static): one
+// layout at a time (batch writes parts in parallel).
 std::mutex& OcctMutex() {
   static std::mutex mutex;
   return mutex;
@@ -283,7 +391,6 @@ void WriteLayoutStep(const std::filesystem::path& file, const Face* face,
   }
   std::string bytes;
   try {
-    const std::lock_guard<std::mutex> lock(OcctMutex());
     // OCCT reports each translation on stdout through its default messenger; holdfast's
     // stdout is its own (tables, --json), so the messenger prints nothing.
     static const bool silenced = [] {
@@ -302,9 +409,11 @@ void WriteLayoutStep(const std::filesystem::path& file, const Face* face,
     }
     if (!cups.empty()) {
       solids.emplace_back("gripper plate",
-                          Extrude(PlateOutline(face, cups, options.plate_margin), top,
+                          Extrude(PlateOutline(face, cups, options.plate_margin), {}, top,
                                   top + options.plate_thickness, "gripper plate"));
     }
+    // Building the solids touches no shared state; the translation does (OcctMutex).
+    const std::lock_guard<std::mutex> lock(OcctMutex());
     bytes = StepText(solids, file.filename().string());
   } catch (const BuildError& e) {
     throw std::runtime_error("cannot write '" + file.string() + "': " + e.what());
