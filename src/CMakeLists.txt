@@ -55,6 +55,7 @@ holdfast_layer(model
   model/friction_solve.cpp
   model/friction_convex.cpp
   model/evaluate.cpp
+  model/cup_loss.cpp
   model/vacuum_needed.cpp
   model/sizing_rule.cpp
   model/pressure_fence.cpp)

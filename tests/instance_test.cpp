@@ -215,6 +215,8 @@ TEST(InstanceTest, PoseWithAccelerationAndVectorAxis) {
   const Instance inst = ParseInstance(Minimal(R"("safety": {"detach": 1.5, "slip": 2})"), "t.json");
   EXPECT_DOUBLE_EQ(inst.hold.safety_detach, 1.5);
   EXPECT_DOUBLE_EQ(inst.hold.safety_slip, 2.0);
+  EXPECT_EQ(inst.hold.redundancy, 0);
+  EXPECT_EQ(ParseInstance(Minimal(R"("safety": {"redundancy": 1})"), "t.json").hold.redundancy, 1);
   const Instance lift = ParseInstance(
       R"({"part": {"mass": 2, "com": [0, 0, 0]}, "environment": {"g": 10},
           "loads": [{"name": "lift", "pose": {"axis": "x", "angle_deg": 0},
@@ -623,6 +625,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"max range", R"({"vacuum": {"level": 0.5, "max": -0.1}})", "vacuum.max",
                 "must be in [0, 1]"},
         BadCase{"safety", R"({"safety": {"slip": 0.5}})", "safety.slip", ">= 1 (got 0.5)"},
+        BadCase{"redundancy 2", R"({"safety": {"redundancy": 2}})", "safety.redundancy",
+                "in [0, 1]"},
+        BadCase{"redundancy half", R"({"safety": {"redundancy": 0.5}})", "safety.redundancy",
+                "must be 0 (every cup needed) or 1 (any one cup may be lost), got 0.5"},
+        BadCase{"redundancy text", R"({"safety": {"redundancy": "one"}})", "safety.redundancy",
+                "expected a number"},
         BadCase{"loads type", R"({"loads": 3})", "loads", "expected an array, got number"},
         BadCase{"load type unknown", Loads(R"({"spline": []})"), "loads[1]", "unknown load type"},
         BadCase{"load two types",

@@ -50,8 +50,22 @@ double MaxRelativeJacobianError(const LayoutProblem& p, const Eigen::VectorXd& x
 }
 
 // The layout of MixedCentres with epigraph t, checked row by row.
-void CheckJacobian(LayoutObjective objective, double t) {
-  const LayoutProblem p(MixedShapes(objective));
+// MixedShapes with a lost cup allowed (hold.redundancy 1), its loads at 40 % and the operating
+// level 0.9, so that three cups of the four still hold every case (slip needs the lips on).
+LayoutProblemData LostCupShapes(LayoutObjective objective) {
+  LayoutProblemData d = MixedShapes(objective);
+  d.hold.redundancy = 1;
+  d.hold.vacuum_level = 0.9;
+  for (LoadCase& load : d.loads) {
+    load.wrench.force *= 0.4;
+    load.wrench.torque *= 0.4;
+  }
+  return d;
+}
+
+void CheckJacobian(const LayoutProblemData& data, double t) {
+  const LayoutProblem p(data);
+  const LayoutObjective objective = data.objective;
   Eigen::VectorXd x(9);
   x << MixedCentres(), t;
   const double e = MaxRelativeJacobianError(p, x);
@@ -60,15 +74,15 @@ void CheckJacobian(LayoutObjective objective, double t) {
 }
 
 TEST(LayoutProblem, DetachJacobianMatchesFiniteDifferences) {
-  CheckJacobian(LayoutObjective::kDetach, 0.4);
+  CheckJacobian(MixedShapes(LayoutObjective::kDetach), 0.4);
 }
 // t is the friction bound here; the pressure rows sit at the operating level 0.6.
 TEST(LayoutProblem, SlipJacobianMatchesFiniteDifferences) {
-  CheckJacobian(LayoutObjective::kSlip, 0.3);
+  CheckJacobian(MixedShapes(LayoutObjective::kSlip), 0.3);
 }
 // Pressure rows at 0.7 / S_detach, slip rows at 0.7, both depending on t.
 TEST(LayoutProblem, HoldJacobianMatchesFiniteDifferences) {
-  CheckJacobian(LayoutObjective::kHold, 0.7);
+  CheckJacobian(MixedShapes(LayoutObjective::kHold), 0.7);
 }
 
 // At a fixed layout the NLP's value is the smallest t with every model row >= 0 (the rows rise
@@ -77,8 +91,9 @@ TEST(LayoutProblem, HoldJacobianMatchesFiniteDifferences) {
 // a different route from the rows. At that t the smallest row must be zero to the solvers'
 // tolerances (1e-8: VacuumAgainstSlip stops at 1e-10 in 1/f, the circle form is lowered by
 // 1e-9 at most) and every row non-negative; a t 1e-6 lower must violate a row.
-void ExpectRowsTightAtModelObjective(LayoutObjective objective) {
-  const LayoutProblem p(MixedShapes(objective));
+void ExpectRowsTightAtModelObjective(const LayoutProblemData& data) {
+  const LayoutProblem p(data);
+  const LayoutObjective objective = data.objective;
   const Eigen::VectorXd c = MixedCentres();
   const LayoutValue v = p.EvaluateLayout(c);
   ASSERT_TRUE(v.solved);
@@ -101,13 +116,37 @@ void ExpectRowsTightAtModelObjective(LayoutObjective objective) {
 }
 
 TEST(LayoutProblem, DetachRowsTightAtWorstVacuumLevel) {
-  ExpectRowsTightAtModelObjective(LayoutObjective::kDetach);
+  ExpectRowsTightAtModelObjective(MixedShapes(LayoutObjective::kDetach));
 }
 TEST(LayoutProblem, SlipRowsTightAtWorstFriction) {
-  ExpectRowsTightAtModelObjective(LayoutObjective::kSlip);
+  ExpectRowsTightAtModelObjective(MixedShapes(LayoutObjective::kSlip));
 }
+// With a lost cup (hold.redundancy 1) the rows repeat for each cup lost, on the cups left:
+// the same finite-difference reference, and the same tightness against the direct model, now
+// the worst of the full gripper and the four grippers of three cups built and evaluated anew.
+TEST(LayoutProblem, LostCupJacobianMatchesFiniteDifferences) {
+  CheckJacobian(LostCupShapes(LayoutObjective::kDetach), 0.5);
+  CheckJacobian(LostCupShapes(LayoutObjective::kSlip), 0.5);
+  CheckJacobian(LostCupShapes(LayoutObjective::kHold), 0.6);
+}
+TEST(LayoutProblem, LostCupRowsTightAtTheWorstLoss) {
+  for (const LayoutObjective o :
+       {LayoutObjective::kDetach, LayoutObjective::kSlip, LayoutObjective::kHold}) {
+    const LayoutProblemData data = LostCupShapes(o);
+    ExpectRowsTightAtModelObjective(data);
+    const LayoutValue v = LayoutProblem(data).EvaluateLayout(MixedCentres());
+    // A loss needs more than the full gripper here, so the loss rows are the tight ones.
+    LayoutProblemData all = data;
+    all.hold.redundancy = 0;
+    EXPECT_GE(v.lost_cup, 0) << ToString(o);
+    EXPECT_EQ(v.objective, v.lost_objective) << ToString(o);
+    EXPECT_GT(v.lost_objective, LayoutProblem(all).EvaluateLayout(MixedCentres()).objective)
+        << ToString(o);
+  }
+}
+
 TEST(LayoutProblem, HoldRowsTightAtRequiredVacuum) {
-  ExpectRowsTightAtModelObjective(LayoutObjective::kHold);
+  ExpectRowsTightAtModelObjective(MixedShapes(LayoutObjective::kHold));
   // Slip governs there, so the slip rows are the tight ones.
   const LayoutProblem p(MixedShapes(LayoutObjective::kHold));
   const LayoutValue v = p.EvaluateLayout(MixedCentres());

@@ -148,12 +148,21 @@ class InstanceReader {
 
   void ReadSafety(const Json& v) {
     const Json& s = reader_.Object(v, "safety");
-    reader_.RejectUnknown(s, "safety", {"detach", "slip"});
+    reader_.RejectUnknown(s, "safety", {"detach", "slip", "redundancy"});
     if (const Json* d = Find(s, "detach")) {
       spec_.hold.safety_detach = reader_.AtLeast(*d, "safety.detach", 1.0, kMaxFactor);
     }
     if (const Json* d = Find(s, "slip")) {
       spec_.hold.safety_slip = reader_.AtLeast(*d, "safety.slip", 1.0, kMaxFactor);
+    }
+    if (const Json* d = Find(s, "redundancy")) {
+      const double n = reader_.InRange(*d, "safety.redundancy", 0.0, 1.0);
+      if (n != 0.0 && n != 1.0) {
+        reader_.Fail(
+            "safety.redundancy",
+            "must be 0 (every cup needed) or 1 (any one cup may be lost), got " + Compact(n));
+      }
+      spec_.hold.redundancy = static_cast<int>(n);
     }
   }
 

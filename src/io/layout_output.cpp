@@ -10,6 +10,7 @@
 #include "holdfast/io/gripper_picture.h"
 #include "holdfast/io/layout_dxf.h"
 #include "holdfast/io/layout_step.h"
+#include "holdfast/io/result_json.h"
 #include "io/atomic_file.h"
 #include "io/input_file.h"
 #include "io/layout_report.h"
@@ -58,7 +59,8 @@ void WriteStep(const fs::path& file, const Instance& inst, const std::vector<Cup
   WriteLayoutStep(file, inst.face ? &*inst.face : nullptr, cups, heights, options);
 }
 
-std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
+std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type,
+                       const std::vector<LossResult>* losses) {
   Json doc = Json::parse(ReadInputFile(inst.source));
   const Json& given = doc["optimize"]["cup"];
   const Json cup = given.is_array() ? given.at(type) : given;
@@ -77,6 +79,9 @@ std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
   }
   doc["cups"] = cups;
   doc["search"] = SearchJson(run);
+  if (losses) {
+    doc["search"]["lost_cup"] = Json::parse(LossesToJson(*losses));
+  }
   return doc.dump(2) + "\n";
 }
 
@@ -84,7 +89,8 @@ std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type) {
 
 std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& run,
                                          const std::vector<CaseResult>& results,
-                                         const fs::path& out_dir, const LayoutDesign* design) {
+                                         const fs::path& out_dir, const LayoutDesign* design,
+                                         const std::vector<LossResult>* losses) {
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec || !fs::is_directory(out_dir)) {
@@ -93,8 +99,9 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
   }
   std::vector<fs::path> written;
   if (!run.cups.empty()) {
-    WriteFileAtomically(out_dir / "layout.json",
-                        LayoutJson(inst, run, design && design->best() ? design->best()->type : 0));
+    WriteFileAtomically(
+        out_dir / "layout.json",
+        LayoutJson(inst, run, design && design->best() ? design->best()->type : 0, losses));
     written.push_back(out_dir / "layout.json");
     LayoutDrawing drawing;
     drawing.face = inst.face ? &*inst.face : nullptr;
@@ -135,7 +142,8 @@ std::vector<fs::path> WriteLayoutOutputs(const Instance& inst, const LayoutRun& 
       }
     }
   }
-  WriteFileAtomically(out_dir / "report.md", detail::LayoutReport(inst, run, results, design));
+  WriteFileAtomically(out_dir / "report.md",
+                      detail::LayoutReport(inst, run, results, design, losses));
   written.push_back(out_dir / "report.md");
   return written;
 }

@@ -59,19 +59,25 @@ const CaseResult* Find(const std::vector<CaseResult>& results, const std::string
 }
 
 void Verdict(const Instance& inst, const LayoutRun& run, const std::vector<CaseResult>& results,
-             std::ostringstream& os) {
+             const std::vector<LossResult>* losses, std::ostringstream& os) {
   os << "# Cup layout: " << inst.name << "\n\n";
+  const std::string lost = losses ? LossReason(*losses, inst.hold, inst.vacuum_max) : "";
   if (!run.ok()) {
     os << "**No layout**: " << run.message << ".\n\n";
   } else if (const std::string why = DoesNotHoldReason(results, inst.hold, inst.vacuum_max);
              !why.empty()) {
     os << "**Does not hold**: " << why << ".\n\n";
+  } else if (!lost.empty()) {
+    os << "**Does not hold** with every one cup lost: " << lost << ".\n\n";
+  } else if (losses) {
+    os << "**Holds** in every load case, with any one cup lost too.\n\n";
   } else {
     os << "**Holds** in every load case.\n\n";
   }
   if (run.ok()) {
     os << "Objective `" << ToString(run.objective)
-       << "`: " << text::Significant(run.value.objective, 6) << " (" << run.message << ").\n\n";
+       << "`: " << text::Significant(run.value.objective, 6) << " (" << run.message
+       << (losses ? "; the worst of the full gripper and each cup lost" : "") << ").\n\n";
   }
 }
 
@@ -385,14 +391,47 @@ void LoadCases(const LayoutRun& run, const std::vector<CaseResult>& results,
   }
 }
 
+// Each cup lost in turn: the vacuum the others then need and whether they hold.
+void Losses(const Instance& inst, const std::vector<LossResult>* losses, std::ostringstream& os) {
+  if (losses == nullptr || losses->empty()) {
+    return;
+  }
+  os << "## With one cup lost\n\n"
+     << "safety.redundancy 1: every load case must also hold with any one cup lost (its lip "
+        "carries nothing, its vacuum is gone), at the operating level "
+     << Percent(inst.hold.vacuum_level) << ".\n\n"
+     << "| cup lost | vacuum needed | case | governs | margin (points) | holds |\n"
+     << "| --- | --- | --- | --- | --- | --- |\n";
+  for (const LossResult& l : *losses) {
+    os << "| " << l.loss.name << " | ";
+    if (l.degenerate) {
+      os << l.message << " | - | - | - | no |\n";
+      continue;
+    }
+    const bool common = l.worst.common_level();
+    os << (common ? Level(l.worst.vl_required) : std::string("no single level holds")) << " | "
+       << l.worst.vl_required_case << " | " << l.worst.governs << " | "
+       << (common ? Signed(text::Fixed(100 * (inst.hold.vacuum_level - l.worst.vl_required), 2))
+                  : std::string("-"))
+       << " | " << (l.holds() ? "yes" : "**no**") << " |\n";
+  }
+  const int worst = WorstLoss(*losses);
+  if (worst >= 0) {
+    os << "\nWorst loss: " << (*losses)[worst].loss.name << ".\n";
+  }
+  os << "\n";
+}
+
 }  // namespace
 
 std::string LayoutReport(const Instance& inst, const LayoutRun& run,
-                         const std::vector<CaseResult>& results, const LayoutDesign* design) {
+                         const std::vector<CaseResult>& results, const LayoutDesign* design,
+                         const std::vector<LossResult>* losses) {
   std::ostringstream os;
   const WorstCase w = FindWorst(results);
-  Verdict(inst, run, results, os);
+  Verdict(inst, run, results, losses, os);
   Summary(inst, run, results, w, os);
+  Losses(inst, losses, os);
   Datum(inst, os);
   Vacuum(inst, w, os);
   Tried(design, os);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "holdfast/io/instance.h"
+#include "holdfast/model/cup_loss.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/optimize/layout_design.h"
 #include "holdfast/optimize/layout_run.h"
@@ -18,8 +19,10 @@ namespace holdfast::detail {
 /// and absolute; each cup's type, part number, height and position (mm, 0.1 mm) from the datum,
 /// the centre of mass and the tool centre point; the force on each cup in the case that needs
 /// the most vacuum; the bill of materials; the cup types tried, the hand layouts, the search and
-/// the load cases. `design` as in WriteLayoutOutputs (null: one type and count).
+/// the load cases. `design` and `losses` as in WriteLayoutOutputs (null: one type and count; no
+/// lost cup asked for).
 std::string LayoutReport(const Instance& instance, const LayoutRun& run,
-                         const std::vector<CaseResult>& results, const LayoutDesign* design);
+                         const std::vector<CaseResult>& results, const LayoutDesign* design,
+                         const std::vector<LossResult>* losses = nullptr);
 
 }  // namespace holdfast::detail

@@ -138,10 +138,42 @@ void Rules(const Instance& inst, const SizingComparison& s, std::ostringstream& 
      << s.required_case << ")\n";
 }
 
+// Each cup lost in turn: what the rest needs, in which case, and whether it holds at the level.
+void Losses(const Instance& inst, const std::vector<LossResult>& losses, std::ostream& os) {
+  os << "with one cup lost (safety.redundancy 1), at vacuum level "
+     << Percent(inst.hold.vacuum_level) << " %:\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "  %-28s %9s %-16s %-8s %5s\n", "lost", "need %", "case",
+                "governs", "holds");
+  os << line;
+  for (const LossResult& l : losses) {
+    std::string need = "-", where = "-", governs = "-";
+    if (l.degenerate) {
+      governs = l.message;
+    } else if (l.worst.common_level()) {
+      need = Level(l.worst.vl_required);
+      where = l.worst.vl_required_case;
+      governs = l.worst.governs;
+    } else {
+      need = "none";
+      where = l.worst.vl_required_case;
+      governs = "no level holds every case";
+    }
+    std::snprintf(line, sizeof line, "  %-28s %9s %-16s %-8s %5s\n", l.loss.name.c_str(),
+                  need.c_str(), where.c_str(), governs.c_str(), l.holds() ? "yes" : "NO");
+    os << line;
+  }
+  const int worst = WorstLoss(losses);
+  if (worst >= 0) {
+    os << "  worst loss: " << losses[worst].loss.name << "\n";
+  }
+}
+
 }  // namespace
 
 std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& results,
-                          const SizingComparison* rules, bool every_case_cups) {
+                          const SizingComparison* rules, bool every_case_cups,
+                          const std::vector<LossResult>* losses) {
   std::ostringstream os;
   os << "instance " << inst.name << ": " << inst.cups.size() << " cup(s), vacuum level "
      << text::Fixed(100 * inst.hold.vacuum_level, 1) << " %, p_atm " << inst.p_atm << " Pa";
@@ -217,12 +249,25 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   if (rules) {
     Rules(inst, *rules, os);
   }
+  if (losses) {
+    Losses(inst, *losses, os);
+  }
   bool holds = true;
   for (const auto& r : results) {
     holds = holds && r.holds();
   }
-  os << (holds ? "the design holds in every load case\n"
-               : "the design does NOT hold in every load case\n");
+  bool holds_lost = true;
+  for (const LossResult& l : losses ? *losses : std::vector<LossResult>{}) {
+    holds_lost = holds_lost && l.holds();
+  }
+  if (!holds) {
+    os << "the design does NOT hold in every load case\n";
+  } else if (!holds_lost) {
+    os << "the design holds in every load case, but NOT with every one cup lost\n";
+  } else {
+    os << (losses ? "the design holds in every load case, with any one cup lost too\n"
+                  : "the design holds in every load case\n");
+  }
   return os.str();
 }
 

@@ -122,10 +122,35 @@ json RulesToJson(const SizingComparison& s) {
           {"model_vl_required_case", s.required_case}};
 }
 
+json LossesJson(const std::vector<LossResult>& losses) {
+  json out = json::array();
+  for (const LossResult& l : losses) {
+    const bool common = !l.degenerate && l.worst.common_level();
+    json one = {{"lost", l.loss.lost},
+                {"name", l.loss.name},
+                {"holds", l.holds()},
+                {"degenerate", l.degenerate},
+                {"vl_required", common ? Number(l.worst.vl_required) : json(nullptr)},
+                {"vl_required_case", l.degenerate ? json(nullptr) : json(l.worst.vl_required_case)},
+                {"governs", l.degenerate ? json(nullptr) : json(l.worst.governs)},
+                {"vl_upper", l.degenerate ? json(nullptr) : Number(l.worst.vl_upper)},
+                {"f_min", !l.degenerate && l.worst.f_min ? json(*l.worst.f_min) : json(nullptr)}};
+    if (l.degenerate) {
+      one["message"] = l.message;
+    }
+    out.push_back(std::move(one));
+  }
+  return out;
+}
+
 }  // namespace
 
+std::string LossesToJson(const std::vector<LossResult>& losses) {
+  return LossesJson(losses).dump();
+}
+
 std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& results,
-                           const SizingComparison* rules) {
+                           const SizingComparison* rules, const std::vector<LossResult>* losses) {
   json doc;
   doc["instance"] = inst.name;
   doc["units"] = {{"length", "m"}, {"force", "N"}, {"line_pressure", "N/m"}};
@@ -133,7 +158,9 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
   doc["vacuum_max"] = inst.vacuum_max ? json(*inst.vacuum_max) : json(nullptr);
   doc["p_atm"] = inst.p_atm;
   doc["friction"] = inst.hold.friction ? json(*inst.hold.friction) : json(nullptr);
-  doc["safety"] = {{"detach", inst.hold.safety_detach}, {"slip", inst.hold.safety_slip}};
+  doc["safety"] = {{"detach", inst.hold.safety_detach},
+                   {"slip", inst.hold.safety_slip},
+                   {"redundancy", inst.hold.redundancy}};
   json cups = json::array();
   for (const auto& c : inst.cups) {
     cups.push_back({{"name", c.name},
@@ -187,6 +214,14 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
       {"vacuum_max_upper", inst.vacuum_max ? margin_up(*inst.vacuum_max) : json(nullptr)}};
   if (rules) {
     doc["sizing_rules"] = RulesToJson(*rules);
+  }
+  if (losses) {
+    doc["lost_cup"] = LossesJson(*losses);
+    const int worst = WorstLoss(*losses);
+    doc["lost_cup_worst"] = worst < 0 ? json(nullptr) : doc["lost_cup"][worst];
+    for (const LossResult& l : *losses) {
+      holds = holds && l.holds();
+    }
   }
   doc["holds"] = holds;
   return doc.dump(2);

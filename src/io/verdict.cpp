@@ -310,4 +310,34 @@ std::string NoLayoutReason(const Face& face, const Cup& cup, const LayoutRunOpti
   return s;
 }
 
+std::string LossReason(const std::vector<LossResult>& losses, const HoldCriteria& hold,
+                       std::optional<double> vacuum_max) {
+  int failing = 0, first = -1;
+  for (std::size_t i = 0; i < losses.size(); ++i) {
+    if (!losses[i].holds()) {
+      ++failing;
+      if (first < 0) {
+        first = static_cast<int>(i);
+      }
+    }
+  }
+  if (failing == 0) {
+    return {};
+  }
+  // The loss that needs the most vacuum, when it is one that fails (it is, unless a loss
+  // holds at more vacuum than a failing one needs: then the first failing one).
+  int shown = WorstLoss(losses);
+  if (shown < 0 || losses[shown].holds()) {
+    shown = first;
+  }
+  const LossResult& l = losses[shown];
+  std::string why = "with " + l.loss.name + " lost: ";
+  why += l.degenerate ? l.message : DoesNotHoldReason(l.results, hold, vacuum_max);
+  if (failing > 1) {
+    why += " (" + std::to_string(failing) + " of the " + std::to_string(losses.size()) +
+           " cups cannot be lost)";
+  }
+  return why;
+}
+
 }  // namespace holdfast

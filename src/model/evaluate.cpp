@@ -33,6 +33,9 @@ bool HoldCriteria::IsValid(std::string* why) const {
   if (!(std::isfinite(safety_slip) && safety_slip >= 1.0)) {
     return fail("safety.slip must be a number >= 1");
   }
+  if (redundancy != 0 && redundancy != 1) {
+    return fail("safety.redundancy must be 0 or 1");
+  }
   return true;
 }
 

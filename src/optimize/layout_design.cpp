@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "holdfast/model/cup_loss.h"
 #include "text/number_text.h"
 
 namespace holdfast {
@@ -150,6 +151,15 @@ LayoutDesign DesignLayout(const Face& face, const std::vector<Cup>& types, doubl
             c.vl_required = w.vl_required;
           }
           c.vl_upper = w.vl_upper;
+          if (hold.redundancy >= 1) {
+            // Every cup lost in turn must hold at the same level too.
+            const std::vector<LossResult> losses =
+                EvaluateLosses(c.run.cups, p_atm, loads, hold, eval);
+            c.vl_required = std::max(c.vl_required, LossVacuumRequired(losses));
+            for (const LossResult& l : losses) {
+              c.vl_upper = std::min(c.vl_upper, l.worst.vl_upper);
+            }
+          }
         }
         c.holds = c.vl_required <= options.vacuum_available;
       }

@@ -180,32 +180,53 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
   p_scale_ = data_.p_atm * area / length * kmean;
   eps_ = 1e-9 * p_scale_ / l_scale_;
 
+  // The scenarios: every cup, then (safety.redundancy 1) each cup lost in turn.
+  active_.emplace_back();
+  for (int i = 0; i < n; ++i) {
+    active_[0].push_back(i);
+  }
+  if (data_.hold.redundancy >= 1 && n >= 2) {
+    for (int lost = 0; lost < n; ++lost) {
+      std::vector<int> left;
+      for (int i = 0; i < n; ++i) {
+        if (i != lost) {
+          left.push_back(i);
+        }
+      }
+      active_.push_back(std::move(left));
+    }
+  }
+  const int nscen = static_cast<int>(active_.size());
+
   // Rows.
   for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
     const Wrench& w = data_.loads[c].wrench;
     tangential_.push_back(std::hypot(w.force.x(), w.force.y()) + std::abs(w.torque.z()) / l_scale_ >
                           0.0);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < static_cast<int>(critical_[i].size()); ++j) {
-        rows_.push_back({RowKind::kPressure, c, i, j});
-      }
-    }
   }
-  if (obj == LayoutObjective::kHold && data_.hold.safety_detach > 1.0) {
-    for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
-      for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < static_cast<int>(critical_[i].size()); ++j) {
-          rows_.push_back({RowKind::kPressureTop, c, i, j});
+  auto pressure_rows = [&](RowKind kind) {
+    for (int sc = 0; sc < nscen; ++sc) {
+      for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
+        for (const int i : active_[sc]) {
+          for (int j = 0; j < static_cast<int>(critical_[i].size()); ++j) {
+            rows_.push_back({kind, c, i, j, sc});
+          }
         }
       }
     }
+  };
+  pressure_rows(RowKind::kPressure);
+  if (obj == LayoutObjective::kHold && data_.hold.safety_detach > 1.0) {
+    pressure_rows(RowKind::kPressureTop);
     has_top_rows_ = true;
   }
   if (slip_rows_) {
-    for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
-      if (tangential_[c]) {
-        rows_.push_back({RowKind::kSlip, c, -1, -1});
-        has_slip_rows_ = true;
+    for (int sc = 0; sc < nscen; ++sc) {
+      for (int c = 0; c < static_cast<int>(data_.loads.size()); ++c) {
+        if (tangential_[c]) {
+          rows_.push_back({RowKind::kSlip, c, -1, -1, sc});
+          has_slip_rows_ = true;
+        }
       }
     }
   }
@@ -253,6 +274,24 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
   }
 }
 
+int LayoutProblem::LostCup(int scenario) const {
+  if (scenario == 0) {
+    return -1;
+  }
+  // Scenario k >= 1 lacks the one cup not among its active ones.
+  const std::vector<int>& left = active_.at(scenario);
+  for (int i = 0; i < num_cups(); ++i) {
+    if (i >= static_cast<int>(left.size()) || left[i] != i) {
+      return i;
+    }
+  }
+  return num_cups() - 1;
+}
+
+std::string LayoutProblem::LostWords(int scenario) const {
+  return scenario == 0 ? std::string() : ", cup " + std::to_string(LostCup(scenario)) + " lost";
+}
+
 std::string LayoutProblem::RowName(int r) const {
   const Row& row = rows_.at(r);
   std::ostringstream os;
@@ -261,10 +300,10 @@ std::string LayoutProblem::RowName(int r) const {
     case RowKind::kPressureTop:
       os << (row.kind == RowKind::kPressure ? "pressure" : "pressure at the level itself")
          << ", case '" << data_.loads[row.load].name << "', cup " << row.cup << ", point "
-         << row.index;
+         << row.index << LostWords(row.scenario);
       break;
     case RowKind::kSlip:
-      os << "slip, case '" << data_.loads[row.load].name << "'";
+      os << "slip, case '" << data_.loads[row.load].name << "'" << LostWords(row.scenario);
       break;
     case RowKind::kRegion:
       os << "region of cup " << row.cup << ", row " << row.index;
@@ -292,38 +331,64 @@ Gripper LayoutProblem::MakeGripper(const Eigen::VectorXd& centres) const {
 }
 
 LayoutValue LayoutProblem::EvaluateLayout(const Eigen::VectorXd& centres) const {
-  const Gripper gripper = MakeGripper(centres);
   EvaluateOptions opts;
   opts.friction = friction_;
   opts.vacuum_needed = data_.objective == LayoutObjective::kHold;
   opts.threads = omp_in_parallel() ? 1 : data_.threads;
-  const std::vector<CaseResult> results = EvaluateCases(gripper, data_.loads, data_.hold, opts);
-  LayoutValue v;
-  const WorstCase w = FindWorst(results);
-  v.vl_min = w.vl_min;
-  v.vl_required = w.vl_required;
-  v.common_level = w.common_level();
-  v.common_detach_level = w.common_detach_level();
-  v.f_min = w.f_min.value_or(kInf);
-  for (const auto& r : results) {
-    if (!r.solved()) {
-      v.solved = false;
+  const std::vector<Cup> placed = PlacedCups(centres);
+  // The model's values of the gripper of `cups`, with its objective.
+  auto evaluate = [&](std::vector<Cup> cups) {
+    const std::vector<CaseResult> results =
+        EvaluateCases(Gripper(std::move(cups), data_.p_atm), data_.loads, data_.hold, opts);
+    LayoutValue v;
+    const WorstCase w = FindWorst(results);
+    v.vl_min = w.vl_min;
+    v.vl_required = w.vl_required;
+    v.common_level = w.common_level();
+    v.common_detach_level = w.common_detach_level();
+    v.f_min = w.f_min.value_or(kInf);
+    for (const auto& r : results) {
+      if (!r.solved()) {
+        v.solved = false;
+      }
+      if (!r.friction.ok()) {
+        v.f_min = kInf;  // f is undefined in some case: the lips lift
+      }
     }
-    if (!r.friction.ok()) {
-      v.f_min = kInf;  // f is undefined in some case: the lips lift
+    switch (data_.objective) {
+      // A level that detaches some other case is no answer: no common level, no finite value.
+      case LayoutObjective::kDetach:
+        v.objective = v.common_detach_level ? v.vl_min : kInf;
+        break;
+      case LayoutObjective::kSlip:
+        v.objective = v.f_min;
+        break;
+      case LayoutObjective::kHold:
+        v.objective = v.common_level ? v.vl_required : kInf;
+        break;
     }
-  }
-  switch (data_.objective) {
-    // A level that detaches some other case is no answer: no common level, no finite value.
-    case LayoutObjective::kDetach:
-      v.objective = v.common_detach_level ? v.vl_min : kInf;
-      break;
-    case LayoutObjective::kSlip:
-      v.objective = v.f_min;
-      break;
-    case LayoutObjective::kHold:
-      v.objective = v.common_level ? v.vl_required : kInf;
-      break;
+    return v;
+  };
+  LayoutValue v = evaluate(placed);
+  if (data_.hold.redundancy >= 1) {
+    // Each cup lost in turn: the objective is the worst of the full gripper and every loss.
+    v.lost_objective = kInf;  // one cup: nothing is left when it is lost
+    if (num_cups() >= 2) {
+      v.lost_objective = -kInf;
+      for (int sc = 1; sc < static_cast<int>(active_.size()); ++sc) {
+        std::vector<Cup> left;
+        for (const int i : active_[sc]) {
+          left.push_back(placed[i]);
+        }
+        const LayoutValue lost = evaluate(std::move(left));
+        v.solved = v.solved && lost.solved;
+        if (lost.objective > v.lost_objective || v.lost_cup < 0) {
+          v.lost_objective = lost.objective;
+          v.lost_cup = LostCup(sc);
+        }
+      }
+    }
+    v.objective = std::max(v.objective, v.lost_objective);
   }
   return v;
 }
@@ -370,19 +435,26 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
   const double t = x(nt);
   const LayoutObjective obj = data_.objective;
 
-  // The normal system at x: M(x), the vacuum right-hand side and their derivatives.
+  // The normal system at x of each scenario (its active cups): M(x), the vacuum right-hand
+  // side and their derivatives.
   std::vector<LipMoments> mom(n);
-  LipMoments total;
-  Eigen::Vector3d rhs_vac = Eigen::Vector3d::Zero();
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector2d c = x.segment<2>(2 * i);
-    mom[i] = Translated(moments0_[i], c);
-    total += mom[i];
-    const Eigen::Vector2d cen = centroid0_[i] + c;
-    rhs_vac += vacuum_force_[i] * Eigen::Vector3d(1.0, cen.y(), cen.x());
+    mom[i] = Translated(moments0_[i], x.segment<2>(2 * i));
   }
-  const Eigen::Matrix3d mat = NormalMatrix(total);
-  const Eigen::PartialPivLU<Eigen::Matrix3d> lu(mat);
+  const int nscen = static_cast<int>(active_.size());
+  std::vector<Eigen::PartialPivLU<Eigen::Matrix3d>> lus(nscen);
+  std::vector<Eigen::Vector3d> field_vacs(nscen);
+  for (int sc = 0; sc < nscen; ++sc) {
+    LipMoments total;
+    Eigen::Vector3d rhs_vac = Eigen::Vector3d::Zero();
+    for (const int i : active_[sc]) {
+      total += mom[i];
+      const Eigen::Vector2d cen = centroid0_[i] + x.segment<2>(2 * i);
+      rhs_vac += vacuum_force_[i] * Eigen::Vector3d(1.0, cen.y(), cen.x());
+    }
+    lus[sc].compute(NormalMatrix(total));
+    field_vacs[sc] = lus[sc].solve(rhs_vac);
+  }
   // dM / dc_{i,x} and dM / dc_{i,y}; d rhs_vac / dc: fv_i e_2 (x), fv_i e_1 (y).
   std::vector<Eigen::Matrix3d> dm(2 * n);
   for (int i = 0; i < n; ++i) {
@@ -396,23 +468,24 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
     dm[2 * i] = NormalMatrix(dx);
     dm[2 * i + 1] = NormalMatrix(dy);
   }
-  const Eigen::Vector3d field_vac = lu.solve(rhs_vac);
 
-  // The field at level s and its derivatives in (c, t) given ds/dt: 3 x nv.
-  auto field_at = [&](const Wrench& w, double s, double ds_dt,
+  // The field of scenario sc at level s and its derivatives in (c, t) given ds/dt: 3 x nv
+  // (zero in the columns of the cups it has lost).
+  auto field_at = [&](int sc, const Wrench& w, double s, double ds_dt,
                       Eigen::Matrix<double, 3, Eigen::Dynamic>* d) {
+    const Eigen::PartialPivLU<Eigen::Matrix3d>& lu = lus[sc];
     const Eigen::Vector3d rhs_load(w.force.z(), w.torque.x(), -w.torque.y());
-    Eigen::Vector3d f = lu.solve(rhs_load) + s * field_vac;
+    Eigen::Vector3d f = lu.solve(rhs_load) + s * field_vacs[sc];
     if (d) {
       d->setZero(3, nv);
-      for (int i = 0; i < n; ++i) {
+      for (const int i : active_[sc]) {
         for (int a = 0; a < 2; ++a) {
           Eigen::Vector3d drhs = Eigen::Vector3d::Zero();
           drhs(a == 0 ? 2 : 1) = s * vacuum_force_[i];
           d->col(2 * i + a) = lu.solve(drhs - dm[2 * i + a] * f);
         }
       }
-      d->col(nt) = ds_dt * field_vac;
+      d->col(nt) = ds_dt * field_vacs[sc];
     }
     return f;
   };
@@ -434,23 +507,38 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
       break;
   }
 
+  // Per scenario and load case, index sc * nload + c.
   const int nload = static_cast<int>(data_.loads.size());
-  std::vector<Eigen::Vector3d> fields(nload), fields_top(has_top_rows_ ? nload : 0);
-  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> dfields(nload),
-      dfields_top(has_top_rows_ ? nload : 0);
-  for (int c = 0; c < nload; ++c) {
-    fields[c] = field_at(data_.loads[c].wrench, s_press, ds_press, jac ? &dfields[c] : nullptr);
-    if (has_top_rows_) {
-      fields_top[c] = field_at(data_.loads[c].wrench, t, 1.0, jac ? &dfields_top[c] : nullptr);
+  const int nfield = nscen * nload;
+  std::vector<Eigen::Vector3d> fields(nfield), fields_top(has_top_rows_ ? nfield : 0);
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> dfields(nfield),
+      dfields_top(has_top_rows_ ? nfield : 0);
+  for (int sc = 0; sc < nscen; ++sc) {
+    for (int c = 0; c < nload; ++c) {
+      const int k = sc * nload + c;
+      fields[k] =
+          field_at(sc, data_.loads[c].wrench, s_press, ds_press, jac ? &dfields[k] : nullptr);
+      if (has_top_rows_) {
+        fields_top[k] =
+            field_at(sc, data_.loads[c].wrench, t, 1.0, jac ? &dfields_top[k] : nullptr);
+      }
     }
   }
 
   // The rows are independent: the slip rows (a K solve each) dominate and run on OpenMP
   // threads over the rows when asked for and not already inside a parallel region (the
   // multistart); each writes only its own entries, so the result is the same on any count.
-  std::optional<Gripper> gripper;
+  // The gripper of each scenario's cups, for the slip rows' K solves.
+  std::vector<std::optional<Gripper>> grippers(nscen);
   if (has_slip_rows_) {
-    gripper.emplace(MakeGripper(x));
+    const std::vector<Cup> placed = PlacedCups(x);
+    for (int sc = 0; sc < nscen; ++sc) {
+      std::vector<Cup> cups;
+      for (const int i : active_[sc]) {
+        cups.push_back(placed[i]);
+      }
+      grippers[sc].emplace(std::move(cups), data_.p_atm);
+    }
   }
   const int nrows = num_constraints();
   std::vector<char> failed(nrows, 0);
@@ -463,7 +551,8 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
       case RowKind::kPressure:
       case RowKind::kPressureTop: {
         const bool top = row.kind == RowKind::kPressureTop;
-        const Eigen::Vector3d& f = (top ? fields_top : fields)[row.load];
+        const int k_field = row.scenario * nload + row.load;
+        const Eigen::Vector3d& f = (top ? fields_top : fields)[k_field];
         const Critical& cr = critical_[row.cup][row.index];
         const double k = data_.cups[row.cup].stiffness;
         const Eigen::Vector2d q = cr.q + x.segment<2>(2 * row.cup);
@@ -477,7 +566,7 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
             dp_df(2) -= cr.r * f(2) / norm;
           }
           Eigen::RowVectorXd row_d =
-              (k / p_scale_) * dp_df * (top ? dfields_top : dfields)[row.load];
+              (k / p_scale_) * dp_df * (top ? dfields_top : dfields)[k_field];
           row_d(2 * row.cup) += k * f(1) / p_scale_;
           row_d(2 * row.cup + 1) += k * f(2) / p_scale_;
           jac->row(r) = row_d;
@@ -487,9 +576,10 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
       case RowKind::kSlip: {
         const Wrench& w = data_.loads[row.load].wrench;
         Eigen::Matrix<double, 3, Eigen::Dynamic> dfs;
-        const Eigen::Vector3d fv = field_at(w, s_slip, ds_slip, jac ? &dfs : nullptr);
+        const Eigen::Vector3d fv = field_at(row.scenario, w, s_slip, ds_slip, jac ? &dfs : nullptr);
         const PressureField field{fv(0), fv(1), fv(2)};
-        const FrictionSolution sol = SolveFriction(*gripper, field, w, friction_);
+        const Gripper& gripper = *grippers[row.scenario];
+        const FrictionSolution sol = SolveFriction(gripper, field, w, friction_);
         if (sol.status == FrictionStatus::kNoTangentialLoad) {
           g(r) = obj == LayoutObjective::kSlip ? t : 1.0;
           if (jac && obj == LayoutObjective::kSlip) {
@@ -504,22 +594,23 @@ bool LayoutProblem::Evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* g_out, E
           break;
         }
         // The optimal twist on the plane xi . L = 1 (friction_solve.h): h = D(xi) = 1 / f.
-        const double ext = gripper->Extent();
+        const double ext = gripper.Extent();
         Eigen::Vector3d xi(sol.twist.x(), sol.twist.y(), sol.twist.z() / ext);
         xi /= xi.x() * w.force.x() + xi.y() * w.force.y() + xi.z() * w.torque.z();
         // D is linear in the pressure: integrate |v| against unit pressures 1, x, y per cup.
         double h = 0.0;
         Eigen::RowVector3d dh_df = Eigen::RowVector3d::Zero();
         Eigen::RowVectorXd dh = Eigen::RowVectorXd::Zero(nv);
-        const auto& cups = gripper->cups();
-        for (int i = 0; i < n; ++i) {
-          const double k = cups[i].stiffness;
+        const auto& cups = gripper.cups();
+        for (int m = 0; m < static_cast<int>(cups.size()); ++m) {
+          const int i = active_[row.scenario][m];  // the gripper's cup m is cup i
+          const double k = cups[m].stiffness;
           TwistIntegrals iu, ix, iy;
           AffineLinePressure pu, px, py;
           pu.c = k;
           px.g = Eigen::Vector2d(k, 0);
           py.g = Eigen::Vector2d(0, k);
-          for (const auto& piece : cups[i].lip.pieces()) {
+          for (const auto& piece : cups[m].lip.pieces()) {
             iu += IntegrateTwist(piece, pu, xi, false);
             ix += IntegrateTwist(piece, px, xi, false);
             iy += IntegrateTwist(piece, py, xi, false);

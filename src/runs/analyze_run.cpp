@@ -74,22 +74,39 @@ Instance LoadAnalyzable(const std::filesystem::path& file) {
 }
 
 Analysis Analyze(const Instance& inst, int threads) {
-  Analysis a{MakeGripper(inst), {}, {}};
+  Analysis a{MakeGripper(inst), {}, {}, std::nullopt};
   EvaluateOptions options;
   options.threads = threads;
   a.results = EvaluateCases(a.gripper, inst.loads, inst.hold, options);
   a.rules = CompareSizingRules(a.gripper, inst.loads, a.results, inst.hold, options);
+  if (inst.hold.redundancy >= 1) {
+    a.losses = EvaluateLosses(inst.cups, inst.p_atm, inst.loads, inst.hold, options);
+  }
   return a;
 }
 
 CaseVerdict JudgeCases(const Instance& inst, const std::vector<CaseResult>& results,
-                       bool check_face) {
+                       bool check_face, const std::vector<LossResult>* losses) {
   bool holds = true;
   for (const auto& r : results) {
     if (!r.solved()) {
       return {ExitStatus::kFailure, "load case '" + r.name + "': " + r.failure()};
     }
     holds = holds && r.holds();
+  }
+  std::string lost;
+  if (losses) {
+    for (const LossResult& l : *losses) {
+      for (const auto& r : l.results) {
+        if (!r.solved()) {
+          return {ExitStatus::kFailure,
+                  "with " + l.loss.name + " lost, load case '" + r.name + "': " + r.failure()};
+        }
+      }
+    }
+    if (holds) {
+      lost = LossReason(*losses, inst.hold, inst.vacuum_max);
+    }
   }
   // Cups given with a face must lie on it, apart: a cup off the part holds nothing.
   std::string off_face;
@@ -102,11 +119,13 @@ CaseVerdict JudgeCases(const Instance& inst, const std::vector<CaseResult>& resu
       }
     }
   }
-  if (holds && off_face.empty()) {
+  if (holds && off_face.empty() && lost.empty()) {
     return {};
   }
   std::string why = "does not hold: ";
-  if (off_face.empty()) {
+  if (off_face.empty() && !lost.empty()) {
+    why += "every load case holds, but " + lost;
+  } else if (off_face.empty()) {
     why += DoesNotHoldReason(results, inst.hold, inst.vacuum_max);
   } else if (holds) {
     why += "every load case holds, but " + off_face;
@@ -189,9 +208,9 @@ ExitStatus RunAnalyze(const std::filesystem::path& file, const AnalyzeOptions& o
   if (!options.picture.empty()) {
     WriteWorstCasePicture(inst, a, options.picture);
   }
-  const CaseVerdict verdict = JudgeCases(inst, a.results);
+  const CaseVerdict verdict = JudgeCases(inst, a.results, true, a.lost());
   if (options.json) {
-    out << AnalysisToJson(inst, a.results, &a.rules) << "\n";
+    out << AnalysisToJson(inst, a.results, &a.rules, a.lost()) << "\n";
     // stdout holds exactly the document: the reason goes to stderr.
     if (verdict.status == ExitStatus::kDoesNotHold) {
       err << "holdfast: " << verdict.message << "\n";
@@ -199,7 +218,7 @@ ExitStatus RunAnalyze(const std::filesystem::path& file, const AnalyzeOptions& o
     }
     return ReportVerdict(verdict, out, err);
   }
-  out << AnalysisTable(inst, a.results, &a.rules, options.per_cup);
+  out << AnalysisTable(inst, a.results, &a.rules, options.per_cup, a.lost());
   return ReportVerdict(verdict, out, err);
 }
 
@@ -217,11 +236,11 @@ ExitStatus RunSweep(const std::filesystem::path& file, const SweepOptions& optio
     WriteWorstCasePicture(inst, a, pic);
     written.push_back(pic);
   }
-  out << AnalysisTable(inst, a.results, &a.rules);
+  out << AnalysisTable(inst, a.results, &a.rules, false, a.lost());
   for (const auto& p : written) {
     out << "wrote " << p.string() << "\n";
   }
-  return ReportVerdict(JudgeCases(inst, a.results), out, err);
+  return ReportVerdict(JudgeCases(inst, a.results, true, a.lost()), out, err);
 }
 
 }  // namespace holdfast

@@ -8,6 +8,7 @@
 #include "holdfast/io/catalog.h"
 #include "holdfast/io/input_error.h"
 #include "holdfast/runs/analyze_run.h"
+#include "text/number_text.h"
 
 namespace holdfast {
 
@@ -61,12 +62,24 @@ ExitStatus RunOptimize(const std::filesystem::path& file, PartRunOptions options
         << w.vl_upper_case << ")";
   }
   out << "\n";
+  if (part.losses) {
+    const int worst = WorstLoss(*part.losses);
+    const double need = LossVacuumRequired(*part.losses);
+    out << "with any one cup lost: vacuum needed "
+        << (std::isfinite(need) ? text::Percent(need, 2) : std::string("more than any level"));
+    if (worst >= 0) {
+      out << " (worst: " << (*part.losses)[worst].loss.name << " lost)";
+    }
+    out << "\n";
+  }
   if (part.status == PartStatus::kFailed) {
     err << "holdfast: error: " << part.message << "\n";
     return PartExit(part.status);
   }
   // The designer's sentence when it does not hold (the layout was checked with margin and gap).
-  return ReportVerdict(JudgeCases(inst, part.results, /*check_face=*/false), out, err);
+  return ReportVerdict(
+      JudgeCases(inst, part.results, /*check_face=*/false, part.losses ? &*part.losses : nullptr),
+      out, err);
 }
 
 ExitStatus BatchExit(const BatchResult& r) {

@@ -124,11 +124,15 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
     eval.threads = options.optimize.threads;
     part.results = EvaluateCases(gripper, inst.loads, inst.hold, eval);
     part.worst = FindWorst(part.results);
+    if (inst.hold.redundancy >= 1) {
+      part.losses = EvaluateLosses(part.run.cups, inst.p_atm, inst.loads, inst.hold, eval);
+    }
   }
   if (!out_dir.empty()) {
     Instance drawn = inst;  // the outputs draw the envelope with the face
     drawn.face->envelope = face.envelope;
-    part.written = WriteLayoutOutputs(drawn, part.run, part.results, out_dir, &part.design);
+    part.written = WriteLayoutOutputs(drawn, part.run, part.results, out_dir, &part.design,
+                                      part.losses ? &*part.losses : nullptr);
   }
 
   if (!part.run.ok()) {
@@ -158,6 +162,19 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
   }
   if (part.status == PartStatus::kDoesNotHold) {
     part.message = "does not hold: " + DoesNotHoldReason(part.results, inst.hold, inst.vacuum_max);
+  } else if (part.losses) {
+    for (const LossResult& l : *part.losses) {
+      if (!l.solved()) {
+        part.status = PartStatus::kFailed;
+        part.message = "with " + l.loss.name + " lost: a K solve failed";
+        return part;
+      }
+    }
+    if (const std::string why = LossReason(*part.losses, inst.hold, inst.vacuum_max);
+        !why.empty()) {
+      part.status = PartStatus::kDoesNotHold;
+      part.message = "does not hold: every load case holds, but " + why;
+    }
   }
   return part;
 }

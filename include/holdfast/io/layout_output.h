@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "holdfast/io/instance.h"
+#include "holdfast/model/cup_loss.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/optimize/layout_design.h"
 #include "holdfast/optimize/layout_run.h"
@@ -26,12 +27,13 @@ namespace holdfast {
 ///   holds), the margins, the hand layouts beside the optimised one, and the exact check.
 /// `results` are the optimised cups evaluated on every load case. `design`, when given, is the
 /// search over cup types and counts that chose `run` (report.md lists every candidate;
-/// layout.json takes the chosen type's entry of optimize.cup). Returns the paths written;
+/// layout.json takes the chosen type's entry of optimize.cup). `losses`, when given
+/// (safety.redundancy 1), are the optimised cups with each cup lost: report.md's verdict and its
+/// section "With one cup lost", and layout.json's search.lost_cup. Returns the paths written;
 /// throws std::runtime_error naming a path that cannot be written.
-std::vector<std::filesystem::path> WriteLayoutOutputs(const Instance& instance,
-                                                      const LayoutRun& run,
-                                                      const std::vector<CaseResult>& results,
-                                                      const std::filesystem::path& out_dir,
-                                                      const LayoutDesign* design = nullptr);
+std::vector<std::filesystem::path> WriteLayoutOutputs(
+    const Instance& instance, const LayoutRun& run, const std::vector<CaseResult>& results,
+    const std::filesystem::path& out_dir, const LayoutDesign* design = nullptr,
+    const std::vector<LossResult>* losses = nullptr);
 
 }  // namespace holdfast

@@ -10,6 +10,7 @@
 
 #include "holdfast/geometry/face.h"
 #include "holdfast/model/cup.h"
+#include "holdfast/model/cup_loss.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/optimize/layout_run.h"
 
@@ -28,6 +29,12 @@ namespace holdfast {
 /// decimals that keep each stated comparison true (PercentApart).
 std::string DoesNotHoldReason(const std::vector<CaseResult>& results, const HoldCriteria& hold,
                               std::optional<double> vacuum_max = std::nullopt);
+
+/// Empty when every loss holds (safety.redundancy 1); otherwise "with cup 2 'b' lost: " and
+/// DoesNotHoldReason of the cups left (or why no gripper is left), for the worst loss, ending
+/// with how many losses fail when more than one does.
+std::string LossReason(const std::vector<LossResult>& losses, const HoldCriteria& hold,
+                       std::optional<double> vacuum_max = std::nullopt);
 
 /// Empty when one vacuum level holds every case (WorstCase::common_level); otherwise one
 /// sentence: "no single vacuum level holds every load case", naming the case that needs the most

@@ -22,6 +22,10 @@ struct HoldCriteria {
   std::optional<double> friction;  ///< available static friction mu of the cup/part pair
   double safety_detach = 1.0;      ///< S_detach: holds when S_detach vl_min <= vl
   double safety_slip = 1.0;        ///< S_slip: holds when S_slip f_min <= mu
+  /// Cups that may be lost with the design still holding (0 or 1): with 1 every load case must
+  /// also hold with any one cup lost (its lip carries nothing and its vacuum is gone), at the
+  /// same operating level (model/cup_loss.h).
+  int redundancy = 0;
   bool IsValid(std::string* why) const;
 };
 

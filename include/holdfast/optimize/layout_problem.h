@@ -29,8 +29,12 @@
 ///       the footprint's bounding radius about the reference point (lip plus rim): exact for
 ///       round cups centred at their reference point, conservative for other shapes.
 /// In hold mode with a friction, t >= 0 (the level the model reports is at least max(vl_min, 0)).
+/// With hold.redundancy 1 (a lost cup, model/cup_loss.h) the pressure and slip rows are repeated
+/// for each cup lost in turn, on the normal system and the gripper of the cups left, so that t
+/// bounds every loss too (for two or more cups).
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -85,8 +89,14 @@ struct LayoutValue {
   bool common_level = true;
   bool common_detach_level = true;
   /// The one of the three the objective names; +infinity for detach or hold when no single
-  /// level holds every case (the windows do not meet: the layout is infeasible).
+  /// level holds every case (the windows do not meet: the layout is infeasible). With
+  /// hold.redundancy 1 the larger of that and `lost_objective`.
   double objective = 0.0;
+  /// With hold.redundancy 1: the worst objective over the grippers with one cup lost
+  /// (+infinity for one cup: nothing is left), and the cup whose loss gives it (-1: none).
+  /// The other fields are the full gripper's.
+  double lost_objective = -std::numeric_limits<double>::infinity();
+  int lost_cup = -1;
   bool solved = true;  ///< false when some K solve failed
 };
 
@@ -154,10 +164,14 @@ class LayoutProblem {
   enum class RowKind { kPressure, kPressureTop, kSlip, kRegion, kGap };
   struct Row {
     RowKind kind;
-    int load = -1;   // load case (pressure, slip)
-    int cup = -1;    // cup (pressure, region, first of a gap pair)
-    int index = -1;  // critical point (pressure), row of A (region), second cup (gap)
+    int load = -1;     // load case (pressure, slip)
+    int cup = -1;      // cup (pressure, region, first of a gap pair)
+    int index = -1;    // critical point (pressure), row of A (region), second cup (gap)
+    int scenario = 0;  // pressure, slip: 0 every cup, k >= 1 cup LostCup(k) lost
   };
+  // The cup scenario k >= 1 has lost (-1 for scenario 0), and ", cup 3 lost" for row names.
+  [[nodiscard]] int LostCup(int scenario) const;
+  [[nodiscard]] std::string LostWords(int scenario) const;
   struct Critical {
     Eigen::Vector2d q;  // untranslated, m
     double r = 0.0;     // m; 0 for a vertex
@@ -171,6 +185,8 @@ class LayoutProblem {
   std::vector<double> vacuum_force_;  // p_atm A_i ratio_i, N per unit vl
   std::vector<Eigen::Vector2d> centroid0_;
   std::vector<bool> tangential_;  // per load case
+  // The cups of each scenario: every cup, then with hold.redundancy 1 each cup lost in turn.
+  std::vector<std::vector<int>> active_;
   std::vector<Row> rows_;
   std::vector<std::pair<int, int>> structure_;
   Eigen::VectorXd lower_, upper_;

@@ -6,10 +6,12 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "holdfast/io/instance.h"
+#include "holdfast/model/cup_loss.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/gripper.h"
 #include "holdfast/model/sizing_rule.h"
@@ -22,6 +24,10 @@ struct Analysis {
   Gripper gripper;
   std::vector<CaseResult> results;
   SizingComparison rules;
+  /// With safety.redundancy 1: every case again with each cup lost (EvaluateLosses).
+  std::optional<std::vector<LossResult>> losses;
+  /// The losses, or null when safety.redundancy does not ask for them (for the table and JSON).
+  [[nodiscard]] const std::vector<LossResult>* lost() const { return losses ? &*losses : nullptr; }
 };
 
 /// The instance of `file`, which must give cups and load cases (else InputError naming `cups`
@@ -40,10 +46,11 @@ struct CaseVerdict {
   std::string message;
 };
 
-/// kFailure when some case's K solve failed; else kDoesNotHold when some case does not hold or,
-/// with `check_face`, the instance's cups do not lie on its face; else kHolds.
+/// kFailure when some case's K solve failed (also with a cup lost); else kDoesNotHold when some
+/// case does not hold, or with `losses` some cup cannot be lost (LossReason), or with
+/// `check_face` the instance's cups do not lie on its face; else kHolds.
 CaseVerdict JudgeCases(const Instance& inst, const std::vector<CaseResult>& results,
-                       bool check_face = true);
+                       bool check_face = true, const std::vector<LossResult>* losses = nullptr);
 
 /// The verdict's sentence on `out` (nothing when it holds), or its failure on `err` as
 /// "holdfast: error: ..."; returns its status.

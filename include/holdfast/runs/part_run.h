@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "holdfast/io/instance.h"
+#include "holdfast/model/cup_loss.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/optimize/layout_design.h"
 #include "holdfast/optimize/layout_optimizer.h"
@@ -62,6 +63,8 @@ struct PartRun {
   LayoutRun run;                    ///< the chosen layout (or the first tried; empty for kBadInput)
   std::vector<CaseResult> results;  ///< the optimised cups on every load case
   std::optional<WorstCase> worst;   ///< FindWorst(results), when there are results
+  /// With safety.redundancy 1: the optimised cups with each cup lost (EvaluateLosses).
+  std::optional<std::vector<LossResult>> losses;
   std::vector<std::filesystem::path> written;  ///< the outputs, when `out_dir` was given
   [[nodiscard]] bool ok() const { return status == PartStatus::kHolds; }
 };
