@@ -110,6 +110,36 @@ TEST(CupLossTest, OneCupLeavesNothingToLose) {
   EXPECT_EQ(WorstLoss(losses), 0);
 }
 
+// Cups on one named circuit are lost together: three cups, two of them on circuit "B". The
+// loss of circuit B leaves cup 0 alone, which equals the one-cup gripper evaluated directly.
+TEST(CupLossTest, ACircuitIsLostWhole) {
+  std::vector<Cup> cups{Round(0.02, {-0.1, 0.0}, "a"), Round(0.02, {0.1, 0.0}, "b"),
+                        Round(0.02, {0.0, 0.1}, "c")};
+  cups[1].circuit = "B";
+  cups[2].circuit = "B";
+  const std::vector<CupLoss> losses = CupLosses(cups);
+  ASSERT_EQ(losses.size(), 2U);
+  EXPECT_EQ(losses[0].lost, std::vector<int>{0});
+  EXPECT_EQ(losses[0].name, "cup 0 'a'");
+  EXPECT_EQ(losses[1].lost, (std::vector<int>{1, 2}));
+  EXPECT_EQ(losses[1].name, "circuit 'B' (cups 1, 2)");
+  HoldCriteria hold;
+  hold.redundancy = 1;
+  const std::vector<LoadCase> loads{PullOff(20.0)};
+  const std::vector<LossResult> results = EvaluateLosses(cups, kPatm, loads, hold);
+  ASSERT_EQ(results.size(), 2U);
+  const WorstCase alone = FindWorst(EvaluateCases(Gripper({cups[0]}, kPatm), loads, hold));
+  EXPECT_DOUBLE_EQ(results[1].worst.vl_min, alone.vl_min);
+  // One circuit holding every cup: its loss leaves nothing.
+  for (Cup& c : cups) {
+    c.circuit = "all";
+  }
+  const std::vector<LossResult> all = EvaluateLosses(cups, kPatm, loads, hold);
+  ASSERT_EQ(all.size(), 1U);
+  EXPECT_TRUE(all[0].degenerate);
+  EXPECT_EQ(all[0].loss.name, "circuit 'all' (cups 0, 1, 2)");
+}
+
 TEST(CupLossTest, RedundancyIsZeroOrOne) {
   HoldCriteria hold;
   std::string why;

@@ -138,7 +138,7 @@ TEST(LayoutProblem, LostCupRowsTightAtTheWorstLoss) {
     // A loss needs more than the full gripper here, so the loss rows are the tight ones.
     LayoutProblemData all = data;
     all.hold.redundancy = 0;
-    EXPECT_GE(v.lost_cup, 0) << ToString(o);
+    EXPECT_EQ(v.lost_loss.rfind("cup ", 0), 0U) << ToString(o) << ": " << v.lost_loss;
     EXPECT_EQ(v.objective, v.lost_objective) << ToString(o);
     EXPECT_GT(v.lost_objective, LayoutProblem(all).EvaluateLayout(MixedCentres()).objective)
         << ToString(o);

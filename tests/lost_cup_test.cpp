@@ -132,6 +132,30 @@ TEST_F(LostCupTest, AnalyzeReportsEachLossAsTheCupsLeft) {
   EXPECT_EQ(code, all ? 0 : 1);
 }
 
+// The two back cups on one circuit: three losses, the circuit's equal to the sheet analysed on
+// its two front cups (both removed from the file).
+TEST_F(LostCupTest, ACircuitIsLostWhole) {
+  const fs::path file = Instance("circuit", [](json& d) {
+    d["safety"]["redundancy"] = 1;
+    d["cups"][2]["circuit"] = "rear";
+    d["cups"][3]["circuit"] = "rear";
+  });
+  const json doc = Analyze(file);
+  ASSERT_EQ(doc["lost_cup"].size(), 3U);
+  const json& rear = doc["lost_cup"][2];
+  EXPECT_EQ(rear["lost"], json::array({2, 3}));
+  EXPECT_EQ(rear["name"], "circuit 'rear' (cups 2, 3)");
+  std::ifstream in(file);
+  json front = json::parse(in);
+  front["cups"].erase(front["cups"].begin() + 2, front["cups"].end());
+  front["safety"]["redundancy"] = 0;
+  const fs::path p = dir_ / "front.json";
+  std::ofstream(p) << front.dump(2);
+  const json reduced = Analyze(p);
+  EXPECT_EQ(rear["vl_required"], reduced["worst"]["vl_required"]);
+  EXPECT_EQ(rear["holds"], reduced["holds"]);
+}
+
 TEST_F(LostCupTest, HoldsOnlyWithEveryCup) {
   // 0.35 holds the full sheet (it needs 28.9 %, analyze's table) but not three cups of it, which
   // need more than 37 % whichever is lost (the optimised layout above equalises them at 37.2 %;

@@ -127,7 +127,7 @@ Catalog ReadCatalog(FieldReader& reader, const Json& root) {
                             "outer_diameter", "outer_size"}) {
       geometry.erase(key);
     }
-    for (const char* key : {"center", "angle_deg", "vacuum_level", "catalog"}) {
+    for (const char* key : {"center", "angle_deg", "vacuum_level", "circuit", "catalog"}) {
       if (geometry.contains(key)) {
         reader.Fail(Field(path, key),
                     "does not belong in a catalogue entry (give it where the cup is used)");

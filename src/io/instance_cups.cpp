@@ -45,7 +45,20 @@ std::optional<double> CupVacuumLevel(FieldReader& reader, const Json& obj,
   return std::nullopt;
 }
 
-// {"catalog": "flat-50", "center", "angle_deg", "name", "vacuum_level"}: a cup of the
+// The cup's vacuum circuit, "circuit" (a name; "" when not given): the cups of one circuit are
+// lost together (safety.redundancy).
+std::string CupCircuit(FieldReader& reader, const Json& obj, const std::string& path) {
+  if (const Json* c = Find(obj, "circuit")) {
+    std::string name = reader.String(*c, Field(path, "circuit"));
+    if (name.empty()) {
+      reader.Fail(Field(path, "circuit"), "must not be empty (leave it out for a cup's own)");
+    }
+    return name;
+  }
+  return {};
+}
+
+// {"catalog": "flat-50", "center", "angle_deg", "name", "vacuum_level", "circuit"}: a cup of the
 // catalogue placed on the gripper.
 Cup CatalogCup(FieldReader& reader, const Json& obj, const Json& id_json, const std::string& path,
                const Catalog* own_catalog, std::optional<double>* vacuum_level) {
@@ -55,7 +68,8 @@ Cup CatalogCup(FieldReader& reader, const Json& obj, const Json& id_json, const 
     reader.Fail(path,
                 "give either 'catalog' (a catalogue cup) or 'shape' (its geometry), not both");
   }
-  reader.RejectUnknown(obj, path, {"catalog", "center", "angle_deg", "name", "vacuum_level"});
+  reader.RejectUnknown(obj, path,
+                       {"catalog", "center", "angle_deg", "name", "vacuum_level", "circuit"});
   const Catalog& catalog = own_catalog ? *own_catalog : BuiltinCatalog();
   const CatalogEntry* entry = catalog.Find(id);
   if (!entry) {
@@ -75,6 +89,7 @@ Cup CatalogCup(FieldReader& reader, const Json& obj, const Json& id_json, const 
     cup.name = reader.String(*n, Field(path, "name"));
   }
   *vacuum_level = CupVacuumLevel(reader, obj, path);
+  cup.circuit = CupCircuit(reader, obj, path);
   return cup;
 }
 
@@ -156,29 +171,31 @@ Cup ReadCup(FieldReader& reader, const Json& v, const std::string& path, const C
   }
   switch (shape) {
     case LipShape::kCircle:
-      reader.RejectUnknown(obj, path,
-                           {"shape", "center", "angle_deg", "stiffness", "name", "diameter",
-                            "radius", "vacuum_level", "vendor", "part_number", "height"});
+      reader.RejectUnknown(
+          obj, path,
+          {"shape", "center", "angle_deg", "stiffness", "name", "diameter", "radius",
+           "vacuum_level", "circuit", "vendor", "part_number", "height"});
       break;
     case LipShape::kSquare:
       reader.RejectUnknown(obj, path,
                            {"shape", "center", "angle_deg", "stiffness", "name", "side",
-                            "vacuum_level", "vendor", "part_number", "height"});
+                            "vacuum_level", "circuit", "vendor", "part_number", "height"});
       break;
     case LipShape::kRectangle:
       reader.RejectUnknown(obj, path,
                            {"shape", "center", "angle_deg", "stiffness", "name", "size",
-                            "vacuum_level", "vendor", "part_number", "height"});
+                            "vacuum_level", "circuit", "vendor", "part_number", "height"});
       break;
     case LipShape::kRoundedRectangle:
-      reader.RejectUnknown(obj, path,
-                           {"shape", "center", "angle_deg", "stiffness", "name", "size",
-                            "corner_radius", "vacuum_level", "vendor", "part_number", "height"});
+      reader.RejectUnknown(
+          obj, path,
+          {"shape", "center", "angle_deg", "stiffness", "name", "size", "corner_radius",
+           "vacuum_level", "circuit", "vendor", "part_number", "height"});
       break;
     case LipShape::kPolygon:
       reader.RejectUnknown(obj, path,
                            {"shape", "center", "angle_deg", "stiffness", "name", "lip",
-                            "vacuum_level", "vendor", "part_number", "height"});
+                            "vacuum_level", "circuit", "vendor", "part_number", "height"});
       break;
   }
 
@@ -202,6 +219,7 @@ Cup ReadCup(FieldReader& reader, const Json& v, const std::string& path, const C
   const std::string lip_path = shape == LipShape::kPolygon ? Field(path, "lip") : path;
   try {
     Cup cup{MakeLip(reader, obj, path, shape, center, angle), stiffness, std::move(name)};
+    cup.circuit = CupCircuit(reader, obj, path);
     const double area = cup.lip.Area();
     if (!(std::isfinite(area) && area > 0.0) || !(cup.lip.Radius() >= kMinSize)) {
       reader.Fail(lip_path, "lip is too small or degenerate (area " + Compact(area) + " m^2)");

@@ -169,7 +169,8 @@ std::string AnalysisToJson(const Instance& inst, const std::vector<CaseResult>& 
                     {"center", Point(c.lip.center())},
                     {"area", c.lip.Area()},
                     {"stiffness", c.stiffness},
-                    {"vacuum_level", c.vacuum_ratio * inst.hold.vacuum_level}});
+                    {"vacuum_level", c.vacuum_ratio * inst.hold.vacuum_level},
+                    {"circuit", c.circuit.empty() ? json(nullptr) : json(c.circuit)}});
   }
   doc["cups"] = cups;
   json cases = json::array();

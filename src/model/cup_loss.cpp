@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -10,15 +11,33 @@
 
 namespace holdfast {
 
-std::vector<CupLoss> SingleCupLosses(const std::vector<Cup>& cups) {
+std::vector<CupLoss> CupLosses(const std::vector<Cup>& cups) {
   std::vector<CupLoss> losses;
-  losses.reserve(cups.size());
+  std::map<std::string, std::size_t> circuit_loss;  // circuit name -> its entry in `losses`
   for (std::size_t i = 0; i < cups.size(); ++i) {
-    std::string name = "cup " + std::to_string(i);
-    if (!cups[i].name.empty()) {
-      name += " '" + cups[i].name + "'";
+    const int index = static_cast<int>(i);
+    const std::string& circuit = cups[i].circuit;
+    if (circuit.empty()) {
+      std::string name = "cup " + std::to_string(i);
+      if (!cups[i].name.empty()) {
+        name += " '" + cups[i].name + "'";
+      }
+      losses.push_back({{index}, std::move(name)});
+    } else if (const auto it = circuit_loss.find(circuit); it != circuit_loss.end()) {
+      losses[it->second].lost.push_back(index);
+    } else {
+      circuit_loss[circuit] = losses.size();
+      losses.push_back({{index}, {}});
     }
-    losses.push_back({{static_cast<int>(i)}, std::move(name)});
+  }
+  for (const auto& [circuit, k] : circuit_loss) {
+    std::string& name = losses[k].name;
+    const std::vector<int>& lost = losses[k].lost;
+    name = "circuit '" + circuit + "' (cup" + (lost.size() > 1 ? "s " : " ");
+    for (std::size_t j = 0; j < lost.size(); ++j) {
+      name += (j > 0 ? ", " : "") + std::to_string(lost[j]);
+    }
+    name += ")";
   }
   return losses;
 }
@@ -47,7 +66,7 @@ std::vector<LossResult> EvaluateLosses(const std::vector<Cup>& cups, double p_at
                                        const std::vector<LoadCase>& loads, const HoldCriteria& hold,
                                        const EvaluateOptions& options) {
   std::vector<LossResult> out;
-  for (CupLoss& loss : SingleCupLosses(cups)) {
+  for (CupLoss& loss : CupLosses(cups)) {
     LossResult r;
     r.loss = std::move(loss);
     std::vector<Cup> left = RemainingCups(cups, r.loss);

@@ -12,6 +12,7 @@
 
 #include "geometry/region_query.h"
 #include "holdfast/geometry/lip_moments.h"
+#include "holdfast/model/cup_loss.h"
 #include "model/friction_integrals.h"
 
 namespace holdfast {
@@ -180,20 +181,27 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
   p_scale_ = data_.p_atm * area / length * kmean;
   eps_ = 1e-9 * p_scale_ / l_scale_;
 
-  // The scenarios: every cup, then (safety.redundancy 1) each cup lost in turn.
+  // The scenarios: every cup, then (safety.redundancy 1) each loss in turn (CupLosses: a cup,
+  // or the cups of a named circuit). A loss that leaves no cup has no rows: EvaluateLayout
+  // gives it no finite objective.
   active_.emplace_back();
   for (int i = 0; i < n; ++i) {
     active_[0].push_back(i);
   }
-  if (data_.hold.redundancy >= 1 && n >= 2) {
-    for (int lost = 0; lost < n; ++lost) {
+  if (data_.hold.redundancy >= 1) {
+    for (CupLoss& loss : CupLosses(data_.cups)) {
       std::vector<int> left;
       for (int i = 0; i < n; ++i) {
-        if (i != lost) {
+        if (std::find(loss.lost.begin(), loss.lost.end(), i) == loss.lost.end()) {
           left.push_back(i);
         }
       }
+      if (left.empty()) {
+        leaves_nothing_ = true;
+        continue;
+      }
       active_.push_back(std::move(left));
+      losses_.push_back(std::move(loss));
     }
   }
   const int nscen = static_cast<int>(active_.size());
@@ -274,22 +282,8 @@ LayoutProblem::LayoutProblem(LayoutProblemData data, FrictionOptions friction)
   }
 }
 
-int LayoutProblem::LostCup(int scenario) const {
-  if (scenario == 0) {
-    return -1;
-  }
-  // Scenario k >= 1 lacks the one cup not among its active ones.
-  const std::vector<int>& left = active_.at(scenario);
-  for (int i = 0; i < num_cups(); ++i) {
-    if (i >= static_cast<int>(left.size()) || left[i] != i) {
-      return i;
-    }
-  }
-  return num_cups() - 1;
-}
-
 std::string LayoutProblem::LostWords(int scenario) const {
-  return scenario == 0 ? std::string() : ", cup " + std::to_string(LostCup(scenario)) + " lost";
+  return scenario == 0 ? std::string() : ", " + losses_.at(scenario - 1).name + " lost";
 }
 
 std::string LayoutProblem::RowName(int r) const {
@@ -371,22 +365,24 @@ LayoutValue LayoutProblem::EvaluateLayout(const Eigen::VectorXd& centres) const 
   };
   LayoutValue v = evaluate(placed);
   if (data_.hold.redundancy >= 1) {
-    // Each cup lost in turn: the objective is the worst of the full gripper and every loss.
-    v.lost_objective = kInf;  // one cup: nothing is left when it is lost
-    if (num_cups() >= 2) {
-      v.lost_objective = -kInf;
-      for (int sc = 1; sc < static_cast<int>(active_.size()); ++sc) {
-        std::vector<Cup> left;
-        for (const int i : active_[sc]) {
-          left.push_back(placed[i]);
-        }
-        const LayoutValue lost = evaluate(std::move(left));
-        v.solved = v.solved && lost.solved;
-        if (lost.objective > v.lost_objective || v.lost_cup < 0) {
-          v.lost_objective = lost.objective;
-          v.lost_cup = LostCup(sc);
-        }
+    // Each loss in turn: the objective is the worst of the full gripper and every loss; a loss
+    // that leaves no cup holds nothing.
+    v.lost_objective = -kInf;
+    for (int sc = 1; sc < static_cast<int>(active_.size()); ++sc) {
+      std::vector<Cup> left;
+      for (const int i : active_[sc]) {
+        left.push_back(placed[i]);
       }
+      const LayoutValue lost = evaluate(std::move(left));
+      v.solved = v.solved && lost.solved;
+      if (lost.objective > v.lost_objective || v.lost_loss.empty()) {
+        v.lost_objective = lost.objective;
+        v.lost_loss = losses_[sc - 1].name;
+      }
+    }
+    if (leaves_nothing_) {
+      v.lost_objective = kInf;
+      v.lost_loss = "a loss that leaves no cup";
     }
     v.objective = std::max(v.objective, v.lost_objective);
   }

@@ -1004,8 +1004,12 @@ LayoutRun RunLayoutInFrame(const Face& face, const Cup& cup, double p_atm,
     run.solver_failed =
         !ends.empty() && solver_failures == static_cast<int>(ends.size()) && packings > 0;
     run.proof = ProveNoFit(face, at_origin, n, options, regions);
-    if (run.proof.empty() && hold.redundancy >= 1 && n == 1) {
-      run.proof = "one cup cannot be lost (safety.redundancy 1): no cup would be left to hold";
+    if (run.proof.empty() && hold.redundancy >= 1 && (n == 1 || !cup.circuit.empty())) {
+      run.proof = n == 1 ? "one cup cannot be lost (safety.redundancy 1): no cup would be left "
+                           "to hold"
+                         : "every cup is on circuit '" + cup.circuit +
+                               "', which cannot be lost (safety.redundancy 1): no cup would "
+                               "be left to hold";
     }
     if (run.proof.empty() && packings == 0 && IsRound(cup)) {
       stats.largest_placed = LargestPacked(face, at_origin, n, options, o.seed);

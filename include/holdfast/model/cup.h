@@ -23,6 +23,9 @@ struct Cup : Footprint {
   double vacuum_ratio = 1.0;
   /// The catalogue entry this cup came from, empty for a cup given by its geometry.
   std::string catalog_id;
+  /// The vacuum circuit the cup is on (a name), for a lost cup (model/cup_loss.h): the cups of a
+  /// named circuit are lost together. Empty: a circuit of its own (its own valve).
+  std::string circuit;
 };
 
 }  // namespace holdfast

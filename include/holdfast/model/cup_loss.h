@@ -1,8 +1,8 @@
 #pragma once
 /// @file
-/// A lost cup (docs/model.md "A lost cup"): the gripper with one cup gone. A cup that tears,
-/// leaks or loses its circuit carries no lip pressure and pulls no vacuum; the others, on their
-/// own valves, keep the operating level and share the whole load. With
+/// A lost cup (docs/model.md "A lost cup"): the gripper with one cup (or one circuit) gone. A cup
+/// that tears, leaks or loses its circuit carries no lip pressure and pulls no vacuum; the others,
+/// on their own valves, keep the operating level and share the whole load. With
 /// HoldCriteria::redundancy = 1 a design holds only if it holds with each cup lost in turn.
 
 #include <string>
@@ -14,14 +14,16 @@
 
 namespace holdfast {
 
-/// The cups lost together: one cup.
+/// The cups lost together: one cup, or every cup of one named circuit (Cup::circuit).
 struct CupLoss {
   std::vector<int> lost;  ///< indices into the gripper's cups, ascending
-  std::string name;       ///< "cup 2 'flat-40-3'" (its index and name), for messages
+  /// "cup 2 'flat-40-3'" (its index and name) or "circuit 'B' (cups 1, 3)", for messages.
+  std::string name;
 };
 
-/// Each cup lost in turn, in the cups' order.
-std::vector<CupLoss> SingleCupLosses(const std::vector<Cup>& cups);
+/// Each loss in turn, ordered by its first cup: a cup without a circuit alone, the cups of a
+/// named circuit together.
+std::vector<CupLoss> CupLosses(const std::vector<Cup>& cups);
 
 /// `cups` without the lost ones, in their order.
 std::vector<Cup> RemainingCups(const std::vector<Cup>& cups, const CupLoss& loss);
@@ -41,7 +43,7 @@ struct LossResult {
 };
 
 /// Every single-cup loss of `cups` evaluated (EvaluateCases on each remaining gripper), in the
-/// order of SingleCupLosses.
+/// order of CupLosses.
 std::vector<LossResult> EvaluateLosses(const std::vector<Cup>& cups, double p_atm,
                                        const std::vector<LoadCase>& loads, const HoldCriteria& hold,
                                        const EvaluateOptions& options = {});

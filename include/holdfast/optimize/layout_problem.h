@@ -30,8 +30,8 @@
 ///       round cups centred at their reference point, conservative for other shapes.
 /// In hold mode with a friction, t >= 0 (the level the model reports is at least max(vl_min, 0)).
 /// With hold.redundancy 1 (a lost cup, model/cup_loss.h) the pressure and slip rows are repeated
-/// for each cup lost in turn, on the normal system and the gripper of the cups left, so that t
-/// bounds every loss too (for two or more cups).
+/// for each loss in turn (a cup, or a named circuit's cups), on the normal system and the
+/// gripper of the cups left, so that t bounds every loss too.
 
 #include <Eigen/Core>
 #include <limits>
@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "holdfast/model/cup.h"
+#include "holdfast/model/cup_loss.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/friction_solve.h"
 #include "holdfast/model/gripper.h"
@@ -92,11 +93,11 @@ struct LayoutValue {
   /// level holds every case (the windows do not meet: the layout is infeasible). With
   /// hold.redundancy 1 the larger of that and `lost_objective`.
   double objective = 0.0;
-  /// With hold.redundancy 1: the worst objective over the grippers with one cup lost
-  /// (+infinity for one cup: nothing is left), and the cup whose loss gives it (-1: none).
-  /// The other fields are the full gripper's.
+  /// With hold.redundancy 1: the worst objective over the grippers with one cup (or circuit)
+  /// lost (+infinity when a loss leaves no cup), and that loss's name (CupLoss::name; empty:
+  /// none evaluated). The other fields are the full gripper's.
   double lost_objective = -std::numeric_limits<double>::infinity();
-  int lost_cup = -1;
+  std::string lost_loss;
   bool solved = true;  ///< false when some K solve failed
 };
 
@@ -167,10 +168,9 @@ class LayoutProblem {
     int load = -1;     // load case (pressure, slip)
     int cup = -1;      // cup (pressure, region, first of a gap pair)
     int index = -1;    // critical point (pressure), row of A (region), second cup (gap)
-    int scenario = 0;  // pressure, slip: 0 every cup, k >= 1 cup LostCup(k) lost
+    int scenario = 0;  // pressure, slip: 0 every cup, k >= 1 the loss losses_[k - 1]
   };
-  // The cup scenario k >= 1 has lost (-1 for scenario 0), and ", cup 3 lost" for row names.
-  [[nodiscard]] int LostCup(int scenario) const;
+  // ", cup 3 lost" for the row names of scenario k >= 1 ("" for scenario 0).
   [[nodiscard]] std::string LostWords(int scenario) const;
   struct Critical {
     Eigen::Vector2d q;  // untranslated, m
@@ -185,8 +185,11 @@ class LayoutProblem {
   std::vector<double> vacuum_force_;  // p_atm A_i ratio_i, N per unit vl
   std::vector<Eigen::Vector2d> centroid0_;
   std::vector<bool> tangential_;  // per load case
-  // The cups of each scenario: every cup, then with hold.redundancy 1 each cup lost in turn.
+  // The cups of each scenario: every cup, then with hold.redundancy 1 each loss in turn
+  // (losses_[k - 1] for scenario k); leaves_nothing_: some loss leaves no cup.
   std::vector<std::vector<int>> active_;
+  std::vector<CupLoss> losses_;
+  bool leaves_nothing_ = false;
   std::vector<Row> rows_;
   std::vector<std::pair<int, int>> structure_;
   Eigen::VectorXd lower_, upper_;
