@@ -70,7 +70,8 @@ holdfast_layer(optimize
   optimize/layout_optimizer.cpp
   optimize/packing.cpp
   optimize/layout_run.cpp
-  optimize/layout_design.cpp)
+  optimize/layout_design.cpp
+  optimize/fixed_gripper.cpp)
 target_link_libraries(holdfast_optimize PUBLIC holdfast_model
                       PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT OpenMP::OpenMP_CXX)
 
