@@ -22,3 +22,7 @@ target_compile_options(packing_benchmark PRIVATE ${HOLDFAST_WARNINGS})
 # The packing and region queries are internal headers (src/).
 target_include_directories(packing_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(packing_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)
+
+add_executable(fixed_gripper_benchmark fixed_gripper_benchmark.cpp)
+target_compile_options(fixed_gripper_benchmark PRIVATE ${HOLDFAST_WARNINGS})
+target_link_libraries(fixed_gripper_benchmark PRIVATE holdfast::holdfast benchmark::benchmark)

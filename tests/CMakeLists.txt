@@ -48,6 +48,7 @@ holdfast_add_test(impossible_test nlohmann_json::nlohmann_json)
 holdfast_add_test(vacuum_window_test nlohmann_json::nlohmann_json)
 holdfast_add_test(output_safety_test nlohmann_json::nlohmann_json)
 holdfast_add_test(layout_global_test)
+holdfast_add_test(fixed_gripper_test)
 
 # attack_no_layout OUT: a grid packer against the batch's no_layout verdicts (.ci/run).
 add_executable(attack_no_layout tools/attack_no_layout.cpp)

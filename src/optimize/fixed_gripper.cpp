@@ -524,6 +524,7 @@ FixedGripperResult Search::Run() {
       const Mask r = s + c;
       s = (((r ^ s) >> 2) / c) | r;
     }
+    result.subsets_fitting += static_cast<long long>(sets.size());
     by_size[size] = std::move(sets);
     if (!complete) {
       break;
@@ -535,7 +536,6 @@ FixedGripperResult Search::Run() {
   Design winner;
   std::vector<Design> ranked;  // every screened and refined design, for the final check
   auto screen_and_refine = [&](const std::vector<Mask>& sets) {
-    result.subsets_fitting += static_cast<long long>(sets.size());
     const long long tasks = static_cast<long long>(sets.size()) * k_count;
     std::vector<Design> screened(tasks);
 #pragma omp parallel for schedule(dynamic, 4) num_threads(threads_) if (threads_ > 1)
@@ -597,6 +597,7 @@ FixedGripperResult Search::Run() {
   std::string searched = std::to_string(k_count) + " angles, " +
                          std::to_string(result.candidate_poses) + " candidate poses, " +
                          std::to_string(result.subsets_fitting) + " zone sets that fit, " +
+                         std::to_string(result.subsets_evaluated) + " screened, " +
                          std::to_string(result.model_evaluations) + " model evaluations";
   if (result.complete_up_to < zones_) {
     searched += "; every set of up to " + std::to_string(result.complete_up_to) +
