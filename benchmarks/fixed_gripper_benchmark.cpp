@@ -69,10 +69,11 @@ void BM_PlaceFixedGripper(benchmark::State& state) {
   const holdfast::Face face = WavyRectangle(250);
   const FixedGripper g = Grid();
   const Eigen::Vector3d com(0.25, 0.16, 0.02);
-  // A pull of 120 N and a swing of 30 N sideways at the centre of mass (torques com x F).
+  // A pull of 300 N and a swing of 60 N sideways at the centre of mass, torques com x F about
+  // the origin: (c_y F_z - c_z F_y, c_z F_x - c_x F_z, c_x F_y - c_y F_x).
   const std::vector<holdfast::LoadCase> loads = {
-      Case("pull", {0, 0, -120, -0.16 * -120, 0.25 * -120, 0}),
-      Case("swing", {30, 0, -120, -0.16 * -120, 0.02 * 30 + 0.25 * -120, -0.16 * 30})};
+      Case("pull", {0, 0, -300, 0.16 * -300, -0.25 * -300, 0}),
+      Case("swing", {60, 0, -300, 0.16 * -300, 0.02 * 60 - 0.25 * -300, -0.16 * 60})};
   holdfast::HoldCriteria hold;
   hold.vacuum_level = 0.6;
   holdfast::FixedGripperOptions opts;

@@ -78,8 +78,8 @@ unsigned MaskOf(const std::vector<int>& zones) {
 TEST(FixedGripper, TwoZonesFitOnlyAtTheCentredPose) {
   const double r = 0.02, a = 0.1, b = 0.05, d = 0.002;
   const Eigen::Vector2d c(0.3, 0.2);
-  const Face face = Rectangle(c.x() - a - r - d, c.x() + a + r + d, c.y() - b - r - d,
-                              c.y() + b + r + d);
+  const Face face =
+      Rectangle(c.x() - a - r - d, c.x() + a + r + d, c.y() - b - r - d, c.y() + b + r + d);
   FixedGripper g;
   g.zone_names = {"diagonal", "antidiagonal"};
   g.cups = {Round(r, -a, -b, 0), Round(r, a, b, 0), Round(r, a, -b, 1), Round(r, -a, b, 1)};
@@ -124,9 +124,8 @@ TEST(FixedGripper, FewestZonesAndLeastVacuumAgainstBruteForce) {
   const Face face = Rectangle(-0.5, 0.5, -0.5, 0.5);
   FixedGripper g;
   g.zone_names = {"small", "medium", "large"};
-  g.cups = {Round(0.015, -0.05, 0, 0),     Round(0.015, 0.05, 0, 0),
-            Round(0.02, 0, -0.07, 1),      Round(0.02, 0, 0.07, 1),
-            Round(0.025, -0.09, 0.09, 2),  Round(0.025, 0.09, -0.09, 2)};
+  g.cups = {Round(0.015, -0.05, 0, 0), Round(0.015, 0.05, 0, 0),     Round(0.02, 0, -0.07, 1),
+            Round(0.02, 0, 0.07, 1),   Round(0.025, -0.09, 0.09, 2), Round(0.025, 0.09, -0.09, 2)};
   const Eigen::Vector3d com(0.0, 0.0, 0.05);
   // Forces at the centre of mass; torques com x F about the origin.
   const std::vector<LoadCase> loads = {Case("pull", {0, 0, -100, 0, 0, 0}),
@@ -161,7 +160,9 @@ TEST(FixedGripper, FewestZonesAndLeastVacuumAgainstBruteForce) {
   ASSERT_EQ(__builtin_popcount(fewest), 1);
   ASSERT_EQ(least, 7U);
   // The answers are apart by more than the tolerance of the comparison below.
-  const double tol = 2e-3;  // the module refines below the grid; the grid's own step costs less
+  // The module searches finer than the grid (its refinement is continuous) but locally: it must
+  // come within 2e-3 (0.2 % of p_atm) of the grid's best or beat it.
+  const double tol = 2e-3;
   for (unsigned s = 1; s < 8; ++s) {
     if (s != least) {
       EXPECT_GT(best[s], best[least] + 2 * tol) << s;
@@ -297,16 +298,15 @@ TEST(FixedGripper, InactiveCupMayOverhangActiveMayNot) {
     const FixedGripperResult res = PlaceFixedGripper(face, g, kPatm, loads, hold, com, opts);
     ASSERT_TRUE(res.ok()) << res.message;
     EXPECT_EQ(res.zones_on, (std::vector<int>{0}));
-    EXPECT_EQ(res.subsets_fitting, 2);  // {0} and {1}; {0, 1} is cut by the bound
+    EXPECT_EQ(res.subsets_fitting, 2);              // {0} and {1}; {0, 1} is cut by the bound
     EXPECT_GE(res.value.vl_required, 0.5 - 1e-12);  // the bound F / (p_atm 3 A)
     // The active cups keep on the face (and off the hole); the inactive one, placed by the same
     // pose, does not.
     EXPECT_TRUE(CheckLayout(face, res.placed_cups, 0.0, 0.0).feasible);
     const Eigen::Matrix2d q = Eigen::Rotation2Dd(res.theta).toRotationMatrix();
-    const Cup side = PlaceCup(g.cups[3].cup,
-                              Eigen::Vector2d(Eigen::Vector2d(res.x, res.y) +
-                                              q * g.cups[3].cup.lip.center()),
-                              res.theta);
+    const Cup side = PlaceCup(
+        g.cups[3].cup,
+        Eigen::Vector2d(Eigen::Vector2d(res.x, res.y) + q * g.cups[3].cup.lip.center()), res.theta);
     EXPECT_FALSE(CheckLayout(face, std::vector<Cup>{side}, 0.0, 0.0).feasible);
   }
 }
@@ -319,8 +319,8 @@ TEST(FixedGripper, ProvenNoneWhenNoCupFits) {
   g.zone_names = {"only"};
   g.cups = {Round(0.06, 0, 0, 0)};
   const std::vector<LoadCase> loads = {Case("pull", {0, 0, -1, 0, 0, 0})};
-  const FixedGripperResult res = PlaceFixedGripper(face, g, kPatm, loads, HoldCriteria{},
-                                                   Eigen::Vector3d(0.05, 0.05, 0), {});
+  const FixedGripperResult res =
+      PlaceFixedGripper(face, g, kPatm, loads, HoldCriteria{}, Eigen::Vector3d(0.05, 0.05, 0), {});
   EXPECT_EQ(res.status, FixedGripperStatus::kProvenNone);
   EXPECT_FALSE(res.has_design);
   EXPECT_NE(res.message.find("wider than the face's bounding box (100 mm)"), std::string::npos)

@@ -93,8 +93,13 @@ class IndexedRegion {
   [[nodiscard]] std::pair<int, int> Cell(const Eigen::Vector2d& p) const {
     const Eigen::Vector2d size = box_.sizes().cwiseMax(1e-300);
     const Eigen::Vector2d u = (p - box_.min()).cwiseQuotient(size) * side_;
-    auto clamp = [&](double v) { return std::clamp(static_cast<int>(std::floor(v)), 0, side_ - 1); };
-    return {clamp(u.x()), clamp(u.y()), };
+    auto clamp = [&](double v) {
+      return std::clamp(static_cast<int>(std::floor(v)), 0, side_ - 1);
+    };
+    return {
+        clamp(u.x()),
+        clamp(u.y()),
+    };
   }
 
   PlacementRegion region_;
@@ -150,8 +155,8 @@ bool Better(const Design& a, const Design& b, FixedGripperObjective objective) {
 class Search {
  public:
   Search(const Face& face, const FixedGripper& gripper, double p_atm,
-         const std::vector<LoadCase>& loads, const HoldCriteria& hold,
-         const Eigen::Vector3d& com, const FixedGripperOptions& options)
+         const std::vector<LoadCase>& loads, const HoldCriteria& hold, const Eigen::Vector3d& com,
+         const FixedGripperOptions& options)
       : face_(face),
         gripper_(gripper),
         p_atm_(p_atm),
@@ -190,8 +195,8 @@ class Search {
   }
   [[nodiscard]] FixedGripperValue Evaluate(const std::vector<Cup>& placed) const;
   [[nodiscard]] bool Check(Design* d) const {
-    const LayoutCheck check = CheckLayout(face_, Placed(d->zones, d->t, d->theta),
-                                          options_.margin, 0.0);
+    const LayoutCheck check =
+        CheckLayout(face_, Placed(d->zones, d->t, d->theta), options_.margin, 0.0);
     d->checked = check.feasible;
     d->clearance = check.worst_clearance;
     return check.feasible;
@@ -282,8 +287,8 @@ void Search::ComputeRegions() {
   // The regions are computed serially: CGAL's lazy exact numbers are kept out of threads.
   for (int k = 0; k < k_count; ++k) {
     for (const int i : other) {
-      regions_[k][i] = std::make_shared<const IndexedRegion>(ComputePlacementRegion(
-          face_, gripper_.cups[i].cup, angles_[k], options_.margin, po));
+      regions_[k][i] = std::make_shared<const IndexedRegion>(
+          ComputePlacementRegion(face_, gripper_.cups[i].cup, angles_[k], options_.margin, po));
     }
   }
 }
@@ -411,8 +416,8 @@ Design Search::Refine(const Design& start) const {
   int budget = kRefineBudget;
   while (budget > 0 && (h >= options_.refine_tolerance || ha >= options_.refine_angle_tolerance)) {
     bool improved = false;
-    const std::array<Eigen::Vector3d, 6> moves{{{h, 0, 0}, {-h, 0, 0}, {0, h, 0}, {0, -h, 0},
-                                                {0, 0, ha}, {0, 0, -ha}}};
+    const std::array<Eigen::Vector3d, 6> moves{
+        {{h, 0, 0}, {-h, 0, 0}, {0, h, 0}, {0, -h, 0}, {0, 0, ha}, {0, 0, -ha}}};
     for (const auto& m : moves) {
       if (budget <= 0) {
         break;
@@ -425,8 +430,7 @@ Design Search::Refine(const Design& start) const {
         continue;
       }
       trial.value = Evaluate(Placed(trial.zones, trial.t, trial.theta));
-      if (Score(trial.value) < Score(best.value) ||
-          (trial.value.holds && !best.value.holds)) {
+      if (Score(trial.value) < Score(best.value) || (trial.value.holds && !best.value.holds)) {
         best = trial;
         improved = true;
         break;
@@ -571,7 +575,8 @@ FixedGripperResult Search::Run() {
   for (int size = 1; size <= zones_; ++size) {
     if (!by_size[size].empty() && objective == FixedGripperObjective::kFewestZones) {
       screen_and_refine(by_size[size]);
-      if (std::any_of(ranked.begin(), ranked.end(), [](const Design& d) { return d.value.holds; })) {
+      if (std::any_of(ranked.begin(), ranked.end(),
+                      [](const Design& d) { return d.value.holds; })) {
         break;  // fewer zones win whatever the vacuum: larger sets cannot beat this size
       }
     }
@@ -607,7 +612,9 @@ FixedGripperResult Search::Run() {
   }
   if (!winner.valid) {
     result.status = FixedGripperStatus::kNoneFound;
-    result.message = "no set of zones fits on the face at any pose searched (" + searched + ")";
+    result.message = ranked.empty() ? "no set of zones fits on the face at any pose searched ("
+                                    : "no pose searched passed the exact check of the face (";
+    result.message += searched + ")";
     return result;
   }
   result.has_design = true;
@@ -623,20 +630,19 @@ FixedGripperResult Search::Run() {
   result.placed_cups = Placed(winner.zones, winner.t, winner.theta);
   result.value = winner.value;
   result.worst_clearance = winner.clearance;
-  const std::string what = std::to_string(result.zones_on.size()) + " of " +
-                           std::to_string(zones_) + " zones on";
+  const std::string what =
+      std::to_string(result.zones_on.size()) + " of " + std::to_string(zones_) + " zones on";
   if (winner.value.holds) {
     result.status = FixedGripperStatus::kFound;
-    result.message = what + " hold from " + text::Percent(winner.value.vl_required, 1) + " (" +
-                     searched + ")";
+    result.message =
+        what + " hold from " + text::Percent(winner.value.vl_required, 1) + " (" + searched + ")";
   } else {
     result.status = FixedGripperStatus::kNoneFound;
-    result.message =
-        "no design searched holds at " + text::Percent(hold_.vacuum_level, 1) + "; the best, " +
-        what + ", needs " +
-        (Score(winner.value) < kInf ? text::Percent(winner.value.vl_required, 1)
-                                    : std::string("more than any single level")) +
-        " (" + searched + ")";
+    result.message = "no design searched holds at " + text::Percent(hold_.vacuum_level, 1) +
+                     "; the best, " + what + ", needs " +
+                     (Score(winner.value) < kInf ? text::Percent(winner.value.vl_required, 1)
+                                                 : std::string("more than any single level")) +
+                     " (" + searched + ")";
   }
   return result;
 }
@@ -672,8 +678,7 @@ bool FixedGripper::IsValid(std::string* why) const {
       return fail("zone_names[" + std::to_string(z) + "]: empty name");
     }
     if (!names.insert(zone_names[z]).second) {
-      return fail("zone_names[" + std::to_string(z) + "]: '" + zone_names[z] +
-                  "' named twice");
+      return fail("zone_names[" + std::to_string(z) + "]: '" + zone_names[z] + "' named twice");
     }
   }
   std::vector<int> count(zone_names.size(), 0);
@@ -697,8 +702,7 @@ bool FixedGripper::IsValid(std::string* why) const {
   }
   for (std::size_t z = 0; z < count.size(); ++z) {
     if (count[z] == 0) {
-      return fail("zone_names[" + std::to_string(z) + "]: zone '" + zone_names[z] +
-                  "' has no cup");
+      return fail("zone_names[" + std::to_string(z) + "]: zone '" + zone_names[z] + "' has no cup");
     }
   }
   // The footprints apart: CheckLayout on a box around them all (containment is then trivial,
@@ -711,8 +715,9 @@ bool FixedGripper::IsValid(std::string* why) const {
   }
   const Eigen::Vector2d pad = Eigen::Vector2d::Constant(box.sizes().maxCoeff() + 1.0);
   Face around;
-  around.outer = {box.min() - pad, Eigen::Vector2d(box.max().x() + pad.x(), box.min().y() - pad.y()),
-                  box.max() + pad, Eigen::Vector2d(box.min().x() - pad.x(), box.max().y() + pad.y())};
+  around.outer = {
+      box.min() - pad, Eigen::Vector2d(box.max().x() + pad.x(), box.min().y() - pad.y()),
+      box.max() + pad, Eigen::Vector2d(box.min().x() - pad.x(), box.max().y() + pad.y())};
   std::vector<Cup> all;
   for (const auto& c : cups) {
     all.push_back(c.cup);

@@ -110,10 +110,10 @@ enum class FixedGripperStatus {
 
 /// The model's worst values at a design (as LayoutValue).
 struct FixedGripperValue {
-  double vl_min = 0.0;       ///< worst-case vl_min, fraction of p_atm
-  double vl_required = 0.0;  ///< WorstCase::vl_required, fraction of p_atm (+inf: not solved)
-  double vl_upper = 0.0;     ///< most vacuum that holds every case (+inf: no bound)
-  double f_min = 0.0;        ///< worst-case f_min at the operating level (+inf if undefined)
+  double vl_min = 0.0;        ///< worst-case vl_min, fraction of p_atm
+  double vl_required = 0.0;   ///< WorstCase::vl_required, fraction of p_atm (+inf: not solved)
+  double vl_upper = 0.0;      ///< most vacuum that holds every case (+inf: no bound)
+  double f_min = 0.0;         ///< worst-case f_min at the operating level (+inf if undefined)
   bool common_level = false;  ///< WorstCase::common_level
   bool solved = false;        ///< every case solved
   /// solved, common_level and vl_required <= HoldCriteria::vacuum_level.
@@ -126,9 +126,9 @@ struct FixedGripperResult {
   /// The pose of the best design found (the holding one with kFound; else the design needing the
   /// least vacuum among those that fit, if any fits: `has_design`).
   bool has_design = false;
-  double x = 0.0;      ///< m
-  double y = 0.0;      ///< m
-  double theta = 0.0;  ///< rad, in [0, 2 pi)
+  double x = 0.0;                   ///< m
+  double y = 0.0;                   ///< m
+  double theta = 0.0;               ///< rad, in [0, 2 pi)
   std::vector<int> zones_on;        ///< indices into zone_names, ascending
   std::vector<int> active_cups;     ///< indices into FixedGripper::cups, ascending
   std::vector<Cup> placed_cups;     ///< the active cups placed on the face
