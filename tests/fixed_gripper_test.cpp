@@ -202,6 +202,68 @@ TEST(FixedGripper, FewestZonesAndLeastVacuumAgainstBruteForce) {
   EXPECT_EQ(one.model_evaluations, lv.model_evaluations);
 }
 
+// Beyond the exact limit: with exact_zone_limit 2 the three zones of the test above are
+// enumerated while the count stays within 2^2 = 4: the 3 single zones and 1 pair, so the search
+// is complete up to one zone and says so. The fewest zones (one, by the brute force above: the
+// 15 mm pair cannot hold and the others can) are still found.
+TEST(FixedGripper, EnumerationBeyondTheLimitReportsItsBound) {
+  const Face face = Rectangle(-0.5, 0.5, -0.5, 0.5);
+  FixedGripper g;
+  g.zone_names = {"small", "medium", "large"};
+  g.cups = {Round(0.015, -0.05, 0, 0), Round(0.015, 0.05, 0, 0),     Round(0.02, 0, -0.07, 1),
+            Round(0.02, 0, 0.07, 1),   Round(0.025, -0.09, 0.09, 2), Round(0.025, 0.09, -0.09, 2)};
+  const std::vector<LoadCase> loads = {Case("pull", {0, 0, -100, 0, 0, 0})};
+  HoldCriteria hold;
+  hold.vacuum_level = 0.64;
+  FixedGripperOptions opts;
+  opts.exact_zone_limit = 2;
+  opts.objective = FixedGripperObjective::kLeastVacuum;
+  const FixedGripperResult res =
+      PlaceFixedGripper(face, g, kPatm, loads, hold, Eigen::Vector3d(0, 0, 0.05), opts);
+  ASSERT_TRUE(res.ok()) << res.message;
+  EXPECT_EQ(res.complete_up_to, 1);
+  EXPECT_EQ(res.subsets_fitting, 4);
+  EXPECT_NE(res.message.find("every set of up to 1 zones enumerated (of 3)"), std::string::npos)
+      << res.message;
+  // The least vacuum among {small}, {medium}, {large}, {small, medium}: a pull through the
+  // lips' centroid loads them uniformly, so the least level is F / (p_atm sum A), reached when
+  // the centroid is under the centre of mass (the screening's first candidate) and a lower
+  // bound anywhere (test 1). The largest area is that of {large}, 2 pi 0.025^2, and of
+  // {small, medium}, 2 pi (0.015^2 + 0.02^2): the same (3-4-5), so the level, not the set, is
+  // checked.
+  EXPECT_NEAR(res.value.vl_required, 100 / (kPatm * 2 * kPi * 0.025 * 0.025), 1e-9);
+}
+
+// A turned strip and a cup that is not round: one rectangular lip L x w = 100 x 20 mm on a
+// strip W = 30 mm wide turned by 30 degrees. The lip fits only along the strip: at a turn phi
+// from it, its width across the strip is L |sin phi| + w cos phi <= W (about |phi| <= 0.1 rad),
+// so theta is 30 degrees modulo the half turn (the rectangle's symmetry) within that bound.
+TEST(FixedGripper, NonRoundCupTurnsWithTheGripper) {
+  const double turn = kPi / 6, length = 0.3, width = 0.03;
+  const Eigen::Vector2d u(std::cos(turn), std::sin(turn)), n(-std::sin(turn), std::cos(turn));
+  Face face;
+  face.outer = {-0.5 * length * u - 0.5 * width * n, 0.5 * length * u - 0.5 * width * n,
+                0.5 * length * u + 0.5 * width * n, -0.5 * length * u + 0.5 * width * n};
+  ASSERT_TRUE(ValidateFace(&face).ok());
+  FixedGripper g;
+  g.zone_names = {"slot"};
+  g.cups = {{Cup(Lip::Rectangle({0.1, 0.02}, {0.01, 0.0}, 0.0)), 0}};
+  const std::vector<LoadCase> loads = {Case("pull", {0, 0, -20, 0, 0, 0})};
+  const FixedGripperResult res =
+      PlaceFixedGripper(face, g, kPatm, loads, HoldCriteria{}, Eigen::Vector3d(0, 0, 0.01), {});
+  ASSERT_TRUE(res.ok()) << res.message;
+  const double phi = std::remainder(res.theta - turn, kPi);
+  EXPECT_LE(0.1 * std::abs(std::sin(phi)) + 0.02 * std::cos(phi), width);
+  // The lip is turned with the gripper: its centre at t + R(theta) (0.01, 0), its long side
+  // along the strip.
+  const Eigen::Matrix2d q = Eigen::Rotation2Dd(res.theta).toRotationMatrix();
+  EXPECT_NEAR((res.placed_cups[0].lip.center() -
+               (Eigen::Vector2d(res.x, res.y) + q * Eigen::Vector2d(0.01, 0.0)))
+                  .norm(),
+              0.0, 1e-12);
+  EXPECT_TRUE(CheckLayout(face, res.placed_cups, 0.0, 0.0).feasible);
+}
+
 // (3) Bad gripper and options: IsValid names the field; PlaceFixedGripper throws with it.
 TEST(FixedGripper, InvalidInputIsNamed) {
   std::string why;
