@@ -20,15 +20,22 @@
 ///  1. Angles theta_k = 2 pi k / K over a full turn (K from `angle_step`). At each, every cup's
 ///     placement region (ComputePlacementRegion at theta_k; one region for all angles for round
 ///     cups of the same footprint) gives the translations that keep it on the face:
-///     T_i = R_i - R(theta_k) c_i. Candidate translations are a grid over each zone's box (the
-///     boxes of its cups' T_i intersected) and region vertices shifted to each cup. At each
+///     T_i = R_i - R(theta_k) c_i. Candidate translations, per zone: the one that puts the
+///     zone's centroid on the centre of mass, a jittered grid over the zone's box (the boxes of
+///     its cups' T_i intersected) and `vertex_samples` vertices of each cup's T_i. At each
 ///     candidate t the zones whose every cup fits form a mask Z(t); S fits at t iff S is a
 ///     subset of Z(t). Monotone bound: a set of zones that fits at no candidate is never
 ///     evaluated, nor any of its supersets.
 ///  2. Screening: every fitting S is evaluated by the model at each angle at its candidate
-///     translation that brings the active cups' centroid closest to the centre of mass.
-///  3. Refinement: the best screened designs are refined by a pattern search over (x, y, theta)
-///     keeping CheckLayout feasible, and the winner is checked again exactly.
+///     translation that brings the active cups' centroid closest to the centre of mass. With
+///     kFewestZones the sizes are taken in increasing order, stopping after the first size with
+///     a holding design (fewer zones win whatever the vacuum).
+///  3. Refinement: the `refine` best screened designs (per zone count with kFewestZones) are
+///     refined by a compass search over (x, y, theta): steps of half the smallest active
+///     footprint's bounding radius and half the angle step, the first improving move of
+///     +-x, +-y, +-theta taken, both steps halved when none improves, down to the tolerances or
+///     240 trial poses; a trial counts only when CheckLayout passes. The winner is the first
+///     design in rank order that passes CheckLayout (the refined ones have).
 /// With more zones than `exact_zone_limit`, the subsets are enumerated by increasing size while
 /// their count stays within 2^exact_zone_limit; the result says up to which size the search was
 /// complete.
