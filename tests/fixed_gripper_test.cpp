@@ -373,6 +373,59 @@ TEST(FixedGripper, InactiveCupMayOverhangActiveMayNot) {
   }
 }
 
+// The same over a hole: the row of three cups of radius r = 15 mm (centres 60 mm apart) fits a
+// strip of 2 (0.06 + r + d) x 2 (r + d), d = 2 mm, only within d of its centre and turned by
+// |sin theta| <= about d / 0.06 modulo the half turn (test 1's argument). Zone 1 is a cup of
+// radius 10 mm between two of them at (0.03, 0); the strip has square holes of side 8 mm at
+// (+-0.03, 0) from its centre. At every pose where the row fits (theta' = theta mod pi, with
+// |sin theta'| <= (d + r (1 - cos theta')) / 0.06, about 0.034), the small cup's centre
+// t + R(theta) (0.03, 0) is within sqrt(2) d + 0.03 * 2 sin(|theta'| / 2) <= 3.9 mm of a hole's
+// centre, inside its 10 mm disc: it covers that hole, so {0, 1} never fits, and the answer is
+// the row alone with the small cup over a hole. The row stays 0.03 - 0.004 - r - d = 9 mm
+// from each hole.
+TEST(FixedGripper, InactiveCupMayCoverAHole) {
+  const double r = 0.015, d = 0.002, hx = 0.06 + r + d, hy = r + d, s = 0.004;
+  const Eigen::Vector2d c(0.2, 0.1);
+  Face face;
+  face.outer = {{c.x() - hx, c.y() - hy},
+                {c.x() + hx, c.y() - hy},
+                {c.x() + hx, c.y() + hy},
+                {c.x() - hx, c.y() + hy}};
+  for (const double sx : {-0.03, 0.03}) {
+    face.holes.push_back({{c.x() + sx - s, c.y() - s},
+                          {c.x() + sx + s, c.y() - s},
+                          {c.x() + sx + s, c.y() + s},
+                          {c.x() + sx - s, c.y() + s}});
+  }
+  ASSERT_TRUE(ValidateFace(&face).ok());
+  FixedGripper g;
+  g.zone_names = {"row", "between"};
+  g.cups = {Round(r, -0.06, 0, 0), Round(r, 0, 0, 0), Round(r, 0.06, 0, 0),
+            Round(0.01, 0.03, 0, 1)};
+  const double force = 0.5 * kPatm * 3 * kPi * r * r;  // the row needs 0.5, the small cup 3.4
+  const Eigen::Vector3d com(c.x(), c.y(), 0.01);
+  const std::vector<LoadCase> loads = {
+      Case("pull", {0, 0, -force, -com.y() * force, com.x() * force, 0})};
+  HoldCriteria hold;
+  hold.vacuum_level = 0.64;
+  FixedGripperOptions opts;
+  opts.objective = FixedGripperObjective::kLeastVacuum;
+  const FixedGripperResult res = PlaceFixedGripper(face, g, kPatm, loads, hold, com, opts);
+  ASSERT_TRUE(res.ok()) << res.message;
+  EXPECT_EQ(res.zones_on, (std::vector<int>{0}));
+  EXPECT_LE(std::abs(res.x - c.x()), d);
+  EXPECT_LE(std::abs(res.y - c.y()), d);
+  EXPECT_TRUE(CheckLayout(face, res.placed_cups, 0.0, 0.0).feasible);
+  const Eigen::Matrix2d q = Eigen::Rotation2Dd(res.theta).toRotationMatrix();
+  const Cup small = PlaceCup(
+      g.cups[3].cup,
+      Eigen::Vector2d(Eigen::Vector2d(res.x, res.y) + q * g.cups[3].cup.lip.center()), res.theta);
+  const LayoutCheck over = CheckLayout(face, std::vector<Cup>{small}, 0.0, 0.0);
+  EXPECT_FALSE(over.feasible);
+  ASSERT_FALSE(over.violations.empty());
+  EXPECT_NE(over.violations.front().find("hole"), std::string::npos) << over.violations.front();
+}
+
 // A round cup wider than the face's bounding box in every zone: no design exists, and the
 // result says why (the diameter 2 (r + m) = 0.12 m exceeds the box's 0.1 m side).
 TEST(FixedGripper, ProvenNoneWhenNoCupFits) {
