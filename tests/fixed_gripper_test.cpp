@@ -373,16 +373,16 @@ TEST(FixedGripper, InactiveCupMayOverhangActiveMayNot) {
   }
 }
 
-// The same over a hole: the row of three cups of radius r = 15 mm (centres 60 mm apart) fits a
-// strip of 2 (0.06 + r + d) x 2 (r + d), d = 2 mm, only within d of its centre and turned by
-// |sin theta| <= about d / 0.06 modulo the half turn (test 1's argument). Zone 1 is a cup of
-// radius 10 mm between two of them at (0.03, 0); the strip has square holes of side 8 mm at
-// (+-0.03, 0) from its centre. At every pose where the row fits (theta' = theta mod pi, with
-// |sin theta'| <= (d + r (1 - cos theta')) / 0.06, about 0.034), the small cup's centre
-// t + R(theta) (0.03, 0) is within sqrt(2) d + 0.03 * 2 sin(|theta'| / 2) <= 3.9 mm of a hole's
-// centre, inside its 10 mm disc: it covers that hole, so {0, 1} never fits, and the answer is
-// the row alone with the small cup over a hole. The row stays 0.03 - 0.004 - r - d = 9 mm
-// from each hole.
+// The same over a hole: the row of three cups of radius r = 15 mm (centres 60 mm apart, on the
+// gripper's x axis) fits a strip of 2 (0.06 + r + d) x 2 (r + d), d = 2 mm, only with the
+// translation within d of the strip's centre in x and y and, theta' = theta mod pi (the half
+// turn is the symmetry), |sin theta'| <= d / 0.06 (an end cup's offset 0.06 sin theta' across
+// the strip must stay within d). Zone 1 is a cup of radius 10 mm between two of them at
+// (0.03, 0); the strip has square holes of side 8 mm at (+-0.03, 0) from its centre. At every
+// such pose the small cup's centre t + R(theta) (0.03, 0) is within
+// sqrt(2) d + 0.03 * 2 sin(|theta'| / 2) <= 3.9 mm of a hole's centre, inside its 10 mm disc:
+// it covers that hole, so {0, 1} never fits, and the answer is the row alone with the small
+// cup over a hole. The row stays 0.03 - 0.004 - r - d = 9 mm from each hole.
 TEST(FixedGripper, InactiveCupMayCoverAHole) {
   const double r = 0.015, d = 0.002, hx = 0.06 + r + d, hy = r + d, s = 0.004;
   const Eigen::Vector2d c(0.2, 0.1);
