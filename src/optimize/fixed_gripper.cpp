@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <map>
 #include <memory>
@@ -40,6 +41,30 @@ constexpr std::array<text::EnumName<FixedGripperObjective>, 2> kObjectiveNames{{
     {FixedGripperObjective::kFewestZones, "fewest_zones"},
     {FixedGripperObjective::kLeastVacuum, "least_vacuum"},
 }};
+
+// body(0), ..., body(n - 1) over `threads` OpenMP threads. No exception leaves the parallel
+// region: the one of the lowest index is kept and rethrown after it (whatever the threads).
+template <class Body>
+void ParallelFor(long long n, int threads, const Body& body) {
+  std::exception_ptr error;
+  long long error_index = n;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
+  for (long long j = 0; j < n; ++j) {
+    try {
+      body(j);
+    } catch (...) {
+      // The first failure by index, shared under the critical section.
+#pragma omp critical(holdfast_fixed_gripper_error)
+      if (j < error_index) {
+        error_index = j;
+        error = std::current_exception();
+      }
+    }
+  }
+  if (error) {
+    std::rethrow_exception(error);
+  }
+}
 
 Eigen::Matrix2d Rotation(double theta) { return Eigen::Rotation2Dd(theta).toRotationMatrix(); }
 
@@ -483,10 +508,9 @@ FixedGripperResult Search::Run() {
   const int k_count = static_cast<int>(angles_.size());
   result.angles = k_count;
   candidates_.assign(k_count, {});
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_) if (threads_ > 1)
-  for (int k = 0; k < k_count; ++k) {
-    Candidates(k, &candidates_[k]);  // each angle writes its own slot
-  }
+  ParallelFor(k_count, threads_, [&](long long k) {
+    Candidates(static_cast<int>(k), &candidates_[k]);  // each angle writes its own slot
+  });
   std::set<Mask> masks;
   for (int k = 0; k < k_count; ++k) {
     result.candidate_poses += static_cast<long long>(candidates_[k].size());
@@ -542,10 +566,9 @@ FixedGripperResult Search::Run() {
   auto screen_and_refine = [&](const std::vector<Mask>& sets) {
     const long long tasks = static_cast<long long>(sets.size()) * k_count;
     std::vector<Design> screened(tasks);
-#pragma omp parallel for schedule(dynamic, 4) num_threads(threads_) if (threads_ > 1)
-    for (long long j = 0; j < tasks; ++j) {
+    ParallelFor(tasks, threads_, [&](long long j) {
       screened[j] = Screen(sets[j / k_count], static_cast<int>(j % k_count));
-    }
+    });
     // The best angle per set, then the sets in rank order.
     std::vector<Design> per_set;
     for (std::size_t s = 0; s < sets.size(); ++s) {
@@ -565,10 +588,7 @@ FixedGripperResult Search::Run() {
                      [&](const Design& a, const Design& b) { return Better(a, b, objective); });
     const int refined = std::min<int>(options_.refine, static_cast<int>(per_set.size()));
     std::vector<Design> out(refined);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads_) if (threads_ > 1)
-    for (int j = 0; j < refined; ++j) {
-      out[j] = Refine(per_set[j]);
-    }
+    ParallelFor(refined, threads_, [&](long long j) { out[j] = Refine(per_set[j]); });
     ranked.insert(ranked.end(), out.begin(), out.end());
     ranked.insert(ranked.end(), per_set.begin() + refined, per_set.end());
   };
