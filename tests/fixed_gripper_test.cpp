@@ -426,6 +426,21 @@ TEST(FixedGripper, InactiveCupMayCoverAHole) {
   EXPECT_NE(over.violations.front().find("hole"), std::string::npos) << over.violations.front();
 }
 
+// The objective's words (the enum name table's message for an unknown one).
+TEST(FixedGripper, ObjectiveWords) {
+  for (const auto o : {FixedGripperObjective::kFewestZones, FixedGripperObjective::kLeastVacuum}) {
+    EXPECT_EQ(FixedGripperObjectiveFromString(ToString(o)), o);
+  }
+  EXPECT_EQ(ToString(FixedGripperObjective::kLeastVacuum), "least_vacuum");
+  try {
+    (void)FixedGripperObjectiveFromString("most_zones");
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "unknown fixed gripper objective 'most_zones' (valid: fewest_zones, least_vacuum)");
+  }
+}
+
 // A round cup wider than the face's bounding box in every zone: no design exists, and the
 // result says why (the diameter 2 (r + m) = 0.12 m exceeds the box's 0.1 m side).
 TEST(FixedGripper, ProvenNoneWhenNoCupFits) {
