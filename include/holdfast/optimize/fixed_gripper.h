@@ -142,7 +142,7 @@ struct FixedGripperResult {
   FixedGripperValue value;          ///< the model there
   double worst_clearance = 0.0;     ///< CheckLayout's worst clearance of the active cups, m
   int angles = 0;                   ///< grid angles searched
-  long long candidate_poses = 0;    ///< candidate (angle, translation) pairs tested for fit
+  long long candidate_poses = 0;    ///< candidate (angle, translation) pairs where a zone fits
   long long subsets_fitting = 0;    ///< zone sets that fit at some candidate
   long long subsets_evaluated = 0;  ///< zone sets screened with the model
   long long model_evaluations = 0;  ///< Gripper + EvaluateCases calls
