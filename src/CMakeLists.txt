@@ -92,6 +92,7 @@ holdfast_layer(io
   io/instance_cups.cpp
   io/instance_loads.cpp
   io/instance_optimize.cpp
+  io/instance_gripper.cpp
   io/dxf_face.cpp
   io/dxf_writer.cpp
   io/layout_dxf.cpp

@@ -39,6 +39,15 @@ CupHardware CupHardwareOf(const Instance& instance, const Cup& cup) {
       return *h;
     }
   }
+  if (instance.gripper) {
+    std::vector<Cup> cups;
+    for (const FixedGripperCup& c : instance.gripper->gripper.cups) {
+      cups.push_back(c.cup);
+    }
+    if (const CupHardware* h = Matching(cup, cups, instance.gripper->hardware)) {
+      return *h;
+    }
+  }
   return {};
 }
 

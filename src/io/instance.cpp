@@ -52,7 +52,8 @@ class InstanceReader {
     reader_.RejectUnknown(
         root, "",
         {"name", "description", "units", "environment", "tcp", "part", "catalog", "cups", "vacuum",
-         "loads", "safety", "optimize", "search"});  // "search": written by optimize, ignored
+         "loads", "safety", "optimize", "gripper", "search", "fixed_gripper"});
+    // "search" and "fixed_gripper": written by optimize, ignored
     spec_.source = reader_.source();
     spec_.name = std::filesystem::path(reader_.source()).stem().string();
     if (const Json* v = Find(root, "name")) {
@@ -85,6 +86,18 @@ class InstanceReader {
     }
     ReadVacuum(Find(root, "vacuum"));
     detail::ApplyCupVacuumLevels(reader_, cup_levels_, spec_.hold.vacuum_level, &spec_.cups);
+    if (const Json* v = Find(root, "gripper")) {
+      std::vector<detail::CupLevel> levels;
+      spec_.gripper = detail::ReadGripper(reader_, *v, catalog_, &levels);
+      std::vector<Cup> cups;
+      for (const FixedGripperCup& c : spec_.gripper->gripper.cups) {
+        cups.push_back(c.cup);
+      }
+      detail::ApplyCupVacuumLevels(reader_, levels, spec_.hold.vacuum_level, &cups, "gripper.cups");
+      for (std::size_t i = 0; i < cups.size(); ++i) {
+        spec_.gripper->gripper.cups[i].cup = cups[i];
+      }
+    }
     if (const Json* v = Find(root, "safety")) {
       ReadSafety(*v);
     }

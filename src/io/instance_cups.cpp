@@ -292,9 +292,9 @@ void WarnImplausibleCups(FieldReader& reader, const std::vector<Cup>& cups, cons
 }
 
 void ApplyCupVacuumLevels(FieldReader& reader, const std::vector<CupLevel>& levels,
-                          double vacuum_level, std::vector<Cup>* cups) {
+                          double vacuum_level, std::vector<Cup>* cups, const std::string& list) {
   for (const auto& [index, level] : levels) {
-    const std::string path = Field(Item("cups", index), "vacuum_level");
+    const std::string path = Field(Item(list, index), "vacuum_level");
     if (!(vacuum_level > 0.0)) {
       reader.Fail(path, "needs vacuum.level > 0: a cup's own level is taken relative to it");
     }

@@ -61,14 +61,21 @@ void ReadCups(FieldReader& reader, const Json& v, const Catalog* catalog, std::v
 void WarnImplausibleCups(FieldReader& reader, const std::vector<Cup>& cups, const std::string& path,
                          bool listed = true);
 
-// The cups' own vacuum levels as Cup::vacuum_ratio, relative to vacuum.level.
+// The cups' own vacuum levels as Cup::vacuum_ratio, relative to vacuum.level (the cups listed
+// at `list`, for messages).
 void ApplyCupVacuumLevels(FieldReader& reader, const std::vector<CupLevel>& levels,
-                          double vacuum_level, std::vector<Cup>* cups);
+                          double vacuum_level, std::vector<Cup>* cups,
+                          const std::string& list = "cups");
 
 // "loads" (instance_loads.cpp) into spec->loads, sweeps and trajectories expanded, with the part
 // and g read before; `given` names what the part lacks.
 void ReadLoads(FieldReader& reader, const Json& v, PartGiven given, DesignSpec* spec);
 
+// "gripper" (instance_gripper.cpp): a fixed gripper, its cups (each an instance cup with a
+// "zone" name) in the gripper's frame, their own vacuum levels to `levels` (indexed by cup),
+// objective, margin and angle step.
+DesignSpec::GripperSpec ReadGripper(FieldReader& reader, const Json& v, const Catalog* catalog,
+                                    std::vector<CupLevel>* levels);
 // "optimize" (instance_optimize.cpp), its form only; optimize.cup's catalogue cups from
 // `catalog` (null: the built-in one).
 DesignSpec::OptimizeSpec ReadOptimize(FieldReader& reader, const Json& v, const Catalog* catalog);

@@ -59,9 +59,59 @@ void WriteStep(const fs::path& file, const Instance& inst, const std::vector<Cup
   WriteLayoutStep(file, inst.face ? &*inst.face : nullptr, cups, heights, options);
 }
 
+// A fixed gripper's layout.json: the active cups as the gripper block gives them, placed at
+// the pose (centre in file units, angle turned by it), and the pose and zones as
+// "fixed_gripper".
+void FixedGripperJson(const Instance& inst, const FixedGripperResult& fixed, Json* doc) {
+  const double unit = inst.length_unit;
+  const double deg = 180.0 / std::numbers::pi;
+  Json cups = Json::array();
+  for (std::size_t k = 0; k < fixed.active_cups.size(); ++k) {
+    Json j = (*doc)["gripper"]["cups"].at(fixed.active_cups[k]);
+    j.erase("zone");
+    const Eigen::Vector2d centre = fixed.placed_cups.at(k).lip.center() / unit;
+    j["center"] = {centre.x(), centre.y()};
+    const double angle = j.value("angle_deg", 0.0) + TurnOf(fixed.theta) * deg;
+    if (angle != 0.0) {
+      j["angle_deg"] = angle;
+    }
+    j["name"] = fixed.placed_cups[k].name;
+    cups.push_back(std::move(j));
+  }
+  (*doc)["cups"] = cups;
+  const FixedGripper& g = inst.gripper->gripper;
+  Json on = Json::array(), off = Json::array();
+  for (std::size_t z = 0; z < g.zone_names.size(); ++z) {
+    const bool is_on = std::find(fixed.zones_on.begin(), fixed.zones_on.end(),
+                                 static_cast<int>(z)) != fixed.zones_on.end();
+    (is_on ? on : off).push_back(g.zone_names[z]);
+  }
+  (*doc)["fixed_gripper"] = {{"x", fixed.x / unit},
+                             {"y", fixed.y / unit},
+                             {"angle_deg", TurnOf(fixed.theta) * deg},
+                             {"zones_on", on},
+                             {"zones_off", off},
+                             {"active_cups", fixed.active_cups},
+                             {"status", fixed.ok() ? "found" : "none_found"},
+                             {"message", fixed.message},
+                             {"angles", fixed.angles},
+                             {"candidate_poses", fixed.candidate_poses},
+                             {"subsets_fitting", fixed.subsets_fitting},
+                             {"subsets_evaluated", fixed.subsets_evaluated},
+                             {"model_evaluations", fixed.model_evaluations},
+                             {"complete_up_to", fixed.complete_up_to}};
+}
+
 std::string LayoutJson(const Instance& inst, const LayoutRun& run, int type,
                        const std::vector<LossResult>* losses) {
   Json doc = Json::parse(ReadInputFile(inst.source));
+  if (run.fixed) {
+    FixedGripperJson(inst, *run.fixed, &doc);
+    if (losses) {
+      doc["fixed_gripper"]["lost_cup"] = Json::parse(LossesToJson(*losses));
+    }
+    return doc.dump(2) + "\n";
+  }
   const Json& given = doc["optimize"]["cup"];
   const Json cup = given.is_array() ? given.at(type) : given;
   Json cups = Json::array();

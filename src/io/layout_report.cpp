@@ -391,6 +391,36 @@ void LoadCases(const LayoutRun& run, const std::vector<CaseResult>& results,
   }
 }
 
+// A fixed gripper: where it grips, which zones are on, and how that was searched.
+void FixedGripperSection(const Instance& inst, const LayoutRun& run, std::ostringstream& os) {
+  if (!run.fixed || !inst.gripper) {
+    return;
+  }
+  const FixedGripperResult& f = *run.fixed;
+  const FixedGripper& g = inst.gripper->gripper;
+  os << "## Fixed gripper\n\n";
+  if (f.has_design) {
+    os << "The gripper's frame sits at " << Mm(Eigen::Vector2d(f.x, f.y))
+       << " mm from the datum, turned " << Degrees(TurnOf(f.theta)) << " deg"
+       << " about Z: a point p of the gripper's frame lies at (x, y) + R p on the part.\n\n"
+       << "| zone | cups | on |\n| --- | --- | --- |\n";
+    for (std::size_t z = 0; z < g.zone_names.size(); ++z) {
+      std::string cups;
+      for (const FixedGripperCup& c : g.cups) {
+        if (c.zone == static_cast<int>(z)) {
+          cups += (cups.empty() ? "" : ", ") + c.cup.name;
+        }
+      }
+      const bool on =
+          std::find(f.zones_on.begin(), f.zones_on.end(), static_cast<int>(z)) != f.zones_on.end();
+      os << "| " << g.zone_names[z] << " | " << cups << " | " << (on ? "yes" : "no") << " |\n";
+    }
+    os << "\n";
+  }
+  os << "Objective `" << ToString(inst.gripper->options.objective) << "`; search: " << f.message
+     << ".\n\n";
+}
+
 // Each cup lost in turn: the vacuum the others then need and whether they hold.
 void Losses(const Instance& inst, const std::vector<LossResult>* losses, std::ostringstream& os) {
   if (losses == nullptr || losses->empty()) {
@@ -431,6 +461,7 @@ std::string LayoutReport(const Instance& inst, const LayoutRun& run,
   const WorstCase w = FindWorst(results);
   Verdict(inst, run, results, losses, os);
   Summary(inst, run, results, w, os);
+  FixedGripperSection(inst, run, os);
   Losses(inst, losses, os);
   Datum(inst, os);
   Vacuum(inst, w, os);

@@ -814,4 +814,25 @@ FixedGripperResult PlaceFixedGripper(const Face& face, const FixedGripper& gripp
   return search.Run();
 }
 
+double TurnOf(double theta) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  double t = std::remainder(theta, two_pi);  // in [-pi, pi]
+  if (t <= -std::numbers::pi) {
+    t += two_pi;
+  }
+  return t;
+}
+
+std::string PoseWords(const FixedGripper& gripper, const FixedGripperResult& result) {
+  std::string zones;
+  for (std::size_t k = 0; k < result.zones_on.size(); ++k) {
+    zones += (k > 0 ? " + " : "") + gripper.zone_names.at(result.zones_on[k]);
+  }
+  return "x " + text::Fixed(1000.0 * result.x, 1) + " mm, y " + text::Fixed(1000.0 * result.y, 1) +
+         " mm, turned " + text::Fixed(TurnOf(result.theta) * 180.0 / std::numbers::pi, 1) +
+         " deg, zone" + (result.zones_on.size() > 1 ? "s " : " ") + zones + " on (" +
+         std::to_string(result.zones_on.size()) + " of " +
+         std::to_string(gripper.zone_names.size()) + ")";
+}
+
 }  // namespace holdfast

@@ -94,8 +94,8 @@ void ScaleNumbers(Json& v, double f) {
 }
 
 // The defaults' lengths in the units of the instance merged over them: part.thickness and
-// part.com, optimize.margin and optimize.gap, and the sizes of optimize.cup (one type or a
-// list). Loads that carry
+// part.com, optimize.margin and optimize.gap, the sizes of optimize.cup (one type or a
+// list) and cup heights, a fixed gripper's margin and cups. Loads that carry
 // lengths (rotation_center, trajectories) are not converted: with other units they are an error.
 void ToUnitsOf(const Json& inst, const std::string& defaults_file, Json* doc) {
   const double from = LengthUnit(*doc), to = LengthUnit(inst);
@@ -110,6 +110,29 @@ void ToUnitsOf(const Json& inst, const std::string& defaults_file, Json* doc) {
       }
     }
   }
+  // A cup's lengths (one type, a list of them, or a fixed gripper's cups).
+  auto cup_lengths = [f](Json& cup) {
+    if (!cup.is_object()) {
+      return;
+    }
+    for (const char* k :
+         {"diameter", "radius", "side", "size", "corner_radius", "lip", "center", "height"}) {
+      if (cup.contains(k)) {
+        ScaleNumbers(cup[k], f);
+      }
+    }
+  };
+  if (doc->contains("gripper") && (*doc)["gripper"].is_object()) {
+    Json& g = (*doc)["gripper"];
+    if (g.contains("margin")) {
+      ScaleNumbers(g["margin"], f);
+    }
+    if (g.contains("cups") && g["cups"].is_array()) {
+      for (Json& cup : g["cups"]) {
+        cup_lengths(cup);
+      }
+    }
+  }
   if (doc->contains("optimize") && (*doc)["optimize"].is_object()) {
     Json& o = (*doc)["optimize"];
     for (const char* k : {"margin", "gap"}) {
@@ -117,18 +140,6 @@ void ToUnitsOf(const Json& inst, const std::string& defaults_file, Json* doc) {
         ScaleNumbers(o[k], f);
       }
     }
-    // One cup type, or a list of them (each converted).
-    auto cup_lengths = [f](Json& cup) {
-      if (!cup.is_object()) {
-        return;
-      }
-      for (const char* k :
-           {"diameter", "radius", "side", "size", "corner_radius", "lip", "center"}) {
-        if (cup.contains(k)) {
-          ScaleNumbers(cup[k], f);
-        }
-      }
-    };
     if (o.contains("cup") && o["cup"].is_array()) {
       for (Json& cup : o["cup"]) {
         cup_lengths(cup);

@@ -5,10 +5,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "holdfast/geometry/placement_region.h"
 #include "holdfast/io/input_error.h"
 #include "holdfast/io/layout_output.h"
 #include "holdfast/io/verdict.h"
+#include "holdfast/model/cup_loss.h"
 #include "holdfast/model/gripper.h"
+#include "holdfast/optimize/fixed_gripper.h"
 #include "text/enum_names.h"
 #include "text/number_text.h"
 
@@ -50,8 +53,14 @@ void CheckOptimizable(const Instance& inst, std::optional<LayoutObjective> objec
   if (!inst.face) {
     throw InputError(file, "part.face", "is required to place cups");
   }
-  if (!inst.optimize || !inst.optimize->cup) {
-    throw InputError(file, "optimize.cup", "is required: the cup to place");
+  if (inst.gripper && inst.optimize && inst.optimize->cup) {
+    throw InputError(file, "gripper",
+                     "give either optimize.cup (cups placed freely) or gripper (a fixed gripper "
+                     "placed whole), not both");
+  }
+  if (!inst.gripper && (!inst.optimize || !inst.optimize->cup)) {
+    throw InputError(file, "optimize.cup",
+                     "is required: the cup to place (or a fixed gripper: gripper)");
   }
   if (inst.loads.empty()) {
     throw InputError(file, "loads", "no load cases");
@@ -60,12 +69,109 @@ void CheckOptimizable(const Instance& inst, std::optional<LayoutObjective> objec
     throw InputError(file, "part.com",
                      "is required to place cups (or part.areal_density and part.thickness)");
   }
+  if (inst.gripper) {
+    return;  // the fixed gripper's objective needs no friction: without one slip is not checked
+  }
   const LayoutObjective o = objective.value_or(inst.optimize->objective);
   if (o != LayoutObjective::kDetach && !inst.hold.friction) {
     throw InputError(file, "part.friction",
                      "is required for the '" + std::string(ToString(o)) + "' objective");
   }
 }
+
+namespace {
+
+// The part's verdict from the model's results on its cups (and its losses): holds, does not
+// hold with the reason, or failed on a K solve.
+void Judge(const Instance& inst, PartRun* part) {
+  part->status = PartStatus::kHolds;
+  for (const auto& r : part->results) {
+    if (!r.solved()) {
+      part->status = PartStatus::kFailed;
+      part->message = "load case '" + r.name + "': " + r.failure();
+      return;
+    }
+    if (!r.holds()) {
+      part->status = PartStatus::kDoesNotHold;
+    }
+  }
+  if (part->status == PartStatus::kDoesNotHold) {
+    part->message =
+        "does not hold: " + DoesNotHoldReason(part->results, inst.hold, inst.vacuum_max);
+  } else if (part->losses) {
+    for (const LossResult& l : *part->losses) {
+      if (!l.solved()) {
+        part->status = PartStatus::kFailed;
+        part->message = "with " + l.loss.name + " lost: a K solve failed";
+        return;
+      }
+    }
+    if (const std::string why = LossReason(*part->losses, inst.hold, inst.vacuum_max);
+        !why.empty()) {
+      part->status = PartStatus::kDoesNotHold;
+      part->message = "does not hold: every load case holds, but " + why;
+    }
+  }
+}
+
+// The instance's fixed gripper placed on its face (PlaceFixedGripper), as a layout run.
+PartRun PlaceGripperPart(const Instance& inst, const PartRunOptions& options,
+                         const std::filesystem::path& out_dir) {
+  FixedGripperOptions fixed = inst.gripper->options;
+  fixed.threads = options.optimize.threads;
+  fixed.seed = options.optimize.seed;
+  PartRun part;
+  const FixedGripperResult result = PlaceFixedGripper(*inst.face, inst.gripper->gripper, inst.p_atm,
+                                                      inst.loads, inst.hold, inst.part.com, fixed);
+  LayoutRun& run = part.run;
+  run.objective = LayoutObjective::kHold;
+  run.fixed = result;
+  run.search = result.message;
+  if (result.has_design) {
+    run.status = OptimizeStatus::kSolved;
+    run.cups = result.placed_cups;
+    run.angles.assign(run.cups.size(), result.theta);
+    run.check = CheckLayout(*inst.face, run.cups, fixed.margin, 0.0);
+    run.value.vl_min = result.value.vl_min;
+    run.value.vl_required = result.value.vl_required;
+    run.value.f_min = result.value.f_min;
+    run.value.common_level = result.value.common_level;
+    run.value.solved = result.value.solved;
+    run.value.objective = result.value.vl_required;
+    run.message = "fixed gripper at " + PoseWords(inst.gripper->gripper, result);
+  } else {
+    run.status = OptimizeStatus::kNoFeasible;
+    run.message = result.message;
+    if (result.status == FixedGripperStatus::kProvenNone) {
+      run.proof = result.message;
+    }
+  }
+  if (!run.cups.empty()) {
+    EvaluateOptions eval;
+    eval.threads = options.optimize.threads;
+    part.results = EvaluateCases(Gripper(run.cups, inst.p_atm), inst.loads, inst.hold, eval);
+    part.worst = FindWorst(part.results);
+    if (inst.hold.redundancy >= 1) {
+      part.losses = EvaluateLosses(run.cups, inst.p_atm, inst.loads, inst.hold, eval);
+    }
+  }
+  if (!out_dir.empty()) {
+    part.written = WriteLayoutOutputs(inst, run, part.results, out_dir, nullptr,
+                                      part.losses ? &*part.losses : nullptr);
+  }
+  if (!run.ok()) {
+    part.status = PartStatus::kNoLayout;
+    part.message = "no layout: " + result.message;
+    return part;
+  }
+  Judge(inst, &part);
+  if (part.status == PartStatus::kHolds) {
+    part.message = run.message;
+  }
+  return part;
+}
+
+}  // namespace
 
 PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
                      const std::filesystem::path& out_dir) {
@@ -74,6 +180,9 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
     throw InputError("command line", "", why);
   }
   CheckOptimizable(inst, options.objective);
+  if (inst.gripper) {
+    return PlaceGripperPart(inst, options, out_dir);
+  }
   LayoutRunOptions opt;
   opt.margin = inst.optimize->margin;
   opt.gap = inst.optimize->gap;
@@ -148,34 +257,8 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
     part.message = part.design.message;
     return part;
   }
-  part.status = PartStatus::kHolds;
   part.message = part.run.message;
-  for (const auto& r : part.results) {
-    if (!r.solved()) {
-      part.status = PartStatus::kFailed;
-      part.message = "load case '" + r.name + "': " + r.failure();
-      return part;
-    }
-    if (!r.holds()) {
-      part.status = PartStatus::kDoesNotHold;
-    }
-  }
-  if (part.status == PartStatus::kDoesNotHold) {
-    part.message = "does not hold: " + DoesNotHoldReason(part.results, inst.hold, inst.vacuum_max);
-  } else if (part.losses) {
-    for (const LossResult& l : *part.losses) {
-      if (!l.solved()) {
-        part.status = PartStatus::kFailed;
-        part.message = "with " + l.loss.name + " lost: a K solve failed";
-        return part;
-      }
-    }
-    if (const std::string why = LossReason(*part.losses, inst.hold, inst.vacuum_max);
-        !why.empty()) {
-      part.status = PartStatus::kDoesNotHold;
-      part.message = "does not hold: every load case holds, but " + why;
-    }
-  }
+  Judge(inst, &part);
   return part;
 }
 

@@ -12,6 +12,7 @@
 #include "holdfast/model/cup.h"
 #include "holdfast/model/evaluate.h"
 #include "holdfast/model/load_case.h"
+#include "holdfast/optimize/fixed_gripper.h"
 #include "holdfast/optimize/layout_objective.h"
 
 namespace holdfast {
@@ -80,6 +81,14 @@ struct DesignSpec {
     double gap = 0.005;     ///< optimize.gap, m: between footprints
   };
   std::optional<OptimizeSpec> optimize;
+  /// The `gripper` block: a fixed gripper whose pose on the part and zones `holdfast optimize`
+  /// chooses (PlaceFixedGripper) instead of placing cups freely.
+  struct GripperSpec {
+    FixedGripper gripper;               ///< the cups in the gripper's frame, m, with their zones
+    std::vector<CupHardware> hardware;  ///< per cup of `gripper.cups`, in the same order
+    FixedGripperOptions options;        ///< objective, margin (m) and angle step (rad)
+  };
+  std::optional<GripperSpec> gripper;
   std::vector<std::string> warnings;  ///< unknown fields and other non-fatal remarks
 };
 

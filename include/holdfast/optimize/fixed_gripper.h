@@ -163,4 +163,11 @@ FixedGripperResult PlaceFixedGripper(const Face& face, const FixedGripper& gripp
                                      const Eigen::Vector3d& com,
                                      const FixedGripperOptions& options);
 
+/// A turn (rad) as the same turn in (-pi, pi], for people: 359.9 deg reads -0.1 deg.
+double TurnOf(double theta);
+
+/// The pose and zones of a result with a design in words, lengths in mm and the turn in
+/// degrees: "x 12.0 mm, y -3.5 mm, turned 30.0 deg, zones A + B on (2 of 3)".
+std::string PoseWords(const FixedGripper& gripper, const FixedGripperResult& result);
+
 }  // namespace holdfast

@@ -11,6 +11,7 @@
 
 #include "holdfast/geometry/face.h"
 #include "holdfast/geometry/placement_region.h"
+#include "holdfast/optimize/fixed_gripper.h"
 #include "holdfast/optimize/layout_optimizer.h"
 
 namespace holdfast {
@@ -88,6 +89,9 @@ struct LayoutRun {
   /// search only failed to find one (then `stats` says what was tried).
   std::string proof;
   PlacementRegion region;  ///< where the cup's centre may go (at the winning angle)
+  /// Set when the layout is a fixed gripper's pose and zones (PlaceFixedGripper), not cups
+  /// placed freely: `cups` are then its active cups placed, `angles` its turn.
+  std::optional<FixedGripperResult> fixed;
   /// No layout, and every attempt (each assignment, with both solvers) failed in the solvers
   /// (errors, NaN rows, iteration limits): an internal failure, not a design that cannot hold.
   bool solver_failed = false;
