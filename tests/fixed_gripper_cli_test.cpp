@@ -177,6 +177,13 @@ TEST_F(FixedGripperCliTest, BadGripperBlocksNameTheField) {
        "gripper"},
       {"no cups", [](json& d) { d["gripper"]["cups"] = json::array(); }, "gripper.cups"},
       {"zero step", [](json& d) { d["gripper"]["angle_step_deg"] = 0; }, "gripper.angle_step_deg"},
+      {"too many cups",
+       [](json& d) {
+         for (int i = 0; i < 1025; ++i) {
+           d["gripper"]["cups"].push_back(d["gripper"]["cups"][0]);
+         }
+       },
+       "gripper.cups"},
   };
   for (const Case& c : cases) {
     json doc = Strip();

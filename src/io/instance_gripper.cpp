@@ -23,6 +23,11 @@ DesignSpec::GripperSpec ReadGripper(FieldReader& reader, const Json& v, const Ca
   if (list.empty()) {
     reader.Fail("gripper.cups", "a fixed gripper needs at least one cup");
   }
+  constexpr std::size_t kMaxGripperCups = 1024;
+  if (list.size() > kMaxGripperCups) {
+    reader.Fail("gripper.cups", "at most " + std::to_string(kMaxGripperCups) + " cups (got " +
+                                    std::to_string(list.size()) + ")");
+  }
   std::map<std::string, int> zone_index, zone_cups;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string path = Item("gripper.cups", i);

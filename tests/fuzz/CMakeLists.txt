@@ -28,6 +28,7 @@ add_library(holdfast_fuzz_parsers STATIC
   ${S}/model/vacuum_needed.cpp
   ${S}/model/evaluate.cpp
   ${S}/optimize/layout_objective.cpp  # optimize.objective's words
+  ${S}/optimize/fixed_gripper.cpp  # the gripper block: its objective words and checks
   ${S}/io/input_error.cpp
   ${S}/io/input_file.cpp
   ${S}/io/field_reader.cpp
@@ -37,6 +38,7 @@ add_library(holdfast_fuzz_parsers STATIC
   ${S}/io/instance_cups.cpp
   ${S}/io/instance_loads.cpp
   ${S}/io/instance_optimize.cpp
+  ${S}/io/instance_gripper.cpp
   ${S}/io/dxf_face.cpp
   ${S}/io/catalog.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_catalog.cpp
