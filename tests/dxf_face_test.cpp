@@ -226,6 +226,9 @@ TEST(DxfFaceTest, EachBadDrawingGivesOneLine) {
   ExpectError("spline.dxf", "loop of 1 entity starting at (0, 0) is not closed: gap 30 mm");
   ExpectError("no_entities.dxf", "has no entities");
   ExpectError("insert_bomb.dxf", "places more than 100000 blocks");
+  // 10000 coincident circles (an array INSERT at zero spacing): every pair of their edges'
+  // boxes overlaps; the check stops at the first contact instead of examining them all.
+  ExpectError("coincident_circles.dxf", "hole touches hole");
   ExpectError("insert_self.dxf", "has blocks inserted more than 16 deep (does block 'LOOP'");
   ExpectError("insert_undefined.dxf", "has an INSERT of block 'NOWHERE', which is not defined");
   ExpectError("garbage.dxf", "is not a DXF file");

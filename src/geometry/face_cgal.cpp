@@ -195,7 +195,20 @@ class Validator {
       }
     }
     std::optional<Contact> first;
+    // Overlapping boxes are pairs to examine: few on a drawn face, but a drawing of many
+    // coincident loops (an array of circles at one place) makes every pair overlap. Once a
+    // contact is known, kEnoughPairs more pairs end the search (the fault reported is then the
+    // least of those examined, still deterministic); with none known, kMostPairs pairs are as
+    // many as the check examines.
+    constexpr std::size_t kEnoughPairs = 100000, kMostPairs = 20000000;
+    struct Stop {};
+    std::size_t pairs = 0;
+    bool too_many = false;
     auto report = [&](const Box& ba, const Box& bb) {
+      if (++pairs > kMostPairs || (first && pairs > kEnoughPairs)) {
+        too_many = !first;
+        throw Stop{};
+      }
       std::size_t ga = ba.info(), gb = bb.info();
       if (ga > gb) {
         std::swap(ga, gb);
@@ -212,7 +225,15 @@ class Validator {
         first = c;
       }
     };
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), report);
+    try {
+      CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), report);
+    } catch (const Stop&) {
+      if (too_many) {
+        return Fail(rings_.front(), "has too many overlapping edges to check (more than " +
+                                        std::to_string(kMostPairs) +
+                                        " pairs of edges whose boxes overlap, with the holes)");
+      }
+    }
     if (!first) {
       return true;
     }
