@@ -16,7 +16,7 @@ packages=(
   libdxflib-dev          # DXF reading and writing
   libcairo2-dev          # plots and pictures (PNG/SVG)
   libocct-foundation-dev libocct-modeling-data-dev libocct-modeling-algorithms-dev
-  libocct-ocaf-dev libocct-data-exchange-dev  # Open CASCADE: layout.step (solids, XCAF, STEP writer)
+  libocct-ocaf-dev libocct-data-exchange-dev  # Open CASCADE: layout.step (solids, STEP writer; its CMake config needs OCAF too)
   libtbb-dev             # oneTBB's libtbb.so, which Open CASCADE's CMake targets link
   python3-gmsh           # gmsh's Python API: the tests read layout.step back (tests/tools/read_step.py)
   clang-14               # the fuzz targets (scripts/run_fuzz.sh): libFuzzer is clang's
