@@ -1,5 +1,6 @@
 #include "holdfast/io/report_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -256,10 +257,9 @@ std::string AnalysisTable(const Instance& inst, const std::vector<CaseResult>& r
   for (const auto& r : results) {
     holds = holds && r.holds();
   }
-  bool holds_lost = true;
-  for (const LossResult& l : losses ? *losses : std::vector<LossResult>{}) {
-    holds_lost = holds_lost && l.holds();
-  }
+  const bool holds_lost =
+      losses == nullptr ||
+      std::all_of(losses->begin(), losses->end(), [](const LossResult& l) { return l.holds(); });
   if (!holds) {
     os << "the design does NOT hold in every load case\n";
   } else if (!holds_lost) {

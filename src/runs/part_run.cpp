@@ -114,6 +114,21 @@ void Judge(const Instance& inst, PartRun* part) {
   }
 }
 
+// The chosen layout's cups (part->run.cups, when any) on every load case, and with
+// safety.redundancy 1 with each cup lost: part->results, worst and losses.
+void EvaluateChosen(const Instance& inst, int threads, PartRun* part) {
+  if (part->run.cups.empty()) {
+    return;
+  }
+  EvaluateOptions eval;
+  eval.threads = threads;
+  part->results = EvaluateCases(Gripper(part->run.cups, inst.p_atm), inst.loads, inst.hold, eval);
+  part->worst = FindWorst(part->results);
+  if (inst.hold.redundancy >= 1) {
+    part->losses = EvaluateLosses(part->run.cups, inst.p_atm, inst.loads, inst.hold, eval);
+  }
+}
+
 // The instance's fixed gripper placed on its face (PlaceFixedGripper), as a layout run.
 PartRun PlaceGripperPart(const Instance& inst, const PartRunOptions& options,
                          const std::filesystem::path& out_dir) {
@@ -146,15 +161,7 @@ PartRun PlaceGripperPart(const Instance& inst, const PartRunOptions& options,
       run.proof = result.message;
     }
   }
-  if (!run.cups.empty()) {
-    EvaluateOptions eval;
-    eval.threads = options.optimize.threads;
-    part.results = EvaluateCases(Gripper(run.cups, inst.p_atm), inst.loads, inst.hold, eval);
-    part.worst = FindWorst(part.results);
-    if (inst.hold.redundancy >= 1) {
-      part.losses = EvaluateLosses(run.cups, inst.p_atm, inst.loads, inst.hold, eval);
-    }
-  }
+  EvaluateChosen(inst, options.optimize.threads, &part);
   if (!out_dir.empty()) {
     part.written = WriteLayoutOutputs(inst, run, part.results, out_dir, nullptr,
                                       part.losses ? &*part.losses : nullptr);
@@ -227,16 +234,7 @@ PartRun OptimizePart(const Instance& inst, const PartRunOptions& options,
   } else if (!part.run.ok()) {
     part.run.message = part.design.message;
   }
-  if (!part.run.cups.empty()) {
-    const Gripper gripper(part.run.cups, inst.p_atm);
-    EvaluateOptions eval;
-    eval.threads = options.optimize.threads;
-    part.results = EvaluateCases(gripper, inst.loads, inst.hold, eval);
-    part.worst = FindWorst(part.results);
-    if (inst.hold.redundancy >= 1) {
-      part.losses = EvaluateLosses(part.run.cups, inst.p_atm, inst.loads, inst.hold, eval);
-    }
-  }
+  EvaluateChosen(inst, options.optimize.threads, &part);
   if (!out_dir.empty()) {
     Instance drawn = inst;  // the outputs draw the envelope with the face
     drawn.face->envelope = face.envelope;
